@@ -1,0 +1,314 @@
+"""Build the named CasADi functions of the order-n model and write them into generated/.
+
+Usage (through the Makefile):  python -m derive.emit --n 5 [--aoa atan] [--out generated]
+
+For each n it writes generated/n{n}/:
+  tuv_n{n}.c          C source of the model functions (ode, eom, output, lie, T, energy, flow[, Tinv])
+  tuv_n{n}_jac.c      C source of their Jacobians (kept apart: they dominate compile time)
+  casadi/<name>.casadi serialized CasADi functions (the virtual-machine fallback)
+  manifest.json       model hash, versions, functions with their inputs/outputs, file hashes
+
+Every function takes its arguments in the one order (x, u, p) (or (x, p), (z, p)), named.
+State ordering: x = (x_1..x_n, x_{n+1}, xd_1..xd_n, xd_{n+1}) [rad, rad/s];
+u = (u1 main wing, u2 tail wing) [rad]; p as in tuvgen/data/parameters.toml.
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import casadi as ca
+import sympy as sp
+
+from derive.lagrange import ANGLE_OF_ATTACK_OPTIONS, derive
+from derive.to_casadi import SympyToCasadi
+
+ROOT = Path(__file__).resolve().parent.parent
+PARAMS_FILE = ROOT / "tuvgen" / "data" / "parameters.toml"
+# Inputs of the model definition: a change in any of them makes generated code stale.
+MODEL_SOURCES = ["derive/lagrange.py", "derive/to_casadi.py", "derive/emit.py", "tuvgen/data/parameters.toml"]
+GENERATOR_VERSION = "1"
+
+
+def param_names() -> list[str]:
+    import tomllib
+
+    with open(PARAMS_FILE, "rb") as fh:
+        return [e["name"] for e in tomllib.load(fh)["parameter"]]
+
+
+def model_hash(aoa: str) -> str:
+    """sha256 over the model-definition sources and the derive options."""
+    h = hashlib.sha256()
+    for rel in MODEL_SOURCES:
+        h.update(rel.encode())
+        h.update((ROOT / rel).read_bytes().replace(b"\r\n", b"\n"))
+    h.update(f"aoa={aoa};generator={GENERATOR_VERSION}".encode())
+    return h.hexdigest()
+
+
+def ldl_solve(E: ca.SX, rhs: ca.SX) -> ca.SX:
+    """Solve E X = rhs for symmetric positive definite E by a symbolic LDL^T factorisation.
+
+    Cheaper than casadi.solve (QR) from n = 3 on, and one factorisation serves every column
+    of rhs (qdd from the drift and from the hydrodynamics share it).
+    """
+    N = E.shape[0]
+    Lm = [[None] * N for _ in range(N)]
+    D = [None] * N
+    for j in range(N):
+        d = E[j, j]
+        for k in range(j):
+            d = d - Lm[j][k] * Lm[j][k] * D[k]
+        D[j] = d
+        for i in range(j + 1, N):
+            s = E[i, j]
+            for k in range(j):
+                s = s - Lm[i][k] * Lm[j][k] * D[k]
+            Lm[i][j] = s / d
+    cols = []
+    for c in range(rhs.shape[1]):
+        yv = [None] * N
+        for i in range(N):
+            s = rhs[i, c]
+            for k in range(i):
+                s = s - Lm[i][k] * yv[k]
+            yv[i] = s
+        zv = [yv[i] / D[i] for i in range(N)]
+        xv = [None] * N
+        for i in reversed(range(N)):
+            s = zv[i]
+            for k in range(i + 1, N):
+                s = s - Lm[k][i] * xv[k]
+            xv[i] = s
+        cols.append(ca.vertcat(*xv))
+    return ca.horzcat(*cols)
+
+
+def build_functions(n: int, aoa: str = "atan") -> tuple[list[ca.Function], list[ca.Function], dict]:
+    """Derive the model and return (model functions, Jacobian functions, timing info)."""
+    names = param_names()
+    t0 = time.perf_counter()
+    m = derive(n, names, aoa=aoa)
+    t_derive = time.perf_counter() - t0
+    N = n + 1
+    x = ca.SX.sym("x", 2 * N)
+    u = ca.SX.sym("u", 2)
+    p = ca.SX.sym("p", len(names))
+    z = ca.SX.sym("z", 4)
+    symmap = {}
+    for i in range(N):
+        symmap[m.q[i]] = x[i]
+        symmap[m.qd[i]] = x[N + i]
+    symmap[m.u[0]], symmap[m.u[1]] = u[0], u[1]
+    for i, s in enumerate(m.p):
+        symmap[s] = p[i]
+    conv = SympyToCasadi(symmap)
+
+    t1 = time.perf_counter()
+    E = conv.matrix(m.E)
+    F = conv.matrix(m.F)
+    tau_bg = conv.matrix(m.tau_bg)
+    tau_h = conv.matrix(m.tau_h)
+    qd = x[N:]
+    sol = ldl_solve(E, ca.horzcat(tau_bg - F, tau_h))
+    qdd_f, qdd_g = sol[:, 0], sol[:, 1]
+    qdd = qdd_f + qdd_g
+    xdot = ca.vertcat(qd, qdd)
+    # outputs and their Lie derivatives (y depends on q only: L_g y = 0, relative degree 2)
+    qs = sp.Matrix(m.q)
+    Jy_sym = m.y.jacobian(qs)
+    ydot_sym = Jy_sym * sp.Matrix(m.qd)
+    y = conv.matrix(m.y)
+    Jy = conv.matrix(Jy_sym)
+    ydot = conv.matrix(ydot_sym)
+    dydot_dq = conv.matrix(ydot_sym.jacobian(qs))  # = d/dq (J_y qd), SymPy-exact
+    H = ca.mtimes(dydot_dq, qd) + ca.mtimes(Jy, qdd_f)  # L_f^2 y
+    G = ca.mtimes(Jy, qdd_g)  # L_g L_f y (not affine in u: u enters tau_h nonlinearly)
+    phi = H + G
+    Tz = ca.vertcat(y, ydot)
+    kin = conv(m.kinetic)
+    pot = conv(m.potential)
+    vx = ca.vertcat(*[conv(e) for e in m.vx])
+    t_convert = time.perf_counter() - t1
+
+    pre = f"tuv_n{n}"
+    fun = []
+    jac = []
+
+    def F_(name, ins, outs, in_names, out_names, target):
+        f = ca.Function(f"{pre}_{name}", ins, outs, in_names, out_names)
+        target.append(f)
+        return f
+
+    F_("ode", [x, u, p], [xdot], ["x", "u", "p"], ["xdot"], fun)
+    F_("eom", [x, u, p], [E, F, tau_bg, tau_h], ["x", "u", "p"], ["E", "F", "tau_bg", "tau_h"], fun)
+    F_("output", [x, p], [y], ["x", "p"], ["y"], fun)
+    F_("lie", [x, u, p], [H, G, phi], ["x", "u", "p"], ["H", "G", "phi"], fun)
+    F_("T", [x, p], [Tz], ["x", "p"], ["z"], fun)
+    F_("energy", [x, p], [kin, pot], ["x", "p"], ["kinetic", "potential"], fun)
+    F_("flow", [x, p], [vx], ["x", "p"], ["vx"], fun)
+    F_("ode_jac", [x, u, p], [ca.jacobian(xdot, x), ca.jacobian(xdot, u)],
+       ["x", "u", "p"], ["df_dx", "df_du"], jac)
+    F_("output_jac", [x, p], [ca.jacobian(y, x)], ["x", "p"], ["dy_dx"], jac)
+    F_("lie_jac", [x, u, p], [ca.jacobian(phi, x), ca.jacobian(phi, u)],
+       ["x", "u", "p"], ["dphi_dx", "dphi_du"], jac)
+    F_("T_jac", [x, p], [ca.jacobian(Tz, x)], ["x", "p"], ["dz_dx"], jac)
+    if n == 1:
+        # inverse transform, arccos argument clipped to [-1, 1] (an observer estimate may
+        # leave the physical set)
+        zs = sp.symbols("z1:5", real=True)
+        Ls, Lvs = m.p[names.index("L")], m.p[names.index("L_v")]
+        arg = sp.Max(-1, sp.Min(1, (zs[0] - Lvs * sp.cos(zs[1])) / Ls))
+        x1 = -sp.acos(arg)
+        Tinv_sym = sp.Matrix([x1, zs[1], -(zs[2] + Lvs * zs[3] * sp.sin(zs[1])) / (Ls * sp.sin(x1)), zs[3]])
+        conv2 = SympyToCasadi({**{s: p[i] for i, s in enumerate(m.p)}, **{zs[i]: z[i] for i in range(4)}})
+        Tinv = conv2.matrix(Tinv_sym)
+        F_("Tinv", [z, p], [Tinv], ["z", "p"], ["x"], fun)
+        F_("Tinv_jac", [z, p], [ca.jacobian(Tinv, z)], ["z", "p"], ["dx_dz"], jac)
+    info = {"derive_s": t_derive, "convert_s": t_convert}
+    return fun, jac, info
+
+
+def _header(n: int, aoa: str, what: str) -> str:
+    return (
+        "/* GENERATED FILE: do NOT edit by hand.\n"
+        f" * {what} of the tuvgen towed-underwater-vehicle model, n = {n} cable segments.\n"
+        f" * Generator: derive/emit.py (tuvgen generator {GENERATOR_VERSION}); inputs: "
+        + ", ".join(MODEL_SOURCES) + f"; option aoa={aoa}.\n"
+        f" * SymPy {sp.__version__}, CasADi {ca.__version__}.\n"
+        f" * Regenerate with: make derive N={n}\n"
+        " * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];\n"
+        " * p in the order of tuvgen/data/parameters.toml (see generated/n*/manifest.json).\n"
+        " */\n"
+    )
+
+
+def _c_source(funcs: list[ca.Function], fname: str) -> str:
+    cg = ca.CodeGenerator(fname, {"with_header": False, "casadi_real": "double", "casadi_int": "long long int"})
+    for f in funcs:
+        cg.add(f)
+    return cg.dump()
+
+
+def _write_if_changed(path: Path, data: bytes) -> bool:
+    if path.exists() and path.read_bytes() == data:
+        return False
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_bytes(data)
+    os.replace(tmp, path)
+    return True
+
+
+def render(n: int, aoa: str = "atan") -> tuple[dict[str, bytes], dict]:
+    """All generated files of order n, as {relative path: bytes}, plus timing info."""
+    fun, jac, info = build_functions(n, aoa)
+    t0 = time.perf_counter()
+    files: dict[str, bytes] = {}
+    base = f"tuv_n{n}"
+    files[f"{base}.c"] = (_header(n, aoa, "Model functions") + _c_source(fun, f"{base}.c")).encode()
+    files[f"{base}_jac.c"] = (_header(n, aoa, "Jacobians") + _c_source(jac, f"{base}_jac.c")).encode()
+    for f in fun + jac:
+        files[f"casadi/{f.name()}.casadi"] = f.serialize().encode()
+    info["emit_s"] = time.perf_counter() - t0
+    names = param_names()
+    manifest = {
+        "about": "GENERATED FILE: do NOT edit. Regenerate with: make derive N=%d" % n,
+        "generator": "derive/emit.py",
+        "generator_version": GENERATOR_VERSION,
+        "n": n,
+        "aoa": aoa,
+        "model_hash": model_hash(aoa),
+        "model_sources": MODEL_SOURCES,
+        "sympy": sp.__version__,
+        "casadi": ca.__version__,
+        "parameters": names,
+        "state": [f"x{i + 1}" for i in range(n + 1)] + [f"xd{i + 1}" for i in range(n + 1)],
+        "inputs": ["u1", "u2"],
+        "c_sources": {f"{base}.c": [f.name() for f in fun], f"{base}_jac.c": [f.name() for f in jac]},
+        "functions": {
+            f.name(): {
+                "inputs": {f.name_in(i): list(f.size_in(i)) for i in range(f.n_in())},
+                "outputs": {f.name_out(i): list(f.size_out(i)) for i in range(f.n_out())},
+            }
+            for f in fun + jac
+        },
+        "files": {k: hashlib.sha256(v).hexdigest() for k, v in sorted(files.items())},
+    }
+    files["manifest.json"] = (json.dumps(manifest, indent=1, sort_keys=True) + "\n").encode()
+    return files, info
+
+
+def emit(n: int, out: Path, aoa: str = "atan", quiet: bool = False) -> dict:
+    t0 = time.perf_counter()
+    files, info = render(n, aoa)
+    d = out / f"n{n}"
+    changed = [rel for rel, data in sorted(files.items()) if _write_if_changed(d / rel, data)]
+    # remove files of this order that the generator no longer writes
+    if d.exists():
+        for path in sorted(d.rglob("*")):
+            if path.is_file() and path.relative_to(d).as_posix() not in files:
+                path.unlink()
+                changed.append(path.relative_to(d).as_posix() + " (removed)")
+    info["total_s"] = time.perf_counter() - t0
+    if not quiet:
+        print(f"n = {n}: derivation {info['derive_s']:.2f} s, SymPy->CasADi {info['convert_s']:.2f} s, "
+              f"emission {info['emit_s']:.2f} s, total {info['total_s']:.2f} s; "
+              f"{len(changed)} file(s) changed in {d.relative_to(ROOT) if d.is_relative_to(ROOT) else d}")
+    info["changed"] = changed
+    return info
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m derive.emit", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--n", required=True, action="append",
+                    help="cable segments (integer >= 1); repeat or comma-separate for several")
+    ap.add_argument("--aoa", default="atan", help="angle-of-attack function: atan (default, as printed) or atan2")
+    ap.add_argument("--out", default=str(ROOT / "generated"), help="output folder (default: generated/)")
+    ap.add_argument("--check", action="store_true",
+                    help="do not write: exit 1 naming every committed file that differs from a fresh derivation")
+    a = ap.parse_args(argv)
+    if a.aoa not in ANGLE_OF_ATTACK_OPTIONS:
+        print(f"error: unknown --aoa {a.aoa!r}: use one of {', '.join(ANGLE_OF_ATTACK_OPTIONS)}", file=sys.stderr)
+        return 2
+    ns = []
+    for tok in ",".join(a.n).split(","):
+        tok = tok.strip()
+        try:
+            v = int(tok)
+        except ValueError:
+            print(f"error: n must be an integer >= 1, got {tok!r} (e.g. make derive N=5)", file=sys.stderr)
+            return 2
+        if v < 1:
+            print(f"error: n must be an integer >= 1, got {v} (e.g. make derive N=5)", file=sys.stderr)
+            return 2
+        ns.append(v)
+    out = Path(a.out)
+    if a.check:
+        stale = []
+        for n in ns:
+            files, _ = render(n, a.aoa)
+            d = out / f"n{n}"
+            for rel, data in sorted(files.items()):
+                path = d / rel
+                if not path.exists() or path.read_bytes() != data:
+                    stale.append(path)
+        for path in stale:
+            n_ = path.relative_to(out).parts[0][1:]
+            print(f"stale generated file: {path} (run: make derive N={n_})", file=sys.stderr)
+        if not stale:
+            print(f"generated code for n = {', '.join(map(str, ns))} is up to date")
+        return 1 if stale else 0
+    for n in ns:
+        emit(n, out, a.aoa)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
