@@ -27,12 +27,13 @@ import sympy as sp
 
 from derive.lagrange import ANGLE_OF_ATTACK_OPTIONS, derive
 from derive.to_casadi import SympyToCasadi
+from tuvgen.model import GENERATOR_VERSION
+from tuvgen.model import model_hash as _runtime_model_hash
 
 ROOT = Path(__file__).resolve().parent.parent
 PARAMS_FILE = ROOT / "tuvgen" / "data" / "parameters.toml"
 # Inputs of the model definition: a change in any of them makes generated code stale.
 MODEL_SOURCES = ["derive/lagrange.py", "derive/to_casadi.py", "derive/emit.py", "tuvgen/data/parameters.toml"]
-GENERATOR_VERSION = "1"
 
 
 def param_names() -> list[str]:
@@ -43,13 +44,8 @@ def param_names() -> list[str]:
 
 
 def model_hash(aoa: str) -> str:
-    """sha256 over the model-definition sources and the derive options."""
-    h = hashlib.sha256()
-    for rel in MODEL_SOURCES:
-        h.update(rel.encode())
-        h.update((ROOT / rel).read_bytes().replace(b"\r\n", b"\n"))
-    h.update(f"aoa={aoa};generator={GENERATOR_VERSION}".encode())
-    return h.hexdigest()
+    """sha256 over the model-definition sources and the derive options (tuvgen.model checks it)."""
+    return _runtime_model_hash(ROOT, MODEL_SOURCES, aoa, GENERATOR_VERSION)
 
 
 def ldl_solve(E: ca.SX, rhs: ca.SX) -> ca.SX:
@@ -184,7 +180,7 @@ def _header(n: int, aoa: str, what: str) -> str:
         f" * SymPy {sp.__version__}, CasADi {ca.__version__}.\n"
         f" * Regenerate with: make derive N={n}\n"
         " * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];\n"
-        " * p in the order of tuvgen/data/parameters.toml (see generated/n*/manifest.json).\n"
+        " * p in the order of tuvgen/data/parameters.toml (listed in manifest.json beside this file).\n"
         " */\n"
     )
 

@@ -4,7 +4,7 @@
  * SymPy 1.14.0, CasADi 3.8.2.
  * Regenerate with: make derive N=1
  * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];
- * p in the order of tuvgen/data/parameters.toml (see generated/n*/manifest.json).
+ * p in the order of tuvgen/data/parameters.toml (listed in manifest.json beside this file).
  */
 /* How to prefix internal symbols */
 #ifdef CASADI_CODEGEN_PREFIX

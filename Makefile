@@ -1,0 +1,29 @@
+# tuvgen: make derive [N=5] | make check-generated | make test | make bench
+PY ?= python3
+ORDERS := 1 2 3 5
+N ?= $(ORDERS)
+# SymPy's internal ordering must not depend on the hash seed: regeneration is byte-identical.
+export PYTHONHASHSEED = 0
+
+.PHONY: setup derive check-generated test bench linearize clean-cache
+
+setup:
+	$(PY) -m pip install -e '.[derive,test]'
+
+derive:
+	$(PY) -m derive.emit $(foreach n,$(N),--n $(n))
+
+check-generated:
+	$(PY) -m derive.emit --check $(foreach n,$(ORDERS),--n $(n))
+
+test:
+	$(PY) -m pytest -q
+
+bench:
+	$(PY) bench/bench_model.py
+
+linearize:
+	$(PY) -m tuvgen.linearize --case C2
+
+clean-cache:
+	rm -rf $${TUVGEN_CACHE:-$$HOME/.cache/tuvgen}
