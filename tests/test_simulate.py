@@ -1,0 +1,143 @@
+"""Closed-loop simulation: against SciPy, convergence order, published outcomes (Minowa 2018)."""
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+import json
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from tuvgen import params
+from tuvgen.simulate import Simulator, setup, simulate, simulate_batch
+
+C2 = params.case("C2")
+W0 = np.radians([-2.3, 2.3, 2.4, 2.4])
+
+
+@pytest.fixture(scope="module")
+def lq_state():
+    return Simulator(1, "lq-state"), setup("lq-state", C2)
+
+
+@pytest.fixture(scope="module")
+def lq_hgo():
+    return Simulator(1, "lq-hgo"), setup("lq-hgo", C2)
+
+
+def _reference(sim, ls, w0, T):
+    """SciPy solve_ivp (DOP853, tight tolerances) on the same generated closed-loop right-hand side."""
+    from tuvgen.simulate import initial_state
+    s0 = initial_state(ls, w0)
+    pp, pc = ls.plant_params.vector(), ls.design_params.vector()
+    f = lambda t, s: np.array(sim.rhs(s, t, pp, pc, ls.c)[0]).ravel()
+    return solve_ivp(f, (0, T), s0, method="DOP853", rtol=1e-10, atol=1e-12, dense_output=True)
+
+
+@pytest.mark.parametrize("which", ["lq_state", "lq_hgo"])
+def test_compiled_agrees_with_solve_ivp(which, request):
+    _, ls = request.getfixturevalue(which)
+    sim = Simulator(1, ls.controller, h=0.001)
+    T = 3.0
+    res = simulate(sim, ls, W0, T)
+    ref = _reference(sim, ls, W0, T)
+    assert ref.success
+    xs = ref.sol(res.t)[:4].T
+    scale = np.max(np.abs(xs - ls.x_star), axis=0)  # per-state deviation scale [rad, rad/s]
+    err = np.max(np.abs(res.x - xs) / scale)
+    print(f"{which}: max error / deviation scale = {err:.2e}")
+    # measured: 5.5e-6 (state feedback), 5.5e-3 (HGO: RK4 at 1 ms through the saturated peaking,
+    # where the wing limit switches within a step; the error is that of the first 0.4 s)
+    tol = 1e-4 if ls.controller == "lq-state" else 1e-2
+    assert err < tol, f"max scaled state error {err:.2e} vs solve_ivp"
+
+
+def test_rk4_error_shrinks_at_fourth_order(lq_state):
+    _, ls = lq_state
+    T = 1.0
+    ref = _reference(lq_state[0], ls, W0 * 0.1, T)
+    errs = []
+    hs = [0.01, 0.005, 0.0025]
+    for h in hs:
+        sim = Simulator(1, "lq-state", h=h, M=int(round(0.02 / h)), K=50)
+        r = simulate(sim, ls, W0 * 0.1, T)
+        errs.append(np.max(np.abs(r.x[-1] - ref.sol(T)[:4])))
+    slope = np.polyfit(np.log(hs), np.log(errs), 1)[0]
+    assert 3.5 < slope < 4.6, f"observed order {slope:.2f} (errors {errs})"
+
+
+def test_lq_state_feedback_published_outcomes(lq_state):
+    sim, ls = lq_state
+    ok = simulate(sim, ls, W0)
+    assert ok.success, ok.reason
+    assert ok.T == pytest.approx(max(300.0, 20 / 0.0464), rel=1e-2)
+    bad = simulate(sim, ls, 10 * W0)
+    assert not bad.success
+
+
+def test_hgo_estimation_error_converges_after_peaking(lq_hgo):
+    sim, ls = lq_hgo
+    r = simulate(sim, ls, W0 * 0.5, 10.0)
+    err = np.abs(r.x_hat - r.x)
+    early = err[(r.t > 0.0) & (r.t < 0.3)].max()
+    late = err[r.t > 5.0].max()
+    assert late < 1e-3 * max(early, 1e-9) or late < 1e-7
+
+
+def test_hgo_peaking_matches_independent_reimplementation(lq_hgo):
+    """control.md: from w(0) = (-2.3, 2.3, 2.4, 2.4) the attitude peaks at 45.09 deg at t = 0.27 s."""
+    sim, ls = lq_hgo
+    r = simulate(sim, ls, W0, 2.0)
+    assert r.peak_attitude_deg == pytest.approx(45.09, abs=0.3)
+    k = np.argmax(np.abs(r.y[:, 1]))
+    assert 0.2 < r.t[k] < 0.35
+
+
+def test_saturation_never_exceeds_30_deg(lq_hgo):
+    sim, ls = lq_hgo
+    r = simulate(sim, ls, W0, 2.0)
+    assert np.max(np.abs(np.degrees(r.u))) <= 30.0 + 1e-9
+    assert np.max(np.abs(np.degrees(r.u))) > 29.9  # the peaking does drive the wings into the limit
+
+
+def test_lq_output_feedback_fails_at_6_m_s(lq_hgo):
+    sim, _ = lq_hgo
+    ls6 = setup("lq-hgo", C2, C2.perturbed(v0=6.0))
+    r = simulate(sim, ls6, np.zeros(4), 300.0)
+    assert not r.success
+
+
+def test_batch_equals_single_runs(lq_state):
+    sim, ls = lq_state
+    W = np.radians([[s1 * 2.3, s2 * 2.3, s3 * 2.4, s4 * 2.4]
+                    for s1 in (1, -1) for s2 in (1, -1) for s3 in (1, -1) for s4 in (1, -1)])
+    batch = simulate_batch(sim, ls, W, 20.0)
+    for w, b in zip(W, batch):
+        s = simulate(sim, ls, w, 20.0)
+        assert np.array_equal(s.x, b.x)
+
+
+@pytest.mark.parametrize("n", [2, 3, 5])
+@pytest.mark.parametrize("controller", ["lqi-hgo", "lqi-kalman"])
+def test_observers_on_higher_order_plants(n, controller):
+    sim = Simulator(n, controller)
+    ls = setup(controller, C2, C2, n)
+    r = simulate(sim, ls, np.radians([-0.3, 0.3, 0.3, 0.3]), 400.0)
+    assert r.success, r.reason
+
+
+def test_cli_json_and_errors(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "tuvgen.simulate", "--controller", "lq-state", "--T", "50",
+                        "--format", "json", "--csv", str(tmp_path / "a.csv"), "--plot", str(tmp_path / "a.png")],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    for k in ("success", "reason", "peak_attitude_deg", "final_error", "T"):
+        assert k in d
+    assert (tmp_path / "a.png").stat().st_size > 10000
+    for args, msg in ((["--controller", "pid"], "known: lq-state"), (["--w0", "1,2"], "4 values"),
+                      (["--T", "-1"], "> 0"), (["--n", "7"], "make derive N=7")):
+        r = subprocess.run([sys.executable, "-m", "tuvgen.simulate", *args], capture_output=True, text=True)
+        assert r.returncode == 2 and msg in r.stderr and "Traceback" not in r.stderr, r.stderr
