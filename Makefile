@@ -21,6 +21,7 @@ test:
 
 bench:
 	$(PY) bench/bench_model.py
+	$(PY) bench/bench_simulate.py
 
 linearize:
 	$(PY) -m tuvgen.linearize --case C2
