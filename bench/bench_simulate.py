@@ -63,7 +63,8 @@ def main(argv=None):
     args = m.q + m.qd + m.u + m.p
     fE = sp.lambdify(args, m.E, "numpy")
     fr = sp.lambdify(args, m.tau_bg - m.F + m.tau_h, "numpy")
-    K, xs, us = ls.c[10:18].reshape(2, 4), ls.x_star, ls.u_star
+    from tuvgen.closedloop import unpack_c
+    K, xs, us = unpack_c(ls.c)["K"], ls.x_star, ls.u_star
     lim = np.radians(30)
 
     def f_lam(t, x):

@@ -37,10 +37,10 @@ MODEL_SOURCES = ["derive/lagrange.py", "derive/to_casadi.py", "derive/emit.py", 
 
 
 def param_names() -> list[str]:
-    import tomllib
+    """Names of p in order: read from parameters.toml by tuvgen.params (the one reader)."""
+    from tuvgen.params import NAMES
 
-    with open(PARAMS_FILE, "rb") as fh:
-        return [e["name"] for e in tomllib.load(fh)["parameter"]]
+    return list(NAMES)
 
 
 def model_hash(aoa: str) -> str:

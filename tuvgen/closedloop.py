@@ -84,8 +84,6 @@ def build(n: int, controller: str):
     """
     if controller not in CONTROLLERS:
         raise ValueError(f"unknown controller {controller!r}; known: {', '.join(CONTROLLERS)}")
-    if n > 1 and controller == "lq-state":
-        pass  # the equivalent-state feedback of the docstring
     plant = load_model(n, backend="vm").f  # SX functions: calling them on SX inlines the expressions
     ctrl = load_model(1, backend="vm").f
     nx = 2 * (n + 1)

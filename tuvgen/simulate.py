@@ -16,7 +16,6 @@ import csv
 import hashlib
 import math
 import sys
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -114,11 +113,9 @@ class Simulator:
                 warnings.warn(f"{exc}; simulating in the CasADi virtual machine (much slower)", stacklevel=2)
 
     def _compiled(self, fn, name):
-        src_text = None
-        with tempfile.TemporaryDirectory() as td:
-            cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
-            cg.add(fn)
-            src_text = cg.dump()
+        cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
+        cg.add(fn)
+        src_text = cg.dump()
         key = hashlib.sha256(src_text.encode()).hexdigest()[:16]
         src = cache_dir() / f"{name}-{key}.c"
         src.parent.mkdir(parents=True, exist_ok=True)
