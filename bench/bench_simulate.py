@@ -2,6 +2,7 @@
 
   compiled RK4 (tuvgen)  - the loop generated as C, fixed step (5 ms state feedback, 1 ms HGO)
   solve_ivp + CasADi     - SciPy RK45 on the same generated closed-loop RHS called from Python
+  python-control         - nlsys / input_output_response on that RHS (RK45 underneath)
   lambdify + solve_ivp   - what a user writes by hand: sympy.lambdify of E, rhs, numpy solve, RK45
                            (n = 1, state feedback; measured on 20 s and scaled to 400 s)
   batch                  - 16 sign patterns in one threaded call vs 16 single runs
@@ -47,7 +48,7 @@ def main(argv=None):
         sim, ls = Simulator(1, ctrl), setup(ctrl, p)
         t = timed(lambda: simulate(sim, ls, W0, 400.0))
         res[ctrl] = t
-        rows.append((f"compiled RK4, {ctrl} (h = {sim.h * 1e3:g} ms)", t))
+        rows.append((f"compiled RK4, {ctrl} ({sim.steps})", t))
     # SciPy RK45 on the generated closed-loop RHS through CasADi calls from Python (20 s, scaled)
     sim, ls = Simulator(1, "lq-state"), setup("lq-state", p)
     pp, pc = ls.plant_params.vector(), ls.design_params.vector()
@@ -55,6 +56,14 @@ def main(argv=None):
     f = lambda t, s: np.array(sim.rhs(s, t, pp, pc, ls.c)[0]).ravel()
     t_ivp = timed(lambda: solve_ivp(f, (0, 20), s0, rtol=1e-6, atol=1e-9), repeat=1) * 20
     rows.append(("SciPy RK45 on the generated RHS (CasADi call per step), lq-state", t_ivp))
+    # python-control: nlsys + input_output_response on the same generated closed-loop RHS (20 s, scaled)
+    import control as ct
+    upd = lambda t, x, u, params: np.array(sim.rhs(x, t, pp, pc, ls.c)[0]).ravel()
+    sys_nl = ct.nlsys(upd, None, inputs=0, states=len(s0), outputs=len(s0), name="tuv_cl")
+    t_eval = np.linspace(0, 20, 1001)
+    t_ct = timed(lambda: ct.input_output_response(sys_nl, t_eval, 0, s0, solve_ivp_kwargs={"rtol": 1e-6, "atol": 1e-9}),
+                 repeat=1) * 20
+    rows.append(("python-control nlsys + input_output_response (RK45, generated RHS), lq-state", t_ct))
     # lambdify: the hand-written path
     import sympy as sp
     from derive.emit import param_names

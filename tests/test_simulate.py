@@ -61,7 +61,7 @@ def test_rk4_error_shrinks_at_fourth_order(lq_state):
     errs = []
     hs = [0.01, 0.005, 0.0025]
     for h in hs:
-        sim = Simulator(1, "lq-state", h=h, M=int(round(0.02 / h)), K=50)
+        sim = Simulator(1, "lq-state", h=h, K=50)
         r = simulate(sim, ls, W0 * 0.1, T)
         errs.append(np.max(np.abs(r.x[-1] - ref.sol(T)[:4])))
     slope = np.polyfit(np.log(hs), np.log(errs), 1)[0]
@@ -141,3 +141,66 @@ def test_cli_json_and_errors(tmp_path):
                       (["--T", "-1"], "> 0"), (["--n", "7"], "make derive N=7")):
         r = subprocess.run([sys.executable, "-m", "tuvgen.simulate", *args], capture_output=True, text=True)
         assert r.returncode == 2 and msg in r.stderr and "Traceback" not in r.stderr, r.stderr
+
+
+def test_default_two_rate_observer_run_agrees_with_solve_ivp(lq_hgo):
+    """The default observer schedule (1 ms for 2 s, then 5 ms) against DOP853 at 1e-10 over 6 s,
+    across the step change at 2 s."""
+    sim, ls = lq_hgo
+    assert sim.k_start == 2 and sim.h == 0.005
+    w0 = W0 * 0.5
+    res = simulate(sim, ls, w0, 6.0)
+    ref = _reference(sim, ls, w0, 6.0)
+    xs = ref.sol(res.t)[:4].T
+    scale = np.max(np.abs(xs - ls.x_star), axis=0)
+    late = res.t > 2.0
+    assert np.max(np.abs(res.x - xs)[late] / scale) < 1e-3
+
+
+# ---- schedules: gain switching (LQ, control.md "Depth tracking by gain switching") and LQI references
+def test_gain_switching_patterns(lq_state):
+    from tuvgen.simulate import Switch
+    sim, ls = lq_state
+    bank = {d: setup("lq-state", C2, depth=d) for d in (5.205, 85.205)}
+    # pattern 1, dd = 35 m: 50.205 -> 85.205 at 10 s -> back at 200 s; the vehicle holds 85.205 m before 200 s
+    r = simulate(sim, ls, np.zeros(4), 400.0, schedule=[Switch(10, bank[85.205]), Switch(200, ls)])
+    assert r.success, r.reason
+    assert r.y[np.searchsorted(r.t, 199.0), 0] == pytest.approx(85.205, abs=0.01)
+    # pattern 4: 50.205 -> 5.205 -> 85.205 fails; with the 50.205 m controller in between it succeeds
+    bad = simulate(sim, ls, np.zeros(4), 400.0, schedule=[Switch(10, bank[5.205]), Switch(200, bank[85.205])])
+    assert not bad.success and "attitude" in bad.reason
+    good = simulate(sim, ls, np.zeros(4), 520.0,
+                    schedule=[Switch(10, bank[5.205]), Switch(200, ls), Switch(320, bank[85.205])])
+    assert good.y[-1, 0] == pytest.approx(85.205, abs=1e-3) and good.peak_attitude_deg < 45
+
+
+def test_lqi_reference_steps_and_ramp_are_tracked():
+    """Integral action drives the depth to the reference exactly (a physical invariant of LQI)."""
+    from tuvgen.simulate import Switch, with_reference
+    sim = Simulator(1, "lqi-kalman")
+    ls = setup("lqi-kalman", C2)
+    steps = [Switch(20 * (k + 1), with_reference(ls, 50.205 + 2 * (k + 1))) for k in range(3)]
+    r = simulate(sim, ls, np.zeros(4), 400.0, schedule=steps)
+    assert r.success, r.reason
+    assert r.y[-1, 0] == pytest.approx(56.205, abs=1e-6)
+    ramp = with_reference(ls, 50.205, slope=-0.25, t0=20.0, t1=40.0)  # 5 m shallower over 20 s
+    r = simulate(sim, ls, np.zeros(4), 400.0, schedule=[Switch(10, ramp)])
+    assert r.success, r.reason
+    assert r.y[-1, 0] == pytest.approx(45.205, abs=1e-6)
+    with pytest.raises(Exception, match="multiple of"):
+        simulate(sim, ls, np.zeros(4), 50.0, schedule=[Switch(10.5, ramp)])
+
+
+def test_integrator_reset_at_a_controller_switch():
+    """control.md: switching the LQI controller to one designed at 70.205 m works when the
+    integrator is reset. Without the reset the old integral (the old u* offset) kicks the loop."""
+    from tuvgen.simulate import Switch, with_reference
+    sim = Simulator(1, "lqi-hgo")
+    ls = setup("lqi-hgo", C2)
+    to70 = [Switch(20 * (k + 1), with_reference(ls, 50.205 + 2 * (k + 1))) for k in range(10)]  # 70.205 m at 200 s
+    ls70 = setup("lqi-hgo", C2, depth=70.205)
+    with_reset = simulate(sim, ls, np.zeros(4), 600.0, schedule=to70 + [Switch(220, ls70, reset_integrator=True)])
+    without = simulate(sim, ls, np.zeros(4), 600.0, schedule=to70 + [Switch(220, ls70, reset_integrator=False)])
+    assert with_reset.success, with_reset.reason
+    assert with_reset.y[-1, 0] == pytest.approx(70.205, abs=1e-6)
+    assert not without.success and "attitude" in without.reason  # measured: peak 74.7 deg

@@ -19,7 +19,9 @@ towing-speed profile v0(t): constant v0a before t1, a smooth (cubic) ramp to v0b
 
 Controller data vector c (one layout for every controller, unused entries ignored):
   c = (x*(4), u*(2), y*(2), r(2), K(2x4, row-major), K_I(2x6), L(4x2), A(4x4), B(4x2), C(2x4),
-       Gamma(4x2), u_limit, v0a, v0b, t1, t2)
+       Gamma(4x2), u_limit, v0a, v0b, t1, t2, r_slope, t_r0, t_r1)
+The LQI reference is r(t) = r + (r_slope * clip(t - t_r0, 0, t_r1 - t_r0), 0): a constant depth, or a
+ramp of the depth between t_r0 and t_r1.
 """
 from __future__ import annotations
 
@@ -30,7 +32,7 @@ from tuvgen.model import load_model
 CONTROLLERS = ("lq-state", "lq-hgo", "lqi-hgo", "lqi-kalman")
 C_LAYOUT = [("x_star", (4,)), ("u_star", (2,)), ("y_star", (2,)), ("r", (2,)), ("K", (2, 4)), ("K_I", (2, 6)),
             ("L", (4, 2)), ("A", (4, 4)), ("B", (4, 2)), ("C", (2, 4)), ("Gamma", (4, 2)), ("u_limit", ()),
-            ("v0a", ()), ("v0b", ()), ("t1", ()), ("t2", ())]
+            ("v0a", ()), ("v0b", ()), ("t1", ()), ("t2", ()), ("r_slope", ()), ("t_r0", ()), ("t_r1", ())]
 
 
 def c_size() -> int:
@@ -76,6 +78,12 @@ def v0_profile(t, v0a, v0b, t1, t2):
     return v, dv
 
 
+def reference(C, t):
+    """LQI reference at time t: (depth [m], attitude [rad]) = r + (r_slope clip(t - t_r0, 0, t_r1 - t_r0), 0)."""
+    ramp = ca.fmin(ca.fmax(t - C["t_r0"], 0), ca.fmax(C["t_r1"] - C["t_r0"], 0))
+    return C["r"] + ca.vertcat(C["r_slope"] * ramp, 0)
+
+
 def build(n: int, controller: str):
     """Return the closed-loop functions for an order-n plant under `controller`.
 
@@ -115,7 +123,7 @@ def build(n: int, controller: str):
         else:
             we = s[nx + 4:nx + 6]
             u = sat(C["u_star"] - ca.mtimes(C["K_I"], ca.vertcat(xhat - C["x_star"], we)))
-            extra_we = C["r"] - y
+            extra_we = reference(C, t) - y
         _, _, phi = ctrl["lie"](xhat, u, pc)
         zdot = ca.vertcat(zh[2:4], phi) + ca.mtimes(C["Gamma"], y - zh[:2])
         extra.append(zdot)
@@ -127,7 +135,7 @@ def build(n: int, controller: str):
         u = sat(C["u_star"] - ca.mtimes(C["K_I"], ca.vertcat(wh, we)))
         v_applied = u - C["u_star"]
         whdot = ca.mtimes(C["A"], wh) + ca.mtimes(C["B"], v_applied) + ca.mtimes(C["L"], y - C["y_star"] - ca.mtimes(C["C"], wh))
-        extra += [whdot, C["r"] - y]
+        extra += [whdot, reference(C, t) - y]
         xhat = C["x_star"] + wh
     xdot = plant["ode"](x, u, pp_t)
     sdot = ca.vertcat(xdot, *extra)

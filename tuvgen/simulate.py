@@ -1,21 +1,25 @@
 """Closed-loop simulation, compiled: python -m tuvgen.simulate.
 
-The loop of tuvgen.closedloop is integrated by a fixed-step RK4 (default h = 5 ms). Why fixed
-step: the loop is non-smooth (saturation), mildly stiff (observer poles -70 +- 71i, plant poles
-down to -45/s for C6), and its cost must not depend on the input; |lambda h| <= 0.5 at h = 5 ms
-is well inside RK4's stability region (the observer's peaking needs 1 ms for accuracy, see default_step) and the test suite shows the 4th-order error decay and the
-agreement with SciPy's solve_ivp at tight tolerances. The RK4 step, M substeps per output sample
-and K samples per chunk are one CasADi function generated as C and compiled once (cached by
-hash); Python only loops over chunks (1 s each), which gives early exit and progress. A batch of
-runs goes through ``Function.map(B, "thread", 2)`` on both cores.
+The loop of tuvgen.closedloop is integrated by a fixed-step RK4. Why fixed step: the loop is
+non-smooth (saturation), mildly stiff (observer poles -70 +- 71i, plant poles down to -45/s for
+C6), and its cost must not depend on the input; |lambda h| <= 0.5 at h = 5 ms is well inside RK4's
+stability region. The observer's peaking needs 1 ms for accuracy, so observer runs take 1 ms for
+the first 2 s (default_steps). The test suite shows the 4th-order error decay and the agreement with
+SciPy's solve_ivp at tight tolerances. RK4 steps, samples (20 ms) and chunks (1 s) are one CasADi
+function generated as C, compiled once (cached by hash) and called through ctypes (tuvgen.cfunc);
+Python only loops over chunks, which gives early exit, gain / reference schedules and progress.
+A batch of runs goes to a thread pool: the compiled call releases the GIL, so both cores work.
 """
 from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import hashlib
 import math
+import os
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -23,6 +27,7 @@ import casadi as ca
 import numpy as np
 
 from tuvgen import closedloop as cl
+from tuvgen.cfunc import CFunction
 from tuvgen.cli import add_model_options, dump_json, parse_n, resolve_params, run
 from tuvgen.design import design
 from tuvgen.equilibrium import EquilibriumError, find_equilibrium
@@ -33,16 +38,23 @@ ATTITUDE_LIMIT = math.radians(45.0)
 PROFILES = {"none": None, "a": (4.0, 2.0, 20.0, 30.0), "b": (4.0, 6.0, 20.0, 30.0)}
 
 
-def default_step(controller: str) -> float:
-    """RK4 step [s]: 1 ms with the high-gain observer, whose peaking (attitude ~45 deg at 0.27 s)
-    needs it (peak 42.45 deg at 5 ms, 44.83 at 2.5 ms, 45.01 at 1 ms vs 45.09 in an independent
-    reimplementation); 5 ms otherwise."""
-    return 0.001 if controller.endswith("hgo") else 0.005
+def default_steps(controller: str) -> tuple[float, float, float]:
+    """(h_start [s], t_start [s], h [s]): the RK4 step for the first t_start seconds and after.
+
+    The high-gain observer's peaking (attitude ~45 deg at 0.27 s from the C2 id_max deviation) needs
+    a fine step: its peak is 42.45 deg at h = 5 ms, 44.83 at 2.5 ms, 45.01 at 1 ms against 45.09 in
+    an independent reimplementation. Once the estimation error has decayed (|error pole| 70/s: e^-140
+    after 2 s) the loop is smooth and 5 ms is as accurate as the plant needs (|lambda h| = 0.5 for the
+    observer poles, well inside RK4's stability region). So observers run 1 ms for 2 s, then 5 ms;
+    state feedback 5 ms throughout. tests/test_simulate.py checks both against a tight reference."""
+    if controller.endswith("hgo"):
+        return 0.001, 2.0, 0.005
+    return 0.005, 0.0, 0.005
 
 
 @dataclass
 class SimResult:
-    """One closed-loop run. Time series sampled every h*M seconds; SI / rad inside.
+    """One closed-loop run. Time series sampled every `sample` seconds (20 ms); SI / rad inside.
 
     t (K,) [s]; x (K, 2n+2) plant state; x_hat (K, 4) the controller's n = 1 state estimate;
     u (K, 2) applied wing angles [rad]; y (K, 2) outputs [m, rad]; W (K,) = w^T P w of the
@@ -74,23 +86,49 @@ class SimResult:
 class Simulator:
     """Compiled closed loop for (plant order n, controller). Build once, run many.
 
-    Parameters: n plant order; controller one of closedloop.CONTROLLERS; h RK4 step [s];
-    M substeps per stored sample; K samples per compiled chunk.
+    Parameters: n plant order; controller one of closedloop.CONTROLLERS; h RK4 step [s] (default
+    5 ms); h_start, t_start a finer step for the first t_start seconds (default: 1 ms for 2 s with
+    the high-gain observer, see default_steps; an explicit h alone means one step throughout);
+    sample the spacing of stored samples [s] (20 ms); K samples per compiled chunk (a chunk, 1 s by
+    default, is the grid on which a schedule may switch gains and on which Python sees the run).
     """
 
-    def __init__(self, n: int, controller: str, h: float | None = None, M: int | None = None, K: int = 50,
-                 compiled: bool = True):
+    def __init__(self, n: int, controller: str, h: float | None = None, *, h_start: float | None = None,
+                 t_start: float | None = None, sample: float = 0.02, K: int = 50, compiled: bool = True):
         if controller not in cl.CONTROLLERS:
             raise ParameterError(f"unknown controller {controller!r}; known: {', '.join(cl.CONTROLLERS)}")
+        d_hs, d_ts, d_h = default_steps(controller)
         if h is None:
-            h = default_step(controller)
-        if M is None:
-            M = max(1, int(round(0.02 / h)))  # one stored sample every 20 ms
-        if not (h > 0):
-            raise ParameterError(f"step h must be > 0 s, got {h}")
-        self.n, self.controller, self.h, self.M, self.K = n, controller, h, M, K
+            h = d_h
+            h_start = d_hs if h_start is None else h_start
+            t_start = d_ts if t_start is None else t_start
+        else:
+            h_start = h if h_start is None else h_start
+            t_start = 0.0 if t_start is None else t_start
+        for name, v in (("h", h), ("h_start", h_start)):
+            if not (v > 0) or abs(sample / v - round(sample / v)) > 1e-9:
+                raise ParameterError(f"step {name} = {v} s must be > 0 and divide the sample spacing {sample} s")
+        self.n, self.controller, self.h, self.h_start, self.K, self.sample = n, controller, h, h_start, K, sample
         self.rhs = cl.build(n, controller)
         self.ns = cl.state_size(n, controller)
+        k_start = t_start / self.chunk_seconds
+        if abs(k_start - round(k_start)) > 1e-9:
+            raise ParameterError(f"t_start = {t_start} s must be a multiple of the chunk {self.chunk_seconds} s")
+        self.k_start = int(round(k_start)) if h_start != h else 0
+        self.backend = "c" if compiled else "vm"
+        self.chunk = self._chunk(h)
+        self.chunk_start = self._chunk(h_start) if self.k_start else self.chunk
+
+    @property
+    def steps(self) -> str:
+        """The step schedule in words, for criteria and reports."""
+        if self.k_start:
+            return f"RK4 h = {self.h_start * 1e3:g} ms for {self.k_start * self.chunk_seconds:g} s, then {self.h * 1e3:g} ms"
+        return f"RK4 h = {self.h * 1e3:g} ms"
+
+    def _chunk(self, h):
+        """One compiled chunk: K samples of M = sample/h RK4 steps each, with (u, y, aux) per sample."""
+        M = int(round(self.sample / h))
         step = cl.rk4_step(self.rhs, self.ns, h)
         acc = ca.MX.sym("acc", self.ns + 3)
         pp = ca.MX.sym("pp", self.rhs.size1_in(2))
@@ -98,19 +136,22 @@ class Simulator:
         c = ca.MX.sym("c", self.rhs.size1_in(4))
         inner = step.mapaccum("inner", M)
         last = inner(acc, pp, pc, c)[:, -1]
-        macro = ca.Function("macro", [acc, pp, pc, c], [last])
-        chunk = macro.mapaccum("chunk", K)
-        name = f"sim_n{n}_{controller.replace('-', '_')}"
-        fn = ca.Function(name, [acc, pp, pc, c], [chunk(acc, pp, pc, c)], ["acc", "pp", "pc", "c"], ["traj"])
-        self.backend = "vm"
-        self.chunk = fn
-        if compiled:
+        # the applied input, outputs and estimate at each stored sample, so that no Python (and no
+        # CasADi VM) evaluation is needed afterwards
+        _, u_s, y_s, aux_s = self.rhs(last[:self.ns], last[self.ns], pp, pc, c)
+        macro = ca.Function("macro", [acc, pp, pc, c], [last, ca.vertcat(u_s, y_s, aux_s)])
+        chunk = macro.mapaccum("chunk", self.K)
+        name = f"sim_n{self.n}_{self.controller.replace('-', '_')}_h{int(round(h * 1e6))}us"
+        traj, samp = chunk(acc, pp, pc, c)
+        fn = ca.Function(name, [acc, pp, pc, c], [traj, samp], ["acc", "pp", "pc", "c"], ["traj", "samples"])
+        if self.backend == "c":
             try:
-                self.chunk = self._compiled(fn, name)
-                self.backend = "c"
+                return self._compiled(fn, name)
             except (OSError, RuntimeError) as exc:
                 import warnings
                 warnings.warn(f"{exc}; simulating in the CasADi virtual machine (much slower)", stacklevel=2)
+                self.backend = "vm"
+        return lambda *a: [np.array(o) for o in fn(*a)]
 
     def _compiled(self, fn, name):
         cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
@@ -120,43 +161,68 @@ class Simulator:
         src = cache_dir() / f"{name}-{key}.c"
         src.parent.mkdir(parents=True, exist_ok=True)
         if not src.exists():
-            src.write_text(src_text)
+            tmp = src.with_suffix(f".{os.getpid()}.tmp")
+            tmp.write_text(src_text)
+            os.replace(tmp, src)
         lib = _compile(src, "-O2" if self.n <= 3 else "-O1")
-        return ca.external(name, str(lib))
+        return CFunction(lib, name, fn)
 
-    def run_chunks(self, acc0, pp, pc, c, T, early_exit=True):
-        """Integrate to T [s]; acc0 (ns+3,) or (ns+3, B) for a batch. Returns the (ns+3, K_total[, B]) samples."""
-        acc0 = np.asarray(acc0, float)
-        batch = acc0.ndim == 2
-        n_chunks = max(1, int(math.ceil(T / (self.h * self.M * self.K) - 1e-9)))
-        if batch:
-            B = acc0.shape[1]
-            f = self.chunk.map(B, "thread", 2)
-            PP = np.repeat(np.asarray(pp, float).reshape(-1, 1), B, 1) if np.ndim(pp) == 1 else pp
-            PC = np.repeat(np.asarray(pc, float).reshape(-1, 1), B, 1)
-            Cc = np.repeat(np.asarray(c, float).reshape(-1, 1), B, 1) if np.ndim(c) == 1 else c
-        out = []
-        acc = acc0
-        for _ in range(n_chunks):
-            if batch:
-                # casadi map concatenates horizontally: B blocks of K columns
-                traj = np.array(f(acc, PP, PC, Cc)).reshape(self.ns + 3, B, self.K)
-                out.append(traj)
-                acc = traj[:, :, -1]
-                if early_exit and np.all((acc[self.ns + 1] > ATTITUDE_LIMIT) | ~np.isfinite(acc).all(0)):
-                    break
-            else:
-                traj = np.array(self.chunk(acc, pp, pc, c))
-                out.append(traj)
-                acc = traj[:, -1]
-                if early_exit and (acc[self.ns + 1] > ATTITUDE_LIMIT or not np.all(np.isfinite(acc))):
-                    break
-        return np.concatenate(out, axis=-1)
+    @property
+    def chunk_seconds(self) -> float:
+        """Duration of one compiled chunk [s]: the grid on which schedules may switch."""
+        return self.sample * self.K
+
+    def run_one(self, acc0, pp, pc, segments, T, early_exit=True):
+        """Integrate one run to T [s] from acc0 (ns+3,) = (s, t, max|attitude|, min v_x).
+
+        segments: [(first chunk index, controller data c, reset integrator?), ...] sorted, the first
+        at chunk 0 (a single c array is one segment). At a segment start c is replaced and, if asked,
+        the LQI integrator state w_e is set to 0.
+        Returns (traj (ns+3, N), samples (10, N)): the accumulator and (u (2), y (2), aux (6)) at the
+        N stored samples (every `sample` s). Stops early once the attitude limit is passed or the state is
+        no longer finite (a failed run need not be integrated to the end)."""
+        if isinstance(segments, np.ndarray):
+            segments = [(0, segments, False)]
+        starts = {k: (c, reset) for k, c, reset in segments}
+        n_chunks = max(1, int(math.ceil(T / self.chunk_seconds - 1e-9)))
+        trajs, samps = [], []
+        acc = np.array(acc0, float)
+        c = segments[0][1]
+        for k in range(n_chunks):
+            if k in starts:
+                c, reset = starts[k]
+                if reset and self.controller.startswith("lqi"):
+                    acc = acc.copy()
+                    acc[self.ns - 2:self.ns] = 0.0
+            traj, samp = (self.chunk_start if k < self.k_start else self.chunk)(acc, pp, pc, c)
+            trajs.append(traj)
+            samps.append(samp)
+            acc = traj[:, -1]
+            if early_exit and (acc[self.ns + 1] > ATTITUDE_LIMIT or not np.all(np.isfinite(acc))):
+                break
+        return np.concatenate(trajs, axis=1), np.concatenate(samps, axis=1)
+
+    def run_many(self, jobs, T, early_exit=True, workers: int | None = None, post=None):
+        """Several runs, jobs = [(acc0, pp, pc, segments), ...], on `workers` threads (default: all
+        cores). The compiled call releases the GIL, so the threads run in parallel. post(i, traj,
+        samples), if given, is applied in the worker (the result assembly runs in parallel too)."""
+        workers = workers or os.cpu_count() or 1
+        post = post or (lambda i, traj, samp: (traj, samp))
+        work = lambda i: post(i, *self.run_one(*jobs[i], T, early_exit))
+        if self.backend != "c" or workers == 1 or len(jobs) == 1:
+            return [work(i) for i in range(len(jobs))]
+        with ThreadPoolExecutor(min(workers, len(jobs))) as ex:
+            return list(ex.map(work, range(len(jobs))))
 
 
 @dataclass
 class LoopSetup:
-    """Everything a run needs: the nominal n = 1 design and the plant (its params and equilibrium)."""
+    """Everything a run needs: the nominal n = 1 design and the plant (its params and equilibrium).
+
+    x_star (4,) [rad, rad/s] and u_star (2,) [rad] the design's CEP; plant_eq (2n+2,) the plant's own
+    equilibrium at the target (the final-error reference); c the controller data vector
+    (closedloop.C_LAYOUT); P (4, 4) the Lyapunov matrix of W(w) = w^T P w; depth [m] the target.
+    """
 
     n: int
     controller: str
@@ -168,11 +234,15 @@ class LoopSetup:
     c: np.ndarray
     P: np.ndarray
     T_default: float
+    depth: float = float("nan")
 
 
 def setup(controller: str, design_params: Params, plant_params: Params | None = None, n: int = 1, *,
           depth: float | None = None, profile=None, u_limit_deg: float = 30.0, eps: float = 0.01,
           a1: float = 1.4, a2: float = 1.0) -> LoopSetup:
+    """Design the nominal n = 1 controller at `depth` [m] (default: the case's CEP) and find the
+    order-n plant's equilibrium there. profile = (v0a [m/s], v0b [m/s], t1 [s], t2 [s]) or None.
+    Raises EquilibriumError when the depth is out of reach."""
     plant_params = plant_params or design_params
     eq1 = find_equilibrium(design_params, 1, depth)
     if not eq1.success:
@@ -186,11 +256,50 @@ def setup(controller: str, design_params: Params, plant_params: Params | None = 
     y_star = np.array([eq1.depth, 0.0])
     parts = {"x_star": eq1.x, "u_star": eq1.u, "y_star": y_star, "r": y_star, "K": d.K, "K_I": d.K_I, "L": d.L,
              "A": d.lin.A, "B": d.lin.B, "C": d.lin.C, "Gamma": d.Gamma, "u_limit": math.radians(u_limit_deg),
-             "v0a": v0a, "v0b": v0b, "t1": t1, "t2": t2}
+             "v0a": v0a, "v0b": v0b, "t1": t1, "t2": t2, "r_slope": 0.0, "t_r0": 0.0, "t_r1": 0.0}
     c = np.concatenate([np.ravel(np.asarray(parts[k], float)) for k, _ in cl.C_LAYOUT])
     ev = d.eig_A_BK if controller.startswith("lq-") else d.eig_AI_BKI
     T_default = max(300.0, 20.0 / abs(ev.real.max()))
-    return LoopSetup(n, controller, design_params, plant_params, eq1.x, eq1.u, peq.x, c, d.P, T_default)
+    return LoopSetup(n, controller, design_params, plant_params, eq1.x, eq1.u, peq.x, c, d.P, T_default,
+                     float(eq1.depth))
+
+
+def with_reference(ls: LoopSetup, depth: float, slope: float = 0.0, t0: float = 0.0, t1: float = 0.0) -> LoopSetup:
+    """The same LQI controller with the depth reference r1 = depth [m], ramped by slope [m/s] between
+    t0 and t1 [s] (so it ends at depth + slope (t1 - t0)).
+    The plant equilibrium at the new depth becomes the final-error reference; EquilibriumError
+    when the plant cannot hold that depth (e.g. beyond the cable's reach)."""
+    if not ls.controller.startswith("lqi"):
+        raise ParameterError(f"a reference schedule needs an LQI controller (lqi-hgo, lqi-kalman), not {ls.controller}")
+    target = depth + slope * max(t1 - t0, 0.0)
+    peq = find_equilibrium(ls.plant_params, ls.n, target)
+    if not peq.success:
+        raise EquilibriumError(f"reference depth {target:.3f} m: {peq.message}")
+    c = ls.c.copy()
+    off = _offsets()
+    c[off["r"]] = depth
+    c[off["r_slope"]] = slope
+    c[off["t_r0"]] = t0
+    c[off["t_r1"]] = t1
+    return dataclasses.replace(ls, c=c, plant_eq=peq.x, depth=float(target))
+
+
+def _offsets() -> dict:
+    out, i = {}, 0
+    for name, shp in cl.C_LAYOUT:
+        out[name] = i
+        i += int(np.prod(shp)) if shp else 1
+    return out
+
+
+@dataclass
+class Switch:
+    """From time t [s] on, the loop runs the controller of `ls` (a bank member designed at another
+    depth, or the same design with another reference); reset_integrator zeroes the LQI state w_e."""
+
+    t: float
+    ls: LoopSetup
+    reset_integrator: bool = False
 
 
 def initial_state(ls: LoopSetup, w0) -> np.ndarray:
@@ -208,46 +317,76 @@ def initial_state(ls: LoopSetup, w0) -> np.ndarray:
     return np.concatenate([x, extra])
 
 
-def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: float = 1e-4) -> SimResult:
-    """Run one closed loop from w0 [rad, rad/s]; never raises for a diverging run."""
+def _segments(sim: Simulator, ls: LoopSetup, schedule) -> list:
+    segs = [(0, ls.c, False, ls)]
+    for sw in sorted(schedule, key=lambda s: s.t):
+        k = sw.t / sim.chunk_seconds
+        if not (sw.t > 0) or abs(k - round(k)) > 1e-9:
+            raise ParameterError(f"switch time {sw.t:g} s must be a positive multiple of {sim.chunk_seconds:g} s "
+                                 f"(the compiled chunk)")
+        if sw.ls.controller != ls.controller or sw.ls.n != ls.n:
+            raise ParameterError("a schedule switches gains of one controller type on one plant")
+        segs.append((int(round(k)), sw.ls.c, sw.reset_integrator, sw.ls))
+    return segs
+
+
+def _acc0(ls, w0):
+    s0 = initial_state(ls, w0)
+    return np.concatenate([s0, [0.0, abs(s0[ls.n]), 1e30]])
+
+
+def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: float = 1e-4,
+             schedule=()) -> SimResult:
+    """Run one closed loop from w0 (4,) [rad, rad/s]; schedule: Switch events. Never raises for a
+    diverging run (it is a failed result with its reason)."""
+    return simulate_batch(sim, ls, [w0], T, tol=tol, schedule=schedule)[0]
+
+
+def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *, tol: float = 1e-4,
+                   schedule=(), plants=None, workers: int | None = None) -> list[SimResult]:
+    """Many runs on both cores: initial deviations W0 (B, 4) [rad, rad/s], optionally each on its own
+    plant (plants: B LoopSetups of the same controller and n, e.g. perturbed parameters)."""
     T = ls.T_default if T is None else float(T)
     if not (T > 0):
         raise ParameterError(f"horizon T must be > 0 s, got {T}")
-    s0 = initial_state(ls, w0)
-    acc0 = np.concatenate([s0, [0.0, abs(s0[ls.n]), 1e30]])
-    traj = sim.run_chunks(acc0, ls.plant_params.vector(), ls.design_params.vector(), ls.c, T)
-    return _result(sim, ls, acc0, traj, T, tol)
+    W0 = np.atleast_2d(np.asarray(W0, float))
+    setups = list(plants) if plants is not None else [ls] * len(W0)
+    if len(setups) != len(W0):
+        raise ParameterError(f"{len(W0)} initial deviations but {len(setups)} plants")
+    segs = _segments(sim, ls, schedule)
+    jobs = [(_acc0(L, w), L.plant_params.vector(), L.design_params.vector(), [(k, c, r) for k, c, r, _ in segs])
+            for L, w in zip(setups, W0)]
+    post = lambda i, traj, samp: _result(sim, setups[i], segs, jobs[i][0], traj, samp, T, tol)
+    return sim.run_many(jobs, T, workers=workers, post=post)
 
 
-def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *, tol: float = 1e-4) -> list[SimResult]:
-    """Many initial deviations W0 (B, 4) in one compiled, threaded call."""
-    T = ls.T_default if T is None else float(T)
-    S0 = np.stack([initial_state(ls, w) for w in np.asarray(W0, float)], axis=1)
-    acc0 = np.vstack([S0, np.zeros((1, S0.shape[1])), np.abs(S0[ls.n])[None], np.full((1, S0.shape[1]), 1e30)])
-    traj = sim.run_chunks(acc0, ls.plant_params.vector(), ls.design_params.vector(), ls.c, T)
-    return [_result(sim, ls, acc0[:, b], traj[:, b, :], T, tol) for b in range(acc0.shape[1])]
-
-
-def _result(sim, ls, acc0, traj, T, tol) -> SimResult:
+def _result(sim, ls, segs, acc0, traj, samp, T, tol) -> SimResult:
     ns, n = sim.ns, ls.n
+    nx = 2 * (n + 1)
+    # the sample at t = 0 (u, y, estimate) from the loop function itself
+    _, u0, y0, aux0 = (np.array(v).ravel() for v in sim.rhs(acc0[:ns], 0.0, ls.plant_params.vector(),
+                                                             ls.design_params.vector(), segs[0][1]))
     full = np.concatenate([acc0[:, None], traj], axis=1)
+    samp = np.concatenate([np.concatenate([u0, y0, aux0])[:, None], samp], axis=1)
     t = full[ns]
-    S = full[:ns].T
     finite = np.all(np.isfinite(full), axis=0)
     peak = float(np.nanmax(full[ns + 1][finite])) if finite.any() else float("nan")
     min_vx = float(np.nanmin(full[ns + 2][finite])) if finite.any() else float("nan")
-    nx = 2 * (n + 1)
     last = np.where(finite)[0][-1]
-    S = S[: last + 1]
-    t = t[: last + 1]
-    # u, y, x_hat by evaluating the loop function on the samples (vectorised)
-    m = sim.rhs.map(S.shape[0])
-    _, U, Y, AUX = m(S.T, t[None], ls.plant_params.vector(), ls.design_params.vector(), ls.c)
-    U, Y, AUX = np.array(U).T, np.array(Y).T, np.array(AUX).T
-    xhat = AUX[:, 2:6]
-    wh = xhat - ls.x_star
-    W = np.einsum("ki,ij,kj->k", wh, ls.P, wh)
-    final_err = float(np.max(np.abs(S[-1, :nx] - ls.plant_eq))) if np.all(np.isfinite(S[-1])) else float("inf")
+    S, t, samp = full[:ns, : last + 1].T, t[: last + 1], samp[:, : last + 1].T
+    U, Y, xhat = samp[:, 0:2], samp[:, 2:4], samp[:, 6:10]
+    # W with the design active at each sample (a switch changes the target and its P)
+    W = np.empty(t.size)
+    bounds = [k * sim.chunk_seconds for k, *_ in segs] + [np.inf]
+    final_ls = ls
+    for i, (k, c, reset, seg_ls) in enumerate(segs):
+        P, xs = (ls.P, ls.x_star) if i == 0 else (seg_ls.P, seg_ls.x_star)
+        sel = (t >= bounds[i] - 1e-9) & (t < bounds[i + 1] - 1e-9)
+        wh = xhat[sel] - xs
+        W[sel] = np.einsum("ki,ij,kj->k", wh, P, wh)
+        if i > 0:
+            final_ls = seg_ls
+    final_err = float(np.max(np.abs(S[-1, :nx] - final_ls.plant_eq))) if np.all(np.isfinite(S[-1])) else float("inf")
     reached_T = t[-1] >= T - 0.5 * sim.h  # t is accumulated in floating point
     if not finite.all():
         ok, reason = False, "non-finite state (the integration blew up)"
@@ -260,7 +399,7 @@ def _result(sim, ls, acc0, traj, T, tol) -> SimResult:
     else:
         ok, reason = True, "converged"
     criterion = (f"|attitude| <= 45 deg throughout, finite state, max|x(T) - x_eq| < {tol:g} (rad, rad/s), "
-                 f"T = {T:g} s; RK4 h = {sim.h * 1e3:g} ms")
+                 f"T = {T:g} s; {sim.steps}")
     return SimResult(ok, reason, float(T), t, S[:, :nx], xhat, U, Y, W, math.degrees(peak), final_err,
                      bool(min_vx <= 0), min_vx, criterion,
                      meta={"n": n, "controller": ls.controller, "case": ls.design_params.label})
@@ -281,6 +420,37 @@ def _parse_profile(text):
         raise ParameterError(f"--v0-profile must be none, a, b or V0A:V0B:T1:T2 (m/s, m/s, s, s), got {text!r}") from None
 
 
+def parse_schedule(a, ls, nominal, plant, n, prof) -> list:
+    """--switch and --reference into Switch events (designs at other depths, LQI reference changes)."""
+    events = []
+    for text, kind in ((a.switch, "switch"), (a.reference, "reference")):
+        for item in filter(None, (s.strip() for s in text.split(","))):
+            f = item.split(":")
+            try:
+                t, depth = float(f[0]), float(f[1])
+                extra = f[2] if len(f) > 2 else ""
+                if len(f) > 3:
+                    raise ValueError
+            except (ValueError, IndexError):
+                raise ParameterError(f"--{kind} entries are T:DEPTH[:{'reset' if kind == 'switch' else 'RAMP'}] "
+                                     f"(s, m), got {item!r}") from None
+            if kind == "switch":
+                if extra not in ("", "reset"):
+                    raise ParameterError(f"--switch: the third field may only be 'reset', got {extra!r}")
+                target = setup(a.controller, nominal, plant, n, depth=depth, profile=prof, u_limit_deg=a.u_limit,
+                               eps=a.eps)
+                events.append(Switch(t, target, extra == "reset"))
+            else:
+                ramp = float(extra) if extra else 0.0
+                base = events[-1].ls if events and events[-1].ls.controller == ls.controller else ls
+                start = float(cl.unpack_c(base.c)["r"][0])
+                if ramp > 0:
+                    events.append(Switch(t, with_reference(ls, start, (depth - start) / ramp, t, t + ramp)))
+                else:
+                    events.append(Switch(t, with_reference(ls, depth)))
+    return events
+
+
 def build_parser():
     ap = argparse.ArgumentParser(prog=PROG, description=(
         "Simulate the closed loop of a towed underwater vehicle: the nominal n = 1 design (LQ or LQI, "
@@ -295,9 +465,16 @@ def build_parser():
     ap.add_argument("--u-limit", type=float, default=30.0, help="wing saturation on the total angle [deg] (default: 30)")
     ap.add_argument("--eps", type=float, default=0.01, help="high-gain observer epsilon (default: 0.01)")
     ap.add_argument("--h", type=float, default=None,
-                    help="RK4 step [s] (default: 0.001 with the high-gain observer, 0.005 otherwise)")
+                    help="RK4 step [s] throughout (default: 0.005, with 0.001 for the first 2 s under the "
+                         "high-gain observer, whose peaking needs it)")
     ap.add_argument("--csv", default=None, help="write the time series to this CSV file (deg, deg/s, m)")
     ap.add_argument("--plot", default=None, help="write the dissertation's figure set to this PNG")
+    ap.add_argument("--switch", default="", metavar="T:DEPTH[:reset],...",
+                    help="gain switching: at T [s] switch to the controller designed at DEPTH [m] (reset: zero "
+                         "the LQI integrator), e.g. 10:85.205,200:50.205; T a multiple of 1 s")
+    ap.add_argument("--reference", default="", metavar="T:DEPTH[:RAMP],...",
+                    help="LQI reference schedule: from T [s] the depth reference is DEPTH [m], reached by a ramp "
+                         "of RAMP seconds (default 0: a step), e.g. 20:48.205,40:46.205")
     return ap
 
 
@@ -340,7 +517,7 @@ def plot(res: SimResult, ls: LoopSetup, path):
         ax[2, 0].set(xlabel="t [s]", ylabel="estimate - true", title="estimation errors", xlim=(0, min(5, t[-1])))
     else:
         ax[2, 0].text(0.1, 0.5, "estimation error: n > 1 plant has no n = 1 state", transform=ax[2, 0].transAxes)
-    ax[2, 1].semilogy(t, np.maximum(res.W, 1e-300))
+    ax[2, 1].semilogy(t, np.maximum(res.W, max(float(np.nanmax(res.W)) * 1e-12, 1e-300)))
     ax[2, 1].set(xlabel="t [s]", ylabel="W(w) = w'Pw", title="Lyapunov function")
     fig.suptitle(f"{ls.design_params.label}, n = {ls.n}, {ls.controller}: {res.reason}")
     fig.tight_layout()
@@ -368,9 +545,10 @@ def main(argv=None) -> int:
         plant = resolve_params(a)
         prof = _parse_profile(a.v0_profile)
         ls = setup(a.controller, nominal, plant, n, profile=prof, u_limit_deg=a.u_limit, eps=a.eps)
+        schedule = parse_schedule(a, ls, nominal, plant, n, prof)
         print(f"compiling / loading the closed loop (n = {n}, {a.controller}) ...", file=sys.stderr, flush=True)
         sim = Simulator(n, a.controller, h=a.h)
-        res = simulate(sim, ls, np.radians(w0), a.T)
+        res = simulate(sim, ls, np.radians(w0), a.T, schedule=schedule)
         if a.csv:
             write_csv(res, a.csv)
         if a.plot:

@@ -1,0 +1,79 @@
+"""Call a CasADi-generated C function directly through ctypes (no CasADi in the call path).
+
+Why: a call through ``casadi.external`` converts every argument to a DM and back (~200 us per call
+measured on the simulation chunk, as much as 200 RK4 steps), and CasADi's "thread" map of an
+external ran slower than serial here. ctypes releases the GIL for the duration of the foreign
+call, so a thread pool of such calls runs the batch on both cores with numpy buffers passed by
+pointer and no copies beyond the output arrays.
+
+Only dense inputs and outputs are supported (all closed-loop functions are dense); the CasADi
+calling convention is ``int f(const double** arg, double** res, casadi_int* iw, double* w, int mem)``
+with work sizes from ``f_work``.
+"""
+from __future__ import annotations
+
+import ctypes
+import threading
+
+import casadi as ca
+import numpy as np
+
+_int = ctypes.c_longlong  # casadi_int is long long in CasADi >= 3.5 generated code
+_dp = ctypes.POINTER(ctypes.c_double)
+
+
+class CFunction:
+    """A compiled CasADi function `name` in shared library `lib`, shapes taken from `fn` (the
+    casadi.Function it was generated from). Thread-safe: each thread gets its own work arrays."""
+
+    def __init__(self, lib: str, name: str, fn: ca.Function):
+        self._dll = ctypes.CDLL(str(lib))
+        self.name = name
+        self._f = getattr(self._dll, name)
+        self._f.restype = ctypes.c_int
+        self._f.argtypes = [ctypes.POINTER(_dp), ctypes.POINTER(_dp), ctypes.POINTER(_int), _dp, ctypes.c_int]
+        work = getattr(self._dll, f"{name}_work")
+        work.restype = ctypes.c_int
+        work.argtypes = [ctypes.POINTER(_int)] * 4
+        sz = [_int() for _ in range(4)]
+        if work(*[ctypes.byref(s) for s in sz]) != 0:
+            raise RuntimeError(f"{name}_work failed")
+        self._sz = [max(1, int(s.value)) for s in sz]
+        for i in range(fn.n_in()):
+            if not fn.sparsity_in(i).is_dense():
+                raise ValueError(f"{name}: input {fn.name_in(i)} is sparse; CFunction needs dense inputs")
+        for i in range(fn.n_out()):
+            if not fn.sparsity_out(i).is_dense():
+                raise ValueError(f"{name}: output {fn.name_out(i)} is sparse")
+        self.in_sizes = [fn.nnz_in(i) for i in range(fn.n_in())]
+        self.out_shapes = [(fn.size1_out(i), fn.size2_out(i)) for i in range(fn.n_out())]
+        self._local = threading.local()
+
+    def _buffers(self):
+        b = getattr(self._local, "b", None)
+        if b is None:
+            n_arg, n_res, n_iw, n_w = self._sz
+            b = ((_dp * n_arg)(), (_dp * n_res)(), (_int * n_iw)(), (ctypes.c_double * n_w)())
+            self._local.b = b
+        return b
+
+    def __call__(self, *args):
+        """Dense float arrays in (each of nnz_in(i) elements, any shape, taken in column-major
+        order as CasADi stores them); list of (size1, size2) arrays out."""
+        arg, res, iw, w = self._buffers()
+        keep = []
+        for i, (a, k) in enumerate(zip(args, self.in_sizes)):
+            a = np.asarray(a, dtype=np.float64)
+            a = np.ascontiguousarray(a.T).ravel() if a.ndim == 2 else np.ascontiguousarray(a).ravel()
+            if a.size != k:
+                raise ValueError(f"{self.name}: input {i} has {a.size} elements, expected {k}")
+            keep.append(a)
+            arg[i] = a.ctypes.data_as(_dp)
+        outs = []
+        for j, (r, c) in enumerate(self.out_shapes):
+            o = np.empty((c, r))  # column-major storage = transposed C order
+            outs.append(o)
+            res[j] = o.ctypes.data_as(_dp)
+        if self._f(arg, res, iw, w, 0) != 0:
+            raise RuntimeError(f"{self.name} returned an error")
+        return [o.T for o in outs]
