@@ -204,3 +204,13 @@ def test_integrator_reset_at_a_controller_switch():
     assert with_reset.success, with_reset.reason
     assert with_reset.y[-1, 0] == pytest.approx(70.205, abs=1e-6)
     assert not without.success and "attitude" in without.reason  # measured: peak 74.7 deg
+
+
+@pytest.mark.parametrize("controller", ["lq-state", "lq-hgo"])
+def test_lq_on_higher_order_plant_settles_with_offset(controller):
+    """LQ has no integral action: on the n = 3 plant (whose u* differs from the design's) the loop is
+    stable but settles off the plant's equilibrium; the result says so instead of 'diverged'."""
+    sim = Simulator(3, controller)
+    r = simulate(sim, setup(controller, C2, C2, 3), np.radians([-0.3, 0.3, 0.3, 0.3]), 300.0)
+    assert not r.success and "settled with an offset" in r.reason
+    assert abs(r.y[-1, 0] - 50.205) < 1.0 and r.peak_attitude_deg < 5

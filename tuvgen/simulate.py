@@ -394,6 +394,12 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol) -> SimResult:
         ok, reason = False, f"attitude beyond +-45 deg (peak {math.degrees(peak):.2f} deg)"
     elif not reached_T:
         ok, reason = False, "integration stopped early"
+    elif final_err >= tol and np.max(np.abs(S[-1, n + 1:nx])) < tol:
+        # a steady state, but not the plant's equilibrium: LQ without integral action on a plant that
+        # differs from the design (n > 1, perturbed coefficients) keeps an offset
+        ok, reason = False, (f"not converged to the plant's equilibrium: settled with an offset (max|w(T)| = "
+                             f"{final_err:.2e} rad, depth {Y[-1, 0] - final_ls.depth:+.3f} m from the target; "
+                             f"rates < {tol:g}) at T = {T:g} s")
     elif final_err >= tol:
         ok, reason = False, f"not converged: max|w(T)| = {final_err:.2e} >= {tol:g} (rad, rad/s) at T = {T:g} s"
     else:
