@@ -235,6 +235,7 @@ class LoopSetup:
     P: np.ndarray
     T_default: float
     depth: float = float("nan")
+    final_eq: np.ndarray | None = None  # plant equilibrium after the towing-speed change (None: plant_eq)
 
 
 def setup(controller: str, design_params: Params, plant_params: Params | None = None, n: int = 1, *,
@@ -260,8 +261,18 @@ def setup(controller: str, design_params: Params, plant_params: Params | None = 
     c = np.concatenate([np.ravel(np.asarray(parts[k], float)) for k, _ in cl.C_LAYOUT])
     ev = d.eig_A_BK if controller.startswith("lq-") else d.eig_AI_BKI
     T_default = max(300.0, 20.0 / abs(ev.real.max()))
+    final = _final_equilibrium(plant_params, n, eq1.depth, profile) if profile else None
     return LoopSetup(n, controller, design_params, plant_params, eq1.x, eq1.u, peq.x, c, d.P, T_default,
-                     float(eq1.depth))
+                     float(eq1.depth), final)
+
+
+def _final_equilibrium(plant_params, n, depth, profile):
+    """The plant's equilibrium at `depth` after the towing speed has changed to profile[1] (for n > 1
+    the cable shape depends on v0, so that, not the initial equilibrium, is where a run must end)."""
+    peq = find_equilibrium(plant_params.perturbed(v0=profile[1]), n, depth)
+    if not peq.success:
+        raise EquilibriumError(f"plant (n = {n}) at v0 = {profile[1]:g} m/s: {peq.message}")
+    return peq.x
 
 
 def with_reference(ls: LoopSetup, depth: float, slope: float = 0.0, t0: float = 0.0, t1: float = 0.0) -> LoopSetup:
@@ -275,13 +286,16 @@ def with_reference(ls: LoopSetup, depth: float, slope: float = 0.0, t0: float = 
     peq = find_equilibrium(ls.plant_params, ls.n, target)
     if not peq.success:
         raise EquilibriumError(f"reference depth {target:.3f} m: {peq.message}")
+    c0 = cl.unpack_c(ls.c)
+    profile = (c0["v0a"], c0["v0b"], c0["t1"], c0["t2"]) if c0["t1"] < 1e8 else None
     c = ls.c.copy()
     off = _offsets()
     c[off["r"]] = depth
     c[off["r_slope"]] = slope
     c[off["t_r0"]] = t0
     c[off["t_r1"]] = t1
-    return dataclasses.replace(ls, c=c, plant_eq=peq.x, depth=float(target))
+    final = _final_equilibrium(ls.plant_params, ls.n, target, profile) if profile else None
+    return dataclasses.replace(ls, c=c, plant_eq=peq.x, depth=float(target), final_eq=final)
 
 
 def _offsets() -> dict:
@@ -386,7 +400,8 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol) -> SimResult:
         W[sel] = np.einsum("ki,ij,kj->k", wh, P, wh)
         if i > 0:
             final_ls = seg_ls
-    final_err = float(np.max(np.abs(S[-1, :nx] - final_ls.plant_eq))) if np.all(np.isfinite(S[-1])) else float("inf")
+    x_end = final_ls.plant_eq if final_ls.final_eq is None else final_ls.final_eq
+    final_err = float(np.max(np.abs(S[-1, :nx] - x_end))) if np.all(np.isfinite(S[-1])) else float("inf")
     reached_T = t[-1] >= T - 0.5 * sim.h  # t is accumulated in floating point
     if not finite.all():
         ok, reason = False, "non-finite state (the integration blew up)"
@@ -394,12 +409,12 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol) -> SimResult:
         ok, reason = False, f"attitude beyond +-45 deg (peak {math.degrees(peak):.2f} deg)"
     elif not reached_T:
         ok, reason = False, "integration stopped early"
-    elif final_err >= tol and np.max(np.abs(S[-1, n + 1:nx])) < tol:
+    elif final_err >= tol and np.max(np.abs(S[-1, n + 1:nx])) < 1e-3 * final_err:
         # a steady state, but not the plant's equilibrium: LQ without integral action on a plant that
         # differs from the design (n > 1, perturbed coefficients) keeps an offset
         ok, reason = False, (f"not converged to the plant's equilibrium: settled with an offset (max|w(T)| = "
                              f"{final_err:.2e} rad, depth {Y[-1, 0] - final_ls.depth:+.3f} m from the target; "
-                             f"rates < {tol:g}) at T = {T:g} s")
+                             f"rates ~ 0) at T = {T:g} s")
     elif final_err >= tol:
         ok, reason = False, f"not converged: max|w(T)| = {final_err:.2e} >= {tol:g} (rad, rad/s) at T = {T:g} s"
     else:
