@@ -1,0 +1,75 @@
+"""Region-of-attraction estimates against calibration.json (C2) and independent computations."""
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize
+
+from tuvgen import params
+from tuvgen.roa import D1_PUBLISHED_C2_DEG, SlowSystem, check, estimates, intercepts_deg
+
+C2 = params.case("C2")
+
+
+@pytest.fixture(scope="module")
+def slow():
+    return SlowSystem(C2)
+
+
+def test_lyapunov_bounds_match_published(slow, calibration):
+    assert slow.beta1 == pytest.approx(calibration["lambda_min_P"], abs=5e-5)
+    assert slow.beta2 == pytest.approx(calibration["lambda_max_P"], abs=5e-4)
+    assert slow.beta4 == pytest.approx(calibration["beta4"], abs=1e-3)
+    assert slow.beta3 == calibration["beta3"]
+
+
+def test_estimates_from_printed_D1_match_published(slow, calibration):
+    roa = calibration["roa"]
+    r_w, mu0, mus = estimates(slow.P, np.radians(roa["D1_deg"]))
+    assert r_w == pytest.approx(roa["r_w"], abs=5e-4)
+    assert mu0 == pytest.approx(roa["mu0_conventional"], abs=5e-8)
+    assert mus == pytest.approx(roa["mu0_scaled"], abs=5e-6)
+    # conventional intercepts printed with 1-2 digits; the scaled ones within ~5 % (control.md)
+    conv = intercepts_deg(slow.P, mu0)
+    assert conv == pytest.approx(roa["omega1_conventional_deg"], abs=0.006)
+    assert intercepts_deg(slow.P, mus) == pytest.approx(roa["omega1_scaled_deg"], rel=0.05)
+
+
+def test_scaled_mu0_equals_brute_force_minimum_over_the_boundary(slow):
+    """min of W over the rhombus boundary, facet by facet with SLSQP (an independent computation)."""
+    p = np.radians(D1_PUBLISHED_C2_DEG)
+    P = slow.P
+    best = np.inf
+    for sg in itertools.product((1, -1), repeat=4):
+        a = np.array(sg) / p
+        cons = [{"type": "eq", "fun": lambda w, a=a: a @ w - 1}] + [
+            {"type": "ineq", "fun": lambda w, i=i, s=s: s * w[i]} for i, s in enumerate(sg)]
+        w0 = np.array(sg) * p / 4
+        r = minimize(lambda w: w @ P @ w, w0, constraints=cons, method="SLSQP", options={"ftol": 1e-16, "maxiter": 500})
+        best = min(best, r.fun)
+    assert estimates(P, p)[2] == pytest.approx(best, rel=1e-4)
+
+
+def test_printed_D1_violates_the_condition_on_a_dense_check(slow):
+    """control.md: along -w3, at 0.02-0.32 deg/s, W_dot <= -beta3 |w|^2 fails inside the printed D1."""
+    w = np.zeros((30, 4))
+    w[:, 2] = -np.radians(np.linspace(0.02, 0.32, 30))
+    assert np.any(slow.g(w) > 0)
+    assert not check(slow, np.radians(D1_PUBLISHED_C2_DEG), "dense")["ok"]
+
+
+def test_every_sampled_point_of_the_estimates_converges(slow):
+    """Boundary points of Omega_1' (conventional and scaled) simulated in the nonlinear saturated loop."""
+    from tuvgen.simulate import Simulator, setup, simulate_batch
+    _, mu0, mus = estimates(slow.P, np.radians(D1_PUBLISHED_C2_DEG))
+    sim, ls = Simulator(1, "lq-state"), setup("lq-state", C2)
+    rng = np.random.default_rng(3)
+    u = rng.normal(size=(16, 4))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    dirs = np.linalg.solve(np.linalg.cholesky(slow.P).T, u.T).T  # W(dirs) = 1
+    for mu in (mu0, mus):
+        res = simulate_batch(sim, ls, math.sqrt(0.9 * mu) * dirs)
+        assert all(r.success for r in res), [r.reason for r in res if not r.success]
