@@ -5,7 +5,7 @@ N ?= $(ORDERS)
 # SymPy's internal ordering must not depend on the hash seed: regeneration is byte-identical.
 export PYTHONHASHSEED = 0
 
-.PHONY: setup derive check-generated test bench linearize clean-cache
+.PHONY: setup derive check-generated test bench linearize reproduce clean-cache
 
 setup:
 	$(PY) -m pip install -e '.[derive,test]'
@@ -22,9 +22,13 @@ test:
 bench:
 	$(PY) bench/bench_model.py
 	$(PY) bench/bench_simulate.py
+	$(PY) bench/bench_studies.py
 
 linearize:
 	$(PY) -m tuvgen.linearize --case C2
+
+reproduce:
+	$(PY) -m tuvgen.reproduce --out report
 
 clean-cache:
 	rm -rf $${TUVGEN_CACHE:-$$HOME/.cache/tuvgen}
