@@ -7,7 +7,7 @@ deviation is on (x_n, x_n+1, xd_n, xd_n+1), the other segments at their equilibr
 
 search = "linear" is that definition, level by level (a level stops the step as soon as it
 fails); "bisect" finds the same boundary in O(log) levels, assuming that success is monotone in the
-level (true for every case we measured with both, see BENCHMARKS_STUDIES.md), and is an option.
+level (for C2 state feedback both give (3.1, 3.1) deg, deg/s with 528 and 192 runs), and is an option.
 """
 from __future__ import annotations
 
