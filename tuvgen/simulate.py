@@ -441,9 +441,27 @@ def _parse_profile(text):
         raise ParameterError(f"--v0-profile must be none, a, b or V0A:V0B:T1:T2 (m/s, m/s, s, s), got {text!r}") from None
 
 
+def build_schedule(ls: LoopSetup, nominal: Params, plant: Params, switches=(), references=(), **setup_kw) -> list:
+    """Switch events in time order from switches [(t [s], depth [m], reset)] (a bank member designed at
+    that depth) and references [(t [s], depth [m], ramp [s])] (an LQI reference change, applied to the
+    design active at that time: after a switch, to the new controller)."""
+    timeline = sorted([(t, 0, d, r) for t, d, r in switches] + [(t, 1, d, rp) for t, d, rp in references])
+    events, current = [], ls
+    for t, kind, d, extra in timeline:
+        if kind == 0:
+            current = setup(ls.controller, nominal, plant, ls.n, depth=d, **setup_kw)
+            events.append(Switch(t, current, bool(extra)))
+        else:
+            start = float(cl.unpack_c(current.c)["r"][0])
+            current = (with_reference(current, start, (d - start) / extra, t, t + extra) if extra > 0
+                       else with_reference(current, d))
+            events.append(Switch(t, current))
+    return events
+
+
 def parse_schedule(a, ls, nominal, plant, n, prof) -> list:
     """--switch and --reference into Switch events (designs at other depths, LQI reference changes)."""
-    events = []
+    lists = {"switch": [], "reference": []}
     for text, kind in ((a.switch, "switch"), (a.reference, "reference")):
         for item in filter(None, (s.strip() for s in text.split(","))):
             f = item.split(":")
@@ -452,24 +470,16 @@ def parse_schedule(a, ls, nominal, plant, n, prof) -> list:
                 extra = f[2] if len(f) > 2 else ""
                 if len(f) > 3:
                     raise ValueError
+                if kind == "reference":
+                    extra = float(extra) if extra else 0.0
             except (ValueError, IndexError):
                 raise ParameterError(f"--{kind} entries are T:DEPTH[:{'reset' if kind == 'switch' else 'RAMP'}] "
                                      f"(s, m), got {item!r}") from None
-            if kind == "switch":
-                if extra not in ("", "reset"):
-                    raise ParameterError(f"--switch: the third field may only be 'reset', got {extra!r}")
-                target = setup(a.controller, nominal, plant, n, depth=depth, profile=prof, u_limit_deg=a.u_limit,
-                               eps=a.eps)
-                events.append(Switch(t, target, extra == "reset"))
-            else:
-                ramp = float(extra) if extra else 0.0
-                base = events[-1].ls if events and events[-1].ls.controller == ls.controller else ls
-                start = float(cl.unpack_c(base.c)["r"][0])
-                if ramp > 0:
-                    events.append(Switch(t, with_reference(ls, start, (depth - start) / ramp, t, t + ramp)))
-                else:
-                    events.append(Switch(t, with_reference(ls, depth)))
-    return events
+            if kind == "switch" and extra not in ("", "reset"):
+                raise ParameterError(f"--switch: the third field may only be 'reset', got {extra!r}")
+            lists[kind].append((t, depth, extra == "reset" if kind == "switch" else extra))
+    return build_schedule(ls, nominal, plant, lists["switch"], lists["reference"], profile=prof,
+                          u_limit_deg=a.u_limit, eps=a.eps)
 
 
 def build_parser():

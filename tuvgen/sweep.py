@@ -183,19 +183,7 @@ def _setup_locked(spec, key, sim_mod, case, load_params_file):
         prof = sim_mod.PROFILES[prof] if isinstance(prof, str) else (tuple(prof) if prof else None)
         kw = dict(profile=prof, u_limit_deg=spec["u_limit_deg"], eps=spec["eps"])
         ls = sim_mod.setup(spec["controller"], nominal, plant, spec["n"], depth=spec["design_depth"], **kw)
-        # switches and reference changes in time order; a reference change applies to the design
-        # active at that time (after a switch, to the new controller)
-        timeline = sorted([(t, 0, d, r) for t, d, r in spec["switches"]] + [(t, 1, d, rp) for t, d, rp in spec["references"]])
-        events, current = [], ls
-        for t, kind, d, extra in timeline:
-            if kind == 0:
-                current = sim_mod.setup(spec["controller"], nominal, plant, spec["n"], depth=d, **kw)
-                events.append(sim_mod.Switch(t, current, bool(extra)))
-            else:
-                start = float(sim_mod.cl.unpack_c(current.c)["r"][0])
-                current = (sim_mod.with_reference(current, start, (d - start) / extra, t, t + extra) if extra > 0
-                           else sim_mod.with_reference(current, d))
-                events.append(sim_mod.Switch(t, current))
+        events = sim_mod.build_schedule(ls, nominal, plant, spec["switches"], spec["references"], **kw)
         _SETUPS[key] = (ls, events)
     return _SETUPS[key]
 
