@@ -1,7 +1,6 @@
 """Closed-loop simulation: against SciPy, convergence order, published outcomes (Minowa 2018)."""
 from __future__ import annotations
 
-import math
 import subprocess
 import sys
 import json

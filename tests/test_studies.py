@@ -65,18 +65,24 @@ def test_dask_local_cluster_equals_serial_and_survives_a_killed_worker(tmp_path,
         got = ex.run(SMALL)
         assert [_strip(r) for r in got] == [_strip(r) for r in serial_small]
         # a second study, with a worker killed while it runs: no result is lost or different
-        specs = [run_spec("C2", 1, "lq-state", w, T=300.0) for w in patterns(1.0, 1.0) + patterns(3.0, 3.0)]
+        specs = [run_spec("C2", 1, "lq-state", w, T=600.0) for w in patterns(1.0, 1.0) + patterns(3.0, 3.0)]
         out = {}
         t = threading.Thread(target=lambda: out.setdefault("r", ex.run(specs)))
         t.start()
-        time.sleep(1.0)
+        before = len(SMALL)
+        t0 = time.time()
+        while ex.store.count() == before and time.time() - t0 < 120:  # the first batch of the study is in
+            time.sleep(0.05)
         victim = list(ex.client.scheduler_info()["workers"])[0]
         try:
             ex.client.run(os._exit, 1, workers=[victim])
         except Exception:
             pass  # the worker died before answering: that is the point
+        at_kill = ex.store.count() - before
         t.join(timeout=300)
+        assert 0 < at_kill < len(specs), f"{at_kill} of {len(specs)} results stored when the worker was killed"
         assert "r" in out and len(out["r"]) == len(specs)
+        assert ex.store.count() - before == len(specs)
     with Executor(tmp_path / "ref.sqlite", progress=False) as ref:
         assert [_strip(r) for r in out["r"]] == [_strip(r) for r in ref.run(specs)]
 

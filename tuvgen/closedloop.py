@@ -25,6 +25,8 @@ ramp of the depth between t_r0 and t_r1.
 """
 from __future__ import annotations
 
+import math
+
 import casadi as ca
 
 from tuvgen.model import load_model
@@ -35,31 +37,30 @@ C_LAYOUT = [("x_star", (4,)), ("u_star", (2,)), ("y_star", (2,)), ("r", (2,)), (
             ("v0a", ()), ("v0b", ()), ("t1", ()), ("t2", ()), ("r_slope", ()), ("t_r0", ()), ("t_r1", ())]
 
 
+def offsets() -> dict:
+    """name -> (start index, shape) of each piece of the controller data vector c."""
+    out, i = {}, 0
+    for name, shp in C_LAYOUT:
+        out[name] = (i, shp)
+        i += math.prod(shp)
+    return out
+
+
 def c_size() -> int:
-    size = 0
-    for _, shp in C_LAYOUT:
-        k = 1
-        for d in shp:
-            k *= d
-        size += k
-    return size
+    return sum(math.prod(shp) for _, shp in C_LAYOUT)
 
 
 def unpack_c(c):
     """Split the controller data vector (SX or numpy) into named pieces (matrices row-major)."""
-    out, i = {}, 0
-    for name, shp in C_LAYOUT:
-        k = 1
-        for d in shp:
-            k *= d
-        seg = c[i:i + k]
+    out = {}
+    for name, (i, shp) in offsets().items():
+        seg = c[i:i + math.prod(shp)]
         if len(shp) == 2:
             rows, cols = shp
             seg = ca.reshape(seg, cols, rows).T if isinstance(seg, (ca.SX, ca.MX)) else seg.reshape(rows, cols)
         elif len(shp) == 0:
             seg = seg[0]
         out[name] = seg
-        i += k
     return out
 
 

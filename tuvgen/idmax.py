@@ -12,7 +12,6 @@ level (for C2 state feedback both give (3.1, 3.1) deg, deg/s with 528 and 192 ru
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from itertools import product
@@ -103,26 +102,30 @@ def id_max(ex, case="C2", n=1, controller="lq-state", *, step=0.1, search="linea
 
 
 def criterion_text(controller):
-    from tuvgen.simulate import Simulator, default_steps
-    hs, ts, h = default_steps(controller)
-    step = f"RK4 h = {hs * 1e3:g} ms for {ts:g} s, then {h * 1e3:g} ms" if ts else f"RK4 h = {h * 1e3:g} ms"
+    from tuvgen.simulate import default_steps, steps_text
+    step = steps_text(*default_steps(controller))
     return ("all sign patterns succeed: |attitude| <= 45 deg throughout, finite state, max|x(T) - x_eq| < 1e-4 "
             f"(rad, rad/s) at T = max(300 s, 20/|slowest closed-loop pole|); {step}")
 
 
 def depth_range(case, n, idm, kind, spec_kw) -> list[float]:
     """min, max over the sign patterns at id_max of y1(x_eq + deviation) - y1(x_eq) [m]."""
-    from tuvgen.sweep import _setup_for
+    from tuvgen.equilibrium import find_equilibrium
     from tuvgen.model import load_model
-    ls, _ = _setup_for(run_spec(case, n, "lq-state" if n == 1 else "lqi-kalman", (0, 0, 0, 0), **spec_kw))
+    from tuvgen.params import case as load_case
+    p = load_case(case)
+    if any(spec_kw.get(k) not in (None, 1.0) for k in ("hydro_scale", "payload_scale", "v0")):
+        p = p.perturbed(hydro_scale=spec_kw.get("hydro_scale", 1.0), payload_scale=spec_kw.get("payload_scale", 1.0),
+                        v0=spec_kw.get("v0"))
+    eq = find_equilibrium(p, n)
     m = load_model(n)
-    p = ls.plant_params.vector()
-    y0 = m.output(ls.plant_eq, p)[0]
+    pv = p.vector()
+    y0 = m.output(eq.x, pv)[0]
     d = []
     for w in patterns(idm[0], idm[1], kind):
-        x = ls.plant_eq.copy()
+        x = eq.x.copy()
         x[[n - 1, n, 2 * n, 2 * n + 1]] += np.radians(w)
-        d.append(m.output(x, p)[0] - y0)
+        d.append(m.output(x, pv)[0] - y0)
     return [round(float(min(d)), 4), round(float(max(d)), 4)]
 
 

@@ -24,19 +24,34 @@ from tuvgen.sweep import SchedulerError, StoreError, add_sweep_options, executor
 
 PROG = "python -m tuvgen.reproduce"
 
-# Published values (Minowa 2018) restated from ../shared/spec/calibration.json (C2) for the report.
-PUBLISHED = {
-    "id_max_lq": {"lq-state": ([3.0, 3.1], [-4.601, 4.464]), "lq-hgo": ([2.3, 2.4], [-3.516, 3.435])},
-    "id_max_lqi_n1": {"lqi-hgo": ([0.7, 0.8], [-1.062, 1.054]), "lqi-kalman": ([0.5, 0.5], [-0.758, 0.754])},
-    "switching": {"descending_dd_max_m": 35, "ascending_dd_max_m": 45, "operating_range_m": [5, 85]},
-    "ramp": {("lqi-hgo", "ascending"): 45, ("lqi-kalman", "ascending"): 45, ("lqi-hgo", "descending"): 28,
-             ("lqi-kalman", "descending"): 6},
-}
-
-
 def _calibration():
+    """The published C2 values: ../shared/spec/calibration.json beside the repository (the single
+    source; nothing is copied here). None when it is not there: the report then has our side only."""
     p = Path(__file__).resolve().parents[2] / "shared" / "spec" / "calibration.json"
     return json.loads(p.read_text()) if p.is_file() else None
+
+
+def published() -> dict:
+    """The calibration values in the shape the report tables use ({} without calibration.json)."""
+    cal = _calibration()
+    if not cal:
+        return {}
+    lq, lqi = cal["id_max_lq"], cal["id_max_lqi_n1"]
+    rt = cal["ramp_tracking_lqi_n1_nominal"]
+    return {
+        "id_max_lq": {"lq-state": (lq["state_feedback"]["id_max"], lq["state_feedback"]["depth_range_m"]),
+                      "lq-hgo": (lq["output_feedback_hgo"]["id_max"], lq["output_feedback_hgo"]["depth_range_m"])},
+        "id_max_lqi_n1": {"lqi-hgo": (lqi["controller_A_hgo"]["id_max"], lqi["controller_A_hgo"]["depth_range_m"]),
+                          "lqi-kalman": (lqi["controller_B_kalman"]["id_max"], lqi["controller_B_kalman"]["depth_range_m"])},
+        "switching": cal["switching_tracking_lq"],
+        "ramp": {("lqi-hgo", "ascending"): rt["ascending_5m_steps"]["controller_A"],
+                 ("lqi-kalman", "ascending"): rt["ascending_5m_steps"]["controller_B"],
+                 ("lqi-hgo", "descending"): rt["descending_2m_steps"]["controller_A"],
+                 ("lqi-kalman", "descending"): rt["descending_2m_steps"]["controller_B"]},
+    }
+
+
+PUB = published()
 
 
 def matrices_section(lines):
@@ -77,18 +92,27 @@ def table51(ex, cases, search, lines):
     for c in cases:
         for ctrl in ("lq-state", "lq-hgo"):
             r = id_max(ex, c, 1, ctrl, search=search)
-            pub = PUBLISHED["id_max_lq"][ctrl] if c == "C2" else None
+            pub = PUB.get("id_max_lq", {}).get(ctrl) if c == "C2" else None
             lines.append(f"| {c} | {ctrl} | ({r['id_max'][0]:.1f}, {r['id_max'][1]:.1f}) | "
                          f"{'(%.1f, %.1f)' % tuple(pub[0]) if pub else '-'} | "
                          f"{r['depth_range_m'][0]:.3f} .. {r['depth_range_m'][1]:.3f} | "
                          f"{'%.3f .. %.3f' % tuple(pub[1]) if pub else '-'} | {r['runs']} |")
             out.append(r)
-    lines += ["", "Differences: our state-feedback id_max for C2 is one 0.1 step above the printed value, as both "
-              "independent reimplementations in calibration.json found; the depth range at the printed id_max "
-              "(3.0, 3.1) is (-4.601, 4.464) m, identical to the printed one, so the deviation-to-depth mapping "
-              "agrees and the step is the success boundary itself (a run at the limit). The output-feedback runs "
-              "peak at ~45.0 deg attitude at the published id_max (45.09 deg in an independent "
-              "reimplementation), so the 45 deg rule decides them within a hair.", ""]
+    from tuvgen.idmax import depth_range
+    notes = []
+    for r in out:
+        pub = PUB.get("id_max_lq", {}).get(r["controller"]) if r["case"] == "C2" else None
+        if pub and list(r["id_max"]) != list(pub[0]):
+            at_pub = depth_range("C2", 1, pub[0], "16", {})
+            steps = max(abs(a - b) for a, b in zip(r["id_max"], pub[0])) / 0.1
+            notes.append(f"C2 {r['controller']}: ours ({r['id_max'][0]:.1f}, {r['id_max'][1]:.1f}) vs published "
+                         f"({pub[0][0]:.1f}, {pub[0][1]:.1f}), {steps:.0f} step(s) of 0.1. At the published id_max our "
+                         f"depth range is {at_pub[0]:.3f} .. {at_pub[1]:.3f} m against the printed {pub[1][0]:.3f} .. "
+                         f"{pub[1][1]:.3f} m, so the deviation-to-depth map agrees and the difference is the success "
+                         "boundary itself: runs at the limit (the output-feedback ones peak at ~45.0 deg attitude "
+                         "there, 45.09 deg in an independent reimplementation), where one 0.1 step is within what "
+                         "two independent reimplementations reached (calibration.json).")
+    lines += ["", *(f"Difference: {t}" for t in notes), ""]
     return out
 
 
@@ -96,28 +120,35 @@ def table71(ex, search, lines):
     from tuvgen.idmax import id_max
     lines += ["## Table 7.1: LQI id_max (C2, n = 1)", "",
               "| controller | id_max (ours) | published | depth range (ours) | published |", "|---|---|---|---|---|"]
-    out = []
+    out, notes = [], []
     for ctrl, name in (("lqi-hgo", "A (high-gain)"), ("lqi-kalman", "B (Kalman)")):
         r = id_max(ex, "C2", 1, ctrl, search=search)
-        pub = PUBLISHED["id_max_lqi_n1"][ctrl]
-        lines.append(f"| {name} | ({r['id_max'][0]:.1f}, {r['id_max'][1]:.1f}) | ({pub[0][0]:.1f}, {pub[0][1]:.1f}) | "
-                     f"{r['depth_range_m'][0]:.3f} .. {r['depth_range_m'][1]:.3f} | {pub[1][0]:.3f} .. {pub[1][1]:.3f} |")
+        pub = PUB.get("id_max_lqi_n1", {}).get(ctrl)
+        pub_id = f"({pub[0][0]:.1f}, {pub[0][1]:.1f})" if pub else "-"
+        pub_d = f"{pub[1][0]:.3f} .. {pub[1][1]:.3f}" if pub else "-"
+        lines.append(f"| {name} | ({r['id_max'][0]:.1f}, {r['id_max'][1]:.1f}) | {pub_id} | "
+                     f"{r['depth_range_m'][0]:.3f} .. {r['depth_range_m'][1]:.3f} | {pub_d} |")
         out.append(r)
-    lines.append("")
+        if pub and list(r["id_max"]) != list(pub[0]):
+            first = (r["first_failures"] or [{}])[-1]
+            notes.append(f"{name}: ours ({r['id_max'][0]:.1f}, {r['id_max'][1]:.1f}) vs published ({pub[0][0]:.1f}, "
+                         f"{pub[0][1]:.1f}); the next level fails at w(0) = {first.get('w0_deg')} ({first.get('reason')})")
+    lines += ["", *(f"Difference: {t}." for t in notes), ""]
     return out
 
 
 def switching_section(ex, lines):
     from tuvgen.track import gain_switching
     r = gain_switching(ex, "C2")
-    pub = PUBLISHED["switching"]
+    pub = PUB.get("switching", {"descending_dd_max_m": "-", "ascending_dd_max_m": "-", "operating_range_m": ["-", "-"]})
     lines += ["## LQ gain switching (C2, chapter 5.2)", "",
               "| controller | descending dd_max | ascending dd_max | operating range | patterns 3 / 4 / 4' |", "|---|---|---|---|---|"]
     for ctrl, row in r["controllers"].items():
         pats = [row[k]["success"] for k in row if k.startswith("pattern")]
         lines.append(f"| {ctrl} | {row['descending']['dd_max_m']} m (published {pub['descending_dd_max_m']}) | "
                      f"{row['ascending']['dd_max_m']} m (published {pub['ascending_dd_max_m']}) | "
-                     f"{row['operating_range_m'][0]:.3f} .. {row['operating_range_m'][1]:.3f} m (published 5 .. 85) | "
+                     f"{row['operating_range_m'][0]:.3f} .. {row['operating_range_m'][1]:.3f} m (published "
+                     f"{pub['operating_range_m'][0]} .. {pub['operating_range_m'][1]}) | "
                      + " / ".join("success" if p else "failure" for p in pats) + " (published success / failure / success) |")
     first = r["controllers"]["lq-state"]["descending"]["first_failure"]
     if first:
@@ -129,11 +160,18 @@ def switching_section(ex, lines):
 def ramp_section(ex, ns, perts, lines):
     from tuvgen.track import ramp_tracking
     r = ramp_tracking(ex, "C2", ns=ns, perturbations=perts)
+    diffs = []
     lines += ["## LQI reference ramping (C2, chapter 7.3)", "",
               "| n | perturbation | controller | ascending dd_max [m] | descending dd_max [m] |", "|---|---|---|---|---|"]
     for row in r["rows"]:
-        pa = PUBLISHED["ramp"].get((row["controller"], "ascending")) if row["n"] == 1 and row["perturbation"] == "nominal" else None
-        pd = PUBLISHED["ramp"].get((row["controller"], "descending")) if pa is not None else None
+        nominal1 = row["n"] == 1 and row["perturbation"] == "nominal"
+        pa = PUB.get("ramp", {}).get((row["controller"], "ascending")) if nominal1 else None
+        pd = PUB.get("ramp", {}).get((row["controller"], "descending")) if nominal1 else None
+        for way, ours, theirs in (("ascending", row["ascending_dd_max_m"], pa), ("descending", row["descending_dd_max_m"], pd)):
+            if theirs is not None and ours != theirs:
+                fail = row[f"{way}_failure"]
+                diffs.append(f"{row['controller']} {way}: {ours} m against the published {theirs} m"
+                             + (f"; our first failing step is {fail['dd_m']} m ({fail['reason']})" if fail else ""))
         lines.append(f"| {row['n']} | {row['perturbation']} | {row['controller']} | {row['ascending_dd_max_m']}"
                      f"{f' (published {pa})' if pa is not None else ''} | {row['descending_dd_max_m']}"
                      f"{f' (published {pd})' if pd is not None else ''} |")
@@ -143,8 +181,7 @@ def ramp_section(ex, ns, perts, lines):
                      f"{'success' if row['switch_to_70.205m_at_220s_reset_true']['success'] else 'failure'}, without: "
                      f"{'success' if row['switch_to_70.205m_at_220s_reset_false']['success'] else 'failure'} "
                      f"(published: works only with the reset).")
-    lines += ["", "Difference: controller B descends 8 m where the dissertation reports 6 m (one 2 m step); the "
-              "failing step is the next one (10 m) in our runs, so the boundary is within one step of the published.", ""]
+    lines += ["", *(f"Difference: {d}." for d in diffs), ""]
     return r
 
 
@@ -159,12 +196,16 @@ def robustness_section(ex, ns, lines):
         fmt = lambda x: ("success" if x["success"] else f"failure ({x['reason']})") + (
             f", peak attitude {x['peak_attitude_deg']:.2f} deg" if x.get("peak_attitude_deg") is not None else "")
         lines.append(f"| {a['n']} | {a['towing']} | x{a['coef_scale']:g} | x{a['payload_scale']:g} | {fmt(a)} | {fmt(b)} |")
-    lines += ["", f"Published: {r['published']}. Ours: failures {', '.join(r['failures']) or 'none'}. Our "
-              "controller B survives the two cells the dissertation reports as failures; its cells with -20 % "
-              "coefficients do have the largest peaks of the matrix (up to ~17 deg attitude), so B is the "
-              "less robust controller in our runs too, but not past the 45 deg rule. Candidate causes: the "
-              "dissertation's towing-speed ramp shape (we use a C1 cubic 20-30 s) and Kalman design details "
-              "its text leaves open.", ""]
+    worst = max((x for x in rows if x["controller"] == "B" and x.get("peak_attitude_deg") is not None),
+                key=lambda x: x["peak_attitude_deg"], default=None)
+    lines += ["", f"Published: {r['published']}. Ours: failures {', '.join(r['failures']) or 'none'}."]
+    if worst is not None:
+        lines.append(f"Controller B's largest peak is {worst['peak_attitude_deg']:.2f} deg attitude (n = {worst['n']}, "
+                     f"towing {worst['towing']}, coefficients x{worst['coef_scale']:g}, payload x{worst['payload_scale']:g}). "
+                     "Where our outcome differs from the published one, candidate causes are the dissertation's "
+                     "towing-speed ramp shape (we use a C1 cubic on 20-30 s) and Kalman design details its text "
+                     "leaves open.")
+    lines.append("")
     return r
 
 

@@ -21,7 +21,6 @@ import os
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -31,7 +30,7 @@ from tuvgen.cfunc import CFunction
 from tuvgen.cli import add_model_options, dump_json, parse_n, resolve_params, run
 from tuvgen.design import design
 from tuvgen.equilibrium import EquilibriumError, find_equilibrium
-from tuvgen.model import ModelError, _compile, cache_dir
+from tuvgen.model import _compile, cache_dir
 from tuvgen.params import ParameterError, Params, case, load_params_file
 
 ATTITUDE_LIMIT = math.radians(45.0)
@@ -50,6 +49,12 @@ def default_steps(controller: str) -> tuple[float, float, float]:
     if controller.endswith("hgo"):
         return 0.001, 2.0, 0.005
     return 0.005, 0.0, 0.005
+
+
+def steps_text(h_start: float, t_start: float, h: float) -> str:
+    if t_start > 0 and h_start != h:
+        return f"RK4 h = {h_start * 1e3:g} ms for {t_start:g} s, then {h * 1e3:g} ms"
+    return f"RK4 h = {h * 1e3:g} ms"
 
 
 @dataclass
@@ -122,9 +127,7 @@ class Simulator:
     @property
     def steps(self) -> str:
         """The step schedule in words, for criteria and reports."""
-        if self.k_start:
-            return f"RK4 h = {self.h_start * 1e3:g} ms for {self.k_start * self.chunk_seconds:g} s, then {self.h * 1e3:g} ms"
-        return f"RK4 h = {self.h * 1e3:g} ms"
+        return steps_text(self.h_start, self.k_start * self.chunk_seconds, self.h)
 
     def _chunk(self, h):
         """One compiled chunk: K samples of M = sample/h RK4 steps each, with (u, y, aux) per sample."""
@@ -176,13 +179,11 @@ class Simulator:
         """Integrate one run to T [s] from acc0 (ns+3,) = (s, t, max|attitude|, min v_x).
 
         segments: [(first chunk index, controller data c, reset integrator?), ...] sorted, the first
-        at chunk 0 (a single c array is one segment). At a segment start c is replaced and, if asked,
+        at chunk 0. At a segment start c is replaced and, if asked,
         the LQI integrator state w_e is set to 0.
         Returns (traj (ns+3, N), samples (10, N)): the accumulator and (u (2), y (2), aux (6)) at the
         N stored samples (every `sample` s). Stops early once the attitude limit is passed or the state is
         no longer finite (a failed run need not be integrated to the end)."""
-        if isinstance(segments, np.ndarray):
-            segments = [(0, segments, False)]
         starts = {k: (c, reset) for k, c, reset in segments}
         n_chunks = max(1, int(math.ceil(T / self.chunk_seconds - 1e-9)))
         trajs, samps = [], []
@@ -289,21 +290,13 @@ def with_reference(ls: LoopSetup, depth: float, slope: float = 0.0, t0: float = 
     c0 = cl.unpack_c(ls.c)
     profile = (c0["v0a"], c0["v0b"], c0["t1"], c0["t2"]) if c0["t1"] < 1e8 else None
     c = ls.c.copy()
-    off = _offsets()
-    c[off["r"]] = depth
-    c[off["r_slope"]] = slope
-    c[off["t_r0"]] = t0
-    c[off["t_r1"]] = t1
+    off = cl.offsets()
+    c[off["r"][0]] = depth
+    c[off["r_slope"][0]] = slope
+    c[off["t_r0"][0]] = t0
+    c[off["t_r1"][0]] = t1
     final = _final_equilibrium(ls.plant_params, ls.n, target, profile) if profile else None
     return dataclasses.replace(ls, c=c, plant_eq=peq.x, depth=float(target), final_eq=final)
-
-
-def _offsets() -> dict:
-    out, i = {}, 0
-    for name, shp in cl.C_LAYOUT:
-        out[name] = i
-        i += int(np.prod(shp)) if shp else 1
-    return out
 
 
 @dataclass

@@ -143,7 +143,8 @@ class Store:
                                  for k, s, r in items])
 
     def count(self) -> int:
-        return self.db.execute("SELECT COUNT(*) FROM results").fetchone()[0]
+        with self.lock:
+            return self.db.execute("SELECT COUNT(*) FROM results").fetchone()[0]
 
     def close(self):
         self.db.close()
