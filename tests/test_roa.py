@@ -59,6 +59,8 @@ def test_printed_D1_violates_the_condition_on_a_dense_check(slow):
     w[:, 2] = -np.radians(np.linspace(0.02, 0.32, 30))
     assert np.any(slow.g(w) > 0)
     assert not check(slow, np.radians(D1_PUBLISHED_C2_DEG), "dense")["ok"]
+    # our reading of the dissertation's coarse search (the vertices) accepts the printed D1, as it did
+    assert check(slow, np.radians(D1_PUBLISHED_C2_DEG), "coarse")["ok"]
 
 
 def test_every_sampled_point_of_the_estimates_converges(slow):
@@ -73,3 +75,36 @@ def test_every_sampled_point_of_the_estimates_converges(slow):
     for mu in (mu0, mus):
         res = simulate_batch(sim, ls, math.sqrt(0.9 * mu) * dirs)
         assert all(r.success for r in res), [r.reason for r in res if not r.success]
+
+
+def test_searched_D1_and_certified_levels_are_true(slow, calibration):
+    """The searched D1 holds on an independent, denser sampling (another seed); the sampled-certified
+    levels (Lyapunov P and optimised P) converge in the nonlinear saturated loop on their boundaries."""
+    from tuvgen.roa import certified_level, honest_D1, optimised_P, rhombus_dense, search_D1
+    from tuvgen.simulate import Simulator, setup, simulate_batch
+    p, _ = honest_D1(slow, np.radians(D1_PUBLISHED_C2_DEG))
+    p = search_D1(slow, p)
+    pts = rhombus_dense(p, n_rays=6000, n_radii=50, seed=11)
+    assert np.max(slow.g(pts)) <= 0
+    c = certified_level(slow, slow.P)
+    P2, c2, _ = optimised_P(slow, iters=30)
+    assert c > estimates(slow.P, p)[2]  # less conservative than the honest D1 estimate
+    sim, ls = Simulator(1, "lq-state"), setup("lq-state", C2)
+    rng = np.random.default_rng(5)
+    u = rng.normal(size=(16, 4))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    for P, level in ((slow.P, c), (P2, c2)):
+        dirs = np.linalg.solve(np.linalg.cholesky(P).T, u.T).T
+        res = simulate_batch(sim, ls, math.sqrt(level) * dirs)
+        assert all(r.success for r in res)
+
+
+def test_fast_system_matches_the_observer_poles(slow, calibration):
+    """A_e's eigenvalues are eps times the published observer error poles (-70 +- 71.414i)."""
+    from tuvgen.roa import fast_bounds
+    f = fast_bounds(slow, np.radians(D1_PUBLISHED_C2_DEG), n=4000)
+    ev = np.sort_complex(f["eig_A_e"] / 0.01)
+    pub = np.sort_complex(np.array([complex(*z) for z in calibration["eig_hgo_error"]] * 2))
+    assert np.allclose(ev, pub, atol=1e-3)
+    assert np.all(np.linalg.eigvalsh(f["P_e"]) > 0)
+    assert f["eps_star"] > 0 and np.isfinite(f["beta5"]) and np.isfinite(f["beta6"])

@@ -213,3 +213,23 @@ def test_lq_on_higher_order_plant_settles_with_offset(controller):
     r = simulate(sim, setup(controller, C2, C2, 3), np.radians([-0.3, 0.3, 0.3, 0.3]), 300.0)
     assert not r.success and "settled with an offset" in r.reason
     assert abs(r.y[-1, 0] - 50.205) < 1.0 and r.peak_attitude_deg < 5
+
+
+@pytest.mark.parametrize("n,controller", [(1, "lq-state"), (1, "lq-hgo"), (3, "lqi-kalman")])
+def test_predicted_tail_agrees_with_full_simulation(n, controller):
+    """finish="predict" (linearised tail near the equilibrium) against integrating to T: the same
+    outcome and final error within 1e-9, on runs that converge and runs that fail."""
+    from tuvgen.idmax import patterns
+    plant = C2.perturbed(hydro_scale=0.8, payload_scale=1.5) if n > 1 else C2
+    ls = setup(controller, C2, plant, n, profile=(4.0, 6.0, 20.0, 30.0) if n > 1 else None)
+    sim = Simulator(n, controller)
+    W = np.radians(patterns(1.5, 1.5) if n == 1 else patterns(0.3, 0.3))
+    if n == 1:
+        W = np.vstack([W, np.radians([[-4.0, 4.0, 4.0, 4.0]])])  # beyond id_max: fails
+    full = simulate_batch(sim, ls, W)
+    pred = simulate_batch(sim, ls, W, finish="predict")
+    assert any("linearisation" in r.criterion for r in pred)
+    for a, b in zip(full, pred):
+        assert a.success == b.success and a.reason.split(":")[0] == b.reason.split(":")[0]
+        if np.isfinite(a.final_error):
+            assert abs(a.final_error - b.final_error) < 1e-9

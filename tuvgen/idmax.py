@@ -102,8 +102,9 @@ def id_max(ex, case="C2", n=1, controller="lq-state", *, step=0.1, search="linea
 
 
 def criterion_text(controller):
-    from tuvgen.simulate import default_steps, steps_text
-    step = steps_text(*default_steps(controller))
+    from tuvgen.simulate import PREDICT_RADIUS, default_steps, steps_text
+    step = (steps_text(*default_steps(controller)) + f"; once within {PREDICT_RADIUS:g} (rad, rad/s) of the equilibrium "
+            "the state at T is predicted by the loop's linearisation")
     return ("all sign patterns succeed: |attitude| <= 45 deg throughout, finite state, max|x(T) - x_eq| < 1e-4 "
             f"(rad, rad/s) at T = max(300 s, 20/|slowest closed-loop pole|); {step}")
 

@@ -8,8 +8,9 @@ W_dot <= -beta3 |w|^2 must hold. Estimates (control.md):
   Omega_1' = {W <= 0.9 mu0}, shown by its axis intercepts sqrt(0.9 mu0 / P_ii) (deg, deg/s).
 
 The D1 check, two ways:
-  coarse  our reading of the dissertation's search: the condition on a lattice of the rhombus's boundary
-          (s_i multiples of 1/10, sum |s_i| = 1); it misses interior violations
+  coarse  our reading of the dissertation's search: the condition at the rhombus's 8 vertices (its
+          grid of 10 divisions per range then picks the extents); it misses the violation along -w3 at
+          0.01-0.32 deg/s, which lies inside the printed D1 while the vertex at -0.4 deg/s satisfies it
   dense   the condition on 8 axis rays x 400 radii plus random rays (uniform on the l1 sphere) x 40 radii
           throughout the rhombus; the honest D1 shrinks the printed one axis by axis until it holds
 
@@ -69,15 +70,10 @@ class SlowSystem:
         return np.array(self._maps[n](W.T)).ravel()
 
 
-def rhombus_boundary_lattice(p, div=10):
-    """Points of Rh(p)'s boundary with s_i multiples of 1/div and sum |s_i| = 1."""
-    pts = []
-    for k in itertools.product(range(div + 1), repeat=3):
-        if sum(k) <= div:
-            s = np.array([*k, div - sum(k)]) / div
-            for sg in itertools.product((1, -1), repeat=4):
-                pts.append(s * sg)
-    return np.unique(np.array(pts), axis=0) * p
+def rhombus_vertices(p):
+    """The 8 vertices +-p_i e_i of Rh(p)."""
+    p = np.asarray(p, float)
+    return np.vstack([np.diag(p), -np.diag(p)])
 
 
 def rhombus_dense(p, n_rays=3000, n_radii=40, axis_radii=400, seed=0):
@@ -92,8 +88,9 @@ def rhombus_dense(p, n_rays=3000, n_radii=40, axis_radii=400, seed=0):
     return pts * p
 
 
-def check(sys_, p, how="dense"):
-    pts = rhombus_boundary_lattice(p) if how == "coarse" else rhombus_dense(p)
+def check(sys_, p, how="dense", **kw):
+    """Does W_dot <= -beta3 |w|^2 hold on Rh(p)? how: "coarse" (the 8 vertices) or "dense"."""
+    pts = rhombus_vertices(p) if how == "coarse" else rhombus_dense(p, **kw)
     g = sys_.g(pts)
     k = int(np.argmax(g))
     return {"ok": bool(g[k] <= 0), "points": int(len(pts)), "worst_g": float(g[k]), "worst_w": pts[k]}
@@ -109,6 +106,156 @@ def honest_D1(sys_, p0, shrink=0.8, max_iter=60):
         i = int(np.argmax(np.abs(c["worst_w"]) / p))
         p[i] *= shrink
     return None, c
+
+
+D1_CAP_DEG = np.array([29.0, 45.0, 360.0, 360.0])  # keep x1 in (-89, -31) deg, attitude within the 45 deg rule
+
+
+def search_D1(sys_, p0, rounds=6, grow=(2.0, 1.25)):
+    """A D1 proper: from the honest (shrunk) rhombus p0, grow one extent at a time (capped at
+    D1_CAP_DEG) while a dense check still holds and the scaled estimate mu0' grows (coordinate search,
+    factors 2 then 1.25, with a medium check); the full dense check then decides, shrinking the axis
+    of the worst violation as honest_D1 does."""
+    p = np.array(p0, float)
+    cap = np.radians(D1_CAP_DEG)
+    best = estimates(sys_.P, p)[2]
+    for _ in range(rounds):
+        improved = False
+        for i in range(4):
+            for f in grow:
+                q = p.copy()
+                q[i] = min(q[i] * f, cap[i])
+                if q[i] <= p[i]:
+                    continue
+                mu = estimates(sys_.P, q)[2]
+                if mu > best * (1 + 1e-9) and check(sys_, q, n_rays=1500, n_radii=30, axis_radii=300)["ok"]:
+                    p, best, improved = q, mu, True
+                    break
+        if not improved:
+            break
+    p, _ = honest_D1(sys_, p)
+    return p
+
+
+def certified_level(sys_, P, n_rays=2000, n_radii=60, seed=2):
+    """Largest c with W_dot <= -beta3 |w|^2 at every sample of {w^T P w <= c} (W = w^T P w with this P):
+    rays uniform in the P-metric, radii geometric; c is the square of the first violating radius over
+    all rays (times 0.99)."""
+    rng = np.random.default_rng(seed)
+    u = rng.normal(size=(n_rays, 4))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    d = np.linalg.solve(np.linalg.cholesky(P).T, u.T).T  # W_P(d) = 1
+    r = np.geomspace(1e-4, 3.0, n_radii)
+    pts = (d[:, None, :] * r[None, :, None]).reshape(-1, 4)
+    g = _g_with_P(sys_, P, pts).reshape(n_rays, n_radii)
+    bad = g > 0
+    first = np.where(bad.any(1), r[np.argmax(bad, axis=1)], np.inf)
+    r_c = float(first.min())
+    if not np.isfinite(r_c):
+        r_c = float(r[-1])
+    k = int(np.searchsorted(r, r_c))
+    return (0.99 * (r[k - 1] if k > 0 else 0.0)) ** 2
+
+
+def _g_with_P(sys_, P, pts):
+    """W_dot + beta3 |w|^2 for W = w^T P w with any P (the system's own f_c)."""
+    if not hasattr(sys_, "_fc"):
+        w = ca.SX.sym("w", 4)
+        p = ca.DM(sys_.params.vector())
+        f = load_model(1, backend="vm").f["ode"]
+        sys_._fc = ca.Function("fc", [w], [f(sys_.eq.x + w, sys_.eq.u - ca.mtimes(ca.DM(sys_.K), w), p)])
+        sys_._fcm = {}
+    n = len(pts)
+    if n not in sys_._fcm:
+        sys_._fcm[n] = sys_._fc.map(n)
+    F = np.array(sys_._fcm[n](pts.T)).T
+    return 2 * np.einsum("ki,ij,kj->k", pts, P, F) + sys_.beta3 * np.sum(pts ** 2, 1)
+
+
+def optimised_P(sys_, iters=60):
+    """A Lyapunov matrix for the same loop chosen to maximise the certified region's volume:
+    P(Q) from (A-BK)^T P + P (A-BK) = -Q, Q = diag(10^q), Nelder-Mead on q; the volume of
+    {w^T P w <= c} is proportional to c^2 / sqrt(det P)."""
+    from scipy.linalg import solve_continuous_lyapunov
+    from scipy.optimize import minimize
+    Acl = sys_.d.lin.A - sys_.d.lin.B @ sys_.K
+
+    def P_of(q):
+        return solve_continuous_lyapunov(Acl.T, -np.diag(10.0 ** np.asarray(q)))
+
+    def neg_logvol(q):
+        P = P_of(q)
+        c = certified_level(sys_, P, n_rays=600, n_radii=40)
+        return -(2 * math.log(max(c, 1e-300)) - 0.5 * math.log(np.linalg.det(P)))
+
+    r = minimize(neg_logvol, np.zeros(4), method="Nelder-Mead", options={"maxfev": iters, "xatol": 0.05})
+    P = P_of(r.x)
+    return P, certified_level(sys_, P), 10.0 ** r.x
+
+
+def fast_bounds(sys_, p_D1, eps=0.01, a1=1.4, a2=1.0, eta_max=1e-2, n=20000, seed=4):
+    """The singular-perturbation bounds of the high-gain-observer loop by sampling w in D1 = Rh(p_D1)
+    and the scaled estimation error eta in D2 = {|eta_i| <= eta_max} (e = N(eps) eta, N = diag(eps I2, I2)):
+      slow  W_dot <= -beta3 |w|^2 + beta5 |w| |eta|          beta5 = sup |2 w^T P (f(w, w_hat) - f(w, w))| / (|w| |eta|)
+      fast  eps V_dot <= -|eta|^2 + eps beta6 (|w| |eta| + |eta|^2),  V = eta^T P_e eta, P_e A_e + A_e^T P_e = -I,
+            beta6 = sup |2 eta^T P_e B_z delta| / (|w| |eta| + |eta|^2), delta = phi(x, u) - phi(x_hat, u)
+    and Khalil's composite-Lyapunov bound (Theorem 11.3 with alpha1 = beta3, alpha2 = 1, beta1 = beta5,
+    beta2 = gamma = beta6): the loop is asymptotically stable for eps < eps* = beta3 / (beta3 beta6 + beta5 beta6)."""
+    from scipy.linalg import solve_continuous_lyapunov
+    I2 = np.eye(2)
+    Ae = np.block([[-a1 * I2, I2], [-a2 * I2, np.zeros((2, 2))]])
+    Pe = solve_continuous_lyapunov(Ae.T, -np.eye(4))
+    m = load_model(1, backend="vm").f
+    p = ca.DM(sys_.params.vector())
+    w, eta = ca.SX.sym("w", 4), ca.SX.sym("eta", 4)
+    x = sys_.eq.x + w
+    N = ca.DM(np.diag([eps, eps, 1.0, 1.0]))
+    xh = m["Tinv"](m["T"](x, p) - ca.mtimes(N, eta), p)
+    K, P = ca.DM(sys_.K), ca.DM(sys_.P)
+    lim = math.radians(30.0)
+    u = ca.fmin(ca.fmax(sys_.eq.u - ca.mtimes(K, xh - sys_.eq.x), -lim), lim)
+    u0 = sys_.eq.u - ca.mtimes(K, w)
+    slow = 2 * ca.mtimes(w.T, ca.mtimes(P, m["ode"](x, u, p) - m["ode"](x, u0, p)))
+    delta = m["lie"](x, u, p)[2] - m["lie"](xh, u, p)[2]
+    fast = 2 * ca.mtimes(eta[2:].T, ca.mtimes(ca.DM(Pe[2:, 2:]), delta)) + 2 * ca.mtimes(eta[:2].T, ca.mtimes(ca.DM(Pe[:2, 2:]), delta))
+    F = ca.Function("sp", [w, eta], [slow, fast]).map(n)
+    rng = np.random.default_rng(seed)
+    e = rng.exponential(size=(n, 4))
+    W = e / e.sum(1, keepdims=True) * rng.choice([-1, 1], size=(n, 4)) * rng.uniform(0.05, 1, (n, 1)) * p_D1
+    E = rng.uniform(-1, 1, (n, 4)) * eta_max * rng.uniform(0.01, 1, (n, 1))
+    sl, fa = (np.array(v).ravel() for v in F(W.T, E.T))
+    nw, ne = np.linalg.norm(W, axis=1), np.linalg.norm(E, axis=1)
+    finite = np.isfinite(sl) & np.isfinite(fa)
+    if not finite.all():
+        raise ParameterError(f"{int((~finite).sum())} of {n} samples of D1 x D2 leave the model's domain "
+                             "(T^-1 undefined); choose a smaller D1 or D2")
+    beta5 = float(np.max(np.abs(sl) / (nw * ne)))
+    beta6 = float(np.max(np.abs(fa) / (nw * ne + ne ** 2)))
+    eps_star = sys_.beta3 / (sys_.beta3 * beta6 + beta5 * beta6)
+    return {"P_e": Pe, "A_e": Ae, "eig_A_e": np.linalg.eigvals(Ae), "D2_eta_max": eta_max, "samples": n,
+            "beta5": beta5, "beta6": beta6, "beta7": beta6, "eps_star": eps_star, "eps": eps,
+            "conclusion": (f"asymptotically stable for eps < eps* = {eps_star:.2e}; eps = {eps:g} is "
+                           + ("inside" if eps < eps_star else "outside") + " the theorem's guarantee")}
+
+
+def neighbours(params, depths=(49.7, 50.0, 50.2, 50.4, 50.7), d1_deg=None):
+    """The overlap argument behind gain switching: for the LQ design at each depth, its estimates
+    Omega = {(x - x*_i)^T P_i (x - x*_i) <= 0.9 mu0_i} (conventional and scaled, on the printed-shape
+    D1 for that design), and which neighbours' equilibria x*_j each contains."""
+    rows = []
+    for d in depths:
+        eq = find_equilibrium(params, 1, d)
+        if not eq.success:
+            raise EquilibriumError(eq.message)
+        dd = design(eq, params)
+        _, mu0, mus = estimates(dd.P, np.radians(d1_deg or D1_PUBLISHED_C2_DEG))
+        rows.append({"depth_m": d, "x_star": eq.x, "P": dd.P, "mu0_conventional": mu0, "mu0_scaled": mus})
+    for r in rows:
+        for key in ("conventional", "scaled"):
+            mu = r[f"mu0_{key}"]
+            r[f"contains_{key}"] = [o["depth_m"] for o in rows if o is not r and
+                                    float((o["x_star"] - r["x_star"]) @ r["P"] @ (o["x_star"] - r["x_star"])) <= 0.9 * mu]
+    return [{k: v for k, v in r.items() if k not in ("P",)} for r in rows]
 
 
 def estimates(P, p):
@@ -151,7 +298,8 @@ def simulated_level(params, P, n_dir=32, levels=7, seed=1, c_hi=None):
     return lo, n_dir * (levels + 1)
 
 
-def analyse(params, label="", d1_deg=None, simulate_region=False) -> dict:
+def analyse(params, label="", d1_deg=None, simulate_region=False, optimise=True, neighbour_depths=None) -> dict:
+    """Every estimate for one case (JSON-able; rad inside, deg at the *_deg keys)."""
     s = SlowSystem(params)
     out = {"case": label, "P": s.P, "beta": [s.beta1, s.beta2, s.beta3, s.beta4],
            "lambda_min_P": s.beta1, "lambda_max_P": s.beta2}
@@ -159,11 +307,10 @@ def analyse(params, label="", d1_deg=None, simulate_region=False) -> dict:
     candidates = {}
     if d1_deg is not None:
         candidates["printed"] = np.radians(d1_deg)
-    # honest D1 from the printed C2 shape (or a generic one) shrunk until the dense check holds
-    start = np.radians(d1_deg if d1_deg is not None else D1_PUBLISHED_C2_DEG)
-    p_h, c_h = honest_D1(s, start)
+    # an honest D1: the printed C2 shape shrunk until the dense check holds, then searched outwards
+    p_h, _ = honest_D1(s, np.radians(d1_deg if d1_deg is not None else D1_PUBLISHED_C2_DEG))
     if p_h is not None:
-        candidates["dense"] = p_h
+        candidates["dense"] = search_D1(s, p_h)
     for name, p in candidates.items():
         r_w, mu0, mus = estimates(s.P, p)
         res[name] = {"D1_deg": [math.degrees(v) for v in p], "coarse_check": check(s, p, "coarse")["ok"],
@@ -176,15 +323,17 @@ def analyse(params, label="", d1_deg=None, simulate_region=False) -> dict:
                                        "omega1_scaled_deg")})
     out["D1_source"] = "printed (dissertation)" if "printed" in res else "dense search"
     out["estimates"] = res
-    # fast system: the scaled observer error eta' = A_e eta, Lyapunov P_e
-    a1, a2 = 1.4, 1.0
-    I2 = np.eye(2)
-    Ae = np.block([[-a1 * I2, I2], [-a2 * I2, np.zeros((2, 2))]])
-    from scipy.linalg import solve_continuous_lyapunov
-    Pe = solve_continuous_lyapunov(Ae.T, -np.eye(4))
-    out["fast"] = {"A_e": Ae, "P_e": Pe, "eig_A_e": np.linalg.eigvals(Ae),
-                   "note": "A_e Hurwitz: for eps small enough the singular-perturbation theorem gives asymptotic "
-                           "stability of the output-feedback loop; beta5/beta6 bounds are not computed here"}
+    # beyond: the largest sampled-certified level set of W itself, with P and with an optimised P
+    c = certified_level(s, s.P)
+    out["certified"] = {"P": {"c": c, "omega_deg": intercepts_deg(s.P, c, 1.0)}}
+    if optimise:
+        P2, c2, q = optimised_P(s)
+        vol = lambda P, c: c ** 2 / math.sqrt(np.linalg.det(P))
+        out["certified"]["optimised_P"] = {"P": P2, "Q_diag": q, "c": c2, "omega_deg": intercepts_deg(P2, c2, 1.0),
+                                           "volume_ratio_vs_P": vol(P2, c2) / vol(s.P, c)}
+    out["fast"] = fast_bounds(s, np.radians(main["D1_deg"]))  # on the reported D1, as the dissertation does
+    if neighbour_depths:
+        out["neighbours"] = neighbours(params, neighbour_depths, d1_deg)
     if simulate_region:
         c, nruns = simulated_level(params, s.P)
         out["simulated"] = {"c_sim": c, "runs": nruns, "omega_deg": intercepts_deg(s.P, c, 1.0),
@@ -192,30 +341,49 @@ def analyse(params, label="", d1_deg=None, simulate_region=False) -> dict:
     return out
 
 
+def _section(P, c, th):
+    """Boundary of {w : w3 = w4 = 0, w^T P w <= c} in the (w1, w2) plane [deg]."""
+    L = np.linalg.cholesky(np.asarray(P)[:2, :2])
+    pts = np.linalg.solve(L.T, np.vstack([np.cos(th), np.sin(th)]) * math.sqrt(max(c, 0.0)))
+    return np.degrees(pts[0]), np.degrees(pts[1])
+
+
 def plot(results, path):
+    """The dissertation's Fig. 4.1 view for each case: sections of every estimate on (w1, w2) with
+    w3 = w4 = 0, log-scaled axes, and the simulated id_max square when known."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    r = results[0]
-    P = np.asarray(r["P"])
-    fig, ax = plt.subplots(figsize=(6, 5))
+    k = len(results)
+    cols = min(k, 3)
+    rows = -(-k // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(6.2 * cols, 5.2 * rows), squeeze=False)
     th = np.linspace(0, 2 * math.pi, 400)
-    P2 = P[:2, :2]  # projection on (w1, w2) with w3 = w4 = 0: the section {w^T P w <= c}
-    L = np.linalg.cholesky(P2)
-    for key, lab, st in (("mu0_conventional", "conventional", "-"), ("mu0_scaled", "scaled (Theorem 2)", "--")):
-        c = 0.9 * r[key]
-        pts = np.linalg.solve(L.T, np.vstack([np.cos(th), np.sin(th)]) * math.sqrt(c))
-        ax.plot(np.degrees(pts[0]), np.degrees(pts[1]), st, label=f"{lab}: W <= 0.9 mu0 = {c:.2e}")
-    if "simulated" in r:
-        c = r["simulated"]["c_sim"]
-        pts = np.linalg.solve(L.T, np.vstack([np.cos(th), np.sin(th)]) * math.sqrt(c))
-        ax.plot(np.degrees(pts[0]), np.degrees(pts[1]), ":", label=f"simulation-checked: W <= {c:.2e}")
-    d = r["D1_deg"]
-    ax.plot([d[0], 0, -d[0], 0, d[0]], [0, d[1], 0, -d[1], 0], color="0.6", lw=0.8, label="D1 section")
-    ax.set(xlabel="w1 [deg]", ylabel="w2 [deg]", title=f"{r['case']}: region-of-attraction estimates (w3 = w4 = 0)")
-    ax.set_xscale("symlog", linthresh=0.01)
-    ax.set_yscale("symlog", linthresh=0.01)
-    ax.legend(fontsize=7)
+    for ax, r in zip(axes.ravel(), results):
+        P = np.asarray(r["P"])
+        for name, e in r["estimates"].items():
+            for key, lab, st in (("mu0_conventional", "conventional", "-"), ("mu0_scaled", "scaled (Theorem 2)", "--")):
+                ax.plot(*_section(P, 0.9 * e[key], th), st, label=f"{lab}, {name} D1: W <= {0.9 * e[key]:.2e}")
+        cert = r.get("certified", {})
+        if "P" in cert:
+            ax.plot(*_section(P, cert["P"]["c"], th), "-.", label=f"sampled-certified, P: W <= {cert['P']['c']:.2e}")
+        if "optimised_P" in cert:
+            o = cert["optimised_P"]
+            ax.plot(*_section(o["P"], o["c"], th), "-.", label=f"sampled-certified, optimised P ({o['c']:.2e})")
+        if "simulated" in r:
+            c = r["simulated"]["c_sim"]
+            ax.plot(*_section(P, c, th), ":", lw=2, label=f"simulation-checked: W <= {c:.2e}")
+        if "id_max_deg" in r:
+            i = r["id_max_deg"][0]
+            ax.plot([i, -i, -i, i, i], [i, i, -i, -i, i], color="k", lw=0.8, label=f"simulated id_max +-{i:.1f} deg")
+        d = r["D1_deg"]
+        ax.plot([d[0], 0, -d[0], 0, d[0]], [0, d[1], 0, -d[1], 0], color="0.6", lw=0.8, label="D1 section")
+        ax.set(xlabel="w1 [deg]", ylabel="w2 [deg]", title=f"{r['case']}: region-of-attraction estimates (w3 = w4 = 0)")
+        ax.set_xscale("symlog", linthresh=1e-3)
+        ax.set_yscale("symlog", linthresh=1e-3)
+        ax.legend(fontsize=6)
+    for ax in axes.ravel()[k:]:
+        ax.axis("off")
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
@@ -224,12 +392,19 @@ def plot(results, path):
 def build_parser():
     ap = argparse.ArgumentParser(prog=PROG, description=(
         "Lyapunov region-of-attraction estimates of the LQ loop (conventional and state-space-scaled), the D1 "
-        "check (coarse and dense), and a simulation-checked level. Angles in deg, rates in deg/s at the edges."))
+        "check (coarse and dense), sampled-certified levels with P and an optimised P, the singular-perturbation "
+        "bounds of the observer loop, neighbouring equilibria, and a simulation-checked level. Angles in deg, rates "
+        "in deg/s at the edges."))
     add_model_options(ap)
     ap.add_argument("--d1", default=None,
                     help="D1 vertex extents p1..p4 (deg, deg, deg/s, deg/s); default: the dissertation's C2 "
                          "(28.3,7.6,0.4,28.3) for C2, a dense search otherwise")
-    ap.add_argument("--simulate", action="store_true", help="also the simulation-checked level (~300 runs)")
+    ap.add_argument("--simulate", action="store_true",
+                    help="also the simulation-checked level (~300 runs) and the simulated id_max (results store)")
+    ap.add_argument("--no-optimise", action="store_true", help="skip the optimised Lyapunov matrix (~5 s a case)")
+    ap.add_argument("--neighbours", default="49.7,50.0,50.2,50.4,50.7",
+                    help="depths [m] of neighbouring equilibria for the overlap check, or none (default: the "
+                         "dissertation's 49.7,50.0,50.2,50.4,50.7 for C2)")
     ap.add_argument("--plot", default=None, help="write the (w1, w2) projection of the estimates to this PNG")
     return ap
 
@@ -246,7 +421,15 @@ def main(argv=None) -> int:
             d1 = [float(v) for v in a.d1.split(",")] if a.d1 else (D1_PUBLISHED_C2_DEG if c == "C2" else None)
             if d1 is not None and (len(d1) != 4 or min(d1) <= 0):
                 raise ParameterError(f"--d1 needs 4 positive extents (deg, deg, deg/s, deg/s), got {a.d1!r}")
-            results.append(analyse(p, c, d1, a.simulate))
+            nb = None if a.neighbours == "none" or c != "C2" else [float(v) for v in a.neighbours.split(",")]
+            print(f"{PROG}: {c} ...", file=sys.stderr, flush=True)
+            r = analyse(p, c, d1, a.simulate, optimise=not a.no_optimise, neighbour_depths=nb)
+            if a.simulate:
+                from tuvgen.idmax import id_max
+                from tuvgen.sweep import Executor
+                with Executor(progress=False) as ex:
+                    r["id_max_deg"] = id_max(ex, c, 1, "lq-state", search="bisect")["id_max"]
+            results.append(r)
         if a.plot:
             plot(results, a.plot)
         if a.format == "json":
@@ -261,6 +444,18 @@ def main(argv=None) -> int:
                 print(f"     r_w = {e['r_w']:.3g}, mu0 = {e['mu0_conventional']:.3g} -> Omega1' Rh("
                       f"{', '.join(f'{v:.3g}' for v in e['omega1_conventional_deg'])}); scaled mu0' = {e['mu0_scaled']:.3g} "
                       f"-> Rh({', '.join(f'{v:.3g}' for v in e['omega1_scaled_deg'])}) deg, deg/s")
+            for name, e in r.get("certified", {}).items():
+                extra = f", volume x{e['volume_ratio_vs_P']:.2f} of P's" if "volume_ratio_vs_P" in e else ""
+                print(f"  sampled-certified level, {name}: W <= {e['c']:.3g} -> axis intercepts "
+                      f"({', '.join(f'{v:.3g}' for v in e['omega_deg'])}) deg, deg/s{extra}")
+            f = r["fast"]
+            print(f"  fast system: beta5 = {f['beta5']:.3g}, beta6 = beta7 = {f['beta6']:.3g} ({f['samples']} samples, "
+                  f"|eta_i| <= {f['D2_eta_max']:g}): {f['conclusion']}")
+            for nbr in r.get("neighbours", []):
+                print(f"  equilibrium at {nbr['depth_m']:g} m: conventional estimate contains "
+                      f"{nbr['contains_conventional'] or 'no neighbour'}, scaled contains {nbr['contains_scaled'] or 'no neighbour'}")
+            if "id_max_deg" in r:
+                print(f"  simulated id_max (lq-state): ({r['id_max_deg'][0]:.1f}, {r['id_max_deg'][1]:.1f}) deg, deg/s")
             if "simulated" in r:
                 s = r["simulated"]
                 print(f"  simulation-checked: W <= {s['c_sim']:.3g} -> Rh({', '.join(f'{v:.3g}' for v in s['omega_deg'])}) "

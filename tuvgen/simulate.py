@@ -34,6 +34,9 @@ from tuvgen.model import _compile, cache_dir
 from tuvgen.params import ParameterError, Params, case, load_params_file
 
 ATTITUDE_LIMIT = math.radians(45.0)
+# finish="predict": once within this distance of the end equilibrium (rad, rad/s) after the last event,
+# the rest of the horizon follows from the loop's linearisation (Simulator.predict_tail)
+PREDICT_RADIUS = 1e-2
 PROFILES = {"none": None, "a": (4.0, 2.0, 20.0, 30.0), "b": (4.0, 6.0, 20.0, 30.0)}
 
 
@@ -121,6 +124,9 @@ class Simulator:
             raise ParameterError(f"t_start = {t_start} s must be a multiple of the chunk {self.chunk_seconds} s")
         self.k_start = int(round(k_start)) if h_start != h else 0
         self.backend = "c" if compiled else "vm"
+        sx = [ca.SX.sym(nm, self.rhs.size1_in(i)) for i, nm in enumerate(["s", "t", "pp", "pc", "c"])]
+        sdot = self.rhs(*sx)[0]
+        self._jac = ca.Function("loop_jac", sx, [ca.jacobian(sdot, sx[0]), sdot])  # for predict_tail
         self.chunk = self._chunk(h)
         self.chunk_start = self._chunk(h_start) if self.k_start else self.chunk
 
@@ -175,20 +181,26 @@ class Simulator:
         """Duration of one compiled chunk [s]: the grid on which schedules may switch."""
         return self.sample * self.K
 
-    def run_one(self, acc0, pp, pc, segments, T, early_exit=True):
+    def run_one(self, acc0, pp, pc, segments, T, early_exit=True, finish=None):
         """Integrate one run to T [s] from acc0 (ns+3,) = (s, t, max|attitude|, min v_x).
 
         segments: [(first chunk index, controller data c, reset integrator?), ...] sorted, the first
-        at chunk 0. At a segment start c is replaced and, if asked,
-        the LQI integrator state w_e is set to 0.
-        Returns (traj (ns+3, N), samples (10, N)): the accumulator and (u (2), y (2), aux (6)) at the
-        N stored samples (every `sample` s). Stops early once the attitude limit is passed or the state is
-        no longer finite (a failed run need not be integrated to the end)."""
+        at chunk 0. At a segment start c is replaced and, if asked, the LQI integrator state w_e is
+        set to 0. finish: None, or (x_end (2n+2,), t_quiet [s]) to end the run by linear prediction
+        once, after t_quiet (no more events), the plant is within PREDICT_RADIUS of x_end (see
+        predict_tail).
+        Returns (traj (ns+3, N), samples (10, N), predicted): the accumulator and (u (2), y (2),
+        aux (6)) at the N stored samples (every `sample` s), and None or the predicted loop state at T.
+        Stops early once the attitude limit is passed or the state is no longer finite (a failed run
+        need not be integrated to the end)."""
         starts = {k: (c, reset) for k, c, reset in segments}
         n_chunks = max(1, int(math.ceil(T / self.chunk_seconds - 1e-9)))
         trajs, samps = [], []
         acc = np.array(acc0, float)
         c = segments[0][1]
+        nx = 2 * (self.n + 1)
+        predicted = None
+        next_try = 0  # after a failed prediction, simulate 10 more chunks before trying again
         for k in range(n_chunks):
             if k in starts:
                 c, reset = starts[k]
@@ -201,15 +213,48 @@ class Simulator:
             acc = traj[:, -1]
             if early_exit and (acc[self.ns + 1] > ATTITUDE_LIMIT or not np.all(np.isfinite(acc))):
                 break
-        return np.concatenate(trajs, axis=1), np.concatenate(samps, axis=1)
+            t = acc[self.ns]
+            if (finish is not None and k + 1 < n_chunks and k >= next_try and t >= finish[1] - 1e-9
+                    and np.max(np.abs(acc[:nx] - finish[0])) < PREDICT_RADIUS):
+                predicted = self.predict_tail(acc[:self.ns], t, pp, pc, c, T)
+                if predicted is not None:
+                    break
+                next_try = k + 10
+        return np.concatenate(trajs, axis=1), np.concatenate(samps, axis=1), predicted
+
+    def predict_tail(self, s, t, pp, pc, c, T):
+        """The loop state at T from s at t by the loop's exact linearisation about its equilibrium:
+        s(T) = s_eq + expm(J (T - t)) (s - s_eq), with s_eq found by Newton from s and J the Jacobian
+        of the compiled loop there. The neglected terms are O(|s - s_eq|^2); tests compare this
+        with the full simulation. None when Newton fails or J is not Hurwitz (then we simulate on)."""
+        from scipy.linalg import expm
+        se = np.array(s, float)
+        for _ in range(10):
+            J, f = (np.array(v) for v in self._jac(se, t, pp, pc, c))
+            f = f.ravel()
+            # 1e-9: the residual stalls at ~1e-10 (rounding through the saturation and arccos clips);
+            # its effect on x(T) is below 1e-9 / |slowest pole| ~ 1e-7, far under the 1e-4 criterion
+            if np.max(np.abs(f)) < 1e-9:
+                break
+            try:
+                se = se - np.linalg.solve(J, f)
+            except np.linalg.LinAlgError:
+                return None
+        else:
+            return None
+        nx = 2 * (self.n + 1)  # the equilibrium Newton found must be the plant's nearby one
+        if np.max(np.abs(se[:nx] - s[:nx])) > 10 * PREDICT_RADIUS or np.max(np.linalg.eigvals(J).real) >= 0:
+            return None
+        return {"t": float(t), "s_T": se + expm(J * (T - t)) @ (s - se), "s_eq": se}
 
     def run_many(self, jobs, T, early_exit=True, workers: int | None = None, post=None):
-        """Several runs, jobs = [(acc0, pp, pc, segments), ...], on `workers` threads (default: all
-        cores). The compiled call releases the GIL, so the threads run in parallel. post(i, traj,
-        samples), if given, is applied in the worker (the result assembly runs in parallel too)."""
+        """Several runs, jobs = [(acc0, pp, pc, segments, finish), ...], on `workers` threads
+        (default: all cores). The compiled call releases the GIL, so the threads run in parallel.
+        post(i, traj, samples, predicted), if given, is applied in the worker (the result assembly
+        runs in parallel too)."""
         workers = workers or os.cpu_count() or 1
-        post = post or (lambda i, traj, samp: (traj, samp))
-        work = lambda i: post(i, *self.run_one(*jobs[i], T, early_exit))
+        post = post or (lambda i, traj, samp, pred: (traj, samp, pred))
+        work = lambda i: post(i, *self.run_one(*jobs[i][:4], T, early_exit, jobs[i][4]))
         if self.backend != "c" or workers == 1 or len(jobs) == 1:
             return [work(i) for i in range(len(jobs))]
         with ThreadPoolExecutor(min(workers, len(jobs))) as ex:
@@ -343,16 +388,19 @@ def _acc0(ls, w0):
 
 
 def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: float = 1e-4,
-             schedule=()) -> SimResult:
+             schedule=(), finish: str = "simulate") -> SimResult:
     """Run one closed loop from w0 (4,) [rad, rad/s]; schedule: Switch events. Never raises for a
-    diverging run (it is a failed result with its reason)."""
-    return simulate_batch(sim, ls, [w0], T, tol=tol, schedule=schedule)[0]
+    diverging run (it is a failed result with its reason). finish: "simulate" integrates to T;
+    "predict" ends the integration near the end equilibrium and predicts the state at T linearly."""
+    return simulate_batch(sim, ls, [w0], T, tol=tol, schedule=schedule, finish=finish)[0]
 
 
 def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *, tol: float = 1e-4,
-                   schedule=(), plants=None, workers: int | None = None) -> list[SimResult]:
+                   schedule=(), plants=None, workers: int | None = None, finish: str = "simulate") -> list[SimResult]:
     """Many runs on both cores: initial deviations W0 (B, 4) [rad, rad/s], optionally each on its own
     plant (plants: B LoopSetups of the same controller and n, e.g. perturbed parameters)."""
+    if finish not in ("simulate", "predict"):
+        raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
     T = ls.T_default if T is None else float(T)
     if not (T > 0):
         raise ParameterError(f"horizon T must be > 0 s, got {T}")
@@ -361,13 +409,28 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     if len(setups) != len(W0):
         raise ParameterError(f"{len(W0)} initial deviations but {len(setups)} plants")
     segs = _segments(sim, ls, schedule)
-    jobs = [(_acc0(L, w), L.plant_params.vector(), L.design_params.vector(), [(k, c, r) for k, c, r, _ in segs])
+    jobs = [(_acc0(L, w), L.plant_params.vector(), L.design_params.vector(), [(k, c, r) for k, c, r, _ in segs],
+             _finish(sim, L, segs) if finish == "predict" else None)
             for L, w in zip(setups, W0)]
-    post = lambda i, traj, samp: _result(sim, setups[i], segs, jobs[i][0], traj, samp, T, tol)
+    post = lambda i, traj, samp, pred: _result(sim, setups[i], segs, jobs[i][0], traj, samp, T, tol, pred)
     return sim.run_many(jobs, T, workers=workers, post=post)
 
 
-def _result(sim, ls, segs, acc0, traj, samp, T, tol) -> SimResult:
+def _finish(sim, ls, segs):
+    """(x_end, t_quiet) for predict_tail: the end equilibrium, and the time after which nothing changes
+    (the last switch, the end of the towing-speed ramp and of a reference ramp)."""
+    end_ls = segs[-1][3] if len(segs) > 1 else ls
+    x_end = end_ls.plant_eq if end_ls.final_eq is None else end_ls.final_eq
+    t_quiet = segs[-1][0] * sim.chunk_seconds
+    for _, c, _, _ in segs:
+        C = cl.unpack_c(c)
+        if C["t1"] < 1e8:
+            t_quiet = max(t_quiet, C["t2"])
+        t_quiet = max(t_quiet, C["t_r1"])
+    return x_end, t_quiet
+
+
+def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted=None) -> SimResult:
     ns, n = sim.ns, ls.n
     nx = 2 * (n + 1)
     # the sample at t = 0 (u, y, estimate) from the loop function itself
@@ -394,15 +457,17 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol) -> SimResult:
         if i > 0:
             final_ls = seg_ls
     x_end = final_ls.plant_eq if final_ls.final_eq is None else final_ls.final_eq
-    final_err = float(np.max(np.abs(S[-1, :nx] - x_end))) if np.all(np.isfinite(S[-1])) else float("inf")
-    reached_T = t[-1] >= T - 0.5 * sim.h  # t is accumulated in floating point
+    x_T = S[-1, :nx] if predicted is None else predicted["s_T"][:nx]
+    final_err = float(np.max(np.abs(x_T - x_end))) if np.all(np.isfinite(x_T)) else float("inf")
+    reached_T = predicted is not None or t[-1] >= T - 0.5 * sim.h  # t is accumulated in floating point
+    rates_T = np.abs(x_T[n + 1:nx])
     if not finite.all():
         ok, reason = False, "non-finite state (the integration blew up)"
     elif peak > ATTITUDE_LIMIT:
         ok, reason = False, f"attitude beyond +-45 deg (peak {math.degrees(peak):.2f} deg)"
     elif not reached_T:
         ok, reason = False, "integration stopped early"
-    elif final_err >= tol and np.max(np.abs(S[-1, n + 1:nx])) < 1e-3 * final_err:
+    elif final_err >= tol and np.max(rates_T) < 1e-3 * final_err:
         # a steady state, but not the plant's equilibrium: LQ without integral action on a plant that
         # differs from the design (n > 1, perturbed coefficients) keeps an offset
         ok, reason = False, (f"not converged to the plant's equilibrium: settled with an offset (max|w(T)| = "
@@ -414,6 +479,9 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol) -> SimResult:
         ok, reason = True, "converged"
     criterion = (f"|attitude| <= 45 deg throughout, finite state, max|x(T) - x_eq| < {tol:g} (rad, rad/s), "
                  f"T = {T:g} s; {sim.steps}")
+    if predicted is not None:
+        criterion += (f"; simulated to t = {predicted['t']:g} s, then x(T) from the loop's linearisation "
+                      f"(within {PREDICT_RADIUS:g} of the equilibrium)")
     return SimResult(ok, reason, float(T), t, S[:, :nx], xhat, U, Y, W, math.degrees(peak), final_err,
                      bool(min_vx <= 0), min_vx, criterion,
                      meta={"n": n, "controller": ls.controller, "case": ls.design_params.label})

@@ -46,11 +46,14 @@ class SchedulerError(ValueError):
 # ------------------------------------------------------------------------------------------ specs
 def run_spec(case="C2", n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None, hydro_scale=1.0,
              payload_scale=1.0, v0=None, profile=None, switches=(), references=(), u_limit_deg=30.0,
-             eps=0.01, design_depth=None, params_file=None) -> dict:
+             eps=0.01, design_depth=None, params_file=None, finish="predict") -> dict:
     """One closed-loop run, declaratively. Units at the edge: w0 in (deg, deg, deg/s, deg/s), depths
     in m, times in s. switches: [(t, depth, reset)], gain switching to the design at `depth`;
     references: [(t, depth, ramp_s)], LQI reference changes; profile: None, "a", "b" or
-    (v0a, v0b, t1, t2); design_depth: the depth of the first controller (default: the CEP)."""
+    (v0a, v0b, t1, t2); design_depth: the depth of the first controller (default: the CEP);
+    finish: "predict" (default for studies: once near the end equilibrium after the last event, the
+    state at T comes from the loop's linearisation, 2-6x faster, equal to the full integration within
+    1e-9 in tests/test_simulate.py) or "simulate" (integrate to T)."""
     return {"case": case, "params_file": params_file, "n": int(n), "controller": controller,
             "w0_deg": [float(v) for v in w0_deg], "T": None if T is None else float(T),
             "hydro_scale": float(hydro_scale), "payload_scale": float(payload_scale),
@@ -58,7 +61,7 @@ def run_spec(case="C2", n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=No
             "switches": [[float(t), float(d), bool(r)] for t, d, r in switches],
             "references": [[float(t), float(d), float(rp)] for t, d, rp in references],
             "u_limit_deg": float(u_limit_deg), "eps": float(eps),
-            "design_depth": None if design_depth is None else float(design_depth)}
+            "design_depth": None if design_depth is None else float(design_depth), "finish": finish}
 
 
 _SIGNATURE = None
@@ -223,7 +226,7 @@ def run_batch(specs: list[dict], workers: int | None = None) -> list[dict]:
     T = spec0["T"]
     if T is None and events:
         T = max(e.t for e in events) + events[-1].ls.T_default  # the final design's settling horizon
-    res = simulate_batch(sim, ls, W0, T, schedule=events, workers=workers)
+    res = simulate_batch(sim, ls, W0, T, schedule=events, workers=workers, finish=spec0["finish"])
     return [_summarise(r, ls) for r in res]
 
 
