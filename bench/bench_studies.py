@@ -1,8 +1,8 @@
-"""Benchmark of the studies (make bench): Table 5.1 (six cases, LQ state and output feedback) and
-tuvgen.reproduce --quick, serial (threads in one process) vs a Dask LocalCluster of 2 workers, each on a
-fresh results store (so nothing is reused).
+"""Benchmark of the studies (make bench): Table 5.1 (six cases, LQ state and output feedback; linear
+search serial and on Dask, bisection serial) and the full tuvgen.reproduce, serial (threads in one
+process) vs a Dask LocalCluster of 2 workers, each on a fresh results store (so nothing is reused).
 
-Usage: python bench/bench_studies.py [--search bisect|linear] [--out BENCHMARKS_STUDIES.md]
+Usage: python bench/bench_studies.py [--reproduce-args=--quick] [--out BENCHMARKS_STUDIES.md]
 """
 from __future__ import annotations
 
@@ -27,30 +27,39 @@ def timed(cmd):
 
 def main(argv=None):
     ap = argparse.ArgumentParser()
-    ap.add_argument("--search", default="bisect", choices=["bisect", "linear"])
+    ap.add_argument("--reproduce-args", default="", help="extra arguments of tuvgen.reproduce, e.g. '--quick'")
     ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_STUDIES.md"))
     a = ap.parse_args(argv)
     rows, tables = [], {}
+    execs = (("serial (2 threads, one process)", []), ("Dask LocalCluster, 2 workers", ["--scheduler", "local"]))
     with tempfile.TemporaryDirectory() as tmp:
-        for label, extra in (("serial (2 threads, one process)", []), ("Dask LocalCluster, 2 workers", ["--scheduler", "local"])):
-            store = str(Path(tmp) / f"t51-{len(rows)}.sqlite")
-            t, out = timed([sys.executable, "-m", "tuvgen.idmax", "--case", "all", "--controller", "lq-state,lq-hgo",
-                            "--search", a.search, "--format", "json", "--no-progress", "--store", store, *extra])
-            tables[label] = json.loads(out)
-            rows.append((f"Table 5.1, 6 cases x 2 controllers, {a.search} search", label, t))
-        for label, extra in (("serial (2 threads, one process)", []), ("Dask LocalCluster, 2 workers", ["--scheduler", "local"])):
+        t51 = [sys.executable, "-m", "tuvgen.idmax", "--case", "all", "--controller", "lq-state,lq-hgo", "--format",
+               "json", "--no-progress"]
+        for search, ex_list in (("linear", execs), ("bisect", execs[:1])):
+            for label, extra in ex_list:
+                store = str(Path(tmp) / f"t51-{len(rows)}.sqlite")
+                t, out = timed(t51 + ["--search", search, "--store", store, *extra])
+                tables[(search, label)] = json.loads(out)
+                rows.append((f"Table 5.1, 6 cases x 2 controllers, {search} search", label, t))
+        for label, extra in execs:
             store = str(Path(tmp) / f"rep-{len(rows)}.sqlite")
-            t, _ = timed([sys.executable, "-m", "tuvgen.reproduce", "--quick", "--out", str(Path(tmp) / "rep"),
+            t, _ = timed([sys.executable, "-m", "tuvgen.reproduce", *a.reproduce_args.split(), "--out", str(Path(tmp) / "rep"),
                           "--no-progress", "--store", store, *extra])
-            rows.append(("tuvgen.reproduce --quick", label, t))
-    first = next(iter(tables.values()))
-    same = all(json.dumps(v, sort_keys=True) == json.dumps(first, sort_keys=True) for v in tables.values())
+            rows.append((f"tuvgen.reproduce {a.reproduce_args}".strip(), label, t))
+    lin = [v for (srch, _), v in tables.items() if srch == "linear"]
+    first = lin[0]
+    same = all(json.dumps(v, sort_keys=True) == json.dumps(first, sort_keys=True) for v in lin)
+    bis = next(v for (srch, _), v in tables.items() if srch == "bisect")
+    agree = all(x["id_max"] == y["id_max"] for x, y in zip(first, bis))
     lines = ["# tuvgen study benchmarks", "", "Produced by `python bench/bench_studies.py` (part of `make bench`), "
              "fresh results stores, 2 cores.", "", "| study | executor | wall time [s] |", "|---|---|---|"]
     lines += [f"| {s} | {e} | {t:.1f} |" for s, e, t in rows]
-    lines += ["", f"Serial and Dask Table 5.1 results identical: {same}.", "", "| case | controller | id_max [deg, deg/s] | runs |",
-              "|---|---|---|---|"]
-    lines += [f"| {r['case']} | {r['controller']} | ({r['id_max'][0]:.1f}, {r['id_max'][1]:.1f}) | {r['runs']} |" for r in first]
+    lines += ["", f"Serial and Dask Table 5.1 results identical: {same}. Bisection finds the same id_max as the "
+              f"linear search in every row: {agree}.", "",
+              "| case | controller | id_max [deg, deg/s] (linear) | runs (linear) | id_max (bisect) | runs (bisect) |",
+              "|---|---|---|---|---|---|"]
+    lines += [f"| {r['case']} | {r['controller']} | ({r['id_max'][0]:.1f}, {r['id_max'][1]:.1f}) | {r['runs']} | "
+              f"({b['id_max'][0]:.1f}, {b['id_max'][1]:.1f}) | {b['runs']} |" for r, b in zip(first, bis)]
     text = "\n".join(lines) + "\n"
     print(text)
     Path(a.out).write_text(text)

@@ -1,7 +1,8 @@
 """Reproduce the dissertation's studies side by side with its published values: python -m tuvgen.reproduce.
 
-Writes OUT/report.md (and report.json, PNG figures): the Appendix A matrices for C2, Table 5.1
-(id_max, LQ state and output feedback, every case), Table 7.1 (LQI id_max, n = 1), the gain
+Writes OUT/report.md (and report.json, PNG figures): the Appendix A matrices for C2, Table 3.1 (cases,
+equilibria, slowest poles), Table 5.1 (id_max, LQ state and output feedback, every case), Table 4.2
+(region-of-attraction estimates), Table 7.1 (LQI id_max, n = 1), the gain
 switching range, LQI ramp tracking and the robustness matrix, each with our number beside the
 published one (../shared/spec/calibration.json values are copied into tuvgen/data where we test
 them) and a note where they differ. --quick runs a subset (C2 only, bisection search, n = 1) in a
@@ -80,6 +81,68 @@ def matrices_section(lines):
         lines.append("(calibration.json not found beside the repository: matrices not compared)")
     lines.append("")
     return out
+
+
+def cases_section(cases, lines):
+    """Table 3.1's content: each case's CEP, wing angles and slowest closed-loop LQ / LQI poles."""
+    from tuvgen.design import design
+    from tuvgen.equilibrium import find_equilibrium
+    cal = _calibration()
+    lines += ["## Cases and equilibria (Table 3.1)", "",
+              "| case | depth [m] | u1* [deg] | u2* [deg] | slowest LQ pole [1/s] | slowest LQI pole [1/s] | horizon T [s] |",
+              "|---|---|---|---|---|---|---|"]
+    out = []
+    for c in cases:
+        eq = find_equilibrium(case(c), 1)
+        d = design(eq, case(c))
+        lq, lqi = float(d.eig_A_BK.real.max()), float(d.eig_AI_BKI.real.max())
+        out.append({"case": c, "depth_m": eq.depth, "u_deg": np.degrees(eq.u), "slowest_lq": lq, "slowest_lqi": lqi})
+        pub = (f" (published {cal['cep']['u1_deg']}, {cal['cep']['u2_deg']})" if cal and c == "C2" else "")
+        lines.append(f"| {c} | {eq.depth:.3f} | {np.degrees(eq.u[0]):.4f} | {np.degrees(eq.u[1]):.4f}{pub} | {lq:.4f} | "
+                     f"{lqi:.4f} | {max(300.0, 20 / abs(lq)):.0f} |")
+    lines.append("")
+    return out
+
+
+def roa_section(cases, out_dir, lines, quick):
+    """Table 4.2: region-of-attraction estimates per case, with the C2 row against the published one."""
+    from tuvgen.roa import D1_PUBLISHED_C2_DEG, analyse, plot
+    cal = _calibration()
+    lines += ["## Region-of-attraction estimates (Table 4.2)", "",
+              "Omega_1' = {W <= 0.9 mu0} by its axis intercepts (deg, deg, deg/s, deg/s). 'printed D1': the "
+              "dissertation's D1 (C2 only), which passes the vertex (coarse) check and fails a dense one; 'dense D1': "
+              "the honest D1 from our dense check and search.", "",
+              "| case | D1 | r_w | mu0 | Omega_1' conventional | mu0' (scaled) | Omega_1' scaled | sampled-certified W level |",
+              "|---|---|---|---|---|---|---|---|"]
+    fmt = lambda v: "(" + ", ".join(f"{x:.3g}" for x in v) + ")"
+    res = []
+    for c in cases:
+        r = analyse(case(c), c, D1_PUBLISHED_C2_DEG if c == "C2" else None, simulate_region=False,
+                    optimise=not quick, neighbour_depths=(49.7, 50.0, 50.2, 50.4, 50.7) if c == "C2" else None)
+        res.append(r)
+        for name, e in r["estimates"].items():
+            lines.append(f"| {c} | {name} {fmt(e['D1_deg'])} | {e['r_w']:.3g} | {e['mu0_conventional']:.3g} | "
+                         f"{fmt(e['omega1_conventional_deg'])} | {e['mu0_scaled']:.3g} | {fmt(e['omega1_scaled_deg'])} | "
+                         f"{r['certified']['P']['c']:.3g} |")
+        if c == "C2" and cal:
+            p = cal["roa"]
+            lines.append(f"| C2 published | {fmt(p['D1_deg'])} | {p['r_w']} | {p['mu0_conventional']} | "
+                         f"{fmt(p['omega1_conventional_deg'])} | {p['mu0_scaled']} | {fmt(p['omega1_scaled_deg'])} | - |")
+    c2 = next((r for r in res if r["case"] == "C2"), None)
+    if c2:
+        f = c2["fast"]
+        lines += ["", f"C2 fast system: beta5 = {f['beta5']:.3g}, beta6 = beta7 = {f['beta6']:.3g} (published 10 and 1e7, "
+                  f"whose construction the dissertation leaves under-specified); {f['conclusion']}."]
+        for nb in c2.get("neighbours", []):
+            lines.append(f"- equilibrium at {nb['depth_m']:g} m: scaled estimate contains {nb['contains_scaled'] or 'none'}, "
+                         f"conventional contains {nb['contains_conventional'] or 'none'}")
+        if "optimised_P" in c2["certified"]:
+            o = c2["certified"]["optimised_P"]
+            lines.append(f"\nAn optimised Lyapunov matrix certifies W <= {o['c']:.3g} by sampling, {o['volume_ratio_vs_P']:.1f}x "
+                         f"the volume certified with the LQ analysis P.")
+    plot(res, out_dir / "roa.png")
+    lines += ["", "![ROA estimates](roa.png)", ""]
+    return res
 
 
 def table51(ex, cases, search, lines):
@@ -264,7 +327,9 @@ def main(argv=None) -> int:
         res = {}
         with ex:
             steps = [("matrices", lambda: matrices_section(lines)),
+                     ("cases", lambda: cases_section(cases, lines)),
                      ("table51", lambda: table51(ex, cases, search, lines)),
+                     ("roa", lambda: roa_section(cases, out, lines, a.quick)),
                      ("table71", lambda: table71(ex, search, lines)),
                      ("switching", lambda: switching_section(ex, lines)),
                      ("ramp", lambda: ramp_section(ex, ns, perts, lines)),

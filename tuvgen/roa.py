@@ -189,8 +189,13 @@ def optimised_P(sys_, iters=60):
         return -(2 * math.log(max(c, 1e-300)) - 0.5 * math.log(np.linalg.det(P)))
 
     r = minimize(neg_logvol, np.zeros(4), method="Nelder-Mead", options={"maxfev": iters, "xatol": 0.05})
-    P = P_of(r.x)
-    return P, certified_level(sys_, P), 10.0 ** r.x
+    P, q = P_of(r.x), r.x
+    c = certified_level(sys_, P)
+    c0 = certified_level(sys_, sys_.P)
+    # the search ran on a lighter sampling; keep Q = I (the analysis P) if the full check says it is better
+    if c ** 2 / math.sqrt(np.linalg.det(P)) < c0 ** 2 / math.sqrt(np.linalg.det(sys_.P)):
+        P, c, q = sys_.P, c0, np.zeros(4)
+    return P, c, 10.0 ** np.asarray(q)
 
 
 def fast_bounds(sys_, p_D1, eps=0.01, a1=1.4, a2=1.0, eta_max=1e-2, n=20000, seed=4):
