@@ -89,7 +89,7 @@ def test_dask_local_cluster_equals_serial_and_survives_a_killed_worker(tmp_path,
 
 def test_killed_study_resumes_without_recomputing(tmp_path):
     store = tmp_path / "k.sqlite"
-    cmd = [sys.executable, "-m", "tuvgen.idmax", "--controller", "lq-state", "--step", "0.5", "--store", str(store),
+    cmd = [sys.executable, "-m", "tuvgen.idmax", "--controller", "lq-state", "--step", "0.2", "--store", str(store),
            "--format", "json", "--no-progress"]
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     done_before = 0
@@ -107,11 +107,12 @@ def test_killed_study_resumes_without_recomputing(tmp_path):
     p.wait()
     assert 0 < done_before
     with Executor(store, progress=False) as ex:
-        resumed = id_max(ex, "C2", 1, "lq-state", step=0.5)
+        resumed = id_max(ex, "C2", 1, "lq-state", step=0.2)
         computed = ex.computed
     with Executor(tmp_path / "fresh.sqlite", progress=False) as ex2:
-        fresh = id_max(ex2, "C2", 1, "lq-state", step=0.5)
+        fresh = id_max(ex2, "C2", 1, "lq-state", step=0.2)
         total = ex2.computed
+    assert done_before < total, "the study finished before it was killed: the test proves nothing"
     assert resumed == fresh
     assert computed <= total - done_before  # nothing that had finished was run again
 
@@ -121,7 +122,7 @@ def test_c2_lq_id_max_within_one_step(tmp_path, calibration):
     pub = calibration["id_max_lq"]
     with Executor(tmp_path / "i.sqlite", progress=False) as ex:
         sf = id_max(ex, "C2", 1, "lq-state", search="linear")
-        of = id_max(ex, "C2", 1, "lq-hgo", search="bisect")
+        of = id_max(ex, "C2", 1, "lq-hgo", search="linear")
     for got, ref in ((sf, pub["state_feedback"]), (of, pub["output_feedback_hgo"])):
         assert abs(got["id_max"][0] - ref["id_max"][0]) <= 0.1 + 1e-9, got
         assert abs(got["id_max"][1] - ref["id_max"][1]) <= 0.1 + 1e-9, got
