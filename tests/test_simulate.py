@@ -143,16 +143,16 @@ def test_cli_json_and_errors(tmp_path):
 
 
 def test_default_two_rate_observer_run_agrees_with_solve_ivp(lq_hgo):
-    """The default observer schedule (1 ms for 2 s, then 5 ms) against DOP853 at 1e-10 over 6 s,
-    across the step change at 2 s."""
+    """The default observer schedule (1 ms for 1 s, then 5 ms) against DOP853 at 1e-10 over 6 s,
+    across the step change at 1 s."""
     sim, ls = lq_hgo
-    assert sim.k_start == 2 and sim.h == 0.005
+    assert sim.k_start == 1 and sim.h == 0.005
     w0 = W0 * 0.5
     res = simulate(sim, ls, w0, 6.0)
     ref = _reference(sim, ls, w0, 6.0)
     xs = ref.sol(res.t)[:4].T
     scale = np.max(np.abs(xs - ls.x_star), axis=0)
-    late = res.t > 2.0
+    late = res.t > 1.0
     assert np.max(np.abs(res.x - xs)[late] / scale) < 1e-3
 
 

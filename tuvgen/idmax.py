@@ -6,8 +6,10 @@ step 2 keeps id1 = id1max and raises id2 from id1max + 0.1 until a pattern fails
 deviation is on (x_n, x_n+1, xd_n, xd_n+1), the other segments at their equilibrium.
 
 search = "linear" is that definition, level by level (a level stops the step as soon as it
-fails); "bisect" finds the same boundary in O(log) levels, assuming that success is monotone in the
-level (for C2 state feedback both give (3.1, 3.1) deg, deg/s with 528 and 192 runs), and is an option.
+fails); "bisect" needs O(log) levels but assumes that success is monotone in the level, which is
+false for some loops: for C5 and C6 under the high-gain observer a level fails while larger ones
+succeed, and bisection then reports (6.2, 6.7) and (3.7, 4.3) against the linear (3.1, 4.0) and
+(1.9, 4.6) (BENCHMARKS_STUDIES.md). Use it for exploration only.
 """
 from __future__ import annotations
 
@@ -101,6 +103,17 @@ def id_max(ex, case="C2", n=1, controller="lq-state", *, step=0.1, search="linea
     return out
 
 
+def id_max_many(ex, jobs, n=1, **kw) -> list[dict]:
+    """id_max for several (case, controller) jobs. On Dask the searches run side by side (each is
+    sequential in its levels, so that keeps every worker busy); in-process one after the other
+    (side by side was no faster there: one level's threads already share the cores)."""
+    f = lambda j: id_max(ex, j[0], n, j[1], **kw)
+    if len(jobs) == 1 or ex.client is None:
+        return [f(j) for j in jobs]
+    with ThreadPoolExecutor(len(jobs)) as pool:
+        return list(pool.map(f, jobs))
+
+
 def criterion_text(controller):
     from tuvgen.simulate import PREDICT_RADIUS, default_steps, steps_text
     step = (steps_text(*default_steps(controller)) + f"; once within {PREDICT_RADIUS:g} (rad, rad/s) of the equilibrium "
@@ -167,13 +180,8 @@ def main(argv=None) -> int:
         except (StoreError, SchedulerError) as exc:
             raise ParameterError(str(exc)) from None
         with ex:
-            jobs = [(c, k) for c in cases for k in ctrls]
-            f = lambda j: id_max(ex, j[0], n, j[1], step=a.step, search=a.search, kind=a.patterns, **kw)
-            if ex.client is not None and len(jobs) > 1:  # searches side by side keep every worker busy
-                with ThreadPoolExecutor(len(jobs)) as pool:
-                    results = list(pool.map(f, jobs))
-            else:
-                results = [f(j) for j in jobs]
+            results = id_max_many(ex, [(c, k) for c in cases for k in ctrls], n, step=a.step, search=a.search,
+                                  kind=a.patterns, **kw)
         if a.format == "json":
             dump_json(results if len(results) > 1 else results[0])
         else:

@@ -146,21 +146,19 @@ def roa_section(cases, out_dir, lines, quick):
 
 
 def table51(ex, cases, search, lines):
-    from tuvgen.idmax import id_max
+    from tuvgen.idmax import id_max_many
     lines += ["## Table 5.1: maximum allowable initial deviation, LQ (n = 1)", "",
               f"Search: {search}. id_max = (id1max [deg], id2max [deg/s]); depth range [m].", "",
               "| case | controller | id_max (ours) | id_max (published) | depth range (ours) | depth range (published) | runs |",
               "|---|---|---|---|---|---|---|"]
-    out = []
-    for c in cases:
-        for ctrl in ("lq-state", "lq-hgo"):
-            r = id_max(ex, c, 1, ctrl, search=search)
-            pub = PUB.get("id_max_lq", {}).get(ctrl) if c == "C2" else None
-            lines.append(f"| {c} | {ctrl} | ({r['id_max'][0]:.1f}, {r['id_max'][1]:.1f}) | "
-                         f"{'(%.1f, %.1f)' % tuple(pub[0]) if pub else '-'} | "
-                         f"{r['depth_range_m'][0]:.3f} .. {r['depth_range_m'][1]:.3f} | "
-                         f"{'%.3f .. %.3f' % tuple(pub[1]) if pub else '-'} | {r['runs']} |")
-            out.append(r)
+    out = id_max_many(ex, [(c, ctrl) for c in cases for ctrl in ("lq-state", "lq-hgo")], 1, search=search)
+    for r in out:
+        c, ctrl = r["case"], r["controller"]
+        pub = PUB.get("id_max_lq", {}).get(ctrl) if c == "C2" else None
+        lines.append(f"| {c} | {ctrl} | ({r['id_max'][0]:.1f}, {r['id_max'][1]:.1f}) | "
+                     f"{'(%.1f, %.1f)' % tuple(pub[0]) if pub else '-'} | "
+                     f"{r['depth_range_m'][0]:.3f} .. {r['depth_range_m'][1]:.3f} | "
+                     f"{'%.3f .. %.3f' % tuple(pub[1]) if pub else '-'} | {r['runs']} |")
     from tuvgen.idmax import depth_range
     notes = []
     for r in out:
@@ -180,12 +178,12 @@ def table51(ex, cases, search, lines):
 
 
 def table71(ex, search, lines):
-    from tuvgen.idmax import id_max
+    from tuvgen.idmax import id_max_many
     lines += ["## Table 7.1: LQI id_max (C2, n = 1)", "",
               "| controller | id_max (ours) | published | depth range (ours) | published |", "|---|---|---|---|---|"]
     out, notes = [], []
-    for ctrl, name in (("lqi-hgo", "A (high-gain)"), ("lqi-kalman", "B (Kalman)")):
-        r = id_max(ex, "C2", 1, ctrl, search=search)
+    found = id_max_many(ex, [("C2", "lqi-hgo"), ("C2", "lqi-kalman")], 1, search=search)
+    for (ctrl, name), r in zip((("lqi-hgo", "A (high-gain)"), ("lqi-kalman", "B (Kalman)")), found):
         pub = PUB.get("id_max_lqi_n1", {}).get(ctrl)
         pub_id = f"({pub[0][0]:.1f}, {pub[0][1]:.1f})" if pub else "-"
         pub_d = f"{pub[1][0]:.3f} .. {pub[1][1]:.3f}" if pub else "-"

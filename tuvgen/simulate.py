@@ -4,7 +4,7 @@ The loop of tuvgen.closedloop is integrated by a fixed-step RK4. Why fixed step:
 non-smooth (saturation), mildly stiff (observer poles -70 +- 71i, plant poles down to -45/s for
 C6), and its cost must not depend on the input; |lambda h| <= 0.5 at h = 5 ms is well inside RK4's
 stability region. The observer's peaking needs 1 ms for accuracy, so observer runs take 1 ms for
-the first 2 s (default_steps). The test suite shows the 4th-order error decay and the agreement with
+the first 1 s (default_steps). The test suite shows the 4th-order error decay and the agreement with
 SciPy's solve_ivp at tight tolerances. RK4 steps, samples (20 ms) and chunks (1 s) are one CasADi
 function generated as C, compiled once (cached by hash) and called through ctypes (tuvgen.cfunc);
 Python only loops over chunks, which gives early exit, gain / reference schedules and progress.
@@ -36,7 +36,7 @@ from tuvgen.params import ParameterError, Params, case, load_params_file
 ATTITUDE_LIMIT = math.radians(45.0)
 # finish="predict": once within this distance of the end equilibrium (rad, rad/s) after the last event,
 # the rest of the horizon follows from the loop's linearisation (Simulator.predict_tail)
-PREDICT_RADIUS = 1e-2
+PREDICT_RADIUS = 2e-2
 PROFILES = {"none": None, "a": (4.0, 2.0, 20.0, 30.0), "b": (4.0, 6.0, 20.0, 30.0)}
 
 
@@ -45,12 +45,13 @@ def default_steps(controller: str) -> tuple[float, float, float]:
 
     The high-gain observer's peaking (attitude ~45 deg at 0.27 s from the C2 id_max deviation) needs
     a fine step: its peak is 42.45 deg at h = 5 ms, 44.83 at 2.5 ms, 45.01 at 1 ms against 45.09 in
-    an independent reimplementation. Once the estimation error has decayed (|error pole| 70/s: e^-140
-    after 2 s) the loop is smooth and 5 ms is as accurate as the plant needs (|lambda h| = 0.5 for the
-    observer poles, well inside RK4's stability region). So observers run 1 ms for 2 s, then 5 ms;
-    state feedback 5 ms throughout. tests/test_simulate.py checks both against a tight reference."""
+    an independent reimplementation. Once the estimation error has decayed (real part of the error
+    poles -70/s: a factor e^-70 after 1 s) the loop is smooth and 5 ms is as accurate as the plant
+    needs (|lambda h| = 0.5 for the observer poles, well inside RK4's stability region). So observers
+    run 1 ms for 1 s, then 5 ms; state feedback 5 ms throughout. tests/test_simulate.py checks both
+    against a tight reference."""
     if controller.endswith("hgo"):
-        return 0.001, 2.0, 0.005
+        return 0.001, 1.0, 0.005
     return 0.005, 0.0, 0.005
 
 
@@ -95,7 +96,7 @@ class Simulator:
     """Compiled closed loop for (plant order n, controller). Build once, run many.
 
     Parameters: n plant order; controller one of closedloop.CONTROLLERS; h RK4 step [s] (default
-    5 ms); h_start, t_start a finer step for the first t_start seconds (default: 1 ms for 2 s with
+    5 ms); h_start, t_start a finer step for the first t_start seconds (default: 1 ms for 1 s with
     the high-gain observer, see default_steps; an explicit h alone means one step throughout);
     sample the spacing of stored samples [s] (20 ms); K samples per compiled chunk (a chunk, 1 s by
     default, is the grid on which a schedule may switch gains and on which Python sees the run).
@@ -124,9 +125,20 @@ class Simulator:
             raise ParameterError(f"t_start = {t_start} s must be a multiple of the chunk {self.chunk_seconds} s")
         self.k_start = int(round(k_start)) if h_start != h else 0
         self.backend = "c" if compiled else "vm"
+        # the loop's Jacobians (predict_tail) and outputs at a single state (the t = 0 sample), compiled
+        # too: in the VM they cost ~0.4 ms a call and hold the GIL against the other threads
         sx = [ca.SX.sym(nm, self.rhs.size1_in(i)) for i, nm in enumerate(["s", "t", "pp", "pc", "c"])]
-        sdot = self.rhs(*sx)[0]
-        self._jac = ca.Function("loop_jac", sx, [ca.jacobian(sdot, sx[0]), sdot])  # for predict_tail
+        sdot, u_app, y_, aux_ = self.rhs(*sx)
+        tag = f"n{n}_{controller.replace('-', '_')}"
+        loop_fns = (ca.Function(f"loop_jac_{tag}", sx, [ca.densify(ca.jacobian(sdot, sx[0])), sdot]),
+                    ca.Function(f"loop_du_{tag}", sx, [ca.densify(ca.jacobian(u_app, sx[0])), u_app]),
+                    ca.Function(f"loop_out_{tag}", sx, [u_app, y_, aux_]))
+        self._jac, self._du, self._out = loop_fns
+        if compiled:
+            try:
+                self._jac, self._du, self._out = self._compiled(loop_fns[0], loop_fns[0].name(), loop_fns[1:])
+            except (OSError, RuntimeError):
+                pass  # the VM versions stay (a missing compiler is reported once, by the chunk below)
         self.chunk = self._chunk(h)
         self.chunk_start = self._chunk(h_start) if self.k_start else self.chunk
 
@@ -162,9 +174,12 @@ class Simulator:
                 self.backend = "vm"
         return lambda *a: [np.array(o) for o in fn(*a)]
 
-    def _compiled(self, fn, name):
+    def _compiled(self, fn, name, extra=()):
+        """Generate C for fn (and the functions in extra), compile once into the cache (keyed by the
+        source hash), return CFunctions: one, or a tuple when extra is given."""
         cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
-        cg.add(fn)
+        for f in (fn, *extra):
+            cg.add(f)
         src_text = cg.dump()
         key = hashlib.sha256(src_text.encode()).hexdigest()[:16]
         src = cache_dir() / f"{name}-{key}.c"
@@ -174,7 +189,9 @@ class Simulator:
             tmp.write_text(src_text)
             os.replace(tmp, src)
         lib = _compile(src, "-O2" if self.n <= 3 else "-O1")
-        return CFunction(lib, name, fn)
+        if not extra:
+            return CFunction(lib, name, fn)
+        return tuple(CFunction(lib, f.name(), f) for f in (fn, *extra))
 
     @property
     def chunk_seconds(self) -> float:
@@ -244,6 +261,16 @@ class Simulator:
             return None
         nx = 2 * (self.n + 1)  # the equilibrium Newton found must be the plant's nearby one
         if np.max(np.abs(se[:nx] - s[:nx])) > 10 * PREDICT_RADIUS or np.max(np.linalg.eigvals(J).real) >= 0:
+            return None
+        # the prediction is linear only if the wings stay off their limit along it: check the applied
+        # input u(s) ~ u(s_eq) + Du (s - s_eq) on a time grid of the remaining horizon (90 % of the limit)
+        Du, u_eq = (np.array(v) for v in self._du(se, t, pp, pc, c))
+        lim = 0.9 * float(cl.unpack_c(c)["u_limit"])
+        taus = np.concatenate([[0.0], np.geomspace(0.01, max(T - t, 0.02), 60)])
+        lam, V = np.linalg.eig(J)  # s(tau) - s_eq = V exp(lam tau) V^-1 (s - s_eq) on the whole grid at once
+        a = np.linalg.solve(V, (s - se).astype(complex))
+        ds = (np.exp(np.outer(taus, lam)) * a) @ V.T
+        if np.max(np.abs(u_eq.ravel()[None, :] + ds.real @ Du.T)) > lim:
             return None
         return {"t": float(t), "s_T": se + expm(J * (T - t)) @ (s - se), "s_eq": se}
 
@@ -434,8 +461,8 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted=None) -> SimResul
     ns, n = sim.ns, ls.n
     nx = 2 * (n + 1)
     # the sample at t = 0 (u, y, estimate) from the loop function itself
-    _, u0, y0, aux0 = (np.array(v).ravel() for v in sim.rhs(acc0[:ns], 0.0, ls.plant_params.vector(),
-                                                             ls.design_params.vector(), segs[0][1]))
+    u0, y0, aux0 = (np.array(v).ravel() for v in sim._out(acc0[:ns], 0.0, ls.plant_params.vector(),
+                                                          ls.design_params.vector(), segs[0][1]))
     full = np.concatenate([acc0[:, None], traj], axis=1)
     samp = np.concatenate([np.concatenate([u0, y0, aux0])[:, None], samp], axis=1)
     t = full[ns]
@@ -557,7 +584,7 @@ def build_parser():
     ap.add_argument("--u-limit", type=float, default=30.0, help="wing saturation on the total angle [deg] (default: 30)")
     ap.add_argument("--eps", type=float, default=0.01, help="high-gain observer epsilon (default: 0.01)")
     ap.add_argument("--h", type=float, default=None,
-                    help="RK4 step [s] throughout (default: 0.005, with 0.001 for the first 2 s under the "
+                    help="RK4 step [s] throughout (default: 0.005, with 0.001 for the first 1 s under the "
                          "high-gain observer, whose peaking needs it)")
     ap.add_argument("--csv", default=None, help="write the time series to this CSV file (deg, deg/s, m)")
     ap.add_argument("--plot", default=None, help="write the dissertation's figure set to this PNG")

@@ -252,6 +252,7 @@ class Executor:
         self.cluster = None
         self.computed = 0
         self.reused = 0
+        self._count_lock = threading.Lock()
         if scheduler:
             self._connect(scheduler, n_workers)
 
@@ -301,14 +302,16 @@ class Executor:
             if k not in have and k not in seen:
                 todo.append(s)
                 seen.add(k)
-        self.reused += len(set(keys) & set(have))
+        with self._count_lock:  # run() may be called from several threads (searches side by side)
+            self.reused += len(set(keys) & set(have))
         if todo:
             bar = _progress(len(todo), desc) if self.progress else None
             for batch, results in self._execute(list(_batches(todo, self.batch_size))):
                 items = [(run_key(s), s, r) for s, r in zip(batch, results)]
                 self.store.put_many(items)
                 have.update({k: r for k, _, r in items})
-                self.computed += len(batch)
+                with self._count_lock:
+                    self.computed += len(batch)
                 if bar:
                     bar.update(len(batch))
             if bar:
