@@ -233,3 +233,20 @@ def test_predicted_tail_agrees_with_full_simulation(n, controller):
         assert a.success == b.success and a.reason.split(":")[0] == b.reason.split(":")[0]
         if np.isfinite(a.final_error):
             assert abs(a.final_error - b.final_error) < 1e-9
+
+
+def test_predicted_tail_respects_the_schedule():
+    """A switch (and reference steps) at the end of a schedule: the linearised tail must start after
+    the last event, so the outcome is that of the full integration (with and without the reset)."""
+    from tuvgen.simulate import Switch, with_reference
+    sim = Simulator(1, "lqi-hgo")
+    ls = setup("lqi-hgo", C2)
+    to70 = [Switch(20 * (k + 1), with_reference(ls, 50.205 + 2 * (k + 1))) for k in range(10)]
+    ls70 = setup("lqi-hgo", C2, depth=70.205)
+    for reset in (True, False):
+        sched = to70 + [Switch(220, ls70, reset_integrator=reset)]
+        full = simulate(sim, ls, np.zeros(4), 520.0, schedule=sched)
+        pred = simulate(sim, ls, np.zeros(4), 520.0, schedule=sched, finish="predict")
+        assert full.success == pred.success == reset, (full.reason, pred.reason)
+        if reset:
+            assert pred.t[-1] > 220 and abs(full.final_error - pred.final_error) < 1e-9

@@ -231,7 +231,8 @@ class Simulator:
             if early_exit and (acc[self.ns + 1] > ATTITUDE_LIMIT or not np.all(np.isfinite(acc))):
                 break
             t = acc[self.ns]
-            if (finish is not None and k + 1 < n_chunks and k >= next_try and t >= finish[1] - 1e-9
+            # strictly after t_quiet: the chunk that starts at the last event must have run with it
+            if (finish is not None and k + 1 < n_chunks and k >= next_try and t > finish[1] + 1e-6
                     and np.max(np.abs(acc[:nx] - finish[0])) < PREDICT_RADIUS):
                 predicted = self.predict_tail(acc[:self.ns], t, pp, pc, c, T)
                 if predicted is not None:
