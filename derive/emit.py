@@ -3,7 +3,7 @@
 Usage (through the Makefile):  python -m derive.emit --n 5 [--aoa atan] [--out generated]
 
 For each n it writes generated/n{n}/:
-  tuv_n{n}.c          C source of the model functions (ode, eom, output, lie, T, energy, flow[, Tinv])
+  tuv_n{n}.c          C source of the model functions (ode, eom, output, lie, T, energy, flow, tension[, Tinv])
   tuv_n{n}_jac.c      C source of their Jacobians (kept apart: they dominate compile time)
   casadi/<name>.casadi serialized CasADi functions (the virtual-machine fallback)
   manifest.json       model hash, versions, functions with their inputs/outputs, file hashes
@@ -37,8 +37,11 @@ MODEL_SOURCES = ["derive/lagrange.py", "derive/to_casadi.py", "derive/emit.py", 
 
 
 def param_names() -> list[str]:
-    """Names of p in order: read from parameters.toml by tuvgen.params (the one reader)."""
-    from tuvgen.params import NAMES
+    """Names of p in order: read from parameters.toml by tuvgen's parameter module (the one reader)."""
+    try:
+        from tuvgen.model import NAMES  # runtime package layout with tuvgen/model/
+    except ImportError:
+        from tuvgen.params import NAMES
 
     return list(NAMES)
 
@@ -131,6 +134,11 @@ def build_functions(n: int, aoa: str = "atan") -> tuple[list[ca.Function], list[
     kin = conv(m.kinetic)
     pot = conv(m.potential)
     vx = ca.vertcat(*[conv(e) for e in m.vx])
+    # constraint forces (derive/lagrange.py, _constraint_forces) at the model's accelerations
+    conv.bind({m.qdd[i]: qdd[i] for i in range(N)})
+    tension = conv.matrix(m.tension)
+    F_tow = conv.matrix(m.F_tow)
+    F_vehicle = conv.matrix(m.F_vehicle)
     t_convert = time.perf_counter() - t1
 
     pre = f"tuv_n{n}"
@@ -149,6 +157,7 @@ def build_functions(n: int, aoa: str = "atan") -> tuple[list[ca.Function], list[
     F_("T", [x, p], [Tz], ["x", "p"], ["z"], fun)
     F_("energy", [x, p], [kin, pot], ["x", "p"], ["kinetic", "potential"], fun)
     F_("flow", [x, p], [vx], ["x", "p"], ["vx"], fun)
+    F_("tension", [x, u, p], [tension, F_tow, F_vehicle], ["x", "u", "p"], ["T", "F_tow", "F_vehicle"], fun)
     F_("ode_jac", [x, u, p], [ca.jacobian(xdot, x), ca.jacobian(xdot, u)],
        ["x", "u", "p"], ["df_dx", "df_du"], jac)
     F_("output_jac", [x, p], [ca.jacobian(y, x)], ["x", "p"], ["dy_dx"], jac)

@@ -23,6 +23,11 @@ class SympyToCasadi:
     def __init__(self, symbols: dict):
         self.cache = dict(symbols)
 
+    def bind(self, symbols: dict) -> None:
+        """Give more symbols their CasADi values (e.g. the accelerations once E qdd = rhs is solved),
+        keeping every sub-expression already translated."""
+        self.cache.update(symbols)
+
     def __call__(self, expr):
         return self.convert(sp.sympify(expr))
 

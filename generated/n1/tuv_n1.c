@@ -34,6 +34,7 @@
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
+#define casadi_f8 CASADI_PREFIX(f8)
 #define casadi_fmax CASADI_PREFIX(fmax)
 #define casadi_fmin CASADI_PREFIX(fmin)
 #define casadi_s0 CASADI_PREFIX(s0)
@@ -2152,8 +2153,690 @@ CASADI_SYMBOL_EXPORT int tuv_n1_flow_work_bytes(casadi_int *sz_arg, casadi_int* 
   return 0;
 }
 
-/* tuv_n1_Tinv:(z[4],p[31])->(x[4]) */
+/* tuv_n1_tension:(x[4],u[2],p[31])->(T,F_tow[2],F_vehicle[2]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70;
+  a00=arg[0]? arg[0][3] : 0;
+  a01=arg[2]? arg[2][11] : 0;
+  a02=arg[2]? arg[2][4] : 0;
+  a03=arg[2]? arg[2][7] : 0;
+  a04=(a02*a03);
+  a05=(a01+a04);
+  a06=(a00*a05);
+  a07=arg[2]? arg[2][10] : 0;
+  a07=(a07+a02);
+  a08=arg[2]? arg[2][29] : 0;
+  a09=arg[2]? arg[2][0] : 0;
+  a10=arg[0]? arg[0][2] : 0;
+  a11=(a09*a10);
+  a12=arg[0]? arg[0][0] : 0;
+  a13=cos(a12);
+  a11=(a11*a13);
+  a14=(a08+a11);
+  a15=arg[2]? arg[2][15] : 0;
+  a16=(a15*a00);
+  a17=arg[0]? arg[0][1] : 0;
+  a18=cos(a17);
+  a16=(a16*a18);
+  a14=(a14+a16);
+  a16=(a14*a18);
+  a19=(a09*a10);
+  a12=sin(a12);
+  a19=(a19*a12);
+  a20=(a15*a00);
+  a17=sin(a17);
+  a20=(a20*a17);
+  a20=(a19+a20);
+  a21=(a20*a17);
+  a22=(a16+a21);
+  a23=(a07*a22);
+  a06=(a06+a23);
+  a23=(a10*a13);
+  a23=(a23*a18);
+  a24=(a10*a12);
+  a24=(a24*a17);
+  a23=(a23+a24);
+  a23=(a06*a23);
+  a24=arg[2]? arg[2][13] : 0;
+  a25=arg[2]? arg[2][6] : 0;
+  a26=(a02*a25);
+  a24=(a24-a26);
+  a26=(a00*a24);
+  a27=arg[2]? arg[2][12] : 0;
+  a27=(a27+a02);
+  a28=(a14*a17);
+  a29=(a20*a18);
+  a28=(a28-a29);
+  a29=(a27*a28);
+  a26=(a26+a29);
+  a29=(a10*a13);
+  a29=(a29*a17);
+  a30=(a10*a18);
+  a30=(a30*a12);
+  a29=(a29-a30);
+  a29=(a26*a29);
+  a23=(a23+a29);
+  a29=arg[2]? arg[2][20] : 0;
+  a30=arg[2]? arg[2][19] : 0;
+  a31=arg[2]? arg[2][22] : 0;
+  a32=arg[1]? arg[1][0] : 0;
+  a31=(a31+a32);
+  a32=(a28/a22);
+  a32=atan(a32);
+  a31=(a31+a32);
+  a33=casadi_sq(a31);
+  a30=(a30*a33);
+  a29=(a29+a30);
+  a30=casadi_sq(a28);
+  a33=casadi_sq(a22);
+  a33=(a30+a33);
+  a34=(a29*a33);
+  a35=1.;
+  a36=casadi_sq(a22);
+  a30=(a30/a36);
+  a30=(a35+a30);
+  a30=sqrt(a30);
+  a36=(a17/a30);
+  a37=(1./a30);
+  a38=(a37/a22);
+  a38=(a38*a28);
+  a38=(a38*a18);
+  a36=(a36-a38);
+  a34=(a34*a36);
+  a38=arg[2]? arg[2][21] : 0;
+  a39=(a38*a33);
+  a40=(a18/a30);
+  a41=(a37/a22);
+  a41=(a41*a28);
+  a41=(a41*a17);
+  a40=(a40+a41);
+  a39=(a39*a40);
+  a39=(a39*a31);
+  a34=(a34-a39);
+  a39=(a34*a13);
+  a23=(a23+a39);
+  a39=(a38*a33);
+  a37=(a37/a22);
+  a37=(a37*a28);
+  a37=(a37*a18);
+  a30=(a17/a30);
+  a37=(a37-a30);
+  a39=(a39*a37);
+  a39=(a39*a31);
+  a30=(a29*a33);
+  a30=(a30*a40);
+  a39=(a39-a30);
+  a30=(a39*a12);
+  a23=(a23+a30);
+  a30=arg[2]? arg[2][24] : 0;
+  a28=arg[2]? arg[2][23] : 0;
+  a22=arg[1]? arg[1][1] : 0;
+  a41=arg[2]? arg[2][16] : 0;
+  a42=(a41*a18);
+  a43=(a15*a17);
+  a42=(a42-a43);
+  a44=(a00*a42);
+  a44=(a44-a19);
+  a19=(a44*a18);
+  a41=(a41*a17);
+  a45=(a15*a18);
+  a41=(a41+a45);
+  a46=(a00*a41);
+  a46=(a08+a46);
+  a46=(a46+a11);
+  a47=(a46*a17);
+  a19=(a19+a47);
+  a46=(a46*a18);
+  a44=(a44*a17);
+  a46=(a46-a44);
+  a44=(a19/a46);
+  a44=atan(a44);
+  a22=(a22+a44);
+  a44=casadi_sq(a22);
+  a28=(a28*a44);
+  a30=(a30+a28);
+  a28=casadi_sq(a19);
+  a44=casadi_sq(a46);
+  a44=(a28+a44);
+  a47=(a30*a44);
+  a48=casadi_sq(a46);
+  a28=(a28/a48);
+  a28=(a35+a28);
+  a28=sqrt(a28);
+  a48=(a17/a28);
+  a49=(1./a28);
+  a50=(a49/a46);
+  a50=(a50*a19);
+  a50=(a50*a18);
+  a48=(a48-a50);
+  a47=(a47*a48);
+  a50=arg[2]? arg[2][25] : 0;
+  a51=(a50*a22);
+  a51=(a51*a44);
+  a52=(a18/a28);
+  a53=(a49/a46);
+  a53=(a53*a19);
+  a53=(a53*a17);
+  a52=(a52+a53);
+  a51=(a51*a52);
+  a47=(a47-a51);
+  a51=(a47*a13);
+  a23=(a23+a51);
+  a51=(a50*a22);
+  a51=(a51*a44);
+  a49=(a49/a46);
+  a49=(a49*a19);
+  a49=(a49*a18);
+  a28=(a17/a28);
+  a49=(a49-a28);
+  a51=(a51*a49);
+  a28=(a30*a44);
+  a28=(a28*a52);
+  a51=(a51-a28);
+  a28=(a51*a12);
+  a23=(a23+a28);
+  a28=arg[2]? arg[2][9] : 0;
+  a19=(a28*a13);
+  a23=(a23-a19);
+  a19=(a13*a18);
+  a46=(a12*a17);
+  a19=(a19+a46);
+  a46=(a10*a19);
+  a53=(a13*a18);
+  a54=(a12*a17);
+  a53=(a53+a54);
+  a53=(a00*a53);
+  a46=(a46-a53);
+  a46=(a46*a06);
+  a23=(a23-a46);
+  a46=(a13*a17);
+  a53=(a18*a12);
+  a46=(a46-a53);
+  a46=(a10*a46);
+  a53=(a18*a12);
+  a54=(a13*a17);
+  a53=(a53-a54);
+  a54=(a00*a53);
+  a46=(a46+a54);
+  a46=(a46*a26);
+  a23=(a23-a46);
+  a46=(a15*a17);
+  a54=arg[2]? arg[2][8] : 0;
+  a54=(a54*a18);
+  a54=(a46+a54);
+  a54=(a28*a54);
+  a55=arg[2]? arg[2][28] : 0;
+  a56=(a55*a02);
+  a25=(a25*a18);
+  a46=(a46+a25);
+  a03=(a03*a17);
+  a46=(a46+a03);
+  a56=(a56*a46);
+  a54=(a54-a56);
+  a56=arg[2]? arg[2][30] : 0;
+  a46=(a56*a18);
+  a03=(a09*a10);
+  a03=(a03*a13);
+  a03=(a03*a17);
+  a25=(a09*a10);
+  a25=(a25*a18);
+  a25=(a25*a12);
+  a03=(a03-a25);
+  a25=(a10*a03);
+  a57=(a46+a25);
+  a20=(a20*a18);
+  a14=(a14*a17);
+  a20=(a20-a14);
+  a14=(a00*a20);
+  a57=(a57+a14);
+  a58=(a05*a57);
+  a59=(a56*a17);
+  a60=(a09*a10);
+  a60=(a60*a13);
+  a60=(a60*a18);
+  a61=(a09*a10);
+  a61=(a61*a12);
+  a61=(a61*a17);
+  a60=(a60+a61);
+  a61=(a10*a60);
+  a62=(a59-a61);
+  a16=(a16+a21);
+  a21=(a15*a00);
+  a63=casadi_sq(a18);
+  a21=(a21*a63);
+  a16=(a16-a21);
+  a21=(a15*a00);
+  a63=casadi_sq(a17);
+  a21=(a21*a63);
+  a16=(a16-a21);
+  a21=(a00*a16);
+  a62=(a62+a21);
+  a63=(a24*a62);
+  a58=(a58+a63);
+  a20=(a06*a20);
+  a58=(a58-a20);
+  a16=(a26*a16);
+  a58=(a58-a16);
+  a16=(a07*a15);
+  a16=(a16*a57);
+  a58=(a58+a16);
+  a54=(a54-a58);
+  a58=(a09*a13);
+  a58=(a58*a17);
+  a16=(a09*a18);
+  a16=(a16*a12);
+  a58=(a58-a16);
+  a16=(a24*a58);
+  a20=(a09*a13);
+  a20=(a20*a18);
+  a63=(a09*a12);
+  a63=(a63*a17);
+  a20=(a20+a63);
+  a01=(a01+a04);
+  a04=(a07*a15);
+  a01=(a01+a04);
+  a04=(a20*a01);
+  a16=(a16+a04);
+  a04=casadi_sq(a20);
+  a04=(a04*a07);
+  a63=casadi_sq(a58);
+  a63=(a63*a27);
+  a04=(a04+a63);
+  a63=arg[2]? arg[2][2] : 0;
+  a64=arg[2]? arg[2][1] : 0;
+  a63=(a63+a64);
+  a65=(a09*a63);
+  a66=casadi_sq(a09);
+  a65=(a65*a66);
+  a04=(a04+a65);
+  a16=(a16/a04);
+  a65=(a28*a09);
+  a65=(a65*a12);
+  a64=(a55*a64);
+  a67=arg[2]? arg[2][3] : 0;
+  a64=(a64-a67);
+  a67=(a66*a64);
+  a67=(a67*a12);
+  a65=(a65-a67);
+  a67=(a09*a55);
+  a67=(a67*a02);
+  a67=(a67*a12);
+  a65=(a65-a67);
+  a67=(a10*a58);
+  a68=(a09*a18);
+  a68=(a68*a12);
+  a69=(a09*a13);
+  a69=(a69*a17);
+  a68=(a68-a69);
+  a68=(a00*a68);
+  a67=(a67+a68);
+  a67=(a67*a06);
+  a68=(a00*a20);
+  a69=(a09*a13);
+  a69=(a69*a18);
+  a70=(a09*a12);
+  a70=(a70*a17);
+  a69=(a69+a70);
+  a69=(a10*a69);
+  a68=(a68-a69);
+  a68=(a68*a26);
+  a67=(a67+a68);
+  a03=(a06*a03);
+  a67=(a67-a03);
+  a60=(a26*a60);
+  a67=(a67+a60);
+  a60=(a09*a63);
+  a03=casadi_sq(a10);
+  a68=(a09*a03);
+  a68=(a68*a12);
+  a69=(a56-a68);
+  a69=(a09*a69);
+  a69=(a69*a13);
+  a70=(a66*a03);
+  a70=(a70*a13);
+  a70=(a70*a12);
+  a69=(a69+a70);
+  a60=(a60*a69);
+  a67=(a67+a60);
+  a60=(a07*a20);
+  a60=(a60*a57);
+  a67=(a67+a60);
+  a60=(a27*a58);
+  a60=(a60*a62);
+  a67=(a67+a60);
+  a65=(a65-a67);
+  a67=(a16*a65);
+  a54=(a54-a67);
+  a67=arg[2]? arg[2][5] : 0;
+  a60=arg[2]? arg[2][14] : 0;
+  a67=(a67+a60);
+  a60=(a05*a15);
+  a67=(a67+a60);
+  a01=(a15*a01);
+  a67=(a67+a01);
+  a01=casadi_sq(a16);
+  a01=(a01*a04);
+  a67=(a67-a01);
+  a54=(a54/a67);
+  a42=(a42*a47);
+  a41=(a41*a51);
+  a42=(a42+a41);
+  a41=(a15*a39);
+  a41=(a41*a18);
+  a42=(a42+a41);
+  a41=(a15*a34);
+  a41=(a41*a17);
+  a42=(a42-a41);
+  a41=arg[2]? arg[2][26] : 0;
+  a01=(a41*a33);
+  a60=arg[2]? arg[2][27] : 0;
+  a62=(a60*a17);
+  a45=(a45-a62);
+  a01=(a01*a45);
+  a01=(a01*a37);
+  a01=(a01*a32);
+  a42=(a42+a01);
+  a01=(a41*a33);
+  a60=(a60*a18);
+  a60=(a60+a43);
+  a01=(a01*a60);
+  a01=(a01*a40);
+  a01=(a01*a32);
+  a42=(a42+a01);
+  a39=(a09*a39);
+  a39=(a39*a13);
+  a51=(a09*a51);
+  a51=(a51*a13);
+  a39=(a39+a51);
+  a34=(a09*a34);
+  a34=(a34*a12);
+  a39=(a39-a34);
+  a47=(a09*a47);
+  a47=(a47*a12);
+  a39=(a39-a47);
+  a47=arg[2]? arg[2][18] : 0;
+  a34=arg[2]? arg[2][17] : 0;
+  a08=(a08+a11);
+  a11=(a08*a12);
+  a51=(a09*a10);
+  a51=(a51*a13);
+  a51=(a51*a12);
+  a11=(a11-a51);
+  a08=(a08*a13);
+  a10=(a09*a10);
+  a51=casadi_sq(a12);
+  a10=(a10*a51);
+  a08=(a08+a10);
+  a10=(a11/a08);
+  a10=atan(a10);
+  a10=casadi_sq(a10);
+  a34=(a34*a10);
+  a47=(a47+a34);
+  a34=(a66*a47);
+  a10=casadi_sq(a08);
+  a51=casadi_sq(a11);
+  a10=(a10+a51);
+  a34=(a34*a10);
+  a01=casadi_sq(a08);
+  a51=(a51/a01);
+  a35=(a35+a51);
+  a35=sqrt(a35);
+  a51=(a13/a35);
+  a01=(1./a35);
+  a60=(a01/a08);
+  a60=(a60*a11);
+  a60=(a60*a12);
+  a51=(a51+a60);
+  a34=(a34*a51);
+  a34=(a34*a13);
+  a39=(a39-a34);
+  a66=(a66*a47);
+  a66=(a66*a10);
+  a35=(a12/a35);
+  a01=(a01/a08);
+  a01=(a01*a11);
+  a01=(a01*a13);
+  a35=(a35-a01);
+  a66=(a66*a35);
+  a66=(a66*a12);
+  a39=(a39-a66);
+  a66=(a41*a09);
+  a66=(a66*a33);
+  a66=(a66*a37);
+  a66=(a66*a32);
+  a66=(a66*a13);
+  a39=(a39+a66);
+  a66=(a41*a09);
+  a66=(a66*a33);
+  a66=(a66*a40);
+  a66=(a66*a32);
+  a66=(a66*a12);
+  a39=(a39+a66);
+  a66=(a16*a39);
+  a42=(a42-a66);
+  a42=(a42/a67);
+  a67=(a54+a42);
+  a05=(a67*a05);
+  a46=(a46+a25);
+  a46=(a46+a14);
+  a65=(a65/a04);
+  a54=(a16*a54);
+  a65=(a65-a54);
+  a39=(a39/a04);
+  a16=(a16*a42);
+  a39=(a39-a16);
+  a65=(a65+a39);
+  a20=(a65*a20);
+  a46=(a46+a20);
+  a15=(a67*a15);
+  a46=(a46+a15);
+  a07=(a07*a46);
+  a05=(a05+a07);
+  a53=(a05*a53);
+  a23=(a23-a53);
+  a67=(a67*a24);
+  a59=(a59-a61);
+  a59=(a59+a21);
+  a58=(a65*a58);
+  a59=(a59+a58);
+  a27=(a27*a59);
+  a67=(a67+a27);
+  a19=(a67*a19);
+  a23=(a23-a19);
+  a64=(a09*a64);
+  a64=(a64*a13);
+  a23=(a23+a64);
+  a64=(a55*a02);
+  a64=(a64*a13);
+  a23=(a23+a64);
+  a63=(a09*a63);
+  a64=(a09*a65);
+  a64=(a64*a13);
+  a56=(a56+a64);
+  a56=(a56-a68);
+  a56=(a56*a12);
+  a65=(a09*a65);
+  a65=(a65*a12);
+  a03=(a09*a03);
+  a03=(a03*a13);
+  a65=(a65+a03);
+  a65=(a65*a13);
+  a56=(a56-a65);
+  a63=(a63*a56);
+  a23=(a23-a63);
+  a63=(a41*a33);
+  a63=(a63*a40);
+  a63=(a63*a32);
+  a63=(a63*a13);
+  a23=(a23-a63);
+  a63=(a41*a33);
+  a63=(a63*a37);
+  a63=(a63*a32);
+  a63=(a63*a12);
+  a23=(a23+a63);
+  a63=(a09*a47);
+  a63=(a63*a10);
+  a63=(a63*a35);
+  a63=(a63*a13);
+  a23=(a23+a63);
+  a09=(a09*a47);
+  a09=(a09*a10);
+  a09=(a09*a51);
+  a09=(a09*a12);
+  a23=(a23-a09);
+  if (res[0]!=0) res[0][0]=a23;
+  a12=(a23*a12);
+  if (res[1]!=0) res[1][0]=a12;
+  a23=(a23*a13);
+  if (res[1]!=0) res[1][1]=a23;
+  a23=(a05*a18);
+  a13=(a67*a17);
+  a23=(a23+a13);
+  a13=(a00*a26);
+  a13=(a13*a18);
+  a23=(a23+a13);
+  a13=(a00*a06);
+  a13=(a13*a17);
+  a23=(a23-a13);
+  a13=(a29*a33);
+  a13=(a13*a40);
+  a23=(a23+a13);
+  a13=(a30*a44);
+  a13=(a13*a52);
+  a23=(a23+a13);
+  a13=(a38*a33);
+  a13=(a13*a37);
+  a13=(a13*a31);
+  a23=(a23-a13);
+  a13=(a50*a22);
+  a13=(a13*a44);
+  a13=(a13*a49);
+  a23=(a23-a13);
+  a13=(a41*a33);
+  a13=(a13*a37);
+  a13=(a13*a32);
+  a23=(a23-a13);
+  if (res[2]!=0) res[2][0]=a23;
+  a67=(a67*a18);
+  a28=(a28+a67);
+  a55=(a55*a02);
+  a28=(a28-a55);
+  a05=(a05*a17);
+  a28=(a28-a05);
+  a06=(a00*a06);
+  a06=(a06*a18);
+  a28=(a28-a06);
+  a00=(a00*a26);
+  a00=(a00*a17);
+  a28=(a28-a00);
+  a29=(a29*a33);
+  a29=(a29*a36);
+  a28=(a28-a29);
+  a30=(a30*a44);
+  a30=(a30*a48);
+  a28=(a28-a30);
+  a38=(a38*a33);
+  a38=(a38*a40);
+  a38=(a38*a31);
+  a28=(a28+a38);
+  a50=(a50*a22);
+  a50=(a50*a44);
+  a50=(a50*a52);
+  a28=(a28+a50);
+  a41=(a41*a33);
+  a41=(a41*a40);
+  a41=(a41*a32);
+  a28=(a28+a41);
+  if (res[2]!=0) res[2][1]=a28;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int tuv_n1_tension(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f7(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int tuv_n1_tension_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void tuv_n1_tension_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void tuv_n1_tension_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void tuv_n1_tension_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int tuv_n1_tension_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int tuv_n1_tension_n_out(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_real tuv_n1_tension_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* tuv_n1_tension_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* tuv_n1_tension_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "T";
+    case 1: return "F_tow";
+    case 2: return "F_vehicle";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* tuv_n1_tension_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* tuv_n1_tension_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int tuv_n1_tension_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 3;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int tuv_n1_tension_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* tuv_n1_Tinv:(z[4],p[31])->(x[4]) */
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5;
   a0=-1.;
   a1=1.;
@@ -2189,7 +2872,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int tuv_n1_Tinv(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int tuv_n1_Tinv_checkout(void) {
