@@ -32,7 +32,7 @@ import sympy as sp  # noqa: E402  (bench only; the runtime never imports SymPy)
 
 from derive.emit import param_names, render  # noqa: E402
 from derive.lagrange import derive  # noqa: E402
-from tuvgen.params import case  # noqa: E402
+from tuvgen.model.params import case  # noqa: E402
 
 CFLAGS = ["-O2"]
 
@@ -180,7 +180,7 @@ def main(argv=None):
               "| n | C loop [us] | plain C (sympy.ccode) [us] | py buffer [us] | VM buffer [us] | lambdify+solve [us] "
               "| C loop / plain C | lambdify / C loop | lambdify / py buffer |", "|---|---|---|---|---|---|---|---|---|"]
     import casadi as ca
-    from tuvgen.model import _compile
+    from tuvgen.model.loader import compile_library as _compile
     for n in rhs_orders:
         x = np.zeros(2 * (n + 1))
         x[:n] = -1.0

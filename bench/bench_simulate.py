@@ -22,8 +22,8 @@ from scipy.integrate import solve_ivp
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from tuvgen.params import case  # noqa: E402
-from tuvgen.simulate import Simulator, initial_state, setup, simulate, simulate_batch  # noqa: E402
+from tuvgen.loop import Simulator, initial_state, setup, simulate, simulate_batch  # noqa: E402
+from tuvgen.model.params import case  # noqa: E402
 
 W0 = np.radians([-1.15, 1.15, 1.2, 1.2])  # half the published id_max: a run that succeeds for both controllers
 
@@ -45,20 +45,20 @@ def main(argv=None):
     rows = []
     res = {}
     for ctrl in ("lq-state", "lq-hgo"):
-        sim, ls = Simulator(1, ctrl), setup(ctrl, p)
+        sim, ls = Simulator(1, ctrl), setup(p, 1, ctrl)
         t = timed(lambda: simulate(sim, ls, W0, 400.0))
         res[ctrl] = t
         rows.append((f"compiled RK4, {ctrl} ({sim.steps})", t))
     # SciPy RK45 on the generated closed-loop RHS through CasADi calls from Python (20 s, scaled)
-    sim, ls = Simulator(1, "lq-state"), setup("lq-state", p)
+    sim, ls = Simulator(1, "lq-state"), setup(p, 1, "lq-state")
     pp, pc = ls.plant_params.vector(), ls.design_params.vector()
     s0 = initial_state(ls, W0)
-    f = lambda t, s: np.array(sim.rhs(s, t, pp, pc, ls.c)[0]).ravel()
+    f = lambda t, s: np.array(sim.rhs(s, t, pp, pc, ls.c, ls.e)[0]).ravel()
     t_ivp = timed(lambda: solve_ivp(f, (0, 20), s0, rtol=1e-6, atol=1e-9), repeat=1) * 20
     rows.append(("SciPy RK45 on the generated RHS (CasADi call per step), lq-state", t_ivp))
     # python-control: nlsys + input_output_response on the same generated closed-loop RHS (20 s, scaled)
     import control as ct
-    upd = lambda t, x, u, params: np.array(sim.rhs(x, t, pp, pc, ls.c)[0]).ravel()
+    upd = lambda t, x, u, params: np.array(sim.rhs(x, t, pp, pc, ls.c, ls.e)[0]).ravel()
     sys_nl = ct.nlsys(upd, None, inputs=0, states=len(s0), outputs=len(s0), name="tuv_cl")
     t_eval = np.linspace(0, 20, 1001)
     t_ct = timed(lambda: ct.input_output_response(sys_nl, t_eval, 0, s0, solve_ivp_kwargs={"rtol": 1e-6, "atol": 1e-9}),
@@ -72,8 +72,7 @@ def main(argv=None):
     args = m.q + m.qd + m.u + m.p
     fE = sp.lambdify(args, m.E, "numpy")
     fr = sp.lambdify(args, m.tau_bg - m.F + m.tau_h, "numpy")
-    from tuvgen.closedloop import unpack_c
-    K, xs, us = unpack_c(ls.c)["K"], ls.x_star, ls.u_star
+    K, xs, us = ls.data["K"], ls.x_star, ls.u_star
     lim = np.radians(30)
 
     def f_lam(t, x):
@@ -87,7 +86,7 @@ def main(argv=None):
     W = np.array([[s1 * 2.3, s2 * 2.3, s3 * 2.4, s4 * 2.4] for s1 in (1, -1) for s2 in (1, -1)
                   for s3 in (1, -1) for s4 in (1, -1)])
     W = np.radians(W)
-    sim_h, ls_h = Simulator(1, "lq-state"), setup("lq-state", p)
+    sim_h, ls_h = Simulator(1, "lq-state"), setup(p, 1, "lq-state")
     tb = timed(lambda: simulate_batch(sim_h, ls_h, W, 400.0), repeat=1)
     ts = timed(lambda: [simulate(sim_h, ls_h, w, 400.0) for w in W], repeat=1)
     lines = ["# tuvgen simulation benchmarks", "", "Produced by `python bench/bench_simulate.py` (part of `make bench`). "

@@ -50,7 +50,7 @@ def main(argv=None):
     first = lin[0]
     same = all(json.dumps(v, sort_keys=True) == json.dumps(first, sort_keys=True) for v in lin)
     bis = next(v for (srch, _), v in tables.items() if srch == "bisect")
-    agree = all(x["id_max"] == y["id_max"] for x, y in zip(first, bis))
+    agree = all(x["id_max_deg"] == y["id_max_deg"] for x, y in zip(first, bis))
     lines = ["# tuvgen study benchmarks", "", "Produced by `python bench/bench_studies.py` (part of `make bench`), "
              "fresh results stores, 2 cores.", "", "| study | executor | wall time [s] |", "|---|---|---|"]
     lines += [f"| {s} | {e} | {t:.1f} |" for s, e, t in rows]
@@ -58,8 +58,8 @@ def main(argv=None):
               f"linear search in every row: {agree}.", "",
               "| case | controller | id_max [deg, deg/s] (linear) | runs (linear) | id_max (bisect) | runs (bisect) |",
               "|---|---|---|---|---|---|"]
-    lines += [f"| {r['case']} | {r['controller']} | ({r['id_max'][0]:.1f}, {r['id_max'][1]:.1f}) | {r['runs']} | "
-              f"({b['id_max'][0]:.1f}, {b['id_max'][1]:.1f}) | {b['runs']} |" for r, b in zip(first, bis)]
+    lines += [f"| {r['params']} | {r['controller']} | ({r['id_max_deg'][0]:.1f}, {r['id_max_deg'][1]:.1f}) | {r['runs']} | "
+              f"({b['id_max_deg'][0]:.1f}, {b['id_max_deg'][1]:.1f}) | {b['runs']} |" for r, b in zip(first, bis)]
     text = "\n".join(lines) + "\n"
     print(text)
     Path(a.out).write_text(text)

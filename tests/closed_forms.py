@@ -1,4 +1,4 @@
-"""The closed-form equations of motion of ../shared/spec/model.md, typed in independently of
+"""The closed-form equations of motion of the dissertation (README, "Model notes"), typed in independently of
 derive/lagrange.py (which derives them by Lagrange / virtual work). Tests compare the two.
 
 Everything is SymPy, in the symbols of a derived TUVModel (same q, qd, u, p symbols).

@@ -12,7 +12,7 @@ from derive.emit import param_names, render
 from derive.lagrange import derive
 from tests.closed_forms import closed_forms
 from tuvgen.model import generated_dir
-from tuvgen.params import case
+from tuvgen.model.params import case
 
 NAMES = param_names()
 

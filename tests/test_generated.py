@@ -11,8 +11,9 @@ from scipy.integrate import solve_ivp
 
 from derive.emit import param_names
 from derive.lagrange import derive
-from tuvgen import params
-from tuvgen.model import Model, ModelError, load_model
+from tuvgen.model import params
+from tuvgen.errors import ModelError
+from tuvgen.model import Model, load_model
 
 ORDERS = [1, 2, 3, 5]
 P_C2 = params.case("C2").vector()

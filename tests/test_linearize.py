@@ -9,10 +9,12 @@ import control
 import numpy as np
 import pytest
 
-from tuvgen import params
-from tuvgen.design import DesignError, design, lq
-from tuvgen.equilibrium import EquilibriumError, find_equilibrium
-from tuvgen.linearize import main as linearize_main
+from tuvgen.model import params
+from tuvgen.control import design, lq
+from tuvgen.errors import DesignError
+from tuvgen.errors import EquilibriumError
+from tuvgen.model.equilibrium import find_equilibrium
+from tuvgen.cli.linearize import main as linearize_main
 from tuvgen.model import load_model
 
 
@@ -41,7 +43,7 @@ def assert_published(ours, published, name):
 def c2():
     p = params.case("C2")
     eq = find_equilibrium(p, 1)
-    return p, eq, design(eq, p)
+    return p, eq, design(eq)
 
 
 def test_c2_equilibrium(c2, calibration):
@@ -116,8 +118,11 @@ def test_params_file_round_trip_gives_identical_output(tmp_path, capsys):
     a = json.loads(capsys.readouterr().out)
     linearize_main(["--params", str(path), "--format", "json"])
     b = json.loads(capsys.readouterr().out)
-    a.pop("case"), b.pop("case")
+    ia, ib = a.pop("inputs"), b.pop("inputs")
     assert a == b
+    # the same values: the same identity, whatever the label; the label is the file's name
+    assert ia["params_digest"] == ib["params_digest"]
+    assert (ia["params"], ia["case"]) == ("C2", "C2") and (ib["params"], ib["case"]) == ("c2.toml", None)
 
 
 @pytest.mark.parametrize("text, match", [
@@ -163,7 +168,7 @@ def test_all_cases_and_orders_have_equilibria(case, n):
     assert eq.success, eq.message
     assert eq.residual < 1e-8
     assert abs(eq.depth - (p["L"] / 2 + p["L_v"])) < 1e-6
-    d = design(eq, p)
+    d = design(eq)
     assert np.all(d.eig_A_BK.real < 0)
 
 
@@ -199,7 +204,7 @@ def test_bad_input_errors():
     (["--n", "0"], "integer >= 1"),
     (["--n", "7"], "make derive N=7"),
     (["--depth", "500"], "unreachable"),
-    (["--R", "1,-1"], "positive definite"),
+    (["--R", "1,-1"], "positive diagonal entries"),
 ])
 def test_cli_errors_are_one_line(args, msg):
     r = subprocess.run([sys.executable, "-m", "tuvgen.linearize", *args], capture_output=True, text=True)
@@ -211,6 +216,19 @@ def test_cli_json_keys():
     r = subprocess.run([sys.executable, "-m", "tuvgen.linearize", "--case", "C2", "--format", "json"],
                        capture_output=True, text=True, check=True)
     d = json.loads(r.stdout)
-    for k in "case n depth_m x_eq u_eq u_eq_deg residual A B C K P K_I L eig_A_BK eig_A_LC".split():
+    for k in "inputs depth x_eq u_eq u_eq_deg residual A B C K P K_I L eig_A_BK eig_A_LC".split():
         assert k in d
     assert len(d["eig_A_LC"][0]) == 2  # [re, im]
+    # the inputs are echoed, the weights included (issue: "R_I = diag(40, 1)" whatever was given)
+    assert d["inputs"]["n"] == 1 and d["inputs"]["params"] == "C2"
+    assert d["inputs"]["weights"]["R_I"] == [40.0, 1.0]
+
+
+def test_cli_prints_and_records_the_weights_given():
+    r = subprocess.run([sys.executable, "-m", "tuvgen.linearize", "--RI", "10,2", "--R", "2,2", "--format", "json"],
+                       capture_output=True, text=True, check=True)
+    d = json.loads(r.stdout)
+    assert d["inputs"]["weights"]["R_I"] == [10.0, 2.0] and d["inputs"]["weights"]["R"] == [2.0, 2.0]
+    t = subprocess.run([sys.executable, "-m", "tuvgen.linearize", "--RI", "10,2", "--R", "2,2"],
+                       capture_output=True, text=True, check=True).stdout
+    assert "R_I = diag(10, 2)" in t and "R = diag(2, 2)" in t and "diag(40, 1)" not in t

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from tuvgen import params
-from tuvgen.roa import D1_PUBLISHED_C2_DEG, SlowSystem, check, estimates, intercepts_deg
+from tuvgen.model import params
+from tuvgen.studies.roa import D1_PUBLISHED_C2_DEG, SlowSystem, check, estimates, intercepts_deg
 
 C2 = params.case("C2")
 
@@ -65,9 +65,9 @@ def test_printed_D1_violates_the_condition_on_a_dense_check(slow):
 
 def test_every_sampled_point_of_the_estimates_converges(slow):
     """Boundary points of Omega_1' (conventional and scaled) simulated in the nonlinear saturated loop."""
-    from tuvgen.simulate import Simulator, setup, simulate_batch
+    from tuvgen.loop import Simulator, setup, simulate_batch
     _, mu0, mus = estimates(slow.P, np.radians(D1_PUBLISHED_C2_DEG))
-    sim, ls = Simulator(1, "lq-state"), setup("lq-state", C2)
+    sim, ls = Simulator(1, "lq-state"), setup(C2, 1, "lq-state")
     rng = np.random.default_rng(3)
     u = rng.normal(size=(16, 4))
     u /= np.linalg.norm(u, axis=1, keepdims=True)
@@ -80,8 +80,8 @@ def test_every_sampled_point_of_the_estimates_converges(slow):
 def test_searched_D1_and_certified_levels_are_true(slow, calibration):
     """The searched D1 holds on an independent, denser sampling (another seed); the sampled-certified
     levels (Lyapunov P and optimised P) converge in the nonlinear saturated loop on their boundaries."""
-    from tuvgen.roa import certified_level, honest_D1, optimised_P, rhombus_dense, search_D1
-    from tuvgen.simulate import Simulator, setup, simulate_batch
+    from tuvgen.studies.roa import certified_level, honest_D1, optimised_P, rhombus_dense, search_D1
+    from tuvgen.loop import Simulator, setup, simulate_batch
     p, _ = honest_D1(slow, np.radians(D1_PUBLISHED_C2_DEG))
     p = search_D1(slow, p)
     pts = rhombus_dense(p, n_rays=6000, n_radii=50, seed=11)
@@ -89,7 +89,7 @@ def test_searched_D1_and_certified_levels_are_true(slow, calibration):
     c = certified_level(slow, slow.P)
     P2, c2, _ = optimised_P(slow, iters=30)
     assert c > estimates(slow.P, p)[2]  # less conservative than the honest D1 estimate
-    sim, ls = Simulator(1, "lq-state"), setup("lq-state", C2)
+    sim, ls = Simulator(1, "lq-state"), setup(C2, 1, "lq-state")
     rng = np.random.default_rng(5)
     u = rng.normal(size=(16, 4))
     u /= np.linalg.norm(u, axis=1, keepdims=True)
@@ -101,7 +101,7 @@ def test_searched_D1_and_certified_levels_are_true(slow, calibration):
 
 def test_fast_system_matches_the_observer_poles(slow, calibration):
     """A_e's eigenvalues are eps times the published observer error poles (-70 +- 71.414i)."""
-    from tuvgen.roa import fast_bounds
+    from tuvgen.studies.roa import fast_bounds
     f = fast_bounds(slow, np.radians(D1_PUBLISHED_C2_DEG), n=4000)
     ev = np.sort_complex(f["eig_A_e"] / 0.01)
     pub = np.sort_complex(np.array([complex(*z) for z in calibration["eig_hgo_error"]] * 2))

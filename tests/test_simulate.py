@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from tuvgen import params
-from tuvgen.simulate import Simulator, setup, simulate, simulate_batch
+from tuvgen.model import params
+from tuvgen.loop import Simulator, setup, simulate, simulate_batch
 
 C2 = params.case("C2")
 W0 = np.radians([-2.3, 2.3, 2.4, 2.4])
@@ -18,20 +18,20 @@ W0 = np.radians([-2.3, 2.3, 2.4, 2.4])
 
 @pytest.fixture(scope="module")
 def lq_state():
-    return Simulator(1, "lq-state"), setup("lq-state", C2)
+    return Simulator(1, "lq-state"), setup(C2, 1, "lq-state")
 
 
 @pytest.fixture(scope="module")
 def lq_hgo():
-    return Simulator(1, "lq-hgo"), setup("lq-hgo", C2)
+    return Simulator(1, "lq-hgo"), setup(C2, 1, "lq-hgo")
 
 
 def _reference(sim, ls, w0, T):
     """SciPy solve_ivp (DOP853, tight tolerances) on the same generated closed-loop right-hand side."""
-    from tuvgen.simulate import initial_state
+    from tuvgen.loop import initial_state
     s0 = initial_state(ls, w0)
     pp, pc = ls.plant_params.vector(), ls.design_params.vector()
-    f = lambda t, s: np.array(sim.rhs(s, t, pp, pc, ls.c)[0]).ravel()
+    f = lambda t, s: np.array(sim.rhs(s, t, pp, pc, ls.c, ls.e)[0]).ravel()
     return solve_ivp(f, (0, T), s0, method="DOP853", rtol=1e-10, atol=1e-12, dense_output=True)
 
 
@@ -49,7 +49,7 @@ def test_compiled_agrees_with_solve_ivp(which, request):
     print(f"{which}: max error / deviation scale = {err:.2e}")
     # measured: 5.5e-6 (state feedback), 5.5e-3 (HGO: RK4 at 1 ms through the saturated peaking,
     # where the wing limit switches within a step; the error is that of the first 0.4 s)
-    tol = 1e-4 if ls.controller == "lq-state" else 1e-2
+    tol = 1e-4 if ls.controller.name == "lq-state" else 1e-2
     assert err < tol, f"max scaled state error {err:.2e} vs solve_ivp"
 
 
@@ -60,7 +60,7 @@ def test_rk4_error_shrinks_at_fourth_order(lq_state):
     errs = []
     hs = [0.01, 0.005, 0.0025]
     for h in hs:
-        sim = Simulator(1, "lq-state", h=h, K=50)
+        sim = Simulator(1, "lq-state", h=h, samples_per_chunk=50)
         r = simulate(sim, ls, W0 * 0.1, T)
         errs.append(np.max(np.abs(r.x[-1] - ref.sol(T)[:4])))
     slope = np.polyfit(np.log(hs), np.log(errs), 1)[0]
@@ -103,7 +103,7 @@ def test_saturation_never_exceeds_30_deg(lq_hgo):
 
 def test_lq_output_feedback_fails_at_6_m_s(lq_hgo):
     sim, _ = lq_hgo
-    ls6 = setup("lq-hgo", C2, C2.perturbed(v0=6.0))
+    ls6 = setup(C2, 1, "lq-hgo", plant=C2.perturbed(v0=6.0))
     r = simulate(sim, ls6, np.zeros(4), 300.0)
     assert not r.success
 
@@ -122,7 +122,7 @@ def test_batch_equals_single_runs(lq_state):
 @pytest.mark.parametrize("controller", ["lqi-hgo", "lqi-kalman"])
 def test_observers_on_higher_order_plants(n, controller):
     sim = Simulator(n, controller)
-    ls = setup(controller, C2, C2, n)
+    ls = setup(C2, n, controller)
     r = simulate(sim, ls, np.radians([-0.3, 0.3, 0.3, 0.3]), 400.0)
     assert r.success, r.reason
 
@@ -136,7 +136,7 @@ def test_cli_json_and_errors(tmp_path):
     for k in ("success", "reason", "peak_attitude_deg", "final_error", "T"):
         assert k in d
     assert (tmp_path / "a.png").stat().st_size > 10000
-    for args, msg in ((["--controller", "pid"], "known: lq-state"), (["--w0", "1,2"], "4 values"),
+    for args, msg in ((["--controller", "pid"], "known: lq-state"), (["--w0", "1,2"], "needs 4"),
                       (["--T", "-1"], "> 0"), (["--n", "7"], "make derive N=7")):
         r = subprocess.run([sys.executable, "-m", "tuvgen.simulate", *args], capture_output=True, text=True)
         assert r.returncode == 2 and msg in r.stderr and "Traceback" not in r.stderr, r.stderr
@@ -158,9 +158,9 @@ def test_default_two_rate_observer_run_agrees_with_solve_ivp(lq_hgo):
 
 # ---- schedules: gain switching (LQ, control.md "Depth tracking by gain switching") and LQI references
 def test_gain_switching_patterns(lq_state):
-    from tuvgen.simulate import Switch
+    from tuvgen.loop import Switch
     sim, ls = lq_state
-    bank = {d: setup("lq-state", C2, depth=d) for d in (5.205, 85.205)}
+    bank = {d: setup(C2, 1, "lq-state", depth=d) for d in (5.205, 85.205)}
     # pattern 1, dd = 35 m: 50.205 -> 85.205 at 10 s -> back at 200 s; the vehicle holds 85.205 m before 200 s
     r = simulate(sim, ls, np.zeros(4), 400.0, schedule=[Switch(10, bank[85.205]), Switch(200, ls)])
     assert r.success, r.reason
@@ -175,9 +175,9 @@ def test_gain_switching_patterns(lq_state):
 
 def test_lqi_reference_steps_and_ramp_are_tracked():
     """Integral action drives the depth to the reference exactly (a physical invariant of LQI)."""
-    from tuvgen.simulate import Switch, with_reference
+    from tuvgen.loop import Switch, with_reference
     sim = Simulator(1, "lqi-kalman")
-    ls = setup("lqi-kalman", C2)
+    ls = setup(C2, 1, "lqi-kalman")
     steps = [Switch(20 * (k + 1), with_reference(ls, 50.205 + 2 * (k + 1))) for k in range(3)]
     r = simulate(sim, ls, np.zeros(4), 400.0, schedule=steps)
     assert r.success, r.reason
@@ -193,11 +193,11 @@ def test_lqi_reference_steps_and_ramp_are_tracked():
 def test_integrator_reset_at_a_controller_switch():
     """control.md: switching the LQI controller to one designed at 70.205 m works when the
     integrator is reset. Without the reset the old integral (the old u* offset) kicks the loop."""
-    from tuvgen.simulate import Switch, with_reference
+    from tuvgen.loop import Switch, with_reference
     sim = Simulator(1, "lqi-hgo")
-    ls = setup("lqi-hgo", C2)
+    ls = setup(C2, 1, "lqi-hgo")
     to70 = [Switch(20 * (k + 1), with_reference(ls, 50.205 + 2 * (k + 1))) for k in range(10)]  # 70.205 m at 200 s
-    ls70 = setup("lqi-hgo", C2, depth=70.205)
+    ls70 = setup(C2, 1, "lqi-hgo", depth=70.205)
     with_reset = simulate(sim, ls, np.zeros(4), 600.0, schedule=to70 + [Switch(220, ls70, reset_integrator=True)])
     without = simulate(sim, ls, np.zeros(4), 600.0, schedule=to70 + [Switch(220, ls70, reset_integrator=False)])
     assert with_reset.success, with_reset.reason
@@ -210,7 +210,7 @@ def test_lq_on_higher_order_plant_settles_with_offset(controller):
     """LQ has no integral action: on the n = 3 plant (whose u* differs from the design's) the loop is
     stable but settles off the plant's equilibrium; the result says so instead of 'diverged'."""
     sim = Simulator(3, controller)
-    r = simulate(sim, setup(controller, C2, C2, 3), np.radians([-0.3, 0.3, 0.3, 0.3]), 300.0)
+    r = simulate(sim, setup(C2, 3, controller), np.radians([-0.3, 0.3, 0.3, 0.3]), 300.0)
     assert not r.success and "settled with an offset" in r.reason
     assert abs(r.y[-1, 0] - 50.205) < 1.0 and r.peak_attitude_deg < 5
 
@@ -219,9 +219,9 @@ def test_lq_on_higher_order_plant_settles_with_offset(controller):
 def test_predicted_tail_agrees_with_full_simulation(n, controller):
     """finish="predict" (linearised tail near the equilibrium) against integrating to T: the same
     outcome and final error within 1e-9, on runs that converge and runs that fail."""
-    from tuvgen.idmax import patterns
+    from tuvgen.studies.idmax import patterns
     plant = C2.perturbed(hydro_scale=0.8, payload_scale=1.5) if n > 1 else C2
-    ls = setup(controller, C2, plant, n, profile=(4.0, 6.0, 20.0, 30.0) if n > 1 else None)
+    ls = setup(C2, n, controller, plant=plant, profile=(4.0, 6.0, 20.0, 30.0) if n > 1 else None)
     sim = Simulator(n, controller)
     W = np.radians(patterns(1.5, 1.5) if n == 1 else patterns(0.3, 0.3))
     if n == 1:
@@ -238,11 +238,11 @@ def test_predicted_tail_agrees_with_full_simulation(n, controller):
 def test_predicted_tail_respects_the_schedule():
     """A switch (and reference steps) at the end of a schedule: the linearised tail must start after
     the last event, so the outcome is that of the full integration (with and without the reset)."""
-    from tuvgen.simulate import Switch, with_reference
+    from tuvgen.loop import Switch, with_reference
     sim = Simulator(1, "lqi-hgo")
-    ls = setup("lqi-hgo", C2)
+    ls = setup(C2, 1, "lqi-hgo")
     to70 = [Switch(20 * (k + 1), with_reference(ls, 50.205 + 2 * (k + 1))) for k in range(10)]
-    ls70 = setup("lqi-hgo", C2, depth=70.205)
+    ls70 = setup(C2, 1, "lqi-hgo", depth=70.205)
     for reset in (True, False):
         sched = to70 + [Switch(220, ls70, reset_integrator=reset)]
         full = simulate(sim, ls, np.zeros(4), 520.0, schedule=sched)

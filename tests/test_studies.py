@@ -12,9 +12,12 @@ import time
 
 import pytest
 
-from tuvgen.idmax import id_max, patterns
-from tuvgen.sweep import Executor, SchedulerError, Store, StoreError, run_spec
-from tuvgen.track import gain_switching, ramp_tracking
+from tuvgen.studies.idmax import id_max, patterns
+from tuvgen.errors import SchedulerError, StoreError
+from tuvgen.studies.executor import Executor
+from tuvgen.studies.spec import run_spec
+from tuvgen.studies.store import Store
+from tuvgen.studies.track import gain_switching, ramp_tracking
 
 SMALL = [run_spec("C2", 1, "lq-state", w, T=60.0) for w in patterns(2.0, 2.0) + patterns(4.0, 4.0)]
 
@@ -124,13 +127,13 @@ def test_c2_lq_id_max_within_one_step(tmp_path, calibration):
         sf = id_max(ex, "C2", 1, "lq-state", search="linear")
         of = id_max(ex, "C2", 1, "lq-hgo", search="linear")
     for got, ref in ((sf, pub["state_feedback"]), (of, pub["output_feedback_hgo"])):
-        assert abs(got["id_max"][0] - ref["id_max"][0]) <= 0.1 + 1e-9, got
-        assert abs(got["id_max"][1] - ref["id_max"][1]) <= 0.1 + 1e-9, got
+        assert abs(got["id_max_deg"][0] - ref["id_max"][0]) <= 0.1 + 1e-9, got
+        assert abs(got["id_max_deg"][1] - ref["id_max"][1]) <= 0.1 + 1e-9, got
     # the deviation-to-depth map at the published id_max reproduces the published depth ranges exactly
-    from tuvgen.idmax import depth_range
-    assert depth_range("C2", 1, pub["state_feedback"]["id_max"], "16", {}) == pytest.approx(
+    from tuvgen.studies.idmax import depth_range
+    assert depth_range(run_spec("C2", 1, "lq-state"), pub["state_feedback"]["id_max"]) == pytest.approx(
         pub["state_feedback"]["depth_range_m"], abs=1e-3)
-    assert depth_range("C2", 1, pub["output_feedback_hgo"]["id_max"], "16", {}) == pytest.approx(
+    assert depth_range(run_spec("C2", 1, "lq-hgo"), pub["output_feedback_hgo"]["id_max"]) == pytest.approx(
         pub["output_feedback_hgo"]["depth_range_m"], abs=1e-3)
 
 
@@ -139,9 +142,9 @@ def test_c2_lq_switching_operating_range(tmp_path, calibration):
         r = gain_switching(ex, "C2", controllers=("lq-state",))
     row = r["controllers"]["lq-state"]
     pub = calibration["switching_tracking_lq"]
-    assert row["descending"]["dd_max_m"] == pub["descending_dd_max_m"]
-    assert row["ascending"]["dd_max_m"] == pub["ascending_dd_max_m"]
-    assert [round(v) for v in row["operating_range_m"]] == pub["operating_range_m"]
+    assert row["descending"]["dd_max"] == pub["descending_dd_max_m"]
+    assert row["ascending"]["dd_max"] == pub["ascending_dd_max_m"]
+    assert [round(v) for v in row["operating_range"]] == pub["operating_range_m"]
     assert row["pattern3 50.205->85.205->5.205"]["success"]
     assert not row["pattern4 50.205->5.205->85.205"]["success"]
     assert row["pattern4' via 50.205 in [200, 320) s"]["success"]
@@ -153,17 +156,17 @@ def test_c2_lqi_n1_id_max_and_ramp_tracking(tmp_path, calibration):
         a = id_max(ex, "C2", 1, "lqi-hgo", search="bisect")
         b = id_max(ex, "C2", 1, "lqi-kalman", search="bisect")
         ramp = ramp_tracking(ex, "C2", refinements=False)
-    assert a["id_max"] == pub["controller_A_hgo"]["id_max"]
+    assert a["id_max_deg"] == pub["controller_A_hgo"]["id_max"]
     # B: (0.5, 0.6) against the published (0.5, 0.5): one 0.1 step on id2 (see the closing note)
-    assert b["id_max"][0] == pub["controller_B_kalman"]["id_max"][0]
-    assert abs(b["id_max"][1] - pub["controller_B_kalman"]["id_max"][1]) <= 0.1 + 1e-9
+    assert b["id_max_deg"][0] == pub["controller_B_kalman"]["id_max"][0]
+    assert abs(b["id_max_deg"][1] - pub["controller_B_kalman"]["id_max"][1]) <= 0.1 + 1e-9
     rows = {r["controller"]: r for r in ramp["rows"]}
     rp = calibration["ramp_tracking_lqi_n1_nominal"]
-    assert rows["lqi-hgo"]["ascending_dd_max_m"] == rp["ascending_5m_steps"]["controller_A"]
-    assert rows["lqi-kalman"]["ascending_dd_max_m"] == rp["ascending_5m_steps"]["controller_B"]
-    assert rows["lqi-hgo"]["descending_dd_max_m"] == rp["descending_2m_steps"]["controller_A"]
+    assert rows["lqi-hgo"]["ascending_dd_max"] == rp["ascending_5m_steps"]["controller_A"]
+    assert rows["lqi-kalman"]["ascending_dd_max"] == rp["ascending_5m_steps"]["controller_B"]
+    assert rows["lqi-hgo"]["descending_dd_max"] == rp["descending_2m_steps"]["controller_A"]
     # B: 8 m against the published 6 m, one 2 m step (see the closing note)
-    assert abs(rows["lqi-kalman"]["descending_dd_max_m"] - rp["descending_2m_steps"]["controller_B"]) <= 2
+    assert abs(rows["lqi-kalman"]["descending_dd_max"] - rp["descending_2m_steps"]["controller_B"]) <= 2
 
 
 def test_study_cli_json_and_errors(tmp_path):
@@ -171,7 +174,7 @@ def test_study_cli_json_and_errors(tmp_path):
     r = subprocess.run([sys.executable, "-m", "tuvgen.robustness", "--n", "1", "--format", "json", "--store", store,
                         "--no-progress"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    d = json.loads(r.stdout)
+    d = json.loads(r.stdout)[0]  # a study's JSON is always a list
     assert len(d["rows"]) == 24 and all(row["controller"] in "AB" for row in d["rows"])
     for mod, args, msg in (("tuvgen.idmax", ["--controller", "pid"], "known: lq-state"),
                            ("tuvgen.idmax", ["--case", "C9"], "unknown case"),

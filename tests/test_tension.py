@@ -13,9 +13,9 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from tuvgen.equilibrium import find_equilibrium
+from tuvgen.model.equilibrium import find_equilibrium
 from tuvgen.model import load_model
-from tuvgen.params import case
+from tuvgen.model.params import case
 
 C2 = case("C2")
 

@@ -12,14 +12,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tuvgen.model import load_model
-from tuvgen.params import Params
-
-WING_LIMIT_RAD = math.radians(30.0)
-
-
-class EquilibriumError(ValueError):
-    """No equilibrium at the requested depth (unreachable, or beyond the wing limit)."""
+from tuvgen import defaults
+from tuvgen.errors import EquilibriumError
+from tuvgen.model.loader import load_model
+from tuvgen.model.params import Params
 
 
 @dataclass
@@ -38,6 +34,7 @@ class Equilibrium:
     success: bool
     message: str
     iterations: int = 0
+    params: Params | None = None  # the parameter set it was found for (a design uses exactly these)
 
     def __iter__(self):
         return iter((self.x, self.u))
@@ -53,7 +50,7 @@ class Equilibrium:
 
 def design_depth(params: Params) -> float:
     """Depth of the dissertation's design point (n = 1, x1 = -60 deg): L cos 60 deg + L_v [m]."""
-    return params["L"] * math.cos(math.radians(60.0)) + params["L_v"]
+    return params["L"] * math.cos(defaults.CEP_CABLE_ANGLE) + params["L_v"]
 
 
 def cable_angle_for_depth(params: Params, depth: float) -> float:
@@ -62,13 +59,13 @@ def cable_angle_for_depth(params: Params, depth: float) -> float:
     c = (depth - Lv) / L
     if not (0.0 < c < 1.0) or not math.isfinite(depth):
         raise EquilibriumError(
-            f"depth {depth:g} m is unreachable with cable length L = {L:g} m: choose a depth between "
-            f"{Lv:g} m and {L + Lv:g} m (exclusive)")
+            f"no equilibrium exists at depth {depth:g} m: unreachable with cable length L = {L:g} m; the "
+            f"reachable range is {Lv:g} m to {L + Lv:g} m (exclusive; the wing limit narrows it further)")
     return -math.acos(c)
 
 
 def find_equilibrium(params: Params, n: int = 1, depth: float | None = None, *,
-                     tol: float = 1e-11, max_iter: int = 60, wing_limit: float = WING_LIMIT_RAD) -> Equilibrium:
+                     tol: float = 1e-11, max_iter: int = 60, wing_limit: float = defaults.WING_LIMIT) -> Equilibrium:
     """Equilibrium of the order-n model at `depth` [m] (default: the design depth).
 
     Never raises for a non-convergent solve: returns success=False with the reason; raises
@@ -135,9 +132,9 @@ def find_equilibrium(params: Params, n: int = 1, depth: float | None = None, *,
         if np.max(np.abs(u)) > wing_limit:
             msg = (f"equilibrium at depth {d:g} m needs wing angles ({math.degrees(u[0]):.3f}, "
                    f"{math.degrees(u[1]):.3f}) deg, beyond the +-{math.degrees(wing_limit):g} deg wing limit")
-            return Equilibrium(n, x, u, depth_now, residual, False, msg, it)
+            return Equilibrium(n, x, u, depth_now, residual, False, msg, it, params)
         return Equilibrium(n, x, u, depth_now, residual, True,
-                           f"converged in {it} Newton steps, residual {residual:.1e} rad/s^2", it)
+                           f"converged in {it} Newton steps, residual {residual:.1e} rad/s^2", it, params)
     return Equilibrium(n, x, u, depth_now, residual, False,
                        f"equilibrium solve did not converge at depth {d:g} m after {it} steps "
-                       f"(residual {res_norm:.2e}): the depth may be unreachable for this vehicle", it)
+                       f"(residual {res_norm:.2e}): the depth may be unreachable for this vehicle", it, params)

@@ -28,14 +28,12 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from tuvgen import params as _params
+from tuvgen.errors import ModelError
+from tuvgen.model import params as _params
 
-REPO = Path(__file__).resolve().parent.parent
+# a source checkout (editable install) has derive/ and generated/ beside the package
+REPO = Path(__file__).resolve().parents[2]
 GENERATOR_VERSION = "1"
-
-
-class ModelError(ValueError):
-    """Missing, stale or corrupt generated code; the message says which command fixes it."""
 
 
 class CompilerWarning(UserWarning):
@@ -43,7 +41,13 @@ class CompilerWarning(UserWarning):
 
 
 def generated_dir() -> Path:
-    return Path(os.environ.get("TUVGEN_GENERATED", REPO / "generated"))
+    """Folder of the generated code: $TUVGEN_GENERATED, else the package data tuvgen.generated (the
+    repository's generated/ in a checkout, a copy of it in an installed wheel)."""
+    env = os.environ.get("TUVGEN_GENERATED")
+    if env:
+        return Path(env)
+    from importlib import resources
+    return Path(str(resources.files("tuvgen.generated")))
 
 
 def cache_dir() -> Path:
@@ -107,7 +111,7 @@ def _compiler() -> str | None:
     return shutil.which(cc)
 
 
-def _compile(src: Path, opt: str) -> Path:
+def compile_library(src: Path, opt: str) -> Path:
     """Compile one generated C file to a shared library in the cache, keyed by its content hash."""
     cc = _compiler()
     if cc is None:
@@ -158,7 +162,7 @@ class Model:
                 # Jacobians, whose -O2 compile time explodes with n
                 with ThreadPoolExecutor(max_workers=2) as pool:
                     libs = list(pool.map(
-                        lambda s: _compile(d / s, "-O1" if s.endswith("_jac.c") and self.n >= 10 else "-O2"),
+                        lambda s: compile_library(d / s, "-O1" if s.endswith("_jac.c") and self.n >= 10 else "-O2"),
                         [s for s, _ in srcs]))
                 for (src, names), lib in zip(srcs, libs):
                     self.libraries.append(lib)

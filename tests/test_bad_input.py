@@ -1,0 +1,416 @@
+"""Bad input to every command-line tool: the contract of README "Conventions".
+
+For every bad input a tool must
+  * exit with code 2,
+  * write exactly one non-empty line to stderr, containing "error" and naming the offending value
+    (each case lists the substrings it must contain: the option as typed and/or the bad value),
+  * never print a Python traceback,
+  * fail fast: validate before anything heavy (model compile of a closed loop, a simulation, a
+    study) runs, so each case has a time limit of seconds.
+
+The tools are called in-process (``tuvgen.<tool>.main(argv)``) for speed; argparse's SystemExit is
+caught and its code taken, and an uncaught exception is turned into the traceback a real run would
+print. Python warnings are printed to stderr as a real run (default filters) would. Subprocesses are
+used only where a real process is the point: a broken pipe, ``python -m tuvgen`` and the console
+script. TUVGEN_STORE always points into tmp_path (no test touches ~/.cache); TUVGEN_CACHE (compiled
+libraries) is respected if set, else a per-session temporary directory is used.
+"""
+from __future__ import annotations
+
+import importlib
+import os
+import re
+import shutil
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+import traceback
+import warnings
+from contextlib import redirect_stdout
+from dataclasses import dataclass
+from io import StringIO
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+TOOLS = ["linearize", "simulate", "idmax", "track", "robustness", "roa", "reproduce", "params"]
+DEFAULT_LIMIT = 10.0  # [s] a bad input is refused within seconds, never after a study
+
+
+# ------------------------------------------------------------------------------------------ cases
+@dataclass(frozen=True)
+class Bad:
+    tool: str
+    name: str
+    argv: tuple
+    expect: tuple                 # substrings the one stderr line must contain (case-sensitive)
+    limit: float = DEFAULT_LIMIT  # [s] wall time allowed until the error
+    forbid: tuple = ()            # substrings it must not contain
+    pattern: str | None = None    # a regular expression it must match
+
+    @property
+    def id(self) -> str:
+        return f"{self.tool}-{self.name}"
+
+
+def B(tool, name, argv, *expect, **kw) -> Bad:
+    return Bad(tool, name, tuple(argv), tuple(expect), **kw)
+
+
+CASES = [
+    # ---------------------------------------------------------------- simulate: numeric options
+    B("simulate", "w0-nan", ["--w0=nan,0,0,0"], "--w0", "nan"),
+    B("simulate", "w0-inf", ["--w0=inf,0,0,0"], "--w0", "inf"),
+    B("simulate", "w0-wrong-count", ["--w0", "1,2,3"], "--w0"),
+    B("simulate", "w0-not-numbers", ["--w0", "a,b,c,d"], "--w0", "a,b,c,d"),
+    B("simulate", "T-nan", ["--T", "nan"], "--T", "nan"),
+    B("simulate", "T-inf", ["--T", "inf"], "--T", "inf"),
+    B("simulate", "T-zero", ["--T", "0"], "--T"),
+    B("simulate", "T-negative", ["--T", "-5"], "--T", "-5"),
+    B("simulate", "v0-nan", ["--v0", "nan"], "--v0", "nan"),
+    B("simulate", "v0-zero", ["--v0", "0"], "--v0"),
+    B("simulate", "v0-negative", ["--v0", "-1"], "--v0", "-1"),
+    B("simulate", "u-limit-zero", ["--u-limit", "0"], "--u-limit"),
+    B("simulate", "u-limit-negative", ["--u-limit", "-10"], "--u-limit", "-10"),
+    B("simulate", "u-limit-95deg", ["--u-limit", "95"], "--u-limit", "95"),
+    B("simulate", "u-limit-nan", ["--u-limit", "nan"], "--u-limit", "nan"),
+    B("simulate", "eps-zero", ["--eps", "0"], "--eps"),
+    B("simulate", "eps-nan", ["--eps", "nan"], "--eps", "nan"),
+    B("simulate", "eps-negative", ["--eps", "-0.01"], "--eps", "-0.01"),
+    B("simulate", "hydro-scale-zero", ["--hydro-scale", "0"], "--hydro-scale"),
+    B("simulate", "hydro-scale-nan", ["--hydro-scale", "nan"], "--hydro-scale", "nan"),
+    B("simulate", "payload-scale-negative", ["--payload-scale", "-1"], "--payload-scale", "-1"),
+    B("simulate", "h-zero", ["--h", "0"], "--h"),
+    B("simulate", "h-nan", ["--h", "nan"], "--h", "nan"),
+    B("simulate", "n-zero", ["--n", "0"], "--n"),
+    B("simulate", "n-not-integer", ["--n", "x"], "--n", "x"),
+    B("simulate", "n-fraction", ["--n", "2.5"], "--n", "2.5"),
+    # ---------------------------------------------------------------- simulate: choices, schedules, files
+    B("simulate", "controller-unknown", ["--controller", "foo"], "foo"),
+    B("simulate", "case-unknown", ["--case", "C9"], "C9"),
+    B("simulate", "format-xml", ["--format", "xml"], "xml"),
+    B("simulate", "unknown-option", ["--bogus-option", "1"], "--bogus-option"),
+    B("simulate", "switch-malformed", ["--switch", "10"], "--switch", "10"),
+    B("simulate", "reference-needs-lqi", ["--controller", "lq-state", "--reference", "20:48.205"], "lq-state"),
+    B("simulate", "v0-profile-t2-before-t1", ["--v0-profile", "4:2:30:20"], "4:2:30:20"),
+    B("simulate", "params-missing-file", ["--params", "/nonexistent/file.toml"], "/nonexistent/file.toml"),
+    B("simulate", "params-unknown-key", ["--params", "{tmp}/unknown_key.toml"], "bogus_key"),
+    B("simulate", "params-entry-without-value", ["--params", "{tmp}/no_value.toml"], "m_v"),
+    B("simulate", "params-parameter-missing", ["--params", "{tmp}/missing_param.toml"], "CD_m1"),
+    B("simulate", "params-wrong-unit", ["--params", "{tmp}/wrong_unit.toml"], "ft"),
+    B("simulate", "params-negative-mass", ["--params", "{tmp}/negative_mass.toml"], "m_v", "-5"),
+    B("simulate", "params-value-not-number", ["--params", "{tmp}/text_value.toml"], "m_v"),
+    B("simulate", "params-value-nan", ["--params", "{tmp}/nan_value.toml"], "m_v", "nan"),
+    B("simulate", "params-malformed-toml", ["--params", "{tmp}/malformed.toml"], "malformed.toml"),
+    B("simulate", "csv-dir-missing", ["--csv", "/nonexistent/dir/a.csv"], "/nonexistent/dir", limit=20.0),
+    B("simulate", "plot-dir-missing", ["--plot", "/nonexistent/dir/a.png"], "/nonexistent/dir"),
+    B("simulate", "csv-under-a-file", ["--csv", "{tmp}/notadir/a.csv"], "notadir", limit=20.0),
+    # ---------------------------------------------------------------- linearize
+    B("linearize", "depth-nan", ["--depth", "nan"], "--depth", "nan"),
+    B("linearize", "depth-unreachable", ["--depth", "1000"], "1000", "reachable",
+      pattern=r"reachable.*\d.*\d.*\bm\b"),
+    B("linearize", "depth-negative", ["--depth", "-3"], "--depth", "-3"),
+    B("linearize", "Q-wrong-size", ["--Q", "1,2"], "--Q"),
+    B("linearize", "Q-not-numbers", ["--Q", "a,b,c,d"], "--Q", "a,b,c,d"),
+    B("linearize", "R-not-positive-definite", ["--R", "1,-1"], "--R"),
+    B("linearize", "RI-not-positive-definite", ["--RI", "0,1"], "--RI"),
+    B("linearize", "a1-zero", ["--a1", "0"], "--a1"),
+    B("linearize", "a2-nan", ["--a2", "nan"], "--a2", "nan"),
+    B("linearize", "eps-zero", ["--eps", "0"], "--eps"),
+    B("linearize", "hydro-scale-inf", ["--hydro-scale", "inf"], "--hydro-scale", "inf"),
+    B("linearize", "v0-inf", ["--v0", "inf"], "--v0", "inf"),
+    B("linearize", "case-unknown", ["--case", "C9"], "C9"),
+    B("linearize", "n-zero", ["--n", "0"], "--n"),
+    B("linearize", "format-xml", ["--format", "xml"], "xml"),
+    B("linearize", "params-negative-mass", ["--params", "{tmp}/negative_mass.toml"], "m_v", "-5"),
+    # ---------------------------------------------------------------- idmax
+    B("idmax", "step-zero", ["--step", "0"], "--step"),
+    B("idmax", "step-nan", ["--step", "nan"], "--step", "nan"),
+    B("idmax", "step-negative", ["--step", "-0.1"], "--step", "-0.1"),
+    B("idmax", "case-unknown", ["--case", "C9"], "C9"),
+    B("idmax", "case-unknown-in-list", ["--case", "C2,C9"], "C9"),
+    B("idmax", "controller-unknown", ["--controller", "foo"], "foo"),
+    B("idmax", "controller-unknown-in-list", ["--controller", "lq-state,bogus"], "bogus"),
+    B("idmax", "n-zero", ["--n", "0"], "--n"),
+    B("idmax", "hydro-scale-nan", ["--hydro-scale", "nan"], "--hydro-scale", "nan"),
+    B("idmax", "search-unknown", ["--search", "sideways"], "sideways"),
+    B("idmax", "patterns-unknown", ["--patterns", "8"], "--patterns"),
+    B("idmax", "store-unwritable", ["--store", "/proc/forbidden/results.sqlite"], "cannot write", "/proc/forbidden",
+      forbid=("corrupt",)),
+    B("idmax", "store-under-a-file", ["--store", "{tmp}/notadir/results.sqlite"], "cannot write", "notadir",
+      forbid=("corrupt",)),
+    B("idmax", "store-text-file", ["--store", "{tmp}/notes.txt"], "notes.txt", "not a", "results store"),
+    B("idmax", "store-foreign-sqlite", ["--store", "{tmp}/foreign.sqlite"], "foreign.sqlite", "not a",
+      "results store"),
+    B("idmax", "scheduler-unreachable", ["--scheduler", "tcp://127.0.0.1:1"], "127.0.0.1:1", limit=15.0),
+    B("idmax", "scheduler-nonsense", ["--scheduler", "nonsense"], "nonsense", limit=15.0),
+    # ---------------------------------------------------------------- track
+    B("track", "perturbation-unknown", ["--perturbation", "bogus"], "bogus"),
+    B("track", "study-unknown", ["--study", "bogus"], "bogus"),
+    B("track", "n-zero", ["--n", "0"], "--n"),
+    B("track", "n-not-integer", ["--n", "x"], "--n", "x"),
+    B("track", "case-unknown", ["--case", "C9"], "C9"),
+    B("track", "format-xml", ["--format", "xml"], "xml"),
+    B("track", "store-text-file", ["--store", "{tmp}/notes.txt"], "notes.txt", "not a", "results store"),
+    # ---------------------------------------------------------------- robustness
+    B("robustness", "n-not-integer", ["--n", "x"], "--n", "x"),
+    B("robustness", "n-zero-in-list", ["--n", "1,0"], "--n"),
+    B("robustness", "case-unknown", ["--case", "C9"], "C9"),
+    B("robustness", "unknown-option", ["--bogus-option"], "--bogus-option"),
+    B("robustness", "store-unwritable", ["--store", "/proc/forbidden/results.sqlite"], "cannot write",
+      "/proc/forbidden", forbid=("corrupt",)),
+    # ---------------------------------------------------------------- roa
+    B("roa", "case-unknown", ["--case", "C9"], "C9"),
+    B("roa", "d1-wrong-count", ["--d1", "1,2,3"], "--d1"),
+    B("roa", "d1-not-numbers", ["--d1", "a,b,c,d"], "--d1", "a,b,c,d"),
+    B("roa", "neighbours-not-numbers", ["--neighbours", "abc"], "--neighbours", "abc"),
+    B("roa", "v0-nan", ["--v0", "nan"], "--v0", "nan"),
+    B("roa", "plot-dir-missing", ["--no-optimise", "--plot", "/nonexistent/dir/roa.png"], "/nonexistent/dir"),
+    # ---------------------------------------------------------------- reproduce
+    B("reproduce", "out-dir-missing", ["--quick", "--out", "/nonexistent/dir/report"], "/nonexistent/dir"),
+    B("reproduce", "out-under-a-file", ["--quick", "--out", "{tmp}/notadir/report"], "notadir"),
+    B("reproduce", "search-unknown", ["--search", "sideways"], "sideways"),
+    B("reproduce", "store-text-file", ["--quick", "--out", "{tmp}/report", "--store", "{tmp}/notes.txt"],
+      "notes.txt", "not a", "results store"),
+    # ---------------------------------------------------------------- params
+    B("params", "case-unknown", ["--case", "C9"], "C9"),
+    B("params", "unknown-option", ["--bogus-option"], "--bogus-option"),
+]
+
+assert len({c.id for c in CASES}) == len(CASES), "case ids must be unique"
+assert {c.tool for c in CASES} == set(TOOLS), "every tool has bad-input cases"
+
+
+# ------------------------------------------------------------------------------------------ fixtures
+@pytest.fixture(scope="session")
+def cache_env(tmp_path_factory):
+    """TUVGEN_CACHE as given, else one temporary directory for the session (never ~/.cache)."""
+    return os.environ.get("TUVGEN_CACHE") or str(tmp_path_factory.mktemp("tuvgen-cache"))
+
+
+@pytest.fixture(autouse=True)
+def isolated_env(monkeypatch, tmp_path, cache_env):
+    monkeypatch.setenv("TUVGEN_STORE", str(tmp_path / "store" / "results.sqlite"))
+    monkeypatch.setenv("TUVGEN_CACHE", cache_env)
+    monkeypatch.delenv("TUVGEN_PROGRESS", raising=False)
+
+
+@pytest.fixture(autouse=True)
+def no_stray_nonexistent():
+    """Running as root, today's code may create /nonexistent/... (mkdir -p of a bad --out): remove what
+    a test created, so later cases still see a missing directory and the machine is left as found."""
+    root = Path("/nonexistent")
+    existed = root.exists()
+    yield
+    if not existed and root.exists():
+        shutil.rmtree(root, ignore_errors=True)
+
+
+@pytest.fixture(scope="module")
+def params_template() -> str:
+    """A complete, valid parameter file for C2, from the tool that writes one."""
+    out = StringIO()
+    with redirect_stdout(out):
+        rc = importlib.import_module("tuvgen.params").main(["--case", "C2"])
+    assert rc in (0, None), f"python -m tuvgen.params --case C2 failed (rc {rc})"
+    text = out.getvalue()
+    assert "[parameters]" in text, text
+    return text
+
+
+def _set_line(text: str, key: str, new: str | None) -> str:
+    pat = re.compile(rf"^{re.escape(key)}\s*=.*$", re.M)
+    assert pat.search(text), f"{key} not in the template"
+    return pat.sub("" if new is None else new, text, count=1)
+
+
+def write_inputs(tmp: Path, template: str) -> None:
+    """The files the cases name as {tmp}/...: broken parameter files and stores."""
+    files = {
+        "unknown_key.toml": template + 'bogus_key = { value = 1.0, unit = "m" }\n',
+        "no_value.toml": _set_line(template, "m_v", 'm_v = { unit = "kg" }'),
+        "missing_param.toml": _set_line(template, "CD_m1", None),
+        "wrong_unit.toml": _set_line(template, "L", 'L = { value = 100.0, unit = "ft" }'),
+        "negative_mass.toml": _set_line(template, "m_v", 'm_v = { value = -5.0, unit = "kg" }'),
+        "text_value.toml": _set_line(template, "m_v", 'm_v = { value = "heavy", unit = "kg" }'),
+        "nan_value.toml": _set_line(template, "m_v", 'm_v = { value = nan, unit = "kg" }'),
+        "malformed.toml": "label = \"oops\"\n[parameters\nL = { value = 100.0, unit = \"m\" \n",
+        "notes.txt": "my notes about the towed vehicle; this is not a database\n" * 20,
+        "notadir": "a regular file where a directory is expected\n",
+    }
+    for name, text in files.items():
+        (tmp / name).write_text(text)
+    db = sqlite3.connect(tmp / "foreign.sqlite")
+    with db:
+        db.execute("CREATE TABLE songs (title TEXT, artist TEXT)")
+        db.execute("INSERT INTO songs VALUES ('Yellow Submarine', 'The Beatles')")
+    db.close()
+
+
+# ------------------------------------------------------------------------------------------ running
+class _Deadline(BaseException):
+    """Raised in the main thread when a case overruns its time limit (BaseException: not swallowed)."""
+
+
+def _on_alarm(signum, frame):
+    raise _Deadline()
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    sys.stderr.write(warnings.formatwarning(message, category, filename, lineno, line))
+
+
+def call_tool(tool: str, argv: list[str], limit: float) -> tuple[object, float]:
+    """tuvgen.<tool>.main(argv) as a process would behave: returns (exit code, seconds).
+
+    SystemExit gives its code (a string code is printed, exit 1, as Python does); an uncaught exception
+    prints its traceback to stderr (exit 1); overrunning `limit` seconds is interrupted ("timeout")."""
+    mod = importlib.import_module(f"tuvgen.{tool}")
+    old = signal.signal(signal.SIGALRM, _on_alarm)
+    t0 = time.perf_counter()
+    try:
+        with warnings.catch_warnings():
+            # the interpreter's default filters, shown on stderr as a real run shows them
+            warnings.resetwarnings()
+            warnings.filterwarnings("default", category=DeprecationWarning, module="__main__")
+            for cat in (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning):
+                warnings.filterwarnings("ignore", category=cat)
+            warnings.showwarning = _show_warning
+            signal.setitimer(signal.ITIMER_REAL, limit + 1.0)
+            try:
+                rc = mod.main(list(argv))
+            except SystemExit as exc:
+                rc = exc.code
+                if rc is None:
+                    rc = 0
+                elif not isinstance(rc, int):
+                    print(rc, file=sys.stderr)
+                    rc = 1
+            except _Deadline:
+                rc = "timeout"
+            except Exception:  # what the interpreter would print for an uncaught exception
+                traceback.print_exc()
+                rc = 1
+            finally:
+                signal.setitimer(signal.ITIMER_REAL, 0)
+    finally:
+        signal.signal(signal.SIGALRM, old)
+    return rc, time.perf_counter() - t0
+
+
+def check_one_line_error(case: Bad, rc, err: str, elapsed: float) -> list[str]:
+    problems = []
+    if rc == "timeout":
+        problems.append(f"no error within {case.limit:g} s (something heavy ran before validation)")
+    elif rc != 2:
+        problems.append(f"exit code {rc!r}, expected 2")
+    if elapsed > case.limit:
+        problems.append(f"took {elapsed:.1f} s, limit {case.limit:g} s")
+    if "Traceback" in err:
+        problems.append("traceback on stderr")
+    lines = err.rstrip("\n").split("\n") if err.strip() else []
+    if len(lines) != 1 or not lines[0].strip():
+        problems.append(f"stderr has {len(lines)} lines, expected exactly one non-empty line")
+    text = lines[-1] if lines else ""  # the last line is where an error, if any, is
+    if len(lines) == 1:
+        if "error" not in text.lower():
+            problems.append("the line does not say 'error'")
+        missing = [s for s in case.expect if s not in text]
+        if missing:
+            problems.append(f"the line does not name {missing}")
+        present = [s for s in case.forbid if s in text]
+        if present:
+            problems.append(f"the line must not say {present}")
+        if case.pattern and not re.search(case.pattern, text):
+            problems.append(f"the line does not match {case.pattern!r}")
+    return problems
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c.id for c in CASES])
+def test_bad_input(case: Bad, tmp_path, capfd, request):
+    argv = [a.replace("{tmp}", str(tmp_path)) for a in case.argv]
+    if any("{tmp}" in a for a in case.argv):
+        write_inputs(tmp_path, request.getfixturevalue("params_template"))
+    capfd.readouterr()
+    rc, elapsed = call_tool(case.tool, argv, case.limit)
+    out, err = capfd.readouterr()
+    problems = check_one_line_error(case, rc, err, elapsed)
+    if problems:
+        shown = err if len(err) < 3000 else err[:1500] + "\n...\n" + err[-1500:]
+        pytest.fail(f"python -m tuvgen.{case.tool} {' '.join(argv)}: " + "; ".join(problems)
+                    + f"\n--- exit code {rc!r}, {elapsed:.1f} s; stderr:\n{shown}", pytrace=False)
+
+
+# ------------------------------------------------------------------------------------------ --help
+_UNIT = r"(?:m|s|deg|deg/s|m/s|m/s\^2|rad|rad/s|kg|1/s)"
+UNIT_IN_BRACKETS = re.compile(rf"\[{_UNIT}(?:,\s*{_UNIT})*\]")  # [m], [s], [deg], [deg, deg/s] ...
+
+
+@pytest.mark.parametrize("tool", TOOLS)
+def test_help(tool, capfd):
+    capfd.readouterr()
+    rc, elapsed = call_tool(tool, ["--help"], DEFAULT_LIMIT)
+    out, err = capfd.readouterr()
+    assert rc == 0, f"--help exit code {rc!r}; stderr:\n{err}"
+    assert out.strip(), "--help printed nothing on stdout"
+    assert "Traceback" not in err, err
+    assert "default" in out.lower(), f"--help of {tool} does not give defaults:\n{out}"
+    assert UNIT_IN_BRACKETS.search(out), f"--help of {tool} names no unit in brackets ([m], [s], [deg] ...):\n{out}"
+
+
+# ------------------------------------------------------------------------------------------ processes
+def _env(tmp_path, cache_env) -> dict:
+    env = dict(os.environ)
+    env["TUVGEN_STORE"] = str(tmp_path / "store" / "results.sqlite")
+    env["TUVGEN_CACHE"] = cache_env
+    env["PYTHONPATH"] = str(ROOT) + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+    return env
+
+
+@pytest.mark.parametrize("reader", ["head -c 10", "true"], ids=["head-c-10", "reader-gone-before-output"])
+def test_broken_pipe(reader, tmp_path, cache_env):
+    """Output into a closed pipe: at most one line on stderr, no traceback ("true" closes its end before
+    the tool writes anything, so the write certainly fails; "head -c 10" is the everyday case, where it
+    fails only when the tool writes after head has gone)."""
+    err_file = tmp_path / "stderr.txt"
+    cmd = f"{sys.executable} -m tuvgen.linearize --case C2 2>{err_file} | {reader}"  # no pipefail
+    p = subprocess.run(cmd, shell=True, cwd=ROOT, env=_env(tmp_path, cache_env), timeout=60,
+                       capture_output=True)
+    err = err_file.read_text()
+    assert "No module named" not in err, f"{cmd}: the tool did not run:\n{err}"
+    if reader.startswith("head"):
+        assert len(p.stdout) == 10, f"{cmd}: head got {p.stdout!r} (the tool printed nothing?); stderr:\n{err}"
+    assert "Traceback" not in err, f"{cmd}\n{err}"
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) <= 1, f"{cmd}: {len(lines)} lines on stderr:\n{err}"
+
+
+def _lists_tools(text: str) -> list[str]:
+    return [t for t in TOOLS if not re.search(rf"\b{t}\b", text)]
+
+
+def test_package_lists_tools(tmp_path, cache_env):
+    """python -m tuvgen (no tool) exits 0 and names every tool."""
+    p = subprocess.run([sys.executable, "-m", "tuvgen"], cwd=ROOT, env=_env(tmp_path, cache_env),
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, f"python -m tuvgen: exit code {p.returncode}; stderr:\n{p.stderr}"
+    assert "Traceback" not in p.stderr, p.stderr
+    missing = _lists_tools(p.stdout)
+    assert not missing, f"python -m tuvgen does not list {missing}:\n{p.stdout}"
+
+
+def test_console_script_lists_tools(tmp_path, cache_env):
+    """The installed console script `tuvgen` (no tool) behaves as python -m tuvgen."""
+    exe = Path(sys.executable).with_name("tuvgen")
+    script = str(exe) if exe.is_file() else shutil.which("tuvgen")
+    assert script, ("no `tuvgen` console script next to the interpreter or on PATH "
+                    "(pyproject [project.scripts]; then pip install -e .)")
+    p = subprocess.run([script], cwd=ROOT, env=_env(tmp_path, cache_env), capture_output=True, text=True,
+                       timeout=60)
+    assert p.returncode == 0, f"tuvgen: exit code {p.returncode}; stderr:\n{p.stderr}"
+    assert "Traceback" not in p.stderr, p.stderr
+    missing = _lists_tools(p.stdout)
+    assert not missing, f"tuvgen does not list {missing}:\n{p.stdout}"

@@ -1,0 +1,253 @@
+"""Shared command-line plumbing: one parser class, common options, validation, errors, output formats.
+
+Every tool is ``python -m tuvgen.<tool>`` (or ``tuvgen <tool>``) with ``main(argv) -> int``:
+  exit 0  the command did what was asked (a run whose outcome is FAILURE is a result, not an error)
+  exit 2  bad input: one line on stderr naming the value and the fix
+  exit 1  an internal error: one line on stderr (TUVGEN_DEBUG=1 shows the traceback)
+JSON output (--format json) follows the schema of README "JSON output".
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from pathlib import Path
+
+from tuvgen import defaults
+from tuvgen.errors import ParameterError, TuvgenError
+
+
+def limit_blas_threads() -> None:
+    """Every matrix tuvgen factors is at most 16 x 16, where a multi-threaded BLAS only costs: its
+    threads compete with ours (batches of runs on both cores) and made Table 5.1 take 77 s instead of
+    42 s. The command-line tools therefore default to single-threaded BLAS (unless the user chose);
+    this must run before numpy is imported, so the tool entry points call it first."""
+    for v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(v, "1")
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (exit 2) and defaults shown in --help."""
+
+    def __init__(self, *a, **kw):
+        kw.setdefault("formatter_class", argparse.ArgumentDefaultsHelpFormatter)
+        super().__init__(*a, **kw)
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+
+def finite(text: str) -> float:
+    """argparse type: a finite float."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return v
+
+
+def positive(text: str) -> float:
+    """argparse type: a finite float > 0."""
+    v = finite(text)
+    if v <= 0:
+        raise argparse.ArgumentTypeError(f"expected a number > 0, got {text!r}")
+    return v
+
+
+def numbers(text: str, count: int | None = None, what: str = "values") -> list[float]:
+    """Comma-separated finite numbers (exactly `count` when given), or ParameterError naming them."""
+    try:
+        vals = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise ParameterError(f"{what} must be comma-separated numbers, got {text!r}") from None
+    if count is not None and len(vals) != count:
+        raise ParameterError(f"{what} needs {count} comma-separated numbers, got {len(vals)} in {text!r}")
+    bad = [v for v in vals if not math.isfinite(v)]
+    if bad:
+        raise ParameterError(f"{what} must be finite numbers, got {text!r}")
+    return vals
+
+
+def add_params_options(ap: argparse.ArgumentParser, case_help: str | None = None) -> None:
+    """--case / --params: the vehicle (built-in case or the user's own file)."""
+    from tuvgen.model.params import CASES
+    ap.add_argument("--case", default="C2", help=case_help or f"built-in case, one of {', '.join(CASES)}")
+    ap.add_argument("--params", metavar="FILE", default=None,
+                    help="your own vehicle/cable parameter file (TOML, SI units; replaces --case; results are "
+                         "labelled by its name and keyed by its values; write a template with: "
+                         "python -m tuvgen.params --case C2 > my_vehicle.toml)")
+
+
+def add_perturbation_options(ap: argparse.ArgumentParser) -> None:
+    ap.add_argument("--hydro-scale", type=finite, default=1.0,
+                    help="multiply every hydrodynamic force coefficient (CD_*, CL_*1, CL_v1) of the plant by this [-]")
+    ap.add_argument("--payload-scale", type=finite, default=1.0, help="multiply the plant's vehicle mass m_v by this [-]")
+    ap.add_argument("--v0", type=finite, default=None, help="towing speed of the plant [m/s] (default: the case's)")
+
+
+def add_format_option(ap: argparse.ArgumentParser) -> None:
+    ap.add_argument("--format", choices=["table", "json"], default="table",
+                    help="table for people (degrees, units), json for programs (SI / rad; README 'JSON output')")
+
+
+def add_model_options(ap: argparse.ArgumentParser) -> None:
+    """The vehicle, the plant order, the perturbations and the output format."""
+    add_params_options(ap)
+    ap.add_argument("--n", type=str, default="1", help="cable segments of the plant model, integer >= 1")
+    add_perturbation_options(ap)
+    add_format_option(ap)
+
+
+def parse_n(text: str) -> int:
+    try:
+        n = int(text)
+    except (TypeError, ValueError):
+        raise ParameterError(f"--n must be an integer >= 1, got {text!r}") from None
+    if n < 1:
+        raise ParameterError(f"--n must be an integer >= 1, got {n}")
+    return n
+
+
+def parse_ns(text: str) -> list[int]:
+    return [parse_n(v.strip()) for v in str(text).split(",")]
+
+
+def nominal_params(a):
+    """The vehicle the controller is designed for: the user's file, else the built-in case."""
+    from tuvgen.model.params import case, load_params_file
+    return load_params_file(a.params) if a.params else case(a.case)
+
+
+def plant_params(a, nominal):
+    """The plant: the nominal vehicle with the perturbation options applied."""
+    if a.hydro_scale != 1.0 or a.payload_scale != 1.0 or a.v0 is not None:
+        return nominal.perturbed(hydro_scale=a.hydro_scale, payload_scale=a.payload_scale, v0=a.v0)
+    return nominal
+
+
+def resolve_params(a):
+    """Nominal parameters with the perturbations applied (tools that design and analyse one parameter set)."""
+    return plant_params(a, nominal_params(a))
+
+
+def vehicles(a) -> list:
+    """The nominal vehicles of a study: --params FILE, or --case (a comma list, or all)."""
+    from tuvgen.model.params import CASES, case
+    if a.params:
+        return [nominal_params(a)]
+    names = CASES if a.case == "all" else [c.strip() for c in a.case.split(",")]
+    return [case(c) for c in names]
+
+
+def check_output_path(path, option: str) -> Path | None:
+    """Refuse before any work an output file whose folder does not exist or cannot be written."""
+    if path is None:
+        return None
+    p = Path(path)
+    parent = p.parent if str(p.parent) else Path(".")
+    if p.is_dir():
+        raise ParameterError(f"{option} {p} is a directory; give a file name")
+    if not parent.is_dir():
+        raise ParameterError(f"{option} {p}: the directory {parent} does not exist; create it or choose another path")
+    if not os.access(parent, os.W_OK):
+        raise ParameterError(f"{option} {p}: cannot write in {parent}; choose another path")
+    return p
+
+
+def check_output_dir(path, option: str) -> Path:
+    """An output folder: created if its parent exists, refused otherwise."""
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise ParameterError(f"{option} {p} exists and is not a directory")
+    parent = p.parent if str(p.parent) else Path(".")
+    if not p.exists() and not parent.is_dir():
+        raise ParameterError(f"{option} {p}: the directory {parent} does not exist; create it or choose another path")
+    if not os.access(p if p.exists() else parent, os.W_OK):
+        raise ParameterError(f"{option} {p}: cannot write there; choose another path")
+    return p
+
+
+def to_jsonable(obj):
+    """numpy to JSON: arrays as (nested) lists, complex numbers as [re, im] pairs, enums by value."""
+    import enum
+
+    import numpy as np
+    if isinstance(obj, np.ndarray):
+        if np.iscomplexobj(obj):
+            return [[float(v.real), float(v.imag)] for v in obj.ravel()]
+        return obj.tolist()
+    if isinstance(obj, complex):
+        return [obj.real, obj.imag]
+    if isinstance(obj, enum.Enum):
+        return obj.value
+    if isinstance(obj, (np.floating, np.integer, np.bool_)):
+        return obj.item()
+    if isinstance(obj, dict):
+        return {str(k): to_jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [to_jsonable(v) for v in obj]
+    return obj
+
+
+def dump_json(obj) -> None:
+    """JSON to stdout; a study's result is always a list (README, "JSON output")."""
+    json.dump(to_jsonable(obj), sys.stdout, indent=1, allow_nan=True)
+    sys.stdout.write("\n")
+    sys.stdout.flush()
+
+
+def run(main_body, prog: str) -> int:
+    """Run a command body: expected errors become one line on stderr and exit code 2, an internal
+    error one line and exit code 1, a closed output pipe a quiet exit."""
+    try:
+        rc = main_body()
+        sys.stdout.flush()
+        return rc
+    except TuvgenError as exc:
+        print(f"{prog}: error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        # the reader (e.g. `| head`) has what it wanted; silence the flush at exit
+        try:
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+        except OSError:
+            pass
+        return 0
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted (finished runs are kept in the results store)", file=sys.stderr)
+        return 130
+    except Exception as exc:  # noqa: BLE001 - the last line of defence of a command-line tool
+        if os.environ.get("TUVGEN_DEBUG"):
+            raise
+        msg = str(exc).splitlines()[0] if str(exc) else ""
+        print(f"{prog}: internal error: {type(exc).__name__}: {msg[:300]} (rerun with TUVGEN_DEBUG=1 for the "
+              f"traceback and report it)", file=sys.stderr)
+        return 1
+
+
+def add_sweep_options(ap) -> None:
+    from tuvgen.studies.store import default_store
+    ap.add_argument("--store", default=None,
+                    help=f"results store (SQLite) that makes a study resumable and a re-run instant "
+                         f"(default: $TUVGEN_STORE or {default_store()})")
+    ap.add_argument("--scheduler", default=None,
+                    help="run on Dask: 'local' starts a LocalCluster of 2 workers, or a scheduler address "
+                         "tcp://HOST:PORT (default: threads in this process; needs the dask extra)")
+    ap.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+
+
+def executor_from_args(a):
+    from tuvgen.studies.executor import Executor
+    return Executor(a.store, a.scheduler, progress=not a.no_progress)
+
+
+def deg_text(v) -> str:
+    return f"{v:g} deg"
+
+
+__all__ = ["Parser", "run", "dump_json", "to_jsonable", "add_model_options", "parse_n", "defaults"]

@@ -1,0 +1,149 @@
+"""python -m tuvgen.linearize: equilibrium, exact linearisation and LQ / LQI / Kalman / HGO design.
+
+Examples::
+
+    python -m tuvgen.linearize --case C2
+    python -m tuvgen.linearize --case C2 --format json
+    python -m tuvgen.linearize --case C4 --depth 120
+    python -m tuvgen.linearize --case C2 --n 5
+    python -m tuvgen.linearize --params my_vehicle.toml --hydro-scale 0.8
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+
+from tuvgen import defaults
+from tuvgen.cli.common import Parser, add_model_options, dump_json, finite, numbers, parse_n, resolve_params, run
+from tuvgen.control.design import design
+from tuvgen.errors import EquilibriumError, ParameterError
+from tuvgen.model.equilibrium import find_equilibrium
+
+PROG = "python -m tuvgen.linearize"
+
+
+def _matrix(text, name, size, definite):
+    """A diagonal weight from --Q / --R / --QI / --RI: nonnegative (Q) or positive (R) entries."""
+    if text is None:
+        return None
+    d = numbers(text, size, f"{name} (the diagonal)")
+    if min(d) < 0 or (definite and min(d) <= 0):
+        raise ParameterError(f"{name} must have {'positive' if definite else 'nonnegative'} diagonal entries, "
+                             f"got {text!r}")
+    return np.diag(d)
+
+
+class _Formatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
+    pass
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = Parser(
+        prog=PROG, formatter_class=_Formatter,
+        description="Equilibrium, exact linearisation (A, B, C from the generated Jacobians) and the "
+                    "LQ, Lyapunov, LQI, Kalman and high-gain-observer design of a towed underwater vehicle.\n"
+                    "Matrices are in SI / rad units (states rad, rad/s; inputs rad; y1 m, y2 rad).",
+        epilog=__doc__.split("Examples::")[1])
+    add_model_options(ap)
+    ap.add_argument("--depth", type=finite, default=None,
+                    help="depth of the vehicle centre [m] (default: the design point, x1 = -60 deg: L/2 + L_v)")
+    ap.add_argument("--Q", default=None, help="LQ state weight diagonal, comma-separated, in SI/rad units "
+                                              "(default: 1 for every state)")
+    ap.add_argument("--R", default=None, help="LQ input weight diagonal [1/rad^2] (default: 1,1)")
+    ap.add_argument("--QI", default=None, help="LQI weight diagonal on (w, w_e) (default: 1 for every state)")
+    ap.add_argument("--RI", default=None, help="LQI input weight diagonal (default: 40,1)")
+    ap.add_argument("--eps", type=finite, default=defaults.HGO_EPS, help="high-gain observer epsilon [-]")
+    ap.add_argument("--a1", type=finite, default=defaults.HGO_ALPHA1, help="high-gain observer alpha1 [-]")
+    ap.add_argument("--a2", type=finite, default=defaults.HGO_ALPHA2, help="high-gain observer alpha2 [-]")
+    return ap
+
+
+def compute(a) -> dict:
+    n = parse_n(a.n)
+    p = resolve_params(a)
+    try:
+        eq = find_equilibrium(p, n, a.depth)
+    except EquilibriumError as exc:
+        raise EquilibriumError(f"--depth {a.depth:g} m: {exc}") from None
+    if not eq.success:
+        raise EquilibriumError(eq.message if a.depth is None else f"--depth {a.depth:g} m: {eq.message}")
+    nx = 2 * (n + 1)
+    d = design(eq, Q=_matrix(a.Q, "--Q", nx, False), R=_matrix(a.R, "--R", 2, True),
+               Q_I=_matrix(a.QI, "--QI", nx + 2, False), R_I=_matrix(a.RI, "--RI", 2, True), eps=a.eps, a1=a.a1, a2=a.a2)
+    return {
+        "inputs": {"params": p.label, "params_digest": p.digest(), "case": p.case, "n": n, "notes": list(p.notes),
+                   "depth": a.depth, "weights": {k: (np.diag(v) if np.ndim(v) == 2 else v) for k, v in d.weights.items()}},
+        "depth": eq.depth,
+        "x_eq": eq.x, "x_eq_deg": np.degrees(eq.x), "u_eq": eq.u, "u_eq_deg": np.degrees(eq.u),
+        "residual": eq.residual, "equilibrium_message": eq.message,
+        "A": d.lin.A, "B": d.lin.B, "C": d.lin.C, "K": d.K, "P": d.P, "K_I": d.K_I, "L": d.L,
+        "Gamma": d.Gamma, "eig_A_BK": d.eig_A_BK, "eig_A_LC": d.eig_A_LC, "eig_AI_BKI": d.eig_AI_BKI,
+        "eig_hgo": d.eig_hgo, "lambda_P": np.linalg.eigvalsh(d.P),
+        "units": {"x_eq": "rad, rad/s", "u_eq": "rad", "depth": "m", "residual": "rad/s^2",
+                  "A,B,C,K,P,K_I,L": "SI / rad (states rad, rad/s; inputs rad; y1 m, y2 rad)", "eig": "1/s",
+                  "weights": "diagonals of Q, R, Q_I, R_I, Q_l, R_l"},
+        "_weights_text": (defaults.weights_text({k: d.weights[k] for k in ("Q", "R")}),
+                          defaults.weights_text({k: d.weights[k] for k in ("Q_I", "R_I")}),
+                          defaults.weights_text({k: d.weights[k] for k in ("Q_l", "R_l")}),
+                          f"eps = {a.eps:g}, alpha1 = {a.a1:g}, alpha2 = {a.a2:g}"),
+    }
+
+
+def _fmt_matrix(name, M, unit=""):
+    M = np.atleast_2d(M)
+    rows = [" ".join(f"{v:>11.5g}" for v in r) for r in M]
+    head = f"{name} ({M.shape[0]}x{M.shape[1]}){'  [' + unit + ']' if unit else ''}:"
+    return "\n".join([head] + ["  " + r for r in rows])
+
+
+def _fmt_eig(name, ev):
+    return f"{name} [1/s]: " + ", ".join(
+        f"{v.real:.4f}{'+' if v.imag >= 0 else '-'}{abs(v.imag):.4f}i" if abs(v.imag) > 1e-12 else f"{v.real:.4f}"
+        for v in ev)
+
+
+def table(r) -> str:
+    i = r["inputs"]
+    n = i["n"]
+    N = n + 1
+    xs = ", ".join(f"{v:.4f}" for v in r["x_eq_deg"][:N])
+    wq, wi, wl, wh = r["_weights_text"]
+    out = [
+        f"tuvgen linearisation: {i['params']} (parameters {i['params_digest']}), n = {n}"
+        + (f" ({'; '.join(i['notes'])})" if i["notes"] else ""),
+        f"equilibrium: depth {r['depth']:.3f} m; angles (x_1..x_{N}) = ({xs}) deg; rates 0 deg/s",
+        f"wing inputs u* = ({r['u_eq_deg'][0]:.4f}, {r['u_eq_deg'][1]:.4f}) deg  (main, tail)",
+        f"residual |f(x*, u*)| = {r['residual']:.2e} rad/s^2  ({r['equilibrium_message']})",
+        "", "Units: states rad, rad/s; inputs rad; outputs y1 m, y2 rad.",
+        _fmt_matrix("A", r["A"], "1/s, 1/s^2"), _fmt_matrix("B", r["B"], "1/s^2"),
+        _fmt_matrix("C", r["C"], "m/rad; 1"),
+        _fmt_matrix(f"K (LQ, {wq})", r["K"], "rad/rad, rad/(rad/s)"),
+        _fmt_matrix("P (P(A-BK) + (A-BK)^T P = -I)", r["P"]),
+        f"lambda(P): min {r['lambda_P'][0]:.4g}, max {r['lambda_P'][-1]:.4g}",
+        _fmt_matrix(f"K_I (LQI, {wi})", r["K_I"]),
+        _fmt_matrix(f"L (Kalman, G = B, {wl})", r["L"], "1/s on y1 [m], y2 [rad]"),
+        f"high-gain observer: {wh}",
+        _fmt_eig("eig(A - BK)", r["eig_A_BK"]), _fmt_eig("eig(A_I - B_I K_I)", r["eig_AI_BKI"]),
+        _fmt_eig("eig(A - LC)", r["eig_A_LC"]), _fmt_eig("high-gain observer error eig", r["eig_hgo"]),
+    ]
+    return "\n".join(out)
+
+
+def main(argv=None) -> int:
+    a = build_parser().parse_args(argv)
+
+    def body():
+        r = compute(a)
+        if a.format == "json":
+            dump_json({k: v for k, v in r.items() if not k.startswith("_")})
+        else:
+            print(table(r))
+        return 0
+
+    return run(body, PROG)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

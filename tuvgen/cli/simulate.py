@@ -1,0 +1,187 @@
+"""python -m tuvgen.simulate: one closed-loop run of the nominal n = 1 design on a plant of order n.
+
+Examples::
+
+    python -m tuvgen.simulate --case C2 --controller lq-hgo --w0=-2.0,2.0,2.0,2.0 --plot c2.png --csv c2.csv
+    python -m tuvgen.simulate --controller lqi-kalman --n 5 --v0-profile a --hydro-scale 0.8 --format json
+    python -m tuvgen.simulate --controller lq-state --w0 0,0,0,0 --switch 10:85.205,200:50.205
+    python -m tuvgen.simulate --controller lqi-hgo --w0 0,0,0,0 --reference 20:48.205,40:40.205:20
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+
+import numpy as np
+
+from tuvgen import defaults
+from tuvgen.cli.common import (Parser, add_model_options, check_output_path, dump_json, finite, nominal_params, numbers,
+                               parse_n, plant_params, run)
+from tuvgen.errors import ParameterError
+
+PROG = "python -m tuvgen.simulate"
+
+
+def parse_profile(text):
+    if text in defaults.V0_PROFILES:
+        return defaults.V0_PROFILES[text]
+    try:
+        v = [float(s) for s in text.split(":")]
+    except ValueError:
+        v = []
+    if len(v) != 4 or not all(math.isfinite(x) for x in v) or v[0] <= 0 or v[1] <= 0 or v[2] < 0 or v[3] <= v[2]:
+        raise ParameterError(f"--v0-profile must be none, a, b or V0A:V0B:T1:T2 (m/s, m/s, s, s) with speeds > 0 and "
+                             f"0 <= T1 < T2, got {text!r}")
+    return tuple(v)
+
+
+def parse_schedule(a) -> tuple[list, list]:
+    """--switch T:DEPTH[:reset] and --reference T:DEPTH[:RAMP] lists (s, m)."""
+    lists = {"switch": [], "reference": []}
+    for text, kind in ((a.switch, "switch"), (a.reference, "reference")):
+        for item in filter(None, (s.strip() for s in text.split(","))):
+            f = item.split(":")
+            hint = "reset" if kind == "switch" else "RAMP"
+            try:
+                if len(f) not in (2, 3):
+                    raise ValueError
+                t, depth = float(f[0]), float(f[1])
+                extra = f[2] if len(f) > 2 else ""
+                if kind == "reference":
+                    extra = float(extra) if extra else 0.0
+                    if not (math.isfinite(extra) and extra >= 0):
+                        raise ValueError
+                if not (math.isfinite(t) and math.isfinite(depth) and t > 0):
+                    raise ValueError
+            except (ValueError, IndexError):
+                raise ParameterError(f"--{kind} entries are T:DEPTH[:{hint}] with T > 0 [s] and DEPTH [m] finite, "
+                                     f"got {item!r}") from None
+            if kind == "switch" and extra not in ("", "reset"):
+                raise ParameterError(f"--switch: the third field may only be 'reset', got {extra!r}")
+            lists[kind].append((t, depth, extra == "reset" if kind == "switch" else extra))
+    return lists["switch"], lists["reference"]
+
+
+def build_parser():
+    from tuvgen.loop.controllers import REGISTRY
+    ap = Parser(prog=PROG, formatter_class=_Formatter, epilog=__doc__.split("Examples::")[1], description=(
+        "Simulate the closed loop of a towed underwater vehicle: the nominal n = 1 design (LQ or LQI, state "
+        "feedback or high-gain / Kalman observer, wings saturated) on a plant of order n, integrated to T. "
+        "Exit code 0 when the run was done, whatever its outcome (SUCCESS or FAILURE is the result)."))
+    add_model_options(ap)
+    ap.add_argument("--controller", default="lq-hgo",
+                    help="; ".join(f"{k}: {c.label}" for k, c in REGISTRY.items()))
+    ap.add_argument("--w0", default="-2.0,2.0,2.0,2.0",
+                    help="initial deviation of (x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s]) from the plant's "
+                         "equilibrium; negative first value: write --w0=-2,2,2,2")
+    ap.add_argument("--T", type=finite, default=None,
+                    help="horizon [s] (default: max(300 s, 20/|slowest closed-loop pole|), plus the last switch)")
+    ap.add_argument("--v0-profile", default="none",
+                    help="towing speed change: none, a (4->2 m/s on 20-30 s), b (4->6 m/s), or V0A:V0B:T1:T2 "
+                         "(m/s, m/s, s, s)")
+    ap.add_argument("--u-limit", type=finite, default=defaults.WING_LIMIT_DEG,
+                    help="wing saturation on the total angle [deg], in (0, 90)")
+    ap.add_argument("--eps", type=finite, default=defaults.HGO_EPS, help="high-gain observer epsilon [-]")
+    ap.add_argument("--h", type=finite, default=None,
+                    help="RK4 step [s] throughout (default: 0.005, with 0.001 for the first 1 s under the "
+                         "high-gain observer, whose peaking needs it)")
+    ap.add_argument("--stop-on-failure", action="store_true",
+                    help="end the run at its first failure (attitude beyond +-45 deg) instead of integrating to T")
+    ap.add_argument("--csv", default=None, help="write the time series to this CSV file (t [s], depth [m], deg, deg/s)")
+    ap.add_argument("--plot", default=None, help="write the run's figure (depth, attitude, wings, errors, W, v0) to this PNG")
+    ap.add_argument("--switch", default="", metavar="T:DEPTH[:reset],...",
+                    help="gain switching: at T [s] switch to the controller designed at DEPTH [m] (reset: zero "
+                         "the LQI integrator), e.g. 10:85.205,200:50.205; T a multiple of 1 s")
+    ap.add_argument("--reference", default="", metavar="T:DEPTH[:RAMP],...",
+                    help="LQI reference schedule: from T [s] the depth reference is DEPTH [m], reached by a ramp "
+                         "of RAMP seconds (0: a step), e.g. 20:48.205,40:46.205")
+    return ap
+
+
+class _Formatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
+    pass
+
+
+def _progress(T):
+    """A progress line on stderr for long runs (a terminal only)."""
+    if not sys.stderr.isatty() or T < 2000:
+        return None
+    state = {"last": -1}
+
+    def cb(t):
+        pct = int(100 * min(t / T, 1.0))
+        if pct // 5 != state["last"]:
+            state["last"] = pct // 5
+            print(f"\r{PROG}: integrated {t:.0f} of {T:.0f} s ({pct} %)", end="", file=sys.stderr, flush=True)
+    return cb
+
+
+def main(argv=None) -> int:
+    a = build_parser().parse_args(argv)
+
+    def body():
+        from tuvgen.loop import controllers
+        from tuvgen.loop.engine import Simulator
+        from tuvgen.loop.setup import build_schedule, setup
+        from tuvgen.loop.simulate import check_horizon, simulate
+        n = parse_n(a.n)
+        ctrl = controllers.get(a.controller)
+        w0 = numbers(a.w0, 4, "--w0 (x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s])")
+        if a.T is not None:
+            check_horizon(a.T)
+        if a.h is not None and not (a.h > 0 and abs(defaults.SAMPLE / a.h - round(defaults.SAMPLE / a.h)) < 1e-9):
+            raise ParameterError(f"--h {a.h:g} s: the RK4 step must be > 0 and divide the {defaults.SAMPLE:g} s sample "
+                                 f"spacing (e.g. 0.005, 0.002, 0.001)")
+        csv_path = check_output_path(a.csv, "--csv")
+        plot_path = check_output_path(a.plot, "--plot")
+        prof = parse_profile(a.v0_profile)
+        switches, references = parse_schedule(a)
+        # the controller is the nominal design; the plant carries the perturbations (and a v0 from the start)
+        nominal = nominal_params(a)
+        plant = plant_params(a, nominal)
+        kw = dict(profile=prof, u_limit=math.radians(a.u_limit), eps=a.eps)
+        ls = setup(nominal, n, ctrl, plant=plant, **kw)
+        schedule = build_schedule(ls, switches, references, **kw)
+        T = a.T
+        if T is None and schedule:
+            T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
+        T = check_horizon(ls.T_default if T is None else T)
+        print(f"{PROG}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
+        sim = Simulator(n, ctrl, h=a.h)
+        cb = _progress(T)
+        res = simulate(sim, ls, np.radians(w0), T, schedule=schedule, stop_on_failure=a.stop_on_failure, progress=cb)
+        if cb:
+            print(file=sys.stderr)
+        if csv_path:
+            from tuvgen.loop.output import write_csv
+            write_csv(res, csv_path)
+        if plot_path:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+
+            from tuvgen.loop.output import plot_run
+            fig = plot_run(res, ls, schedule)
+            fig.savefig(plot_path, dpi=90)
+            plt.close(fig)
+        if a.format == "json":
+            dump_json(res.to_dict())
+        else:
+            print(f"{nominal.label}, n = {n}, {ctrl.name}, w0 = ({', '.join(f'{v:g}' for v in w0)}) (deg, deg, deg/s, "
+                  f"deg/s): {'SUCCESS' if res.success else 'FAILURE'} ({res.reason})")
+            print(f"peak |attitude| {res.peak_attitude_deg:.2f} deg; final error {res.final_error:.2e} (rad, rad/s); "
+                  f"integrated to t = {res.t_end:g} s of T = {res.T:g} s; min local flow v_x {res.min_vx:.3f} m/s"
+                  + (" (REVERSED FLOW: outside the model's validity)" if res.reversed_flow else ""))
+            print(f"criterion: {res.criterion}")
+            if csv_path:
+                print(f"wrote {csv_path} ({res.t.size} samples, 0 .. {res.t[-1]:g} s)")
+            if plot_path:
+                print(f"wrote {plot_path}")
+        return 0
+
+    return run(body, PROG)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,71 @@
+"""The closed loop (plant, observer, feedback law, saturation) as one CasADi SX expression.
+
+The generated model functions are SX functions: calling them on SX symbols inlines their
+expressions, so the whole loop becomes one expression graph that the engine integrates in
+generated C with no Python per step.
+
+Loop state s = (x_plant (2n+2), observer states, law states) in that order (the controller's
+declaration, tuvgen.loop.controllers). The controller runs the nominal n = 1 design (its x*, u*,
+gains: the controller data c, tuvgen.loop.vectors.CONTROLLER_DATA) with its own parameter vector
+pc; the plant has its own parameters pp, whose v0 and dv0/dt follow the environment e (the
+towing-speed profile, tuvgen.loop.vectors.ENVIRONMENT). u = sat(u* + v) clips the total wing angle
+to +-u_limit; the observer is fed the input actually applied.
+"""
+from __future__ import annotations
+
+import casadi as ca
+
+from tuvgen.loop import controllers as _controllers
+from tuvgen.loop.observers.base import LoopContext
+from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, with_parameters
+from tuvgen.model.loader import load_model
+from tuvgen.model.state import attitude_index, state_size
+
+
+def loop_state_size(n: int, controller) -> int:
+    """Plant states plus the controller's own (observer, then law)."""
+    return state_size(n) + _controllers.get(controller).extra_states
+
+
+def v0_profile(t, v0a, v0b, t1, t2):
+    """Smooth ramp v0a -> v0b on [t1, t2] (C1 cubic), and its derivative; v0a before, v0b after."""
+    T = ca.fmax(t2 - t1, 1e-9)
+    s = ca.fmin(ca.fmax((t - t1) / T, 0), 1)
+    v = v0a + (v0b - v0a) * (3 * s ** 2 - 2 * s ** 3)
+    inside = ca.logic_and(t > t1, t < t2)
+    dv = ca.if_else(inside, (v0b - v0a) * (6 * s - 6 * s ** 2) / T, 0)
+    return v, dv
+
+
+def build(n: int, controller) -> ca.Function:
+    """The closed-loop right-hand side of an order-n plant under `controller` (name or Controller):
+
+    rhs(s, t, pp, pc, c, e) -> (sdot, u_applied, y, aux), aux = (attitude [rad], min local v_x over
+    the plant's force points [m/s], x_hat (4)): the layout vectors.SAMPLE without u and y."""
+    ctrl_def = _controllers.get(controller)
+    plant = load_model(n, backend="vm").f  # SX functions: calling them on SX inlines the expressions
+    ctrl = load_model(1, backend="vm").f
+    nx = state_size(n)
+    ns = nx + ctrl_def.extra_states
+    s = ca.SX.sym("s", ns)
+    t = ca.SX.sym("t")
+    pp = ca.SX.sym("pp", plant["ode"].size1_in(2))
+    pc = ca.SX.sym("pc", plant["ode"].size1_in(2))
+    c, C = CONTROLLER_DATA.sym("c")
+    e, E = ENVIRONMENT.sym("e")
+    x = s[:nx]
+    xo = s[nx:nx + ctrl_def.observer.size]
+    xl = s[nx + ctrl_def.observer.size:]
+    v0, dv0 = v0_profile(t, E["v0a"], E["v0b"], E["t1"], E["t2"])
+    pp_t = with_parameters(pp, v0=v0, v0dot=dv0)
+    y = plant["output"](x, pp_t)
+    ctx = LoopContext(n, x, y, t, pp_t, pc, C, plant, ctrl)
+    x_hat = ctrl_def.observer.estimate(xo, ctx)
+    lim = C["u_limit"]
+    u = ca.fmin(ca.fmax(C["u_star"] + ctrl_def.law.input(x_hat, xl, ctx), -lim), lim)
+    sdot = ca.vertcat(plant["ode"](x, u, pp_t), ctrl_def.observer.derivative(xo, x_hat, u, ctx),
+                      ctrl_def.law.derivative(xl, ctx))
+    aux = ca.vertcat(x[attitude_index(n)], ca.mmin(plant["flow"](x, pp_t)), x_hat)
+    tag = ctrl_def.name.replace("-", "_")
+    return ca.Function(f"cl_n{n}_{tag}_rhs", [s, t, pp, pc, c, e], [sdot, u, y, aux],
+                       ["s", "t", "pp", "pc", "c", "e"], ["sdot", "u", "y", "aux"])

@@ -1,0 +1,292 @@
+"""The integration engine: the closed loop integrated by fixed-step RK4 in generated, compiled C.
+
+Why fixed step: the loop is non-smooth (saturation), mildly stiff (observer poles -70 +- 71i, plant
+poles down to -45/s for C6), and its cost must not depend on the input; |lambda h| <= 0.5 at
+h = 5 ms is well inside RK4's stability region. The observer's peaking needs 1 ms for accuracy, so
+observer runs take 1 ms for the first 1 s (default_steps). The test suite shows the 4th-order error
+decay and the agreement with SciPy's solve_ivp at tight tolerances. RK4 steps, samples (20 ms) and
+chunks (1 s) are one CasADi function generated as C, compiled once (cached by hash) and called
+through ctypes (tuvgen.loop.cfunc); Python only loops over chunks, which gives early exit, gain /
+reference schedules and progress. A batch of runs goes to a thread pool: the compiled call releases
+the GIL, so both cores work.
+"""
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+from concurrent.futures import ThreadPoolExecutor
+
+import casadi as ca
+import numpy as np
+
+from tuvgen import defaults
+from tuvgen.errors import ParameterError
+from tuvgen.loop import controllers as _controllers
+from tuvgen.loop.cfunc import CFunction
+from tuvgen.loop.closedloop import build
+from tuvgen.loop.vectors import CONTROLLER_DATA, SAMPLE, accumulator
+from tuvgen.model.loader import cache_dir, compile_library
+from tuvgen.model.state import state_size
+
+
+def default_steps(controller) -> tuple[float, float, float]:
+    """(h_start [s], t_start [s], h [s]): the RK4 step for the first t_start seconds and after.
+
+    The high-gain observer's peaking (attitude ~45 deg at 0.27 s from the C2 id_max deviation) needs
+    a fine step: its peak is 42.45 deg at h = 5 ms, 44.83 at 2.5 ms, 45.01 at 1 ms against 45.09 in
+    an independent reimplementation. Once the estimation error has decayed (real part of the error
+    poles -70/s: a factor e^-70 after 1 s) the loop is smooth and 5 ms is as accurate as the plant
+    needs (|lambda h| = 0.5 for the observer poles, well inside RK4's stability region). So observers
+    with a peaking start run 1 ms for 1 s, then 5 ms; the others 5 ms throughout. tests/test_simulate.py
+    checks both against a tight reference."""
+    if _controllers.get(controller).observer.fine_start:
+        return defaults.STEP_OBSERVER_START, defaults.OBSERVER_START_S, defaults.STEP
+    return defaults.STEP, 0.0, defaults.STEP
+
+
+def steps_text(h_start: float, t_start: float, h: float) -> str:
+    if t_start > 0 and h_start != h:
+        return f"RK4 h = {h_start * 1e3:g} ms for {t_start:g} s, then {h * 1e3:g} ms"
+    return f"RK4 h = {h * 1e3:g} ms"
+
+
+def rk4_step(rhs: ca.Function, ns: int, h: float) -> ca.Function:
+    """One RK4 step of the loop, carrying t, the running max |attitude| and the min v_x:
+
+    step(acc, pp, pc, c, e) -> acc_next, acc in the layout vectors.accumulator(ns)."""
+    acc_l = accumulator(ns)
+    acc, A = acc_l.sym("acc")
+    pp = ca.SX.sym("pp", rhs.size1_in(2))
+    pc = ca.SX.sym("pc", rhs.size1_in(3))
+    c = ca.SX.sym("c", rhs.size1_in(4))
+    e = ca.SX.sym("e", rhs.size1_in(5))
+    s, t = A["s"], A["t"]
+    f = lambda ss, tt: rhs(ss, tt, pp, pc, c, e)[0]
+    k1 = f(s, t)
+    k2 = f(s + h / 2 * k1, t + h / 2)
+    k3 = f(s + h / 2 * k2, t + h / 2)
+    k4 = f(s + h * k3, t + h)
+    s_next = s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    _, _, _, aux = rhs(s_next, t + h, pp, pc, c, e)
+    nxt = ca.vertcat(s_next, t + h, ca.fmax(A["peak_attitude"], ca.fabs(aux[0])), ca.fmin(A["min_vx"], aux[1]))
+    # common-subexpression elimination across the four stages and the inlined model functions (ode,
+    # lie, T^-1 share most of their terms): 20-30 % fewer operations per step
+    return ca.Function("rk4_step", [acc, pp, pc, c, e], [ca.cse(nxt)], ["acc", "pp", "pc", "c", "e"], ["acc_next"])
+
+
+class Simulator:
+    """Compiled closed loop for (plant order n, controller). Build once, run many.
+
+    n plant order; controller a registered name (tuvgen.loop.controllers); h RK4 step [s] (default
+    5 ms); h_start, t_start a finer step for the first t_start seconds (default: 1 ms for 1 s with
+    the high-gain observer, see default_steps; an explicit h alone means one step throughout);
+    sample the spacing of stored samples [s] (20 ms); samples_per_chunk per compiled chunk (a chunk,
+    1 s by default, is the grid on which a schedule may switch gains and on which Python sees the run).
+    """
+
+    def __init__(self, n: int, controller, h: float | None = None, *, h_start: float | None = None,
+                 t_start: float | None = None, sample: float = defaults.SAMPLE,
+                 samples_per_chunk: int = defaults.CHUNK_SAMPLES, compiled: bool = True):
+        self.controller = _controllers.get(controller)
+        d_hs, d_ts, d_h = default_steps(self.controller)
+        if h is None:
+            h = d_h
+            h_start = d_hs if h_start is None else h_start
+            t_start = d_ts if t_start is None else t_start
+        else:
+            h_start = h if h_start is None else h_start
+            t_start = 0.0 if t_start is None else t_start
+        for name, v in (("--h", h), ("h_start", h_start)):
+            if not (math.isfinite(v) and v > 0) or abs(sample / v - round(sample / v)) > 1e-9:
+                raise ParameterError(f"step {name} = {v} s must be > 0 and divide the sample spacing {sample} s "
+                                     f"(e.g. 0.005, 0.002, 0.001)")
+        self.n, self.h, self.h_start, self.sample = n, h, h_start, sample
+        self.samples_per_chunk = samples_per_chunk
+        self.rhs = build(n, self.controller)
+        self.ns = state_size(n) + self.controller.extra_states
+        self.acc = accumulator(self.ns)
+        k_start = t_start / self.chunk_seconds
+        if abs(k_start - round(k_start)) > 1e-9:
+            raise ParameterError(f"t_start = {t_start} s must be a multiple of the chunk {self.chunk_seconds} s")
+        self.k_start = int(round(k_start)) if h_start != h else 0
+        self.backend = "c" if compiled else "vm"
+        # the loop's Jacobians (predict_tail) and outputs at a single state (the t = 0 sample), compiled
+        # too: in the VM they cost ~0.4 ms a call and hold the GIL against the other threads
+        sx = [ca.SX.sym(nm, self.rhs.size1_in(i)) for i, nm in enumerate(["s", "t", "pp", "pc", "c", "e"])]
+        sdot, u_app, y_, aux_ = self.rhs(*sx)
+        tag = f"n{n}_{self.controller.name.replace('-', '_')}"
+        loop_fns = (ca.Function(f"loop_jac_{tag}", sx, [ca.densify(ca.jacobian(sdot, sx[0])), sdot]),
+                    ca.Function(f"loop_du_{tag}", sx, [ca.densify(ca.jacobian(u_app, sx[0])), u_app]),
+                    ca.Function(f"loop_out_{tag}", sx, [u_app, y_, aux_]))
+        self._jac, self._du, self._out = loop_fns
+        if compiled:
+            try:
+                self._jac, self._du, self._out = self._compiled(loop_fns[0], loop_fns[0].name(), loop_fns[1:])
+            except (OSError, RuntimeError):
+                pass  # the VM versions stay (a missing compiler is reported once, by the chunk below)
+        self.chunk = self._chunk(h)
+        self.chunk_start = self._chunk(h_start) if self.k_start else self.chunk
+
+    @property
+    def steps(self) -> str:
+        """The step schedule in words, for criteria and reports."""
+        return steps_text(self.h_start, self.k_start * self.chunk_seconds, self.h)
+
+    @property
+    def chunk_seconds(self) -> float:
+        """Duration of one compiled chunk [s]: the grid on which schedules may switch."""
+        return self.sample * self.samples_per_chunk
+
+    def _chunk(self, h):
+        """One compiled chunk: samples_per_chunk samples of sample/h RK4 steps each, with the sample
+        layout (vectors.SAMPLE) at each."""
+        M = int(round(self.sample / h))
+        step = rk4_step(self.rhs, self.ns, h)
+        syms = [ca.MX.sym(nm, step.size1_in(i)) for i, nm in enumerate(["acc", "pp", "pc", "c", "e"])]
+        acc, pp, pc, c, e = syms
+        last = step.mapaccum("inner", M)(*syms)[:, -1]
+        # the applied input, outputs and estimate at each stored sample, so that no Python (and no
+        # CasADi VM) evaluation is needed afterwards
+        _, u_s, y_s, aux_s = self.rhs(last[:self.ns], last[self.ns], pp, pc, c, e)
+        macro = ca.Function("macro", syms, [last, ca.vertcat(u_s, y_s, aux_s)])
+        chunk = macro.mapaccum("chunk", self.samples_per_chunk)
+        name = f"sim_n{self.n}_{self.controller.name.replace('-', '_')}_h{int(round(h * 1e6))}us"
+        traj, samp = chunk(*syms)
+        fn = ca.Function(name, syms, [traj, samp], ["acc", "pp", "pc", "c", "e"], ["traj", "samples"])
+        if self.backend == "c":
+            try:
+                return self._compiled(fn, name)
+            except (OSError, RuntimeError) as exc:
+                import warnings
+                warnings.warn(f"{exc}; simulating in the CasADi virtual machine (much slower)", stacklevel=2)
+                self.backend = "vm"
+        return lambda *a: [np.array(o) for o in fn(*a)]
+
+    def _compiled(self, fn, name, extra=()):
+        """Generate C for fn (and the functions in extra), compile once into the cache (keyed by the
+        source hash), return CFunctions: one, or a tuple when extra is given."""
+        cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
+        for f in (fn, *extra):
+            cg.add(f)
+        src_text = cg.dump()
+        key = hashlib.sha256(src_text.encode()).hexdigest()[:16]
+        src = cache_dir() / f"{name}-{key}.c"
+        src.parent.mkdir(parents=True, exist_ok=True)
+        if not src.exists():
+            tmp = src.with_suffix(f".{os.getpid()}.tmp")
+            tmp.write_text(src_text)
+            os.replace(tmp, src)
+        lib = compile_library(src, "-O2" if self.n <= 3 else "-O1")
+        if not extra:
+            return CFunction(lib, name, fn)
+        return tuple(CFunction(lib, f.name(), f) for f in (fn, *extra))
+
+    def outputs(self, s, t, pp, pc, c, e) -> np.ndarray:
+        """The sample layout (vectors.SAMPLE) at one loop state: u, y, attitude, min v_x, x_hat."""
+        return np.concatenate([np.array(v).ravel() for v in self._out(s, t, pp, pc, c, e)])
+
+    def run_one(self, acc0, pp, pc, segments, T, e, stop_on_failure=True, finish=None, progress=None):
+        """Integrate one run to T [s] from acc0 (layout self.acc).
+
+        segments: [(first chunk index, controller data c, reset integrator?), ...] sorted, the first
+        at chunk 0. At a segment start c is replaced and, if asked, the LQI integrator state is set to
+        0. e: the environment vector (vectors.ENVIRONMENT). finish: None, or (x_end (2n+2,), t_quiet [s])
+        to end the run by linear prediction once, after t_quiet (no more events), the plant is within
+        PREDICT_RADIUS of x_end (see predict_tail). progress: None or a callable(seconds done).
+        Returns (traj (acc.size, N), samples (SAMPLE.size, N), predicted): the accumulator and the
+        sample at the N stored samples (every `sample` s), and None or the predicted loop state at T.
+        A state that is no longer finite always ends the run (nothing can follow); stop_on_failure also
+        ends it once the attitude limit is passed (a failed run need not be integrated to the end)."""
+        starts = {k: (c, reset) for k, c, reset in segments}
+        n_chunks = max(1, int(math.ceil(T / self.chunk_seconds - 1e-9)))
+        trajs, samps = [], []
+        acc = np.array(acc0, float)
+        c = segments[0][1]
+        nx = state_size(self.n)
+        s_sl = self.acc.slice("s")
+        i_t, i_peak = self.acc.slice("t").start, self.acc.slice("peak_attitude").start
+        law_sl = slice(self.ns - self.controller.law.size, self.ns)
+        predicted = None
+        next_try = 0  # after a failed prediction, simulate 10 more chunks before trying again
+        for k in range(n_chunks):
+            if k in starts:
+                c, reset = starts[k]
+                if reset and self.controller.law.integral:
+                    acc = acc.copy()
+                    acc[law_sl] = 0.0
+            traj, samp = (self.chunk_start if k < self.k_start else self.chunk)(acc, pp, pc, c, e)
+            trajs.append(traj)
+            samps.append(samp)
+            acc = traj[:, -1]
+            if progress is not None:
+                progress((k + 1) * self.chunk_seconds)
+            if not np.all(np.isfinite(acc[s_sl])):
+                break
+            if stop_on_failure and acc[i_peak] > defaults.ATTITUDE_LIMIT:
+                break
+            t = acc[i_t]
+            # strictly after t_quiet: the chunk that starts at the last event must have run with it
+            if (finish is not None and k + 1 < n_chunks and k >= next_try and t > finish[1] + 1e-6
+                    and np.max(np.abs(acc[:nx] - finish[0])) < defaults.PREDICT_RADIUS):
+                predicted = self.predict_tail(acc[s_sl], t, pp, pc, c, e, T)
+                if predicted is not None:
+                    break
+                next_try = k + 10
+        return np.concatenate(trajs, axis=1), np.concatenate(samps, axis=1), predicted
+
+    def predict_tail(self, s, t, pp, pc, c, e, T):
+        """The loop state at T from s at t by the loop's exact linearisation about its equilibrium:
+        s(T) = s_eq + expm(J (T - t)) (s - s_eq), with s_eq found by Newton from s and J the Jacobian
+        of the compiled loop there. The neglected terms are O(|s - s_eq|^2); tests compare this
+        with the full simulation. None when Newton fails or J is not Hurwitz (then we simulate on)."""
+        from scipy.linalg import expm
+        se = np.array(s, float)
+        for _ in range(10):
+            J, f = (np.array(v) for v in self._jac(se, t, pp, pc, c, e))
+            f = f.ravel()
+            # 1e-9: the residual stalls at ~1e-10 (rounding through the saturation and arccos clips);
+            # its effect on x(T) is below 1e-9 / |slowest pole| ~ 1e-7, far under the 1e-4 criterion
+            if np.max(np.abs(f)) < 1e-9:
+                break
+            try:
+                se = se - np.linalg.solve(J, f)
+            except np.linalg.LinAlgError:
+                return None
+        else:
+            return None
+        nx = state_size(self.n)  # the equilibrium Newton found must be the plant's nearby one
+        if np.max(np.abs(se[:nx] - s[:nx])) > 10 * defaults.PREDICT_RADIUS or np.max(np.linalg.eigvals(J).real) >= 0:
+            return None
+        # the prediction is linear only if the wings stay off their limit along it: check the applied
+        # input u(s) ~ u(s_eq) + Du (s - s_eq) on a time grid of the remaining horizon (90 % of the limit)
+        Du, u_eq = (np.array(v) for v in self._du(se, t, pp, pc, c, e))
+        lim = 0.9 * float(CONTROLLER_DATA.get(c, "u_limit"))
+        taus = np.concatenate([[0.0], np.geomspace(0.01, max(T - t, 0.02), 60)])
+        lam, V = np.linalg.eig(J)  # s(tau) - s_eq = V exp(lam tau) V^-1 (s - s_eq) on the whole grid at once
+        a = np.linalg.solve(V, (s - se).astype(complex))
+        ds = (np.exp(np.outer(taus, lam)) * a) @ V.T
+        if np.max(np.abs(u_eq.ravel()[None, :] + ds.real @ Du.T)) > lim:
+            return None
+        return {"t": float(t), "s_T": se + expm(J * (T - t)) @ (s - se), "s_eq": se}
+
+    def run_many(self, jobs, T, stop_on_failure=True, workers: int | None = None, post=None, progress=None):
+        """Several runs, jobs = [dict(acc0, pp, pc, segments, e, finish)], on `workers` threads
+        (default: all cores). The compiled call releases the GIL, so the threads run in parallel.
+        post(i, traj, samples, predicted), if given, is applied in the worker (the result assembly
+        runs in parallel too)."""
+        workers = workers or os.cpu_count() or 1
+        post = post or (lambda i, traj, samp, pred: (traj, samp, pred))
+
+        def work(i):
+            j = jobs[i]
+            return post(i, *self.run_one(j["acc0"], j["pp"], j["pc"], j["segments"], T, j["e"],
+                                         stop_on_failure, j.get("finish"), progress if len(jobs) == 1 else None))
+
+        if self.backend != "c" or workers == 1 or len(jobs) == 1:
+            return [work(i) for i in range(len(jobs))]
+        with ThreadPoolExecutor(min(workers, len(jobs))) as ex:
+            return list(ex.map(work, range(len(jobs))))
+
+
+__all__ = ["Simulator", "default_steps", "steps_text", "rk4_step", "SAMPLE"]

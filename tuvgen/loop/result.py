@@ -1,0 +1,90 @@
+"""One result taxonomy: the status of a run, and the SimResult of one closed-loop run."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+
+import numpy as np
+
+
+class Status(str, Enum):
+    """How a run ended. Only CONVERGED is a success; every other status carries a human reason."""
+
+    CONVERGED = "converged"
+    SETTLED_WITH_OFFSET = "settled with offset"      # a steady state that is not the plant's equilibrium
+    NOT_CONVERGED = "not converged"                  # still moving at T
+    ATTITUDE_LIMIT = "attitude limit"                # |attitude| beyond the limit at some time
+    NON_FINITE = "non-finite state"                  # the state overflowed (the loop diverged)
+    INTEGRATOR_FAILURE = "integrator failure"
+    INVALID_PHYSICS = "invalid physics"              # left the model's validity (e.g. slack cable)
+    STOPPED_EARLY = "stopped early"                  # ended on request before T
+    SETUP_FAILED = "setup failed"                    # no run: e.g. no equilibrium at the target
+
+
+@dataclass
+class SimResult:
+    """One closed-loop run; SI / rad inside. Time series sampled every 20 ms up to t_end:
+
+    t (K,) [s]; x (K, 2n+2) plant state [rad, rad/s]; x_hat (K, 4) the controller's n = 1 state
+    estimate; u (K, 2) applied wing angles [rad]; y (K, 2) outputs [m, rad]; W (K,) = w^T P w of the
+    n = 1 deviation from the target active at that time (estimate for observers, true state for
+    n = 1 state feedback). peak_attitude [rad] = max |attitude| over the run; final_error =
+    max|x(T) - x_eq| (rad, rad/s); min_vx [m/s] the smallest local flow speed seen (<= 0: reversed
+    flow, outside the model's validity for atan); t_fail [s] when the run first failed (None);
+    inputs: what was asked (echoed in to_dict)."""
+
+    status: Status
+    reason: str
+    T: float
+    t_end: float
+    t: np.ndarray
+    x: np.ndarray
+    x_hat: np.ndarray
+    u: np.ndarray
+    y: np.ndarray
+    W: np.ndarray
+    peak_attitude: float
+    final_error: float
+    min_vx: float
+    criterion: str
+    t_fail: float | None = None
+    inputs: dict = field(default_factory=dict)
+
+    @property
+    def success(self) -> bool:
+        return self.status is Status.CONVERGED
+
+    @property
+    def reversed_flow(self) -> bool:
+        return bool(self.min_vx <= 0)
+
+    @property
+    def peak_attitude_deg(self) -> float:
+        return math.degrees(self.peak_attitude)
+
+    def to_dict(self) -> dict:
+        """The JSON form (README "JSON output"): SI values, *_deg keys where degrees, inputs echoed."""
+        return {"status": self.status.value, "success": self.success, "reason": self.reason,
+                "T": self.T, "t_end": self.t_end, "t_fail": self.t_fail,
+                "peak_attitude_deg": self.peak_attitude_deg, "final_error": self.final_error,
+                "min_vx": self.min_vx, "reversed_flow": self.reversed_flow,
+                "final_depth": float(self.y[-1, 0]) if self.y.size else None,
+                "criterion": self.criterion, "inputs": self.inputs}
+
+    def to_pandas(self):
+        """The time series as a pandas DataFrame, SI units in the column names."""
+        try:
+            import pandas as pd
+        except ImportError:
+            raise ImportError("SimResult.to_pandas needs pandas: pip install pandas") from None
+        n1 = self.x.shape[1] // 2
+        cols = {"t_s": self.t, "depth_m": self.y[:, 0], "attitude_rad": self.y[:, 1],
+                "u1_rad": self.u[:, 0], "u2_rad": self.u[:, 1], "W": self.W}
+        for i in range(n1):
+            cols[f"x{i + 1}_rad"] = self.x[:, i]
+        for i in range(n1):
+            cols[f"xd{i + 1}_rad_s"] = self.x[:, n1 + i]
+        for i, k in enumerate(("xhat1_rad", "xhat2_rad", "xhatd1_rad_s", "xhatd2_rad_s")):
+            cols[k] = self.x_hat[:, i]
+        return pd.DataFrame(cols)

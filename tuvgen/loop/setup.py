@@ -1,0 +1,191 @@
+"""What a run needs before it starts: the nominal design, the plant, schedules and the initial state.
+
+setup(params, n, controller) designs the nominal n = 1 controller at a depth and finds the order-n
+plant's equilibrium there (LoopSetup); with_reference and Switch make LQI reference changes and
+gain-switching schedules; initial_state puts the deviation w0 on the plant.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from tuvgen import defaults
+from tuvgen.control.design import Design, design
+from tuvgen.errors import EquilibriumError, ParameterError
+from tuvgen.loop import controllers as _controllers
+from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, constant_environment
+from tuvgen.model.equilibrium import find_equilibrium
+from tuvgen.model.params import Params
+from tuvgen.model.state import with_deviation
+
+
+@dataclass
+class LoopSetup:
+    """Everything a run needs: the nominal n = 1 design and the plant (its params and equilibrium).
+
+    controller a registered Controller; x_star (4,) [rad, rad/s] and u_star (2,) [rad] the design's
+    CEP; plant_eq (2n+2,) the plant's own equilibrium at the target (the final-error reference);
+    c the controller data (vectors.CONTROLLER_DATA); e the environment (vectors.ENVIRONMENT: the
+    towing-speed profile); P (4, 4) the Lyapunov matrix of W(w) = w^T P w; T_default [s] the
+    horizon the slowest closed-loop pole needs; depth [m] the target; final_eq the plant's
+    equilibrium after a towing-speed change (None: plant_eq); design the n = 1 Design.
+    """
+
+    n: int
+    controller: _controllers.Controller
+    design_params: Params
+    plant_params: Params
+    x_star: np.ndarray
+    u_star: np.ndarray
+    plant_eq: np.ndarray
+    c: np.ndarray
+    e: np.ndarray
+    P: np.ndarray
+    T_default: float
+    depth: float = float("nan")
+    final_eq: np.ndarray | None = None
+    design: Design | None = None
+
+    @property
+    def end_equilibrium(self) -> np.ndarray:
+        """Where a run of this setup must end: after a towing-speed change, the plant's equilibrium
+        for the new speed (for n > 1 the cable shape depends on v0)."""
+        return self.plant_eq if self.final_eq is None else self.final_eq
+
+    @property
+    def data(self) -> dict:
+        return CONTROLLER_DATA.unpack(self.c)
+
+    @property
+    def t_quiet(self) -> float:
+        """The time after which nothing in this setup changes (end of the towing ramp and of a reference ramp)."""
+        return max(float(ENVIRONMENT.get(self.e, "t2")), float(CONTROLLER_DATA.get(self.c, "t_r1")))
+
+
+def check_u_limit(u_limit: float) -> float:
+    if not (math.isfinite(u_limit) and 0 < u_limit < math.pi / 2):
+        raise ParameterError(f"--u-limit must be a wing angle in (0, 90) deg, got {math.degrees(u_limit):g} deg")
+    return float(u_limit)
+
+
+def check_profile(profile):
+    """None, or (v0a [m/s], v0b [m/s], t1 [s], t2 [s]) with positive speeds and 0 <= t1 < t2."""
+    if profile is None:
+        return None
+    v = tuple(float(x) for x in profile)
+    if (len(v) != 4 or not all(math.isfinite(x) for x in v) or v[0] <= 0 or v[1] <= 0 or v[2] < 0
+            or v[3] <= v[2]):
+        raise ParameterError(f"towing-speed profile must be V0A:V0B:T1:T2 with speeds > 0 m/s and 0 <= T1 < T2 s, "
+                             f"got {':'.join(f'{x:g}' for x in v)}")
+    return v
+
+
+def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | None = None,
+          depth: float | None = None, profile=None, u_limit: float = defaults.WING_LIMIT,
+          eps: float = defaults.HGO_EPS, a1: float = defaults.HGO_ALPHA1, a2: float = defaults.HGO_ALPHA2,
+          **weights) -> LoopSetup:
+    """Design the nominal n = 1 controller for `params` at `depth` [m] (default: the CEP) and find the
+    order-n plant's equilibrium there. plant: the plant's own parameters (default: params; e.g.
+    perturbed); profile = (v0a [m/s], v0b [m/s], t1 [s], t2 [s]) or None; u_limit [rad] on the
+    total wing angle; eps, a1, a2 and weights (Q, R, Q_I, R_I, Q_l, R_l) go to tuvgen.design.
+    Raises EquilibriumError when the depth is out of reach."""
+    ctrl = _controllers.get(controller)
+    plant = plant or params
+    u_limit = check_u_limit(u_limit)
+    profile = check_profile(profile)
+    eq1 = find_equilibrium(params, 1, depth)
+    if not eq1.success:
+        raise EquilibriumError(eq1.message)
+    d = design(eq1, eps=eps, a1=a1, a2=a2, **weights)
+    peq = find_equilibrium(plant, n, eq1.depth)
+    if not peq.success:
+        raise EquilibriumError(f"plant (n = {n}): {peq.message}")
+    y_star = np.array([eq1.depth, 0.0])
+    c = CONTROLLER_DATA.pack(x_star=eq1.x, u_star=eq1.u, y_star=y_star, r=y_star, K=d.K, K_I=d.K_I, L=d.L,
+                             A=d.lin.A, B=d.lin.B, C=d.lin.C, Gamma=d.Gamma, u_limit=u_limit)
+    e = (ENVIRONMENT.pack(v0a=profile[0], v0b=profile[1], t1=profile[2], t2=profile[3]) if profile
+         else constant_environment(plant["v0"]))
+    ev = ctrl.law.closed_loop_eigs(d)
+    T_default = max(defaults.HORIZON_MIN, defaults.HORIZON_TIME_CONSTANTS / abs(ev.real.max()))
+    final = _final_equilibrium(plant, n, eq1.depth, profile) if profile else None
+    return LoopSetup(n, ctrl, params, plant, eq1.x, eq1.u, peq.x, c, e, d.P, T_default, float(eq1.depth), final, d)
+
+
+def _final_equilibrium(plant: Params, n: int, depth: float, profile):
+    """The plant's equilibrium at `depth` after the towing speed has changed to profile[1] (for n > 1
+    the cable shape depends on v0, so that, not the initial equilibrium, is where a run must end)."""
+    peq = find_equilibrium(plant.perturbed(v0=profile[1]), n, depth)
+    if not peq.success:
+        raise EquilibriumError(f"plant (n = {n}) at v0 = {profile[1]:g} m/s: {peq.message}")
+    return peq.x
+
+
+def with_reference(ls: LoopSetup, depth: float, slope: float = 0.0, t0: float = 0.0, t1: float = 0.0) -> LoopSetup:
+    """The same LQI controller with the depth reference r1 = depth [m], ramped by slope [m/s] between
+    t0 and t1 [s] (so it ends at depth + slope (t1 - t0)).
+    The plant equilibrium at the new depth becomes the final-error reference; EquilibriumError
+    when the plant cannot hold that depth (e.g. beyond the cable's reach)."""
+    if not ls.controller.law.integral:
+        lqi = [k for k, v in _controllers.REGISTRY.items() if v.law.integral]
+        raise ParameterError(f"a reference schedule needs an integral (LQI) controller ({', '.join(lqi)}), "
+                             f"not {ls.controller.name}")
+    target = depth + slope * max(t1 - t0, 0.0)
+    peq = find_equilibrium(ls.plant_params, ls.n, target)
+    if not peq.success:
+        raise EquilibriumError(f"reference depth {target:.3f} m: {peq.message}")
+    r = CONTROLLER_DATA.get(ls.c, "r")
+    c = CONTROLLER_DATA.replace(ls.c, r=[depth, r[1]], r_slope=slope, t_r0=t0, t_r1=t1)
+    E = ENVIRONMENT.unpack(ls.e)
+    profile = (E["v0a"], E["v0b"], E["t1"], E["t2"]) if E["t2"] > E["t1"] else None
+    final = _final_equilibrium(ls.plant_params, ls.n, target, profile) if profile else None
+    return dataclasses.replace(ls, c=c, plant_eq=peq.x, depth=float(target), final_eq=final)
+
+
+@dataclass
+class Switch:
+    """From time t [s] on, the loop runs the controller of `ls` (a bank member designed at another
+    depth, or the same design with another reference); reset_integrator zeroes the LQI state w_e."""
+
+    t: float
+    ls: LoopSetup
+    reset_integrator: bool = False
+
+
+def build_schedule(ls: LoopSetup, switches=(), references=(), **setup_kw) -> list[Switch]:
+    """Switch events in time order from switches [(t [s], depth [m], reset)] (a bank member designed at
+    that depth, same controller, parameters and plant) and references [(t [s], depth [m], ramp [s])]
+    (an LQI reference change, applied to the design active at that time: after a switch, to the new
+    controller). setup_kw: the options of setup() for the bank members (u_limit, eps, profile ...)."""
+    timeline = sorted([(float(t), 0, float(d), r) for t, d, r in switches]
+                      + [(float(t), 1, float(d), float(rp)) for t, d, rp in references])
+    events, current = [], ls
+    for t, kind, d, extra in timeline:
+        if not (math.isfinite(t) and math.isfinite(d)):
+            raise ParameterError(f"schedule entries need finite times [s] and depths [m], got t = {t}, depth = {d}")
+        if kind == 0:
+            current = setup(ls.design_params, ls.n, ls.controller, plant=ls.plant_params, depth=d, **setup_kw)
+            events.append(Switch(t, current, bool(extra)))
+        else:
+            if not (math.isfinite(extra) and extra >= 0):
+                raise ParameterError(f"a reference ramp must last >= 0 s, got {extra}")
+            start = float(CONTROLLER_DATA.get(current.c, "r")[0])
+            current = (with_reference(current, start, (d - start) / extra, t, t + extra) if extra > 0
+                       else with_reference(current, d))
+            events.append(Switch(t, current))
+    return events
+
+
+def initial_state(ls: LoopSetup, w0, x_plant: np.ndarray | None = None) -> np.ndarray:
+    """Loop state at t = 0: the plant at x_plant (default: its equilibrium) plus w0 (4,) [rad, rad/s]
+    on (x_n, x_{n+1}, xd_n, xd_{n+1}); the controller's own states as it declares them (observer at
+    the CEP, integrator at 0)."""
+    w0 = np.asarray(w0, float)
+    if w0.shape != (4,):
+        raise ParameterError(f"w0 needs 4 values (x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s]), got {w0.size}")
+    if not np.all(np.isfinite(w0)):
+        raise ParameterError(f"w0 must be finite, got {np.degrees(w0).tolist()} (deg, deg/s)")
+    x = with_deviation(ls.plant_eq if x_plant is None else x_plant, ls.n, w0)
+    return np.concatenate([x, ls.controller.initial(ls.data)])

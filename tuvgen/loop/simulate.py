@@ -1,0 +1,184 @@
+"""Closed-loop runs: simulate one, or a batch on both cores, and assemble their SimResults."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tuvgen import defaults
+from tuvgen.errors import ParameterError
+from tuvgen.loop.engine import Simulator
+from tuvgen.loop.result import SimResult, Status
+from tuvgen.loop.setup import LoopSetup, Switch, initial_state
+from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SAMPLE
+from tuvgen.model.state import state_size
+
+
+def check_horizon(T: float) -> float:
+    T = float(T)
+    if not (math.isfinite(T) and 0 < T <= defaults.HORIZON_MAX):
+        raise ParameterError(f"--T must be a horizon > 0 s and at most {defaults.HORIZON_MAX:g} s, got {T:g}")
+    return T
+
+
+def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
+             schedule=(), finish: str = "simulate", stop_on_failure: bool = False, x_plant=None,
+             progress=None) -> SimResult:
+    """Run one closed loop from w0 (4,) [rad, rad/s] to T [s] (default ls.T_default); schedule: Switch
+    events. Never raises for a diverging run (it is a failed result with its reason).
+    finish: "simulate" integrates to T; "predict" ends the integration near the end equilibrium and
+    predicts the state at T linearly (studies). stop_on_failure: end the run once the attitude limit
+    is passed (the outcome is the same, the series shorter). x_plant: the plant's starting state
+    before w0 (default its equilibrium). progress: callable(seconds integrated)."""
+    return simulate_batch(sim, ls, [w0], T, tol=tol, schedule=schedule, finish=finish,
+                          stop_on_failure=stop_on_failure, x_plant=x_plant, progress=progress)[0]
+
+
+def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
+                   schedule=(), workers: int | None = None, finish: str = "simulate",
+                   stop_on_failure: bool = False, x_plant=None, progress=None) -> list[SimResult]:
+    """Many runs of one loop on both cores: initial deviations W0 (B, 4) [rad, rad/s]."""
+    if finish not in ("simulate", "predict"):
+        raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
+    if sim.controller is not ls.controller or sim.n != ls.n:
+        raise ParameterError(f"the simulator is for n = {sim.n}, {sim.controller.name}; the setup for n = {ls.n}, "
+                             f"{ls.controller.name}")
+    T = check_horizon(ls.T_default if T is None else T)
+    W0 = np.atleast_2d(np.asarray(W0, float))
+    segs = segments(sim, ls, schedule)
+    pp, pc = ls.plant_params.vector(), ls.design_params.vector()
+    fin = _finish(sim, segs) if finish == "predict" else None
+    jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": pp, "pc": pc, "e": ls.e,
+             "segments": [(k, c, r) for k, c, r, _ in segs], "finish": fin} for w in W0]
+    post = lambda i, traj, samp, pred: _result(sim, ls, segs, jobs[i]["acc0"], traj, samp, T, tol, pred,
+                                               _inputs(ls, W0[i], T, schedule, finish, x_plant))
+    return sim.run_many(jobs, T, stop_on_failure=stop_on_failure, workers=workers, post=post, progress=progress)
+
+
+def segments(sim: Simulator, ls: LoopSetup, schedule) -> list:
+    """[(first chunk, controller data, reset?, LoopSetup)] from the schedule, the first at chunk 0."""
+    segs = [(0, ls.c, False, ls)]
+    for sw in sorted(schedule, key=lambda s: s.t):
+        k = sw.t / sim.chunk_seconds
+        if not (sw.t > 0) or abs(k - round(k)) > 1e-9:
+            raise ParameterError(f"switch time {sw.t:g} s must be a positive multiple of {sim.chunk_seconds:g} s "
+                                 f"(the compiled chunk)")
+        if sw.ls.controller is not ls.controller or sw.ls.n != ls.n:
+            raise ParameterError("a schedule switches gains of one controller type on one plant")
+        segs.append((int(round(k)), sw.ls.c, sw.reset_integrator, sw.ls))
+    return segs
+
+
+def _acc0(sim, ls, w0, x_plant):
+    s0 = initial_state(ls, w0, x_plant)
+    return sim.acc.pack(s=s0, t=0.0, peak_attitude=abs(s0[ls.n]), min_vx=np.inf)
+
+
+def _finish(sim, segs):
+    """(x_end, t_quiet) for predict_tail: the end equilibrium, and the time after which nothing changes
+    (the last switch, the end of the towing-speed ramp and of a reference ramp)."""
+    end_ls = segs[-1][3]
+    t_quiet = max([segs[-1][0] * sim.chunk_seconds] + [s[3].t_quiet for s in segs])
+    return end_ls.end_equilibrium, t_quiet
+
+
+def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant) -> dict:
+    """What the run was asked: echoed in its JSON (README, "JSON output")."""
+    p = ls.design_params
+    E = ENVIRONMENT.unpack(ls.e)
+    d = ls.design.weights if ls.design else {}
+    return {"params": p.label, "params_digest": p.digest(), "case": p.case,
+            "plant_params_digest": ls.plant_params.digest(), "plant_notes": list(ls.plant_params.notes),
+            "n": ls.n, "controller": ls.controller.name, "w0_deg": np.degrees(w0).tolist(), "T": float(T),
+            "design_depth": float(CONTROLLER_DATA.get(ls.c, "y_star")[0]),
+            "u_limit_deg": math.degrees(float(CONTROLLER_DATA.get(ls.c, "u_limit"))),
+            "towing": ({"v0a": E["v0a"], "v0b": E["v0b"], "t1": E["t1"], "t2": E["t2"]}
+                       if E["t2"] > E["t1"] else {"v0": float(E["v0a"])}),
+            "schedule": [{"t": sw.t, "target_depth": sw.ls.depth, "reset_integrator": sw.reset_integrator}
+                         for sw in sorted(schedule, key=lambda s: s.t)],
+            "design": {k: (np.asarray(v).tolist() if not np.isscalar(v) else v) for k, v in d.items()},
+            "initial": "equilibrium" if x_plant is None else "given", "finish": finish}
+
+
+def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimResult:
+    n, nx = ls.n, state_size(ls.n)
+    A = sim.acc
+    pp, pc = ls.plant_params.vector(), ls.design_params.vector()
+    # the sample at t = 0 (u, y, estimate) from the loop function itself
+    s0 = acc0[A.slice("s")]
+    samp0 = sim.outputs(s0, 0.0, pp, pc, segs[0][1], ls.e)
+    full = np.concatenate([acc0[:, None], traj], axis=1)
+    samp = np.concatenate([samp0[:, None], samp], axis=1)
+    t = full[A.slice("t").start]
+    finite = np.all(np.isfinite(full[A.slice("s")]), axis=0)
+    # the compiled chunks end on the 1 s grid: keep the series up to the first sample at or after T
+    # (T rounded up to the 20 ms sample grid), so that results, CSV and plots cover [0, T]
+    at_T = np.where(t >= T - 1e-9)[0]
+    end = int(at_T[0]) if at_T.size else t.size - 1
+    finite = finite[: end + 1]
+    diverged = not finite.all()
+    last = int(np.where(finite)[0][-1])
+    peak = float(full[A.slice("peak_attitude").start, last])   # running max |attitude| up to `last`
+    min_vx = float(full[A.slice("min_vx").start, last])         # running min local v_x
+    peak_col = full[A.slice("peak_attitude").start]
+    S, t, smp = full[A.slice("s"), : last + 1].T, t[: last + 1], samp[:, : last + 1].T
+    U, Y, xhat = smp[:, SAMPLE.slice("u")], smp[:, SAMPLE.slice("y")], smp[:, SAMPLE.slice("x_hat")]
+    # W with the design active at each sample (a switch changes the target and its P)
+    W = np.empty(t.size)
+    bounds = [k * sim.chunk_seconds for k, *_ in segs] + [np.inf]
+    for i, (_, _, _, seg_ls) in enumerate(segs):
+        sel = (t >= bounds[i] - 1e-9) & (t < bounds[i + 1] - 1e-9)
+        wh = xhat[sel] - seg_ls.x_star
+        W[sel] = np.einsum("ki,ij,kj->k", wh, seg_ls.P, wh)
+    final_ls = segs[-1][3]
+    x_end = final_ls.end_equilibrium
+    x_T = S[-1, :nx] if predicted is None else predicted["s_T"][:nx]
+    final_err = float(np.max(np.abs(x_T - x_end))) if np.all(np.isfinite(x_T)) and not diverged else float("inf")
+    t_end = float(T) if predicted is not None else float(t[-1])
+    reached_T = predicted is not None or t[-1] >= T - 0.5 * sim.h  # t is accumulated in floating point
+    rates_T = np.abs(x_T[n + 1:nx])
+    over = np.where(peak_col[: last + 1] > defaults.ATTITUDE_LIMIT)[0]
+    t_over = float(t[over[0]]) if over.size else None
+    lim_deg = defaults.ATTITUDE_LIMIT_DEG
+    if diverged:
+        t_nf = float(full[A.slice("t").start, last])
+        before = [f"peak attitude {math.degrees(peak):.1f} deg"]
+        if min_vx <= 0:
+            before.append(f"reversed flow (min local v_x {min_vx:.2f} m/s)")
+        status, t_fail = Status.NON_FINITE, t_nf
+        reason = f"non-finite state after t = {t_nf:.2f} s (the loop diverged; before it: {', '.join(before)})"
+    elif peak > defaults.ATTITUDE_LIMIT:
+        status, t_fail = Status.ATTITUDE_LIMIT, t_over
+        reason = f"attitude beyond +-{lim_deg:g} deg (peak {math.degrees(peak):.2f} deg, first at t = {t_over:.2f} s)"
+    elif not reached_T:
+        status, t_fail = Status.STOPPED_EARLY, float(t[-1])
+        reason = f"integration stopped early at t = {t[-1]:.2f} s"
+    elif final_err >= tol and np.max(rates_T) < 1e-3 * final_err:
+        # a steady state, but not the plant's equilibrium: LQ without integral action on a plant that
+        # differs from the design (n > 1, perturbed coefficients) keeps an offset
+        status, t_fail = Status.SETTLED_WITH_OFFSET, None
+        reason = (f"not converged to the plant's equilibrium: settled with an offset (max|w(T)| = "
+                  f"{final_err:.2e} rad, depth {Y[-1, 0] - final_ls.depth:+.3f} m from the target; "
+                  f"rates ~ 0) at T = {T:g} s")
+    elif final_err >= tol:
+        status, t_fail = Status.NOT_CONVERGED, None
+        reason = f"not converged: max|w(T)| = {final_err:.2e} >= {tol:g} (rad, rad/s) at T = {T:g} s"
+    else:
+        status, t_fail = Status.CONVERGED, None
+        reason = "converged"
+    if status is not Status.CONVERGED and t_over is not None and status is not Status.ATTITUDE_LIMIT:
+        reason += f"; attitude beyond +-{lim_deg:g} deg from t = {t_over:.2f} s"
+    crit = criterion_text(tol, T, sim.steps)
+    if predicted is not None:
+        crit += (f"; simulated to t = {predicted['t']:g} s, then x(T) from the loop's linearisation "
+                 f"(within {defaults.PREDICT_RADIUS:g} of the equilibrium)")
+    return SimResult(status, reason, float(T), t_end, t, S[:, :nx], xhat, U, Y, W, peak, final_err, min_vx, crit,
+                     t_fail, inputs)
+
+
+def criterion_text(tol=defaults.CONVERGENCE_TOL, T=None, steps="") -> str:
+    """The success criterion in words (every result and study table states it)."""
+    horizon = (f"T = {T:g} s" if T is not None else
+               f"T = max({defaults.HORIZON_MIN:g} s, {defaults.HORIZON_TIME_CONSTANTS:g}/|slowest closed-loop pole|)")
+    return (f"|attitude| <= {defaults.ATTITUDE_LIMIT_DEG:g} deg throughout, finite state, max|x(T) - x_eq| < {tol:g} "
+            f"(rad, rad/s), {horizon}" + (f"; {steps}" if steps else ""))

@@ -1,0 +1,125 @@
+"""Named vectors: the flat numeric vectors the compiled loop takes, with their layout in one place.
+
+The compiled loop is one C function of flat vectors (fast, no Python per step); this module owns
+how those vectors are laid out, so nothing else indexes them by hand. Matrices are stored
+row-major. A Layout packs a dict into a vector, unpacks a vector (numpy or CasADi SX/MX) into named
+pieces, and replaces pieces by name.
+
+Layouts:
+  CONTROLLER_DATA  c: the nominal design the controller runs on (gains, CEP, reference, wing limit)
+  ENVIRONMENT      e: signals of the plant's environment (today the towing-speed profile v0(t))
+  SAMPLE           what the compiled chunk stores at every sample: u, y, attitude, min v_x, x_hat
+  accumulator(ns)  what one integration step carries: loop state s, t, running max|attitude|, min v_x
+"""
+from __future__ import annotations
+
+import math
+
+import casadi as ca
+import numpy as np
+
+from tuvgen.errors import ParameterError
+
+
+class Layout:
+    """An ordered set of named pieces [(name, shape)] of one flat vector (shape () is a scalar)."""
+
+    def __init__(self, name: str, fields, defaults: dict | None = None):
+        self.name = name
+        self.fields = [(k, tuple(s)) for k, s in fields]
+        self.defaults = dict(defaults or {})
+        self.offsets, i = {}, 0
+        for k, s in self.fields:
+            self.offsets[k] = (i, s)
+            i += math.prod(s)
+        self.size = i
+
+    def __contains__(self, name):
+        return name in self.offsets
+
+    def slice(self, name: str) -> slice:
+        i, s = self.offsets[name]
+        return slice(i, i + math.prod(s))
+
+    def pack(self, **values) -> np.ndarray:
+        """The vector from every piece by name (pieces with a default may be left out)."""
+        unknown = set(values) - set(self.offsets)
+        if unknown:
+            raise ParameterError(f"{self.name}: unknown piece(s) {sorted(unknown)}; known: {[k for k, _ in self.fields]}")
+        out = np.empty(self.size)
+        for k, s in self.fields:
+            if k in values:
+                v = values[k]
+            elif k in self.defaults:
+                v = self.defaults[k]
+            else:
+                raise ParameterError(f"{self.name}: piece {k!r} missing")
+            v = np.asarray(v, float)
+            if v.shape != s and v.size != math.prod(s):
+                raise ParameterError(f"{self.name}: piece {k!r} has shape {v.shape}, expected {s}")
+            out[self.slice(k)] = v.ravel()
+        return out
+
+    def unpack(self, vec) -> dict:
+        """name -> piece of vec (numpy array or CasADi SX/MX; matrices row-major, scalars as scalars)."""
+        out = {}
+        sym = isinstance(vec, (ca.SX, ca.MX, ca.DM))
+        for k, s in self.fields:
+            seg = vec[self.slice(k)]
+            if len(s) == 2:
+                rows, cols = s
+                seg = ca.reshape(seg, cols, rows).T if sym else np.asarray(seg).reshape(rows, cols)
+            elif len(s) == 0:
+                seg = seg[0]
+            out[k] = seg
+        return out
+
+    def get(self, vec, name: str):
+        return self.unpack(vec)[name]
+
+    def replace(self, vec, **values) -> np.ndarray:
+        """A copy of the numpy vector vec with the named pieces replaced."""
+        out = np.array(vec, float, copy=True)
+        for k, v in values.items():
+            if k not in self.offsets:
+                raise ParameterError(f"{self.name}: unknown piece {k!r}")
+            out[self.slice(k)] = np.asarray(v, float).ravel()
+        return out
+
+    def sym(self, name: str | None = None) -> tuple[ca.SX, dict]:
+        """(an SX symbol of the whole vector, its unpacked pieces)."""
+        v = ca.SX.sym(name or self.name, self.size)
+        return v, self.unpack(v)
+
+
+CONTROLLER_DATA = Layout("controller data", [
+    ("x_star", (4,)), ("u_star", (2,)), ("y_star", (2,)), ("r", (2,)), ("K", (2, 4)), ("K_I", (2, 6)),
+    ("L", (4, 2)), ("A", (4, 4)), ("B", (4, 2)), ("C", (2, 4)), ("Gamma", (4, 2)), ("u_limit", ()),
+    ("r_slope", ()), ("t_r0", ()), ("t_r1", ())],
+    defaults={"r_slope": 0.0, "t_r0": 0.0, "t_r1": 0.0})
+"""c: the LQI reference is r(t) = r + (r_slope clip(t - t_r0, 0, t_r1 - t_r0), 0) [m, rad]."""
+
+ENVIRONMENT = Layout("environment", [("v0a", ()), ("v0b", ()), ("t1", ()), ("t2", ())])
+"""e: towing speed v0a [m/s] before t1 [s], a smooth (C1 cubic) ramp to v0b between t1 and t2 (a
+constant speed is v0a = v0b, t1 = t2 = 0)."""
+
+SAMPLE = Layout("sample", [("u", (2,)), ("y", (2,)), ("attitude", ()), ("min_vx", ()), ("x_hat", (4,))])
+
+
+def accumulator(ns: int) -> Layout:
+    """acc = (s (ns), t [s], max |attitude| so far [rad], min local v_x so far [m/s])."""
+    return Layout("accumulator", [("s", (ns,)), ("t", ()), ("peak_attitude", ()), ("min_vx", ())])
+
+
+def constant_environment(v0: float) -> np.ndarray:
+    return ENVIRONMENT.pack(v0a=v0, v0b=v0, t1=0.0, t2=0.0)
+
+
+def with_parameters(p, **entries):
+    """The plant parameter vector p (SX) with named entries replaced (e.g. v0 and v0dot from a
+    profile), by the parameter table's order rather than by position."""
+    from tuvgen.model.params import INDEX
+    parts = [p[i] for i in range(p.shape[0])]
+    for k, v in entries.items():
+        parts[INDEX[k]] = v
+    return ca.vertcat(*parts)

@@ -1,0 +1,234 @@
+"""Parameters and cases as data: loading, validation, overrides, and the vector p.
+
+The parameter table (order of p, units, nominal values) is tuvgen/data/parameters.toml and the
+cases C1..C6 are tuvgen/data/cases.toml. A user's own vehicle/cable file has the same form as
+parameters.toml's entries, as a flat table of ``name = {value = ..., unit = "..."}``::
+
+    # my_vehicle.toml
+    [parameters]
+    L = { value = 150.0, unit = "m" }
+    m_v = { value = 200.0, unit = "kg" }
+    ...
+
+Every parameter must be present (no silent defaults); ``python -m tuvgen.params --case C2`` (or
+``params_file_text``) writes a complete file for a case, with each entry's description and unit, to
+start from. A parameter set is identified by its values (``Params.digest``), never by a path.
+"""
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+
+import numpy as np
+
+from tuvgen.errors import ParameterError
+
+
+def _data(name: str) -> dict:
+    with resources.files("tuvgen.data").joinpath(name).open("rb") as fh:
+        return tomllib.load(fh)
+
+
+_TABLE = _data("parameters.toml")
+CONSTANTS = {k: v["value"] for k, v in _TABLE["constants"].items()}
+SPEC = [dict(e) for e in _TABLE["parameter"]]
+NAMES: list[str] = [e["name"] for e in SPEC]
+UNITS: dict[str, str] = {e["name"]: e["unit"] for e in SPEC}
+INDEX: dict[str, int] = {k: i for i, k in enumerate(NAMES)}
+HYDRO_FORCE = [e["name"] for e in SPEC if e["kind"] == "hydro_force"]
+WING_SCALED = [e["name"] for e in SPEC if e.get("wing")]
+DOCS: dict[str, str] = {e["name"]: e.get("doc", "") for e in SPEC}
+_CASES = _data("cases.toml")
+CASES: list[str] = sorted(_CASES)
+# environment signals fed at run time (not vehicle properties): excluded from the vehicle's identity
+RUNTIME = [e["name"] for e in SPEC if e["kind"] == "towing"]
+
+
+def _nominal(e: dict) -> float:
+    rho, g = CONSTANTS["rho"], CONSTANTS["g"]
+    if "value" in e:
+        return float(e["value"])
+    if "per_rho" in e:
+        return e["per_rho"] * rho
+    if "per_g" in e:
+        return e["per_g"] * g
+    if "per_rho_g" in e:
+        return e["per_rho_g"] * rho * g
+    raise ParameterError(f"parameters.toml entry {e['name']} has no value")
+
+
+NOMINAL = {e["name"]: _nominal(e) for e in SPEC}
+
+
+@dataclass(frozen=True)
+class Params:
+    """A complete, validated parameter set (SI). ``vector()`` gives p in generated-code order."""
+
+    values: dict
+    label: str = "custom"
+    notes: tuple = field(default_factory=tuple)
+    case: str | None = None  # the built-in case these values come from (None: a user's file)
+
+    def __getitem__(self, k):
+        return self.values[k]
+
+    def digest(self) -> str:
+        """16 hex digits of sha256 over every value (repr, in parameter order): the identity of this
+        parameter set in results, the store and every cache (never the file's path or label)."""
+        import hashlib
+        text = ";".join(f"{k}={self.values[k]!r}" for k in NAMES)
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+    def to_spec(self) -> dict:
+        """JSON-able form for run specifications (values decide, label and case are carried along)."""
+        return {"label": self.label, "case": self.case, "notes": list(self.notes),
+                "values": {k: self.values[k] for k in NAMES}}
+
+    @staticmethod
+    def from_spec(d: dict) -> "Params":
+        out = Params({k: float(v) for k, v in d["values"].items()}, d["label"], tuple(d.get("notes", ())),
+                     d.get("case"))
+        validate(out.values)
+        return out
+
+    def case_data(self, key: str, default=None):
+        """A per-case study default from cases.toml (e.g. roa_D1_deg), or default for a user's file."""
+        return _CASES.get(self.case or "", {}).get(key, default)
+
+    def vector(self) -> np.ndarray:
+        """p, shape (len(NAMES),), in the order of parameters.toml."""
+        return np.array([self.values[k] for k in NAMES], dtype=float)
+
+    def replace(self, **kw) -> "Params":
+        unknown = [k for k in kw if k not in INDEX]
+        if unknown:
+            raise ParameterError(f"unknown parameter(s) {', '.join(unknown)}; known: {', '.join(NAMES)}")
+        v = dict(self.values)
+        v.update({k: float(x) for k, x in kw.items()})
+        out = Params(v, self.label, self.notes, self.case)
+        validate(out.values)
+        return out
+
+    def perturbed(self, *, hydro_scale: float = 1.0, payload_scale: float = 1.0, v0: float | None = None) -> "Params":
+        """Sweep overrides without editing files.
+
+        hydro_scale multiplies every hydrodynamic force coefficient (CD_*, CL_*1, CL_v1);
+        payload_scale multiplies the vehicle mass m_v; v0 sets the towing speed [m/s].
+        """
+        for name, val in (("--hydro-scale", hydro_scale), ("--payload-scale", payload_scale)):
+            if not (math.isfinite(val) and val > 0):
+                raise ParameterError(f"{name} must be a positive finite number, got {val!r}")
+        if v0 is not None and not (math.isfinite(v0) and v0 > 0):
+            raise ParameterError(f"--v0 must be a positive towing speed [m/s], got {v0!r}")
+        v = dict(self.values)
+        for k in HYDRO_FORCE:
+            v[k] *= hydro_scale
+        v["m_v"] *= payload_scale
+        if v0 is not None:
+            v["v0"] = float(v0)
+        notes = list(self.notes)
+        if hydro_scale != 1.0:
+            notes.append(f"hydrodynamic force coefficients x{hydro_scale:g}")
+        if payload_scale != 1.0:
+            notes.append(f"payload m_v x{payload_scale:g}")
+        if v0 is not None:
+            notes.append(f"v0 = {v0:g} m/s")
+        validate(v)
+        return Params(v, self.label, tuple(notes), self.case)
+
+
+def validate(values: dict) -> None:
+    """Raise ParameterError naming the first missing, unknown or non-physical key."""
+    missing = [k for k in NAMES if k not in values]
+    if missing:
+        raise ParameterError(
+            f"missing parameter(s): {', '.join(missing)} (units: "
+            + ", ".join(f"{k} [{UNITS[k]}]" for k in missing) + ")")
+    unknown = [k for k in values if k not in INDEX]
+    if unknown:
+        raise ParameterError(f"unknown parameter(s): {', '.join(unknown)}; known: {', '.join(NAMES)}")
+    for e in SPEC:
+        k = e["name"]
+        val = values[k]
+        if not isinstance(val, (int, float)) or isinstance(val, bool) or not math.isfinite(val):
+            raise ParameterError(f"parameter {k} must be a finite number in {e['unit']}, got {val!r}")
+        if val < 0 and not e.get("allow_negative"):
+            raise ParameterError(f"parameter {k} = {val} {e['unit']} must not be negative")
+        if val == 0 and not e.get("allow_zero") and not e.get("allow_negative"):
+            raise ParameterError(f"parameter {k} = {val} {e['unit']} must be positive")
+    if values["L"] <= 0 or values["m_v"] <= 0:
+        raise ParameterError("cable length L [m] and vehicle mass m_v [kg] must be positive")
+    if values["J_v"] + values["a_v33"] <= 0:
+        raise ParameterError("J_v + a_v33 [kg m^2] must be positive")
+
+
+def case(name: str) -> Params:
+    """The built-in case C1..C6 (cases.toml applied to the nominal table)."""
+    key = str(name).upper()
+    if key not in _CASES:
+        raise ParameterError(f"unknown case {name!r}; known cases: {', '.join(CASES)}")
+    c = _CASES[key]
+    v = dict(NOMINAL)
+    v["L"] = float(c["L"]["value"])
+    v["v0"] = float(c["v0"]["value"])
+    w = float(c.get("wings", 1))
+    for k in WING_SCALED:
+        v[k] *= w
+    validate(v)
+    return Params(v, key, case=key)
+
+
+def load_params_file(path) -> Params:
+    """Read and validate a user's parameter file (TOML, or JSON with the same structure)."""
+    import json
+    from pathlib import Path
+
+    path = Path(path)
+    if path.is_dir():
+        raise ParameterError(f"parameter file {path} is a directory; give a TOML file (write one with: "
+                             f"python -m tuvgen.params --case C2 > my_vehicle.toml)")
+    if not path.is_file():
+        raise ParameterError(f"parameter file {path} not found (write one with: python -m tuvgen.params --case C2 > {path.name})")
+    try:
+        raw = path.read_bytes()
+        data = json.loads(raw) if path.suffix == ".json" else tomllib.loads(raw.decode())
+    except (tomllib.TOMLDecodeError, json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise ParameterError(f"parameter file {path} is malformed: {exc}") from None
+    table = data.get("parameters")
+    if not isinstance(table, dict):
+        raise ParameterError(f"parameter file {path} has no [parameters] table")
+    values = {}
+    for k, entry in table.items():
+        if k not in INDEX:
+            raise ParameterError(f"{path}: unknown parameter {k!r}; known: {', '.join(NAMES)}")
+        if not isinstance(entry, dict) or "value" not in entry or "unit" not in entry or not isinstance(entry["unit"], str):
+            raise ParameterError(f"{path}: parameter {k} must be {{ value = <number>, unit = \"{UNITS[k]}\" }}")
+        if entry["unit"].replace(" ", "") != UNITS[k].replace(" ", ""):
+            raise ParameterError(f"{path}: parameter {k} has unit {entry['unit']!r}, expected {UNITS[k]!r} (SI)")
+        values[k] = entry["value"]
+    try:
+        validate(values)
+    except ParameterError as exc:
+        raise ParameterError(f"{path}: {exc}") from None
+    # labelled by the file's name, never by a case it may have been written from
+    return Params({k: float(values[k]) for k in NAMES}, label=path.name)
+
+
+def params_file_text(p: Params) -> str:
+    """A complete TOML parameter file for p (reads back to the same values exactly), each entry with
+    its description and unit as a comment."""
+    lines = [f"# tuvgen parameter file (SI units), written from {('case ' + p.case) if p.case else p.label}.",
+             "# Edit the values for your own vehicle and cable; every entry must stay present.",
+             "# Use it with --params FILE in every tool; results are keyed by the values, not the file name.",
+             "", "[parameters]"]
+    for k in NAMES:
+        lines.append(f"# {DOCS[k]} [{UNITS[k]}]")
+        lines.append(f'{k} = {{ value = {p.values[k]!r}, unit = "{UNITS[k]}" }}')
+    return "\n".join(lines) + "\n"
+
+
+def resolve(case_name: str | None = "C2", params_file=None) -> Params:
+    """Parameters for a command: a user file if given, else the built-in case."""
+    return load_params_file(params_file) if params_file else case(case_name or "C2")

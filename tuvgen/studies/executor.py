@@ -1,0 +1,205 @@
+"""Executors: run a study's specs in batches, in-process on threads or on Dask, storing as they finish.
+
+Results go to the store (tuvgen.studies.store) in the worker's order of completion, one transaction
+per batch: an interrupted study loses at most the batches in flight and resumes without recomputing
+anything stored.
+
+  scheduler=None      in-process: batches of runs on a thread pool over both cores (the compiled call
+                      releases the GIL)
+  scheduler="local"   a dask.distributed LocalCluster (2 worker processes, 1 thread each)
+  scheduler="tcp://H:P"  an existing Dask scheduler; batches are tasks, results come back to this
+                      process, which alone writes the store (a lost worker's task is re-run by Dask;
+                      nothing it had finished is lost because nothing is stored there)
+"""
+from __future__ import annotations
+
+import os
+import sys
+import threading
+from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import as_completed as as_completed_threads
+
+import numpy as np
+
+from tuvgen import defaults
+from tuvgen.errors import SchedulerError, TuvgenError
+from tuvgen.loop.result import Status
+from tuvgen.studies.spec import loop_key, run_key, spec_params
+from tuvgen.studies.store import Store, default_store
+
+BATCH = 16  # one id_max level: the 16 sign patterns
+
+_SIMS: dict = {}
+_SETUPS: dict = {}
+_BUILD_LOCK = threading.RLock()
+
+
+def _setup_for(spec):
+    """LoopSetup and schedule for a spec (cached per process by the spec's content: one design serves
+    many w0)."""
+    from tuvgen.loop.setup import build_schedule, setup
+    key = loop_key(spec)
+    with _BUILD_LOCK:  # CasADi's symbolic layer is not thread-safe; designs and compiles once
+        if key not in _SETUPS:
+            nominal, plant = spec_params(spec)
+            prof = spec["profile"]
+            prof = defaults.V0_PROFILES[prof] if isinstance(prof, str) else (tuple(prof) if prof else None)
+            kw = dict(profile=prof, u_limit=np.radians(spec["u_limit_deg"]), eps=spec["eps"])
+            ls = setup(nominal, spec["n"], spec["controller"], plant=plant, depth=spec["design_depth"], **kw)
+            events = build_schedule(ls, spec["switches"], spec["references"], **kw)
+            _SETUPS[key] = (ls, events)
+        return _SETUPS[key]
+
+
+def _simulator(n, controller):
+    from tuvgen.loop.engine import Simulator
+    with _BUILD_LOCK:
+        if (n, controller) not in _SIMS:
+            _SIMS[(n, controller)] = Simulator(n, controller)
+        return _SIMS[(n, controller)]
+
+
+def _summarise(res, ls) -> dict:
+    out = res.to_dict()
+    out.pop("inputs", None)  # the spec beside it in the store is the input
+    out["peak_depth_dev"] = float(np.max(np.abs(res.y[:, 0] - res.y[0, 0]))) if res.y.size else float("nan")
+    out["initial_state_dev"] = [float(v) for v in res.x[0] - ls.plant_eq]
+    return out
+
+
+def run_batch(specs: list[dict], workers: int | None = None) -> list[dict]:
+    """Execute runs that share one loop (same everything but w0) in one threaded batch. Never raises
+    for a run that fails physically; a run that cannot be set up (e.g. an unreachable depth) is a
+    result with status "setup failed" and the reason."""
+    from tuvgen.loop.simulate import simulate_batch
+    spec0 = specs[0]
+    try:
+        ls, events = _setup_for(spec0)
+    except TuvgenError as exc:
+        return [{"status": Status.SETUP_FAILED.value, "success": False, "reason": f"setup failed: {exc}"}
+                for _ in specs]
+    sim = _simulator(spec0["n"], spec0["controller"])
+    W0 = np.radians([s["w0_deg"] for s in specs])
+    T = spec0["T"]
+    if T is None and events:
+        T = max(e.t for e in events) + events[-1].ls.T_default  # the final design's settling horizon
+    res = simulate_batch(sim, ls, W0, T, schedule=events, workers=workers, finish=spec0["finish"],
+                         stop_on_failure=True)
+    return [_summarise(r, ls) for r in res]
+
+
+def _batches(specs: list[dict], size: int = BATCH):
+    groups: dict = {}
+    for s in specs:
+        groups.setdefault(loop_key(s), []).append(s)
+    for g in groups.values():
+        for i in range(0, len(g), size):
+            yield g[i:i + size]
+
+
+class Executor:
+    """Runs specs against a store. scheduler None (in-process threads), "local" (LocalCluster) or an
+    address. Use as a context manager so a started cluster is shut down."""
+
+    def __init__(self, store: Store | str | os.PathLike | None = None, scheduler: str | None = None,
+                 progress: bool = True, n_workers: int = 2):
+        self.store = store if isinstance(store, Store) else Store(store or default_store())
+        self.scheduler = scheduler
+        self.progress = progress
+        self.client = None
+        self.cluster = None
+        self.computed = 0
+        self.reused = 0
+        self._count_lock = threading.Lock()
+        if scheduler:
+            self._connect(scheduler, n_workers)
+
+    def _connect(self, scheduler, n_workers):
+        try:
+            from dask.distributed import Client, LocalCluster
+        except ImportError:
+            raise SchedulerError("--scheduler needs Dask, which is not installed: pip install 'tuvgen[dask]' "
+                                 "(or run without --scheduler, on threads in this process)") from None
+        if scheduler == "local":
+            self.cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                                        dashboard_address=None)
+            self.client = Client(self.cluster)
+        else:
+            if not scheduler.startswith(("tcp://", "tls://", "inproc://", "ws://", "wss://", "ucx://")):
+                raise SchedulerError(f"--scheduler must be 'local' or an address like tcp://HOST:PORT, got {scheduler!r}")
+            try:
+                self.client = Client(scheduler, timeout="10s")
+            except (OSError, TimeoutError, ValueError) as exc:
+                raise SchedulerError(f"cannot reach the Dask scheduler at {scheduler!r} ({type(exc).__name__}); check the "
+                                     f"address, or use --scheduler local for a cluster on this machine") from None
+
+    @property
+    def batch_size(self) -> int:
+        """Runs per task: a whole id_max level in-process (threads share it), split across Dask workers."""
+        if self.client is None:
+            return BATCH
+        nw = max(1, len(self.client.scheduler_info().get("workers", {})))
+        return max(1, -(-BATCH // nw))
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def close(self):
+        if self.client is not None:
+            self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+        self.client = self.cluster = None
+
+    def run(self, specs: list[dict], desc: str = "runs") -> list[dict]:
+        """Results for specs (in order), computing only what the store lacks."""
+        keys = [run_key(s) for s in specs]
+        have = self.store.get_many(set(keys))
+        todo, seen = [], set()
+        for k, s in zip(keys, specs):
+            if k not in have and k not in seen:
+                todo.append(s)
+                seen.add(k)
+        with self._count_lock:  # run() may be called from several threads (searches side by side)
+            self.reused += len(set(keys) & set(have))
+        if todo:
+            bar = _progress(len(todo), desc) if self.progress else None
+            for batch, results in self._execute(list(_batches(todo, self.batch_size))):
+                items = [(run_key(s), s, r) for s, r in zip(batch, results)]
+                self.store.put_many(items)
+                have.update({k: r for k, _, r in items})
+                with self._count_lock:
+                    self.computed += len(batch)
+                if bar:
+                    bar.update(len(batch))
+            if bar:
+                bar.close()
+        return [have[k] for k in keys]
+
+    def _execute(self, batches):
+        if self.client is None:
+            if len(batches) == 1:  # one batch: its runs share the threads
+                yield batches[0], run_batch(batches[0])
+                return
+            # many batches (e.g. one run per schedule): the batches share the threads
+            with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
+                futs = {pool.submit(run_batch, b, 1): i for i, b in enumerate(batches)}
+                for fut in as_completed_threads(futs):
+                    yield batches[futs[fut]], fut.result()
+            return
+        from dask.distributed import as_completed
+        futs = {self.client.submit(run_batch, b, 1, pure=False, retries=2): b for b in batches}
+        for fut in as_completed(futs):
+            yield futs[fut], fut.result()
+
+
+def _progress(total, desc):
+    try:
+        from tqdm import tqdm
+        return tqdm(total=total, desc=desc, unit="run", file=sys.stderr, leave=False,
+                    disable=not sys.stderr.isatty() and os.environ.get("TUVGEN_PROGRESS") != "1")
+    except ImportError:
+        return None

@@ -1,0 +1,140 @@
+"""Maximum allowable initial deviation id_max (Tables 5.1 and 7.1): python -m tuvgen.idmax.
+
+Two steps (control.md): step 1 raises id1 = id2 = 0.1, 0.2, ... deg (deg/s) until one of the sign
+patterns of w(0) = (+-id1, +-id1, +-id2, +-id2) fails, id1max being the last level that passed;
+step 2 keeps id1 = id1max and raises id2 from id1max + 0.1 until a pattern fails. For n > 1 the
+deviation is on (x_n, x_n+1, xd_n, xd_n+1), the other segments at their equilibrium.
+
+search = "linear" is that definition, level by level (a level stops the step as soon as it
+fails); "bisect" needs O(log) levels but assumes that success is monotone in the level, which is
+false for some loops: for C5 and C6 under the high-gain observer a level fails while larger ones
+succeed, and bisection then reports (6.2, 6.7) and (3.7, 4.3) against the linear (3.1, 4.0) and
+(1.9, 4.6) (BENCHMARKS_STUDIES.md). Use it for exploration only.
+"""
+from __future__ import annotations
+
+from concurrent.futures import ThreadPoolExecutor
+from itertools import product
+
+import numpy as np
+
+from tuvgen.errors import ParameterError, TuvgenError
+from tuvgen.loop import controllers as _controllers
+from tuvgen.loop.result import Status
+from tuvgen.studies.spec import as_params, run_spec, spec_params
+
+
+def patterns(id1: float, id2: float, kind: str = "16") -> list[tuple]:
+    """Initial deviations (deg, deg, deg/s, deg/s). kind "16": every sign of (+-id1, +-id1, +-id2,
+    +-id2); "4": the dissertation's wording (+-id1, +-id2) with w_n, w_n+1 of opposite signs and
+    equal rates, as in its n = 5 example (0, .., -3.1, 3.1, 0, .., 3.2, 3.2)."""
+    if kind == "16":
+        return [(a * id1, b * id1, c * id2, d * id2) for a, b, c, d in product((1, -1), repeat=4)]
+    if kind == "4":
+        return [(-a * id1, a * id1, b * id2, b * id2) for a, b in product((1, -1), repeat=2)]
+    raise ParameterError(f"--patterns must be 16 or 4, got {kind!r}")
+
+
+def _search(ok, start: int, how: str, k_max: int) -> int:
+    """Largest k >= start - 1 with ok(start..k) all true (linear), or the boundary by bisection."""
+    if how == "linear":
+        k = start
+        while k <= k_max and ok(k):
+            k += 1
+        return k - 1
+    lo, hi = start - 1, None  # ok(lo) holds by convention; find a failing hi by doubling
+    step = 1
+    while hi is None:
+        k = min(lo + step, k_max + 1)
+        if k > k_max:
+            return k_max
+        if ok(k):
+            lo, step = k, step * 2
+        else:
+            hi = k
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if ok(mid):
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def id_max(ex, params="C2", n=1, controller="lq-state", *, step=0.1, search="linear", kind="16",
+           max_level=20.0, **spec_kw) -> dict:
+    """Run the two-step search on executor `ex` for the vehicle `params` (Params or case name);
+    returns the JSON-able result (id_max in deg, deg/s; depth range in m)."""
+    params = as_params(params)
+    _controllers.get(controller)
+    if search not in ("linear", "bisect"):
+        raise ParameterError(f"--search must be linear or bisect, got {search!r}")
+    runs = {"n": 0}
+    first_fail = {}
+    k_max = int(round(max_level / step))
+
+    def level_ok(id1, id2):
+        specs = [run_spec(params, n, controller, w, **spec_kw) for w in patterns(id1, id2, kind)]
+        res = ex.run(specs, desc=f"{params.label} n={n} {controller} id=({id1:.1f},{id2:.1f})")
+        runs["n"] += len(specs)
+        bad = [(s, r) for s, r in zip(specs, res) if not r["success"]]
+        if bad and (id1, id2) not in first_fail:
+            s, r = bad[0]
+            first_fail[(id1, id2)] = {"w0_deg": s["w0_deg"], "reason": r["reason"]}
+        if bad and bad[0][1].get("status") == Status.SETUP_FAILED.value:
+            raise ParameterError(bad[0][1]["reason"])
+        return not bad
+
+    lv = lambda k: round(k * step, 10)
+    k1 = _search(lambda k: level_ok(lv(k), lv(k)), 1, search, k_max)
+    id1 = lv(k1)
+    k2 = _search(lambda k: level_ok(id1, lv(k)), k1 + 1, search, k_max) if k1 > 0 else 0
+    id2 = lv(max(k2, k1))
+    spec0 = run_spec(params, n, controller, **spec_kw)
+    out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "n": n,
+           "controller": controller, "id_max_deg": [id1, id2],
+           "depth_range": depth_range(spec0, [id1, id2], kind) if k1 > 0 else [0.0, 0.0],
+           "runs": runs["n"], "search": search, "patterns": kind, "step_deg": step,
+           "plant_notes": spec0["plant"]["notes"], "initial": "equilibrium"}
+    fails = [v for (a, b), v in first_fail.items() if (a, b) in ((lv(k1 + 1), lv(k1 + 1)), (id1, lv(k2 + 1)))]
+    out["first_failures"] = fails
+    out["criterion"] = criterion_text(controller)
+    return out
+
+
+def id_max_many(ex, jobs, n=1, **kw) -> list[dict]:
+    """id_max for several (case, controller) jobs. On Dask the searches run side by side (each is
+    sequential in its levels, so that keeps every worker busy); in-process one after the other
+    (side by side was no faster there: one level's threads already share the cores)."""
+    f = lambda j: id_max(ex, j[0], n, j[1], **kw)
+    if len(jobs) == 1 or ex.client is None:
+        return [f(j) for j in jobs]
+    with ThreadPoolExecutor(len(jobs)) as pool:
+        return list(pool.map(f, jobs))
+
+
+def criterion_text(controller):
+    from tuvgen import defaults
+    from tuvgen.loop.engine import default_steps, steps_text
+    from tuvgen.loop.simulate import criterion_text as run_criterion
+    step = (steps_text(*default_steps(controller)) + f"; once within {defaults.PREDICT_RADIUS:g} (rad, rad/s) of the "
+            "equilibrium the state at T is predicted by the loop's linearisation")
+    return f"all sign patterns succeed: {run_criterion(steps=step)}"
+
+
+def depth_range(spec: dict, idm, kind="16") -> list[float]:
+    """min, max over the sign patterns at id_max of y1(x_start + deviation) - y1(x_start) [m], on the
+    plant of `spec` (a run spec: its plant's equilibrium is the starting state)."""
+    from tuvgen.model.equilibrium import find_equilibrium
+    from tuvgen.model.loader import load_model
+    from tuvgen.model.state import with_deviation
+    _, plant = spec_params(spec)
+    n = spec["n"]
+    eq = find_equilibrium(plant, n)
+    if not eq.success:
+        raise TuvgenError(eq.message)
+    m = load_model(n)
+    pv = plant.vector()
+    y0 = m.output(eq.x, pv)[0]
+    d = [m.output(with_deviation(eq.x, n, np.radians(w)), pv)[0] - y0 for w in patterns(idm[0], idm[1], kind)]
+    return [round(float(min(d)), 4), round(float(max(d)), 4)]

@@ -1,0 +1,103 @@
+"""Run specifications: one closed-loop run as a plain JSON-able dict, and its content key.
+
+A spec holds the parameter VALUES of the nominal design and of the plant (never a file path), the
+plant order, the controller, the deviation, schedules and design options. Its key is a hash of all
+that (parameter sets by their digest) and of the code signature, so a result is reused only by the
+same question asked of the same code.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+from pathlib import Path
+
+from tuvgen import defaults
+from tuvgen.errors import ParameterError
+from tuvgen.loop import controllers as _controllers
+from tuvgen.model.params import Params, case as _case
+
+
+def as_params(params) -> Params:
+    """A Params, or a built-in case name."""
+    return params if isinstance(params, Params) else _case(params)
+
+
+def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None, hydro_scale=1.0,
+             payload_scale=1.0, v0=None, profile=None, switches=(), references=(),
+             u_limit_deg=defaults.WING_LIMIT_DEG, eps=defaults.HGO_EPS, design_depth=None,
+             finish="predict") -> dict:
+    """One closed-loop run, declaratively. params: the nominal vehicle (Params or case name); the
+    plant is params perturbed by hydro_scale, payload_scale and v0 [m/s]. Units at the edge: w0 in
+    (deg, deg, deg/s, deg/s), depths in m, times in s. switches: [(t, depth, reset)], gain switching to
+    the design at `depth`; references: [(t, depth, ramp_s)], LQI reference changes; profile: None,
+    "a", "b" or (v0a, v0b, t1, t2); design_depth: the depth of the first controller (default: the
+    CEP); finish: "predict" (default for studies: once near the end equilibrium after the last event,
+    the state at T comes from the loop's linearisation, equal to the full integration within 1e-9 in
+    tests/test_simulate.py) or "simulate" (integrate to T)."""
+    nominal = as_params(params)
+    _controllers.get(controller)
+    plant = nominal
+    if hydro_scale != 1.0 or payload_scale != 1.0 or v0 is not None:
+        plant = nominal.perturbed(hydro_scale=hydro_scale, payload_scale=payload_scale, v0=v0)
+    w0 = [float(v) for v in w0_deg]
+    if len(w0) != 4 or not all(math.isfinite(v) for v in w0):
+        raise ParameterError(f"w0 needs 4 finite values (deg, deg, deg/s, deg/s), got {list(w0_deg)}")
+    if isinstance(profile, str) and profile not in defaults.V0_PROFILES:
+        raise ParameterError(f"unknown towing profile {profile!r}; known: {', '.join(defaults.V0_PROFILES)}")
+    return {"params": nominal.to_spec(), "plant": plant.to_spec(), "n": int(n), "controller": controller,
+            "w0_deg": w0, "T": None if T is None else float(T),
+            "profile": None if profile in (None, "none") else (profile if isinstance(profile, str) else list(profile)),
+            "switches": [[float(t), float(d), bool(r)] for t, d, r in switches],
+            "references": [[float(t), float(d), float(rp)] for t, d, rp in references],
+            "u_limit_deg": float(u_limit_deg), "eps": float(eps),
+            "design_depth": None if design_depth is None else float(design_depth), "finish": finish}
+
+
+def spec_params(spec) -> tuple[Params, Params]:
+    """(nominal, plant) Params of a spec."""
+    return Params.from_spec(spec["params"]), Params.from_spec(spec["plant"])
+
+
+def loop_key(spec: dict) -> str:
+    """Identity of the loop a spec runs (everything but w0): runs that share it share one design."""
+    return _canonical({k: v for k, v in spec.items() if k != "w0_deg"})
+
+
+def _canonical(spec: dict) -> str:
+    """The spec's content as text, parameter sets by their digest (labels and notes do not decide)."""
+    d = dict(spec)
+    for k in ("params", "plant"):
+        if isinstance(d.get(k), dict):
+            d[k] = Params.from_spec(d[k]).digest()
+    return json.dumps(d, sort_keys=True, separators=(",", ":"))
+
+
+_SIGNATURE: dict = {}
+
+
+def code_signature() -> str:
+    """Hash of everything that shapes a result: the tuvgen version, every runtime source file and data
+    table of the package, and the model hash of every generated order in use (TUVGEN_GENERATED
+    included). Any change to the code makes every stored result stale."""
+    from tuvgen import __version__
+    from tuvgen.model.loader import generated_dir
+    gen = generated_dir()
+    key = str(gen)
+    if key not in _SIGNATURE:
+        root = Path(__file__).resolve().parents[1]
+        h = hashlib.sha256(f"tuvgen {__version__}".encode())
+        for path in sorted(p for p in root.rglob("*") if p.suffix in (".py", ".toml", ".json") and p.is_file()
+                           and "__pycache__" not in p.parts and "generated" not in p.relative_to(root).parts):
+            h.update(path.relative_to(root).as_posix().encode())
+            h.update(path.read_bytes())
+        for man in sorted(gen.glob("n*/manifest.json")):
+            h.update(json.loads(man.read_text())["model_hash"].encode())
+        h.update(os.environ.get("TUVGEN_BACKEND", "c").encode())
+        _SIGNATURE[key] = h.hexdigest()[:16]
+    return _SIGNATURE[key]
+
+
+def run_key(spec: dict) -> str:
+    return hashlib.sha256((_canonical(spec) + "|" + code_signature()).encode()).hexdigest()[:32]

@@ -1,0 +1,119 @@
+"""Depth tracking studies: python -m tuvgen.track.
+
+All depths are relative to the vehicle's own design depth d* (the n = 1 CEP, x1 = -60 deg: 50.205 m
+for C2, 100.205 m for C3, L/2 + L_v for a user's file); the text below gives C2's numbers.
+
+LQ gain switching (chapter 5.2): a bank of LQ controllers designed at 5.205, 10.205, ..., 95.205 m;
+switching the gain switches the target. Pattern 1: 50.205 -> 50.205 + dd (deeper) at 10 s -> back at
+200 s; pattern 2: the same shallower (-dd); dd = 5, 10, ..., 45 m. Horizon: the last switch plus the
+final design's settling horizon max(300 s, 20/|slowest pole|) (the dissertation's 400 s in all is too
+short for the 5.205 m design to settle to 1e-4 after a switch at 200 s). dd_max per pattern is
+the last dd before the first failure (a target with no equilibrium within the wing limit is a
+failure, with that reason). Pattern 3: 50.205 -> 85.205 -> 5.205; pattern 4: 50.205 -> 5.205 -> 85.205,
+and 4' with the 50.205 m controller in between (t in [200, 320) s).
+
+LQI reference ramping (chapter 7.3): the depth reference r1 changes in steps every 20 s (5 m a step
+shallower, 2 m a step deeper) up to dd, then holds for the default horizon; reachable dd_max per
+direction, controller (A = lqi-hgo, B = lqi-kalman), perturbation and plant order n. Refinements: 1 m
+deeper steps after 220 s, and a switch at 220 s to the LQI designed at 70.205 m, with and without
+integrator reset.
+"""
+from __future__ import annotations
+
+from tuvgen.model.equilibrium import design_depth
+from tuvgen.studies.spec import as_params, run_spec
+
+# the dissertation's perturbations of ramp tracking: name -> (hydrodynamic coefficient scale, payload scale)
+PERTURBATIONS = {"nominal": (1.0, 1.0), "payload+50%/coef+20%": (1.2, 1.5), "payload+50%/coef-20%": (0.8, 1.5)}
+
+
+def _first_failure(results, values):
+    """Last value before the first failure (0 if the first fails), and that failure."""
+    best = 0
+    for v, r in zip(values, results):
+        if not r["success"]:
+            return best, {"dd": v, "status": r.get("status"), "reason": r["reason"]}
+        best = v
+    return best, None
+
+
+def gain_switching(ex, params="C2", controllers=("lq-state", "lq-hgo"), dds=range(5, 50, 5)) -> dict:
+    """LQ gain switching patterns 1-4 for each controller; depths in m."""
+    params = as_params(params)
+    CEP = round(design_depth(params), 6)
+    out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cep_depth": CEP,
+           "controllers": {}}
+    for ctrl in controllers:
+        row = {}
+        for name, sign in (("descending", +1), ("ascending", -1)):  # deeper / shallower
+            specs = [run_spec(params, 1, ctrl, switches=[(10, CEP + sign * dd, False), (200, CEP, False)])
+                     for dd in dds]
+            res = ex.run(specs, desc=f"{params.label} {ctrl} switching {name}")
+            dd_max, fail = _first_failure(res, list(dds))
+            row[name] = {"dd_max": dd_max, "first_failure": fail}
+        row["operating_range"] = [round(CEP - row["ascending"]["dd_max"], 3), round(CEP + row["descending"]["dd_max"], 3)]
+        lo, hi = round(CEP - 45, 6), round(CEP + 35, 6)
+        fixed = {f"pattern3 {CEP:g}->{hi:g}->{lo:g}": [(10, hi, False), (200, lo, False)],
+                 f"pattern4 {CEP:g}->{lo:g}->{hi:g}": [(10, lo, False), (200, hi, False)],
+                 f"pattern4' via {CEP:g} in [200, 320) s": [(10, lo, False), (200, CEP, False), (320, hi, False)]}
+        specs = [run_spec(params, 1, ctrl, switches=v) for v in fixed.values()]
+        for (k, _), r in zip(fixed.items(), ex.run(specs, desc=f"{params.label} {ctrl} patterns 3-4")):
+            row[k] = {"success": r["success"], "status": r.get("status"), "reason": r["reason"],
+                      "peak_attitude_deg": r.get("peak_attitude_deg")}
+        out["controllers"][ctrl] = row
+    return out
+
+
+def _staircase(step, count, start, t0=20.0, dt=20.0):
+    return [(t0 + dt * k, start + step * (k + 1), 0.0) for k in range(count)]
+
+
+def ramp_tracking(ex, params="C2", controllers=("lqi-hgo", "lqi-kalman"), ns=(1,), perturbations=("nominal",),
+                  asc_max=45, desc_max=38, refinements=True) -> dict:
+    """Reachable dd_max [m] per direction for each (n, perturbation, controller)."""
+    params = as_params(params)
+    CEP = round(design_depth(params), 6)
+    rows = []
+    for n in ns:
+        for pert in perturbations:
+            hydro, payload = PERTURBATIONS[pert]
+            for ctrl in controllers:
+                kw = dict(hydro_scale=hydro, payload_scale=payload)
+                row = {"n": n, "perturbation": pert, "controller": ctrl}
+                asc = list(range(5, asc_max + 1, 5))
+                specs = [run_spec(params, n, ctrl, references=_staircase(-5, dd // 5, CEP), **kw) for dd in asc]
+                row["ascending_dd_max"], row["ascending_failure"] = _first_failure(
+                    ex.run(specs, desc=f"n={n} {pert} {ctrl} ascending"), asc)
+                desc = list(range(2, desc_max + 1, 2))
+                specs = [run_spec(params, n, ctrl, references=_staircase(2, dd // 2, CEP), **kw) for dd in desc]
+                row["descending_dd_max"], row["descending_failure"] = _first_failure(
+                    ex.run(specs, desc=f"n={n} {pert} {ctrl} descending"), desc)
+                rows.append(row)
+    out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cep_depth": CEP,
+           "step_time": 20.0, "ascending_step": 5, "descending_step": 2, "initial": "equilibrium", "rows": rows}
+    if refinements:
+        out["refinements"] = refinement_runs(ex, params, controllers)
+    return out
+
+
+def refinement_runs(ex, params, controllers) -> list:
+    """Descending with 1 m steps after 220 s, and the switch to the LQI designed at d* + 20 m (70.205 m
+    for C2) at 220 s, with and without integrator reset."""
+    params = as_params(params)
+    CEP = round(design_depth(params), 6)
+    deep = round(CEP + 20, 6)
+    out = []
+    for ctrl in controllers:
+        base = _staircase(2, 10, CEP)  # 2 m steps to d* + 20 m by 200 s
+        vals = list(range(1, 19))  # d* + 21 .. d* + 38 m (88.205 m: C2's deepest equilibrium within the wing limit)
+        specs = [run_spec(params, 1, ctrl, references=base + _staircase(1, k, deep, t0=220.0)) for k in vals]
+        dd1, fail1 = _first_failure(ex.run(specs, desc=f"{ctrl} 1 m steps after 220 s"), vals)
+        row = {"controller": ctrl, "descending_1m_after_220s_dd_max": 20 + dd1, "failure": fail1,
+               "switch_depth": deep}
+        for reset in (True, False):
+            s = run_spec(params, 1, ctrl, references=base, switches=[(220.0, deep, reset)])
+            r = ex.run([s])[0]
+            row[f"switch_at_220s_reset_{str(reset).lower()}"] = {"success": r["success"], "status": r.get("status"),
+                                                                 "reason": r["reason"]}
+        out.append(row)
+    return out
