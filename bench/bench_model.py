@@ -30,7 +30,7 @@ sys.path.insert(0, str(ROOT))
 
 import sympy as sp  # noqa: E402  (bench only; the runtime never imports SymPy)
 
-from derive.emit import param_names, render  # noqa: E402
+from derive.emit import param_names  # noqa: E402
 from derive.lagrange import derive  # noqa: E402
 from tuvgen.model.params import case  # noqa: E402
 
@@ -57,7 +57,7 @@ def plain_c_source(n, names):
     args.update({m.u[0]: "u[0]", m.u[1]: "u[1]"})
     args.update({s: f"p[{i}]" for i, s in enumerate(m.p)})
     pr = lambda e: sp.ccode(e.xreplace({k: sp.Symbol(v) for k, v in args.items()}))
-    lines = [f"static void plain_ode(const double *x, const double *u, const double *p, double *xdot) {{",
+    lines = ["static void plain_ode(const double *x, const double *u, const double *p, double *xdot) {",
              f"  double E[{N}][{N}], b[{N}], Lm[{N}][{N}], D[{N}];"]
     for s, e in repl:
         lines.append(f"  const double {s} = {pr(e)};")
@@ -180,6 +180,7 @@ def main(argv=None):
               "| n | C loop [us] | plain C (sympy.ccode) [us] | py buffer [us] | VM buffer [us] | lambdify+solve [us] "
               "| C loop / plain C | lambdify / C loop | lambdify / py buffer |", "|---|---|---|---|---|---|---|---|---|"]
     import casadi as ca
+
     from tuvgen.model.loader import compile_library as _compile
     for n in rhs_orders:
         x = np.zeros(2 * (n + 1))

@@ -66,6 +66,7 @@ def main(argv=None):
     rows.append(("python-control nlsys + input_output_response (RK45, generated RHS), lq-state", t_ct))
     # lambdify: the hand-written path
     import sympy as sp
+
     from derive.emit import param_names
     from derive.lagrange import derive
     m = derive(1, param_names())

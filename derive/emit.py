@@ -31,7 +31,6 @@ from tuvgen.model import GENERATOR_VERSION
 from tuvgen.model import model_hash as _runtime_model_hash
 
 ROOT = Path(__file__).resolve().parent.parent
-PARAMS_FILE = ROOT / "tuvgen" / "data" / "parameters.toml"
 # Inputs of the model definition: a change in any of them makes generated code stale.
 MODEL_SOURCES = ["derive/lagrange.py", "derive/to_casadi.py", "derive/emit.py", "tuvgen/data/parameters.toml"]
 

@@ -15,17 +15,16 @@
 # LQ gain. Here n = 2: two cable segments plus the vehicle, 6 states.
 
 # %%
+# %% [markdown]
+# The symbolic model (SymPy; this is what `make derive N=2` turns into C): E(q) q'' + F = tau_bg + tau_h.
+# %%
+import sys
+from pathlib import Path
+
 import control
 import numpy as np
 
 import tuvgen
-
-# %% [markdown]
-# The symbolic model (SymPy; this is what `make derive N=2` turns into C): E(q) q'' + F = tau_bg + tau_h.
-
-# %%
-import sys
-from pathlib import Path
 
 # derive/ is the generator; it lives in the repository beside tuvgen/ (it is not installed with the package)
 root = Path(__file__).resolve().parents[1] if "__file__" in globals() else Path.cwd().parent

@@ -11,9 +11,8 @@ from scipy.integrate import solve_ivp
 
 from derive.emit import param_names
 from derive.lagrange import derive
-from tuvgen.model import params
 from tuvgen.errors import ModelError
-from tuvgen.model import Model, load_model
+from tuvgen.model import Model, load_model, params
 
 ORDERS = [1, 2, 3, 5]
 P_C2 = params.case("C2").vector()
@@ -200,6 +199,7 @@ def test_refuses_missing_and_stale_code(tmp_path, monkeypatch):
         load_model(0)
     # a hand-edited copy of the generated files is refused
     import shutil
+
     from tuvgen import model as model_mod
 
     src = model_mod.generated_dir() / "n1"

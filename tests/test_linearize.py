@@ -9,13 +9,11 @@ import control
 import numpy as np
 import pytest
 
-from tuvgen.model import params
-from tuvgen.control import design, lq
-from tuvgen.errors import DesignError
-from tuvgen.errors import EquilibriumError
-from tuvgen.model.equilibrium import find_equilibrium
 from tuvgen.cli.linearize import main as linearize_main
-from tuvgen.model import load_model
+from tuvgen.control import design, lq
+from tuvgen.errors import DesignError, EquilibriumError
+from tuvgen.model import load_model, params
+from tuvgen.model.equilibrium import find_equilibrium
 
 
 def printed_decimals(v: float) -> int:

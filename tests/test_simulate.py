@@ -1,16 +1,16 @@
 """Closed-loop simulation: against SciPy, convergence order, published outcomes (Minowa 2018)."""
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
-import json
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from tuvgen.model import params
 from tuvgen.loop import Simulator, setup, simulate, simulate_batch
+from tuvgen.model import params
 
 C2 = params.case("C2")
 W0 = np.radians([-2.3, 2.3, 2.4, 2.4])

@@ -12,9 +12,9 @@ import time
 
 import pytest
 
-from tuvgen.studies.idmax import id_max, patterns
 from tuvgen.errors import SchedulerError, StoreError
 from tuvgen.studies.executor import Executor
+from tuvgen.studies.idmax import id_max, patterns
 from tuvgen.studies.spec import run_spec
 from tuvgen.studies.store import Store
 from tuvgen.studies.track import gain_switching, ramp_tracking

@@ -13,8 +13,8 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from tuvgen.model.equilibrium import find_equilibrium
 from tuvgen.model import load_model
+from tuvgen.model.equilibrium import find_equilibrium
 from tuvgen.model.params import case
 
 C2 = case("C2")

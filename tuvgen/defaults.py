@@ -7,6 +7,10 @@ for the command-line edge.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import numpy as np
 
 # ---- actuators and the success criterion
 WING_LIMIT_DEG = 30.0                      # saturation of the total wing angle u* + v [deg]

@@ -230,6 +230,26 @@ def run(main_body, prog: str) -> int:
         return 1
 
 
+def tool(prog: str, build_parser, body):
+    """A tool's main(argv=None, prog=prog) -> exit code, from build_parser(prog) and body(args) -> int."""
+    def main(argv=None, prog: str = prog) -> int:
+        a = build_parser(prog).parse_args(argv)
+        return run(lambda: body(a, prog), prog)
+    return main
+
+
+def study_parser(prog: str, description: str, n_help: str | None = None) -> Parser:
+    """The options every study shares: the vehicle, the plant orders, the output format, the store and
+    the executor."""
+    ap = Parser(prog=prog, description=description)
+    add_params_options(ap)
+    if n_help:
+        ap.add_argument("--n", default="1", help=n_help)
+    add_format_option(ap)
+    add_sweep_options(ap)
+    return ap
+
+
 def add_sweep_options(ap) -> None:
     from tuvgen.studies.store import default_store
     ap.add_argument("--store", default=None,

@@ -11,12 +11,20 @@ Examples::
 from __future__ import annotations
 
 import argparse
-import sys
 
 import numpy as np
 
 from tuvgen import defaults
-from tuvgen.cli.common import Parser, add_model_options, dump_json, finite, numbers, parse_n, resolve_params, run
+from tuvgen.cli.common import (
+    Parser,
+    add_model_options,
+    dump_json,
+    finite,
+    numbers,
+    parse_n,
+    resolve_params,
+    tool,
+)
 from tuvgen.control.design import design
 from tuvgen.errors import EquilibriumError, ParameterError
 from tuvgen.model.equilibrium import find_equilibrium
@@ -39,9 +47,9 @@ class _Formatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaults
     pass
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(prog: str = PROG) -> argparse.ArgumentParser:
     ap = Parser(
-        prog=PROG, formatter_class=_Formatter,
+        prog=prog, formatter_class=_Formatter,
         description="Equilibrium, exact linearisation (A, B, C from the generated Jacobians) and the "
                     "LQ, Lyapunov, LQI, Kalman and high-gain-observer design of a towed underwater vehicle.\n"
                     "Matrices are in SI / rad units (states rad, rad/s; inputs rad; y1 m, y2 rad).",
@@ -131,19 +139,13 @@ def table(r) -> str:
     return "\n".join(out)
 
 
-def main(argv=None) -> int:
-    a = build_parser().parse_args(argv)
-
-    def body():
-        r = compute(a)
-        if a.format == "json":
-            dump_json({k: v for k, v in r.items() if not k.startswith("_")})
-        else:
-            print(table(r))
-        return 0
-
-    return run(body, PROG)
+def body(a, prog: str = PROG) -> int:
+    r = compute(a)
+    if a.format == "json":
+        dump_json({k: v for k, v in r.items() if not k.startswith("_")})
+    else:
+        print(table(r))
+    return 0
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+main = tool(PROG, build_parser, body)

@@ -3,14 +3,14 @@ from __future__ import annotations
 
 import sys
 
-from tuvgen.cli.common import Parser, check_output_path, run
+from tuvgen.cli.common import Parser, check_output_path, tool
 
 PROG = "python -m tuvgen.params"
 
 
-def build_parser():
+def build_parser(prog: str = PROG):
     from tuvgen.model.params import CASES
-    ap = Parser(prog=PROG, description=(
+    ap = Parser(prog=prog, description=(
         "Print a complete parameter file (TOML; SI units [m], [kg], [N], [rad] ...; each entry with its description "
         "and unit) for a built-in case, to edit for your own vehicle and cable and use with --params FILE."))
     ap.add_argument("--case", default="C2", help=f"one of {', '.join(CASES)}")
@@ -18,22 +18,16 @@ def build_parser():
     return ap
 
 
-def main(argv=None) -> int:
-    a = build_parser().parse_args(argv)
-
-    def body():
-        from tuvgen.model.params import case, params_file_text
-        text = params_file_text(case(a.case))
-        out = check_output_path(a.out, "--out")
-        if out:
-            out.write_text(text)
-            print(f"wrote {out}", file=sys.stderr)
-        else:
-            sys.stdout.write(text)
-        return 0
-
-    return run(body, PROG)
+def body(a, prog: str = PROG) -> int:
+    from tuvgen.model.params import case, params_file_text
+    text = params_file_text(case(a.case))
+    out = check_output_path(a.out, "--out")
+    if out:
+        out.write_text(text)
+        print(f"wrote {out}", file=sys.stderr)
+    else:
+        sys.stdout.write(text)
+    return 0
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+main = tool(PROG, build_parser, body)

@@ -1,16 +1,23 @@
 """python -m tuvgen.robustness: the LQI robustness matrix (chapter 7.2)."""
 from __future__ import annotations
 
-import sys
-
-from tuvgen.cli.common import (Parser, add_format_option, add_params_options, add_sweep_options, dump_json,
-                               executor_from_args, nominal_params, parse_ns, run)
+from tuvgen.cli.common import (
+    Parser,
+    add_format_option,
+    add_params_options,
+    add_sweep_options,
+    dump_json,
+    executor_from_args,
+    nominal_params,
+    parse_ns,
+    tool,
+)
 
 PROG = "python -m tuvgen.robustness"
 
 
-def build_parser():
-    ap = Parser(prog=PROG, description=(
+def build_parser(prog: str = PROG):
+    ap = Parser(prog=prog, description=(
         "LQI robustness matrix: towing-speed change x hydrodynamic coefficients x payload, controllers A (high-gain "
         "observer) and B (Kalman), plant orders n; each cell success/failure with its reason, peak attitude [deg] "
         "and peak depth deviation [m]."))
@@ -21,35 +28,29 @@ def build_parser():
     return ap
 
 
-def main(argv=None) -> int:
-    a = build_parser().parse_args(argv)
-
-    def body():
-        from tuvgen.studies.robustness import matrix
-        p = nominal_params(a)
-        ns = parse_ns(a.n)
-        with executor_from_args(a) as ex:
-            out = matrix(ex, p, ns=ns)
-            computed, reused, store = ex.computed, ex.reused, ex.store.path
-        if a.format == "json":
-            dump_json([out])
-            return 0
-        print(f"LQI robustness, {out['params']} (peak attitude [deg], peak depth deviation [m]; x = failure):")
-        print(f"  {'n':>2} {'towing':6} {'coef':>5} {'payload':>7}   {'A':22} {'B':22}")
-        rows = out["rows"]
-        for i in range(0, len(rows), 2):
-            ra, rb = rows[i], rows[i + 1]
-            cell = lambda r: (f"{'ok' if r['success'] else 'x '} {r['peak_attitude_deg']:6.2f} {r['peak_depth_dev']:7.3f}"
-                              if r["peak_attitude_deg"] is not None else r["reason"][:22])
-            print(f"  {ra['n']:>2} {ra['towing']:6} {ra['coef_scale']:5.1f} {ra['payload_scale']:7.1f}   {cell(ra):22} {cell(rb):22}")
-        print(f"failures: {', '.join(out['failures']) or 'none'}")
-        if out["published"]:
-            print(f"published: {out['published']}")
-        print(f"{computed} runs computed, {reused} reused from {store}")
+def body(a, prog: str = PROG) -> int:
+    from tuvgen.studies.robustness import matrix
+    p = nominal_params(a)
+    ns = parse_ns(a.n)
+    with executor_from_args(a) as ex:
+        out = matrix(ex, p, ns=ns)
+        computed, reused, store = ex.computed, ex.reused, ex.store.path
+    if a.format == "json":
+        dump_json([out])
         return 0
+    print(f"LQI robustness, {out['params']} (peak attitude [deg], peak depth deviation [m]; x = failure):")
+    print(f"  {'n':>2} {'towing':6} {'coef':>5} {'payload':>7}   {'A':22} {'B':22}")
+    rows = out["rows"]
+    for i in range(0, len(rows), 2):
+        ra, rb = rows[i], rows[i + 1]
+        cell = lambda r: (f"{'ok' if r['success'] else 'x '} {r['peak_attitude_deg']:6.2f} {r['peak_depth_dev']:7.3f}"
+                          if r["peak_attitude_deg"] is not None else r["reason"][:22])
+        print(f"  {ra['n']:>2} {ra['towing']:6} {ra['coef_scale']:5.1f} {ra['payload_scale']:7.1f}   {cell(ra):22} {cell(rb):22}")
+    print(f"failures: {', '.join(out['failures']) or 'none'}")
+    if out["published"]:
+        print(f"published: {out['published']}")
+    print(f"{computed} runs computed, {reused} reused from {store}")
+    return 0
 
-    return run(body, PROG)
 
-
-if __name__ == "__main__":
-    sys.exit(main())
+main = tool(PROG, build_parser, body)

@@ -16,8 +16,18 @@ import sys
 import numpy as np
 
 from tuvgen import defaults
-from tuvgen.cli.common import (Parser, add_model_options, check_output_path, dump_json, finite, nominal_params, numbers,
-                               parse_n, plant_params, run)
+from tuvgen.cli.common import (
+    Parser,
+    add_model_options,
+    check_output_path,
+    dump_json,
+    finite,
+    nominal_params,
+    numbers,
+    parse_n,
+    plant_params,
+    tool,
+)
 from tuvgen.errors import ParameterError
 
 PROG = "python -m tuvgen.simulate"
@@ -63,9 +73,9 @@ def parse_schedule(a) -> tuple[list, list]:
     return lists["switch"], lists["reference"]
 
 
-def build_parser():
+def build_parser(prog: str = PROG):
     from tuvgen.loop.controllers import REGISTRY
-    ap = Parser(prog=PROG, formatter_class=_Formatter, epilog=__doc__.split("Examples::")[1], description=(
+    ap = Parser(prog=prog, formatter_class=_Formatter, epilog=__doc__.split("Examples::")[1], description=(
         "Simulate the closed loop of a towed underwater vehicle: the nominal n = 1 design (LQ or LQI, state "
         "feedback or high-gain / Kalman observer, wings saturated) on a plant of order n, integrated to T. "
         "Exit code 0 when the run was done, whatever its outcome (SUCCESS or FAILURE is the result)."))
@@ -117,71 +127,65 @@ def _progress(T):
     return cb
 
 
-def main(argv=None) -> int:
-    a = build_parser().parse_args(argv)
+def body(a, prog: str = PROG) -> int:
+    from tuvgen.loop import controllers
+    from tuvgen.loop.engine import Simulator
+    from tuvgen.loop.setup import build_schedule, setup
+    from tuvgen.loop.simulate import check_horizon, simulate
+    n = parse_n(a.n)
+    ctrl = controllers.get(a.controller)
+    w0 = numbers(a.w0, 4, "--w0 (x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s])")
+    if a.T is not None:
+        check_horizon(a.T)
+    if a.h is not None and not (a.h > 0 and abs(defaults.SAMPLE / a.h - round(defaults.SAMPLE / a.h)) < 1e-9):
+        raise ParameterError(f"--h {a.h:g} s: the RK4 step must be > 0 and divide the {defaults.SAMPLE:g} s sample "
+                             f"spacing (e.g. 0.005, 0.002, 0.001)")
+    csv_path = check_output_path(a.csv, "--csv")
+    plot_path = check_output_path(a.plot, "--plot")
+    prof = parse_profile(a.v0_profile)
+    switches, references = parse_schedule(a)
+    # the controller is the nominal design; the plant carries the perturbations (and a v0 from the start)
+    nominal = nominal_params(a)
+    plant = plant_params(a, nominal)
+    kw = dict(profile=prof, u_limit=math.radians(a.u_limit), eps=a.eps)
+    ls = setup(nominal, n, ctrl, plant=plant, **kw)
+    schedule = build_schedule(ls, switches, references, **kw)
+    T = a.T
+    if T is None and schedule:
+        T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
+    T = check_horizon(ls.T_default if T is None else T)
+    print(f"{prog}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
+    sim = Simulator(n, ctrl, h=a.h)
+    cb = _progress(T)
+    res = simulate(sim, ls, np.radians(w0), T, schedule=schedule, stop_on_failure=a.stop_on_failure, progress=cb)
+    if cb:
+        print(file=sys.stderr)
+    if csv_path:
+        from tuvgen.loop.output import write_csv
+        write_csv(res, csv_path)
+    if plot_path:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
 
-    def body():
-        from tuvgen.loop import controllers
-        from tuvgen.loop.engine import Simulator
-        from tuvgen.loop.setup import build_schedule, setup
-        from tuvgen.loop.simulate import check_horizon, simulate
-        n = parse_n(a.n)
-        ctrl = controllers.get(a.controller)
-        w0 = numbers(a.w0, 4, "--w0 (x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s])")
-        if a.T is not None:
-            check_horizon(a.T)
-        if a.h is not None and not (a.h > 0 and abs(defaults.SAMPLE / a.h - round(defaults.SAMPLE / a.h)) < 1e-9):
-            raise ParameterError(f"--h {a.h:g} s: the RK4 step must be > 0 and divide the {defaults.SAMPLE:g} s sample "
-                                 f"spacing (e.g. 0.005, 0.002, 0.001)")
-        csv_path = check_output_path(a.csv, "--csv")
-        plot_path = check_output_path(a.plot, "--plot")
-        prof = parse_profile(a.v0_profile)
-        switches, references = parse_schedule(a)
-        # the controller is the nominal design; the plant carries the perturbations (and a v0 from the start)
-        nominal = nominal_params(a)
-        plant = plant_params(a, nominal)
-        kw = dict(profile=prof, u_limit=math.radians(a.u_limit), eps=a.eps)
-        ls = setup(nominal, n, ctrl, plant=plant, **kw)
-        schedule = build_schedule(ls, switches, references, **kw)
-        T = a.T
-        if T is None and schedule:
-            T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
-        T = check_horizon(ls.T_default if T is None else T)
-        print(f"{PROG}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
-        sim = Simulator(n, ctrl, h=a.h)
-        cb = _progress(T)
-        res = simulate(sim, ls, np.radians(w0), T, schedule=schedule, stop_on_failure=a.stop_on_failure, progress=cb)
-        if cb:
-            print(file=sys.stderr)
+        from tuvgen.loop.output import plot_run
+        fig = plot_run(res, ls, schedule)
+        fig.savefig(plot_path, dpi=90)
+        plt.close(fig)
+    if a.format == "json":
+        dump_json(res.to_dict())
+    else:
+        print(f"{nominal.label}, n = {n}, {ctrl.name}, w0 = ({', '.join(f'{v:g}' for v in w0)}) (deg, deg, deg/s, "
+              f"deg/s): {'SUCCESS' if res.success else 'FAILURE'} ({res.reason})")
+        print(f"peak |attitude| {res.peak_attitude_deg:.2f} deg; final error {res.final_error:.2e} (rad, rad/s); "
+              f"integrated to t = {res.t_end:g} s of T = {res.T:g} s; min local flow v_x {res.min_vx:.3f} m/s"
+              + (" (REVERSED FLOW: outside the model's validity)" if res.reversed_flow else ""))
+        print(f"criterion: {res.criterion}")
         if csv_path:
-            from tuvgen.loop.output import write_csv
-            write_csv(res, csv_path)
+            print(f"wrote {csv_path} ({res.t.size} samples, 0 .. {res.t[-1]:g} s)")
         if plot_path:
-            import matplotlib
-            matplotlib.use("Agg")
-            import matplotlib.pyplot as plt
-
-            from tuvgen.loop.output import plot_run
-            fig = plot_run(res, ls, schedule)
-            fig.savefig(plot_path, dpi=90)
-            plt.close(fig)
-        if a.format == "json":
-            dump_json(res.to_dict())
-        else:
-            print(f"{nominal.label}, n = {n}, {ctrl.name}, w0 = ({', '.join(f'{v:g}' for v in w0)}) (deg, deg, deg/s, "
-                  f"deg/s): {'SUCCESS' if res.success else 'FAILURE'} ({res.reason})")
-            print(f"peak |attitude| {res.peak_attitude_deg:.2f} deg; final error {res.final_error:.2e} (rad, rad/s); "
-                  f"integrated to t = {res.t_end:g} s of T = {res.T:g} s; min local flow v_x {res.min_vx:.3f} m/s"
-                  + (" (REVERSED FLOW: outside the model's validity)" if res.reversed_flow else ""))
-            print(f"criterion: {res.criterion}")
-            if csv_path:
-                print(f"wrote {csv_path} ({res.t.size} samples, 0 .. {res.t[-1]:g} s)")
-            if plot_path:
-                print(f"wrote {plot_path}")
-        return 0
-
-    return run(body, PROG)
+            print(f"wrote {plot_path}")
+    return 0
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+main = tool(PROG, build_parser, body)

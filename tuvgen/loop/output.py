@@ -77,7 +77,7 @@ def plot_run(res: SimResult, ls, schedule=(), fig=None):
         for s in (1, -1):
             a.axhline(s * ulim, color="C3", ls="--", lw=1)
     ax[2].set(xlabel="t [s]", ylabel="wing angle [deg]", title=f"wing inputs (limit +-{ulim:g} deg)")
-    ax[3].set(xlabel="t [s]", ylabel="wing angle [deg]", title="wing inputs, first second")
+    ax[3].set(xlabel="t [s]", ylabel="wing angle [deg]", title="wing inputs, first second", xlim=(0, 1))
     ax[2].legend(fontsize=7)
     if ls.n == 1:
         err = np.degrees(res.x_hat - res.x)
@@ -98,8 +98,9 @@ def plot_run(res: SimResult, ls, schedule=(), fig=None):
     ax[7].text(0.0, 0.9, f"status: {res.status.value}\n{res.reason}\n\npeak |attitude| {res.peak_attitude_deg:.2f} deg\n"
                f"min local flow v_x {res.min_vx:.2f} m/s\nintegrated to t = {res.t_end:g} s of T = {res.T:g} s",
                transform=ax[7].transAxes, va="top", fontsize=8, wrap=True)
-    for a in ax[:7]:
-        mark(a)
+    for i, a in enumerate(ax[:7]):
+        if i not in (3, 4):  # the first-second and estimation-error panels show the start only
+            mark(a)
     fig.suptitle(f"{ls.design_params.label}, n = {ls.n}, {ls.controller.name}: {res.status.value}")
     fig.tight_layout()
     return fig

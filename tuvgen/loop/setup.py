@@ -56,6 +56,13 @@ class LoopSetup:
         return self.plant_eq if self.final_eq is None else self.final_eq
 
     @property
+    def target_state(self) -> np.ndarray:
+        """The n = 1 state (4,) at the target depth (attitude and rates 0): the point W(w) measures from,
+        for a reference change as for a switch to another design."""
+        from tuvgen.model.equilibrium import cable_angle_for_depth
+        return np.array([cable_angle_for_depth(self.design_params, self.depth), 0.0, 0.0, 0.0])
+
+    @property
     def data(self) -> dict:
         return CONTROLLER_DATA.unpack(self.c)
 

@@ -9,9 +9,9 @@ from tuvgen import defaults
 from tuvgen.errors import ParameterError
 from tuvgen.loop.engine import Simulator
 from tuvgen.loop.result import SimResult, Status
-from tuvgen.loop.setup import LoopSetup, Switch, initial_state
+from tuvgen.loop.setup import LoopSetup, initial_state
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SAMPLE
-from tuvgen.model.state import state_size
+from tuvgen.model.state import attitude_index, rate_slice, state_size
 
 
 def check_horizon(T: float) -> float:
@@ -71,7 +71,7 @@ def segments(sim: Simulator, ls: LoopSetup, schedule) -> list:
 
 def _acc0(sim, ls, w0, x_plant):
     s0 = initial_state(ls, w0, x_plant)
-    return sim.acc.pack(s=s0, t=0.0, peak_attitude=abs(s0[ls.n]), min_vx=np.inf)
+    return sim.acc.pack(s=s0, t=0.0, peak_attitude=abs(s0[attitude_index(ls.n)]), min_vx=np.inf)
 
 
 def _finish(sim, segs):
@@ -128,7 +128,7 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
     bounds = [k * sim.chunk_seconds for k, *_ in segs] + [np.inf]
     for i, (_, _, _, seg_ls) in enumerate(segs):
         sel = (t >= bounds[i] - 1e-9) & (t < bounds[i + 1] - 1e-9)
-        wh = xhat[sel] - seg_ls.x_star
+        wh = xhat[sel] - seg_ls.target_state
         W[sel] = np.einsum("ki,ij,kj->k", wh, seg_ls.P, wh)
     final_ls = segs[-1][3]
     x_end = final_ls.end_equilibrium
@@ -136,7 +136,7 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
     final_err = float(np.max(np.abs(x_T - x_end))) if np.all(np.isfinite(x_T)) and not diverged else float("inf")
     t_end = float(T) if predicted is not None else float(t[-1])
     reached_T = predicted is not None or t[-1] >= T - 0.5 * sim.h  # t is accumulated in floating point
-    rates_T = np.abs(x_T[n + 1:nx])
+    rates_T = np.abs(x_T[rate_slice(n)])
     over = np.where(peak_col[: last + 1] > defaults.ATTITUDE_LIMIT)[0]
     t_over = float(t[over[0]]) if over.size else None
     lim_deg = defaults.ATTITUDE_LIMIT_DEG

@@ -19,6 +19,11 @@ def attitude_index(n: int) -> int:
     return n
 
 
+def rate_slice(n: int) -> slice:
+    """The rates (xd_1..xd_{n+1}) within x."""
+    return slice(n + 1, 2 * (n + 1))
+
+
 def deviation_index(n: int) -> list[int]:
     """Indices of (x_n, x_{n+1}, xd_n, xd_{n+1}): where the dissertation's initial deviation
     w(0) = (w_n, w_{n+1}, wd_n, wd_{n+1}) goes on an order-n plant (the last cable segment and the

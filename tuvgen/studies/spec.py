@@ -16,7 +16,8 @@ from pathlib import Path
 from tuvgen import defaults
 from tuvgen.errors import ParameterError
 from tuvgen.loop import controllers as _controllers
-from tuvgen.model.params import Params, case as _case
+from tuvgen.model.params import Params
+from tuvgen.model.params import case as _case
 
 
 def as_params(params) -> Params:
