@@ -40,7 +40,7 @@ def test_compiled_agrees_with_solve_ivp(which, request):
     _, ls = request.getfixturevalue(which)
     sim = Simulator(1, ls.controller, h=0.001)
     T = 3.0
-    res = simulate(sim, ls, W0, T)
+    res = simulate(sim, ls, W0, T, on_slack="continue")
     ref = _reference(sim, ls, W0, T)
     assert ref.success
     xs = ref.sol(res.t)[:4].T
@@ -69,16 +69,19 @@ def test_rk4_error_shrinks_at_fourth_order(lq_state):
 
 def test_lq_state_feedback_published_outcomes(lq_state):
     sim, ls = lq_state
-    ok = simulate(sim, ls, W0)
+    # the dissertation's criterion: the rigid-link equations integrated on through a slack link
+    ok = simulate(sim, ls, W0, on_slack="continue")
     assert ok.success, ok.reason
     assert ok.T == pytest.approx(max(300.0, 20 / 0.0464), rel=1e-2)
-    bad = simulate(sim, ls, 10 * W0)
+    bad = simulate(sim, ls, 10 * W0, on_slack="continue")
     assert not bad.success
+    # the published id_max deviation compresses the cable at once: outside the rigid-link model
+    assert not ok.valid and "cable segment 1 slack" in ok.validity and ok.tension_min < -1e4
 
 
 def test_hgo_estimation_error_converges_after_peaking(lq_hgo):
     sim, ls = lq_hgo
-    r = simulate(sim, ls, W0 * 0.5, 10.0)
+    r = simulate(sim, ls, W0 * 0.5, 10.0, on_slack="continue")
     err = np.abs(r.x_hat - r.x)
     early = err[(r.t > 0.0) & (r.t < 0.3)].max()
     late = err[r.t > 5.0].max()
@@ -88,7 +91,7 @@ def test_hgo_estimation_error_converges_after_peaking(lq_hgo):
 def test_hgo_peaking_matches_independent_reimplementation(lq_hgo):
     """control.md: from w(0) = (-2.3, 2.3, 2.4, 2.4) the attitude peaks at 45.09 deg at t = 0.27 s."""
     sim, ls = lq_hgo
-    r = simulate(sim, ls, W0, 2.0)
+    r = simulate(sim, ls, W0, 2.0, on_slack="continue")
     assert r.peak_attitude_deg == pytest.approx(45.09, abs=0.3)
     k = np.argmax(np.abs(r.y[:, 1]))
     assert 0.2 < r.t[k] < 0.35
@@ -96,7 +99,7 @@ def test_hgo_peaking_matches_independent_reimplementation(lq_hgo):
 
 def test_saturation_never_exceeds_30_deg(lq_hgo):
     sim, ls = lq_hgo
-    r = simulate(sim, ls, W0, 2.0)
+    r = simulate(sim, ls, W0, 2.0, on_slack="continue")
     assert np.max(np.abs(np.degrees(r.u))) <= 30.0 + 1e-9
     assert np.max(np.abs(np.degrees(r.u))) > 29.9  # the peaking does drive the wings into the limit
 
@@ -112,9 +115,9 @@ def test_batch_equals_single_runs(lq_state):
     sim, ls = lq_state
     W = np.radians([[s1 * 2.3, s2 * 2.3, s3 * 2.4, s4 * 2.4]
                     for s1 in (1, -1) for s2 in (1, -1) for s3 in (1, -1) for s4 in (1, -1)])
-    batch = simulate_batch(sim, ls, W, 20.0)
+    batch = simulate_batch(sim, ls, W, 20.0, on_slack="continue")
     for w, b in zip(W, batch):
-        s = simulate(sim, ls, w, 20.0)
+        s = simulate(sim, ls, w, 20.0, on_slack="continue")
         assert np.array_equal(s.x, b.x)
 
 
@@ -148,7 +151,7 @@ def test_default_two_rate_observer_run_agrees_with_solve_ivp(lq_hgo):
     sim, ls = lq_hgo
     assert sim.k_start == 1 and sim.h == 0.005
     w0 = W0 * 0.5
-    res = simulate(sim, ls, w0, 6.0)
+    res = simulate(sim, ls, w0, 6.0, on_slack="continue")
     ref = _reference(sim, ls, w0, 6.0)
     xs = ref.sol(res.t)[:4].T
     scale = np.max(np.abs(xs - ls.x_star), axis=0)
@@ -226,8 +229,8 @@ def test_predicted_tail_agrees_with_full_simulation(n, controller):
     W = np.radians(patterns(1.5, 1.5) if n == 1 else patterns(0.3, 0.3))
     if n == 1:
         W = np.vstack([W, np.radians([[-4.0, 4.0, 4.0, 4.0]])])  # beyond id_max: fails
-    full = simulate_batch(sim, ls, W)
-    pred = simulate_batch(sim, ls, W, finish="predict")
+    full = simulate_batch(sim, ls, W, on_slack="continue")
+    pred = simulate_batch(sim, ls, W, finish="predict", on_slack="continue")
     assert any("linearisation" in r.criterion for r in pred)
     for a, b in zip(full, pred):
         assert a.success == b.success and a.reason.split(":")[0] == b.reason.split(":")[0]

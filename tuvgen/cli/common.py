@@ -89,6 +89,13 @@ def add_perturbation_options(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--v0", type=finite, default=None, help="towing speed of the plant [m/s] (default: the case's)")
 
 
+def add_initial_option(ap: argparse.ArgumentParser) -> None:
+    """--initial: the plant's starting state before the deviation w0."""
+    from tuvgen.loop.setup import INITIAL_STATES
+    ap.add_argument("--initial", default="equilibrium", choices=list(INITIAL_STATES),
+                    help="the plant's starting state before w0: " + "; ".join(f"{k}: {v}" for k, v in INITIAL_STATES.items()))
+
+
 def add_format_option(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--format", choices=["table", "json"], default="table",
                     help="table for people (degrees, units), json for programs (SI / rad; README 'JSON output')")

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from tuvgen.cli.common import (
+    add_initial_option,
     Parser,
     add_format_option,
     add_params_options,
@@ -35,6 +36,7 @@ def build_parser(prog: str = PROG):
                          "(false for C5/C6 under the high-gain observer: exploration only)")
     ap.add_argument("--patterns", default="16", choices=["16", "4"], help="sign patterns per level")
     ap.add_argument("--step", type=finite, default=0.1, help="level step [deg, deg/s], in (0, 5]")
+    add_initial_option(ap)
     add_sweep_options(ap)
     return ap
 
@@ -52,6 +54,7 @@ def body(a, prog: str = PROG) -> int:
     kw = dict(hydro_scale=a.hydro_scale, payload_scale=a.payload_scale, v0=a.v0)
     for p in vs:  # validate the perturbations before any run
         p.perturbed(**kw)
+    kw["initial"] = a.initial
     with executor_from_args(a) as ex:
         results = id_max_many(ex, [(p, k) for p in vs for k in ctrls], n, step=a.step, search=a.search,
                               kind=a.patterns, **kw)
@@ -60,10 +63,11 @@ def body(a, prog: str = PROG) -> int:
         dump_json(results)
         return 0
     print(f"{'vehicle':16} {'n':>2} {'controller':11} {'id1max [deg]':>13} {'id2max [deg/s]':>15} "
-          f"{'depth range [m]':>20} {'runs':>6}")
+          f"{'depth range [m]':>20} {'cable in tension: id_max':>25} {'runs':>6}")
     for r in results:
         print(f"{r['params']:16} {r['n']:>2} {r['controller']:11} {r['id_max_deg'][0]:13.1f} "
-              f"{r['id_max_deg'][1]:15.1f} {r['depth_range'][0]:9.3f} .. {r['depth_range'][1]:7.3f} {r['runs']:6d}")
+              f"{r['id_max_deg'][1]:15.1f} {r['depth_range'][0]:9.3f} .. {r['depth_range'][1]:7.3f} "
+              f"{'(%.1f, %.1f)' % tuple(r['id_max_valid_deg']):>25} {r['runs']:6d}")
     if results[0]["plant_notes"]:
         print(f"plant: {'; '.join(results[0]['plant_notes'])}")
     print(f"criterion: {results[0]['criterion']}; search {a.search}, {a.patterns} sign patterns; "

@@ -50,7 +50,7 @@ def body(a, prog: str = PROG) -> int:
                  ("cases", lambda: R.cases_section(cases, lines)),
                  ("table51", lambda: R.table51(ex, cases, search, lines)),
                  ("roa", lambda: R.roa_section(cases, out, lines, a.quick)),
-                 ("table71", lambda: R.table71(ex, search, lines)),
+                 ("table71", lambda: R.table71(ex, search, lines, ns)),
                  ("switching", lambda: R.switching_section(ex, lines)),
                  ("ramp", lambda: R.ramp_section(ex, ns, perts, lines)),
                  ("robustness", lambda: R.robustness_section(ex, ns, lines))]

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from tuvgen.cli.common import (
+    add_initial_option,
     Parser,
     add_format_option,
     add_params_options,
@@ -23,6 +24,7 @@ def build_parser(prog: str = PROG):
         "and peak depth deviation [m]."))
     add_params_options(ap)
     ap.add_argument("--n", default="1,2,3,5", help="plant orders, comma list of integers >= 1")
+    add_initial_option(ap)
     add_format_option(ap)
     add_sweep_options(ap)
     return ap
@@ -33,7 +35,7 @@ def body(a, prog: str = PROG) -> int:
     p = nominal_params(a)
     ns = parse_ns(a.n)
     with executor_from_args(a) as ex:
-        out = matrix(ex, p, ns=ns)
+        out = matrix(ex, p, ns=ns, initial=a.initial)
         computed, reused, store = ex.computed, ex.reused, ex.store.path
     if a.format == "json":
         dump_json([out])

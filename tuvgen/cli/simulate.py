@@ -17,6 +17,7 @@ import numpy as np
 
 from tuvgen import defaults
 from tuvgen.cli.common import (
+    add_initial_option,
     Parser,
     add_model_options,
     check_output_path,
@@ -82,7 +83,7 @@ def build_parser(prog: str = PROG):
     add_model_options(ap)
     ap.add_argument("--controller", default="lq-hgo",
                     help="; ".join(f"{k}: {c.label}" for k, c in REGISTRY.items()))
-    ap.add_argument("--w0", default="-2.0,2.0,2.0,2.0",
+    ap.add_argument("--w0", default="-0.5,0.5,0.5,0.5",
                     help="initial deviation of (x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s]) from the plant's "
                          "equilibrium; negative first value: write --w0=-2,2,2,2")
     ap.add_argument("--T", type=finite, default=None,
@@ -96,6 +97,11 @@ def build_parser(prog: str = PROG):
     ap.add_argument("--h", type=finite, default=None,
                     help="RK4 step [s] throughout (default: 0.005, with 0.001 for the first 1 s under the "
                          "high-gain observer, whose peaking needs it)")
+    add_initial_option(ap)
+    from tuvgen.loop.simulate import ON_SLACK
+    ap.add_argument("--on-slack", default="stop", choices=list(ON_SLACK),
+                    help="at a slack cable link (tension <= 0 N, outside the rigid-link model): "
+                         + "; ".join(f"{k}: {v}" for k, v in ON_SLACK.items()))
     ap.add_argument("--stop-on-failure", action="store_true",
                     help="end the run at its first failure (attitude beyond +-45 deg) instead of integrating to T")
     ap.add_argument("--csv", default=None, help="write the time series to this CSV file (t [s], depth [m], deg, deg/s)")
@@ -148,7 +154,7 @@ def body(a, prog: str = PROG) -> int:
     nominal = nominal_params(a)
     plant = plant_params(a, nominal)
     kw = dict(profile=prof, u_limit=math.radians(a.u_limit), eps=a.eps)
-    ls = setup(nominal, n, ctrl, plant=plant, **kw)
+    ls = setup(nominal, n, ctrl, plant=plant, initial=a.initial, **kw)
     schedule = build_schedule(ls, switches, references, **kw)
     T = a.T
     if T is None and schedule:
@@ -157,7 +163,8 @@ def body(a, prog: str = PROG) -> int:
     print(f"{prog}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
     sim = Simulator(n, ctrl, h=a.h)
     cb = _progress(T)
-    res = simulate(sim, ls, np.radians(w0), T, schedule=schedule, stop_on_failure=a.stop_on_failure, progress=cb)
+    res = simulate(sim, ls, np.radians(w0), T, schedule=schedule, stop_on_failure=a.stop_on_failure, progress=cb,
+                   on_slack=a.on_slack)
     if cb:
         print(file=sys.stderr)
     if csv_path:
@@ -180,6 +187,8 @@ def body(a, prog: str = PROG) -> int:
         print(f"peak |attitude| {res.peak_attitude_deg:.2f} deg; final error {res.final_error:.2e} (rad, rad/s); "
               f"integrated to t = {res.t_end:g} s of T = {res.T:g} s; min local flow v_x {res.min_vx:.3f} m/s"
               + (" (REVERSED FLOW: outside the model's validity)" if res.reversed_flow else ""))
+        print(f"cable tension {res.tension_min:.0f} .. {res.tension_max:.0f} N (tow point up to {res.tow_tension_max:.0f} N)"
+              + (f"; INVALID: {res.validity}" if res.validity else "; every link in tension"))
         print(f"criterion: {res.criterion}")
         if csv_path:
             print(f"wrote {csv_path} ({res.t.size} samples, 0 .. {res.t[-1]:g} s)")

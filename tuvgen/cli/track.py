@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from tuvgen.cli.common import (
+    add_initial_option,
     Parser,
     add_format_option,
     add_params_options,
@@ -30,6 +31,7 @@ def build_parser(prog: str = PROG):
                     help=f"semicolon or comma list of {'; '.join(PERTURBATIONS).replace('%', '%%')}, or all "
                          "(hydrodynamic coefficients and payload of the plant)")
     ap.add_argument("--no-refinements", action="store_true", help="skip the 1 m steps and controller-switch runs")
+    add_initial_option(ap)
     add_format_option(ap)
     add_sweep_options(ap)
     return ap
@@ -54,7 +56,7 @@ def body(a, prog: str = PROG) -> int:
             out.append({"study": "switching", **gain_switching(ex, p)})
         if "ramp" in studies:
             out.append({"study": "ramp", **ramp_tracking(ex, p, ns=ns, perturbations=perts,
-                                                         refinements=not a.no_refinements)})
+                                                         refinements=not a.no_refinements, initial=a.initial)})
         computed, reused, store = ex.computed, ex.reused, ex.store.path
     if a.format == "json":
         dump_json(out)

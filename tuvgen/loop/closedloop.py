@@ -41,7 +41,9 @@ def build(n: int, controller) -> ca.Function:
     """The closed-loop right-hand side of an order-n plant under `controller` (name or Controller):
 
     rhs(s, t, pp, pc, c, e) -> (sdot, u_applied, y, aux), aux = (attitude [rad], min local v_x over
-    the plant's force points [m/s], x_hat (4)): the layout vectors.SAMPLE without u and y."""
+    the plant's force points [m/s], x_hat (4), link tensions (n) [N]): the layout
+    vectors.sample_layout(n) without u and y. The tensions share the model's accelerations with
+    sdot (common subexpressions), so they cost little beside it."""
     ctrl_def = _controllers.get(controller)
     plant = load_model(n, backend="vm").f  # SX functions: calling them on SX inlines the expressions
     ctrl = load_model(1, backend="vm").f
@@ -65,7 +67,8 @@ def build(n: int, controller) -> ca.Function:
     u = ca.fmin(ca.fmax(C["u_star"] + ctrl_def.law.input(x_hat, xl, ctx), -lim), lim)
     sdot = ca.vertcat(plant["ode"](x, u, pp_t), ctrl_def.observer.derivative(xo, x_hat, u, ctx),
                       ctrl_def.law.derivative(xl, ctx))
-    aux = ca.vertcat(x[attitude_index(n)], ca.mmin(plant["flow"](x, pp_t)), x_hat)
+    tension = plant["tension"](x, u, pp_t)[0]
+    aux = ca.vertcat(x[attitude_index(n)], ca.mmin(plant["flow"](x, pp_t)), x_hat, tension)
     tag = ctrl_def.name.replace("-", "_")
     return ca.Function(f"cl_n{n}_{tag}_rhs", [s, t, pp, pc, c, e], [sdot, u, y, aux],
                        ["s", "t", "pp", "pc", "c", "e"], ["sdot", "u", "y", "aux"])

@@ -25,7 +25,7 @@ from tuvgen.errors import ParameterError
 from tuvgen.loop import controllers as _controllers
 from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
-from tuvgen.loop.vectors import CONTROLLER_DATA, SAMPLE, accumulator
+from tuvgen.loop.vectors import CONTROLLER_DATA, Layout, accumulator, aux_layout, sample_layout
 from tuvgen.model.loader import cache_dir, compile_library
 from tuvgen.model.state import state_size
 
@@ -51,8 +51,9 @@ def steps_text(h_start: float, t_start: float, h: float) -> str:
     return f"RK4 h = {h * 1e3:g} ms"
 
 
-def rk4_step(rhs: ca.Function, ns: int, h: float) -> ca.Function:
-    """One RK4 step of the loop, carrying t, the running max |attitude| and the min v_x:
+def rk4_step(rhs: ca.Function, ns: int, h: float, aux_l: Layout) -> ca.Function:
+    """One RK4 step of the loop, carrying t and the running extremes (attitude and flow at the step's
+    end, link tensions at its start, where they share the first stage's accelerations):
 
     step(acc, pp, pc, c, e) -> acc_next, acc in the layout vectors.accumulator(ns)."""
     acc_l = accumulator(ns)
@@ -63,13 +64,17 @@ def rk4_step(rhs: ca.Function, ns: int, h: float) -> ca.Function:
     e = ca.SX.sym("e", rhs.size1_in(5))
     s, t = A["s"], A["t"]
     f = lambda ss, tt: rhs(ss, tt, pp, pc, c, e)[0]
-    k1 = f(s, t)
+    k1, _, _, aux0 = rhs(s, t, pp, pc, c, e)
+    ten = aux_l.unpack(aux0)["tension"]
     k2 = f(s + h / 2 * k1, t + h / 2)
     k3 = f(s + h / 2 * k2, t + h / 2)
     k4 = f(s + h * k3, t + h)
     s_next = s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
     _, _, _, aux = rhs(s_next, t + h, pp, pc, c, e)
-    nxt = ca.vertcat(s_next, t + h, ca.fmax(A["peak_attitude"], ca.fabs(aux[0])), ca.fmin(A["min_vx"], aux[1]))
+    X = aux_l.unpack(aux)
+    nxt = ca.vertcat(s_next, t + h, ca.fmax(A["peak_attitude"], ca.fabs(X["attitude"])), ca.fmin(A["min_vx"], X["min_vx"]),
+                     ca.fmin(A["min_tension"], ca.mmin(ten)), ca.fmax(A["max_tension"], ca.mmax(ten)),
+                     ca.fmax(A["max_tow_tension"], ten[0]))
     # common-subexpression elimination across the four stages and the inlined model functions (ode,
     # lie, T^-1 share most of their terms): 20-30 % fewer operations per step
     return ca.Function("rk4_step", [acc, pp, pc, c, e], [ca.cse(nxt)], ["acc", "pp", "pc", "c", "e"], ["acc_next"])
@@ -106,6 +111,7 @@ class Simulator:
         self.rhs = build(n, self.controller)
         self.ns = state_size(n) + self.controller.extra_states
         self.acc = accumulator(self.ns)
+        self.samples = sample_layout(n)
         k_start = t_start / self.chunk_seconds
         if abs(k_start - round(k_start)) > 1e-9:
             raise ParameterError(f"t_start = {t_start} s must be a multiple of the chunk {self.chunk_seconds} s")
@@ -140,9 +146,9 @@ class Simulator:
 
     def _chunk(self, h):
         """One compiled chunk: samples_per_chunk samples of sample/h RK4 steps each, with the sample
-        layout (vectors.SAMPLE) at each."""
+        layout (vectors.sample_layout(n)) at each."""
         M = int(round(self.sample / h))
-        step = rk4_step(self.rhs, self.ns, h)
+        step = rk4_step(self.rhs, self.ns, h, aux_layout(self.n))
         syms = [ca.MX.sym(nm, step.size1_in(i)) for i, nm in enumerate(["acc", "pp", "pc", "c", "e"])]
         acc, pp, pc, c, e = syms
         last = step.mapaccum("inner", M)(*syms)[:, -1]
@@ -183,10 +189,11 @@ class Simulator:
         return tuple(CFunction(lib, f.name(), f) for f in (fn, *extra))
 
     def outputs(self, s, t, pp, pc, c, e) -> np.ndarray:
-        """The sample layout (vectors.SAMPLE) at one loop state: u, y, attitude, min v_x, x_hat."""
+        """The sample layout (vectors.sample_layout(n)) at one loop state: u, y, attitude, min v_x, x_hat, tensions."""
         return np.concatenate([np.array(v).ravel() for v in self._out(s, t, pp, pc, c, e)])
 
-    def run_one(self, acc0, pp, pc, segments, T, e, stop_on_failure=True, finish=None, progress=None):
+    def run_one(self, acc0, pp, pc, segments, T, e, stop_on_failure=True, finish=None, progress=None,
+                stop_on_slack=True):
         """Integrate one run to T [s] from acc0 (layout self.acc).
 
         segments: [(first chunk index, controller data c, reset integrator?), ...] sorted, the first
@@ -194,10 +201,13 @@ class Simulator:
         0. e: the environment vector (vectors.ENVIRONMENT). finish: None, or (x_end (2n+2,), t_quiet [s])
         to end the run by linear prediction once, after t_quiet (no more events), the plant is within
         PREDICT_RADIUS of x_end (see predict_tail). progress: None or a callable(seconds done).
-        Returns (traj (acc.size, N), samples (SAMPLE.size, N), predicted): the accumulator and the
+        Returns (traj (acc.size, N), samples (samples.size, N), predicted): the accumulator and the
         sample at the N stored samples (every `sample` s), and None or the predicted loop state at T.
-        A state that is no longer finite always ends the run (nothing can follow); stop_on_failure also
-        ends it once the attitude limit is passed (a failed run need not be integrated to the end)."""
+        A state that is no longer finite always ends the run (nothing can follow); stop_on_slack ends it
+        at a slack cable link (tension <= 0: outside the rigid-link model; without it the rigid-link
+        equations are integrated on, as the dissertation does, and the result flags the run invalid);
+        stop_on_failure also ends it once the attitude limit is passed (a failed run need not be
+        integrated to the end)."""
         starts = {k: (c, reset) for k, c, reset in segments}
         n_chunks = max(1, int(math.ceil(T / self.chunk_seconds - 1e-9)))
         trajs, samps = [], []
@@ -206,6 +216,7 @@ class Simulator:
         nx = state_size(self.n)
         s_sl = self.acc.slice("s")
         i_t, i_peak = self.acc.slice("t").start, self.acc.slice("peak_attitude").start
+        i_slack = self.acc.slice("min_tension").start
         law_sl = slice(self.ns - self.controller.law.size, self.ns)
         predicted = None
         next_try = 0  # after a failed prediction, simulate 10 more chunks before trying again
@@ -221,7 +232,7 @@ class Simulator:
             acc = traj[:, -1]
             if progress is not None:
                 progress((k + 1) * self.chunk_seconds)
-            if not np.all(np.isfinite(acc[s_sl])):
+            if not np.all(np.isfinite(acc[s_sl])) or (stop_on_slack and acc[i_slack] <= 0):
                 break
             if stop_on_failure and acc[i_peak] > defaults.ATTITUDE_LIMIT:
                 break
@@ -270,7 +281,8 @@ class Simulator:
             return None
         return {"t": float(t), "s_T": se + expm(J * (T - t)) @ (s - se), "s_eq": se}
 
-    def run_many(self, jobs, T, stop_on_failure=True, workers: int | None = None, post=None, progress=None):
+    def run_many(self, jobs, T, stop_on_failure=True, workers: int | None = None, post=None, progress=None,
+                 stop_on_slack=True):
         """Several runs, jobs = [dict(acc0, pp, pc, segments, e, finish)], on `workers` threads
         (default: all cores). The compiled call releases the GIL, so the threads run in parallel.
         post(i, traj, samples, predicted), if given, is applied in the worker (the result assembly
@@ -281,7 +293,8 @@ class Simulator:
         def work(i):
             j = jobs[i]
             return post(i, *self.run_one(j["acc0"], j["pp"], j["pc"], j["segments"], T, j["e"],
-                                         stop_on_failure, j.get("finish"), progress if len(jobs) == 1 else None))
+                                         stop_on_failure, j.get("finish"), progress if len(jobs) == 1 else None,
+                                         stop_on_slack))
 
         if self.backend != "c" or workers == 1 or len(jobs) == 1:
             return [work(i) for i in range(len(jobs))]
@@ -289,4 +302,4 @@ class Simulator:
             return list(ex.map(work, range(len(jobs))))
 
 
-__all__ = ["Simulator", "default_steps", "steps_text", "rk4_step", "SAMPLE"]
+__all__ = ["Simulator", "default_steps", "steps_text", "rk4_step"]

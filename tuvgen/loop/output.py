@@ -27,11 +27,13 @@ def write_csv(res: SimResult, path) -> None:
         w = csv.writer(fh)
         w.writerow(["t_s", "depth_m", "attitude_deg", "u1_deg", "u2_deg", "W"]
                    + [f"x{i + 1}_deg" for i in range(n1)] + [f"xd{i + 1}_deg_s" for i in range(n1)]
-                   + ["xhat1_deg", "xhat2_deg", "xhatd1_deg_s", "xhatd2_deg_s"])
+                   + ["xhat1_deg", "xhat2_deg", "xhatd1_deg_s", "xhatd2_deg_s"]
+                   + [f"tension{i + 1}_N" for i in range(res.tension.shape[1])])
         for k in range(res.t.size):
             w.writerow([f"{res.t[k]:.4f}", f"{res.y[k, 0]:.6f}", f"{math.degrees(res.y[k, 1]):.6f}",
                         *[f"{math.degrees(v):.6f}" for v in res.u[k]], f"{res.W[k]:.6e}",
-                        *[f"{math.degrees(v):.6f}" for v in res.x[k]], *[f"{math.degrees(v):.6f}" for v in res.x_hat[k]]])
+                        *[f"{math.degrees(v):.6f}" for v in res.x[k]], *[f"{math.degrees(v):.6f}" for v in res.x_hat[k]],
+                        *[f"{v:.3f}" for v in res.tension[k]]])
 
 
 def plot_run(res: SimResult, ls, schedule=(), fig=None):
@@ -41,8 +43,8 @@ def plot_run(res: SimResult, ls, schedule=(), fig=None):
     events as vertical lines. Returns the Figure."""
     if fig is None:
         import matplotlib.pyplot as plt
-        fig = plt.figure(figsize=(12, 12))
-    ax = fig.subplots(4, 2).ravel()
+        fig = plt.figure(figsize=(12, 15))
+    ax = fig.subplots(5, 2).ravel()
     t = res.t
     events = sorted(schedule, key=lambda s: s.t)
     ev_t = [sw.t for sw in events if sw.t <= (t[-1] if t.size else 0)]
@@ -94,11 +96,20 @@ def plot_run(res: SimResult, ls, schedule=(), fig=None):
     ax[5].set(xlabel="t [s]", ylabel="W(w) = w'Pw", title="Lyapunov function (w from the current target)")
     ax[6].plot(t, towing_speed(ls.e, t))
     ax[6].set(xlabel="t [s]", ylabel="v0 [m/s]", title="towing speed")
-    ax[7].set_axis_off()
-    ax[7].text(0.0, 0.9, f"status: {res.status.value}\n{res.reason}\n\npeak |attitude| {res.peak_attitude_deg:.2f} deg\n"
-               f"min local flow v_x {res.min_vx:.2f} m/s\nintegrated to t = {res.t_end:g} s of T = {res.T:g} s",
-               transform=ax[7].transAxes, va="top", fontsize=8, wrap=True)
-    for i, a in enumerate(ax[:7]):
+    for i in range(res.tension.shape[1]):
+        ax[7].plot(t, res.tension[:, i] / 1e3, label=f"link {i + 1}" + (" (tow point)" if i == 0 else ""))
+    ax[7].axhline(0, color="C3", ls="--", lw=1)
+    ax[7].set(xlabel="t [s]", ylabel="tension [kN]", title="cable tension (<= 0: slack, outside the model)")
+    ax[7].legend(fontsize=7)
+    ax[9].set_axis_off()
+    ax[8].set_axis_off()
+    ax[8].text(0.0, 0.9, f"status: {res.status.value}\n{res.reason}\n"
+               + (f"INVALID: {res.validity}\n" if res.validity and res.validity != res.reason else "")
+               + f"\npeak |attitude| {res.peak_attitude_deg:.2f} deg\n"
+               f"min local flow v_x {res.min_vx:.2f} m/s\nlink tension {res.tension_min:.0f} .. {res.tension_max:.0f} N\n"
+               f"integrated to t = {res.t_end:g} s of T = {res.T:g} s",
+               transform=ax[8].transAxes, va="top", fontsize=8, wrap=True)
+    for i, a in enumerate(ax[:8]):
         if i not in (3, 4):  # the first-second and estimation-error panels show the start only
             mark(a)
     fig.suptitle(f"{ls.design_params.label}, n = {ls.n}, {ls.controller.name}: {res.status.value}")

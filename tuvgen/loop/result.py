@@ -32,7 +32,10 @@ class SimResult:
     n = 1 state feedback). peak_attitude [rad] = max |attitude| over the run; final_error =
     max|x(T) - x_eq| (rad, rad/s); min_vx [m/s] the smallest local flow speed seen (<= 0: reversed
     flow, outside the model's validity for atan); t_fail [s] when the run first failed (None);
-    inputs: what was asked (echoed in to_dict)."""
+    inputs: what was asked (echoed in to_dict); tension (K, n) the link tensions at the samples [N]
+    (link 1 at the tow point); tension_min, tension_max [N] over links and every integration step,
+    tow_tension_max [N] at the tow point. valid is False when the run left the model's validity (a
+    slack link: the rigid-link cable cannot represent it), which is not a controller failure."""
 
     status: Status
     reason: str
@@ -50,10 +53,21 @@ class SimResult:
     criterion: str
     t_fail: float | None = None
     inputs: dict = field(default_factory=dict)
+    tension: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    tension_min: float = float("nan")
+    tension_max: float = float("nan")
+    tow_tension_max: float = float("nan")
+    validity: str | None = None  # None, or how the run left the model's validity (a slack link: where, when)
 
     @property
     def success(self) -> bool:
         return self.status is Status.CONVERGED
+
+    @property
+    def valid(self) -> bool:
+        """False when the run left the rigid-link model (a slack or compressed cable link), whether it
+        stopped there (status INVALID_PHYSICS) or integrated the rigid-link equations on."""
+        return self.validity is None
 
     @property
     def reversed_flow(self) -> bool:
@@ -68,7 +82,9 @@ class SimResult:
         return {"status": self.status.value, "success": self.success, "reason": self.reason,
                 "T": self.T, "t_end": self.t_end, "t_fail": self.t_fail,
                 "peak_attitude_deg": self.peak_attitude_deg, "final_error": self.final_error,
-                "min_vx": self.min_vx, "reversed_flow": self.reversed_flow,
+                "min_vx": self.min_vx, "reversed_flow": self.reversed_flow, "valid": self.valid, "validity": self.validity,
+                "tension_min_N": self.tension_min, "tension_max_N": self.tension_max,
+                "tow_tension_max_N": self.tow_tension_max,
                 "final_depth": float(self.y[-1, 0]) if self.y.size else None,
                 "criterion": self.criterion, "inputs": self.inputs}
 
@@ -87,4 +103,6 @@ class SimResult:
             cols[f"xd{i + 1}_rad_s"] = self.x[:, n1 + i]
         for i, k in enumerate(("xhat1_rad", "xhat2_rad", "xhatd1_rad_s", "xhatd2_rad_s")):
             cols[k] = self.x_hat[:, i]
+        for i in range(self.tension.shape[1] if self.tension.ndim == 2 else 0):
+            cols[f"tension{i + 1}_N"] = self.tension[:, i]
         return pd.DataFrame(cols)

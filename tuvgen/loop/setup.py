@@ -48,6 +48,8 @@ class LoopSetup:
     depth: float = float("nan")
     final_eq: np.ndarray | None = None
     design: Design | None = None
+    initial: str = "equilibrium"
+    x_start: np.ndarray | None = None  # the plant's state before the deviation w0 (None: plant_eq)
 
     @property
     def end_equilibrium(self) -> np.ndarray:
@@ -78,6 +80,27 @@ def check_u_limit(u_limit: float) -> float:
     return float(u_limit)
 
 
+INITIAL_STATES = {
+    "equilibrium": "the plant's own equilibrium at the design depth",
+    "cep": "the straight cable of the dissertation (reading 11): every segment at the n = 1 design's CEP angle, "
+           "attitude and rates at the CEP; for n = 1 and the nominal plant the same as equilibrium",
+}
+
+
+def starting_state(initial: str, n: int, plant_eq: np.ndarray, x_star: np.ndarray) -> np.ndarray:
+    """The plant's state before the deviation: its equilibrium, or the straight cable at the n = 1 CEP
+    (x_1..x_n = x1*, x_{n+1} = x2*, rates 0; not an equilibrium of an order-n plant, which a run must
+    leave for the plant's true equilibrium)."""
+    if initial == "equilibrium":
+        return np.array(plant_eq, float)
+    if initial == "cep":
+        x = np.zeros(2 * (n + 1))
+        x[:n] = x_star[0]
+        x[n] = x_star[1]
+        return x
+    raise ParameterError(f"--initial must be one of {', '.join(INITIAL_STATES)}, got {initial!r}")
+
+
 def check_profile(profile):
     """None, or (v0a [m/s], v0b [m/s], t1 [s], t2 [s]) with positive speeds and 0 <= t1 < t2."""
     if profile is None:
@@ -93,14 +116,17 @@ def check_profile(profile):
 def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | None = None,
           depth: float | None = None, profile=None, u_limit: float = defaults.WING_LIMIT,
           eps: float = defaults.HGO_EPS, a1: float = defaults.HGO_ALPHA1, a2: float = defaults.HGO_ALPHA2,
-          **weights) -> LoopSetup:
+          initial: str = "equilibrium", **weights) -> LoopSetup:
     """Design the nominal n = 1 controller for `params` at `depth` [m] (default: the CEP) and find the
     order-n plant's equilibrium there. plant: the plant's own parameters (default: params; e.g.
     perturbed); profile = (v0a [m/s], v0b [m/s], t1 [s], t2 [s]) or None; u_limit [rad] on the
-    total wing angle; eps, a1, a2 and weights (Q, R, Q_I, R_I, Q_l, R_l) go to tuvgen.design.
+    total wing angle; eps, a1, a2 and weights (Q, R, Q_I, R_I, Q_l, R_l) go to tuvgen.design;
+    initial: the plant's starting state before w0, one of INITIAL_STATES.
     Raises EquilibriumError when the depth is out of reach."""
     ctrl = _controllers.get(controller)
     plant = plant or params
+    if initial not in INITIAL_STATES:
+        raise ParameterError(f"--initial must be one of {', '.join(INITIAL_STATES)}, got {initial!r}")
     u_limit = check_u_limit(u_limit)
     profile = check_profile(profile)
     eq1 = find_equilibrium(params, 1, depth)
@@ -118,7 +144,8 @@ def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | 
     ev = ctrl.law.closed_loop_eigs(d)
     T_default = max(defaults.HORIZON_MIN, defaults.HORIZON_TIME_CONSTANTS / abs(ev.real.max()))
     final = _final_equilibrium(plant, n, eq1.depth, profile) if profile else None
-    return LoopSetup(n, ctrl, params, plant, eq1.x, eq1.u, peq.x, c, e, d.P, T_default, float(eq1.depth), final, d)
+    return LoopSetup(n, ctrl, params, plant, eq1.x, eq1.u, peq.x, c, e, d.P, T_default, float(eq1.depth), final, d,
+                     initial, starting_state(initial, n, peq.x, eq1.x))
 
 
 def _final_equilibrium(plant: Params, n: int, depth: float, profile):
@@ -186,7 +213,7 @@ def build_schedule(ls: LoopSetup, switches=(), references=(), **setup_kw) -> lis
 
 
 def initial_state(ls: LoopSetup, w0, x_plant: np.ndarray | None = None) -> np.ndarray:
-    """Loop state at t = 0: the plant at x_plant (default: its equilibrium) plus w0 (4,) [rad, rad/s]
+    """Loop state at t = 0: the plant at x_plant (default: the setup's starting state) plus w0 (4,) [rad, rad/s]
     on (x_n, x_{n+1}, xd_n, xd_{n+1}); the controller's own states as it declares them (observer at
     the CEP, integrator at 0)."""
     w0 = np.asarray(w0, float)
@@ -194,5 +221,6 @@ def initial_state(ls: LoopSetup, w0, x_plant: np.ndarray | None = None) -> np.nd
         raise ParameterError(f"w0 needs 4 values (x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s]), got {w0.size}")
     if not np.all(np.isfinite(w0)):
         raise ParameterError(f"w0 must be finite, got {np.degrees(w0).tolist()} (deg, deg/s)")
-    x = with_deviation(ls.plant_eq if x_plant is None else x_plant, ls.n, w0)
+    start = ls.x_start if ls.x_start is not None else ls.plant_eq
+    x = with_deviation(start if x_plant is None else x_plant, ls.n, w0)
     return np.concatenate([x, ls.controller.initial(ls.data)])

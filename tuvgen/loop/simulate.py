@@ -10,8 +10,14 @@ from tuvgen.errors import ParameterError
 from tuvgen.loop.engine import Simulator
 from tuvgen.loop.result import SimResult, Status
 from tuvgen.loop.setup import LoopSetup, initial_state
-from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SAMPLE
+from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT
 from tuvgen.model.state import attitude_index, rate_slice, state_size
+
+
+ON_SLACK = {
+    "stop": "end the run at the first slack cable link (status 'invalid physics')",
+    "continue": "integrate the rigid-link equations on, as the dissertation does, and flag the run invalid",
+}
 
 
 def check_horizon(T: float) -> float:
@@ -23,23 +29,29 @@ def check_horizon(T: float) -> float:
 
 def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
              schedule=(), finish: str = "simulate", stop_on_failure: bool = False, x_plant=None,
-             progress=None) -> SimResult:
+             progress=None, on_slack: str = "stop") -> SimResult:
     """Run one closed loop from w0 (4,) [rad, rad/s] to T [s] (default ls.T_default); schedule: Switch
     events. Never raises for a diverging run (it is a failed result with its reason).
     finish: "simulate" integrates to T; "predict" ends the integration near the end equilibrium and
     predicts the state at T linearly (studies). stop_on_failure: end the run once the attitude limit
     is passed (the outcome is the same, the series shorter). x_plant: the plant's starting state
-    before w0 (default its equilibrium). progress: callable(seconds integrated)."""
+    before w0 (default the setup's). progress: callable(seconds integrated). on_slack: "stop" ends the
+    run at the first slack cable link (status "invalid physics": a rigid-link cable cannot represent
+    it); "continue" integrates the rigid-link equations on (the dissertation's model, which ignores
+    tension) and flags the result invalid (valid False, the slack in `validity`)."""
     return simulate_batch(sim, ls, [w0], T, tol=tol, schedule=schedule, finish=finish,
-                          stop_on_failure=stop_on_failure, x_plant=x_plant, progress=progress)[0]
+                          stop_on_failure=stop_on_failure, x_plant=x_plant, progress=progress, on_slack=on_slack)[0]
 
 
 def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
                    schedule=(), workers: int | None = None, finish: str = "simulate",
-                   stop_on_failure: bool = False, x_plant=None, progress=None) -> list[SimResult]:
+                   stop_on_failure: bool = False, x_plant=None, progress=None,
+                   on_slack: str = "stop") -> list[SimResult]:
     """Many runs of one loop on both cores: initial deviations W0 (B, 4) [rad, rad/s]."""
     if finish not in ("simulate", "predict"):
         raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
+    if on_slack not in ON_SLACK:
+        raise ParameterError(f"--on-slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}")
     if sim.controller is not ls.controller or sim.n != ls.n:
         raise ParameterError(f"the simulator is for n = {sim.n}, {sim.controller.name}; the setup for n = {ls.n}, "
                              f"{ls.controller.name}")
@@ -51,8 +63,9 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": pp, "pc": pc, "e": ls.e,
              "segments": [(k, c, r) for k, c, r, _ in segs], "finish": fin} for w in W0]
     post = lambda i, traj, samp, pred: _result(sim, ls, segs, jobs[i]["acc0"], traj, samp, T, tol, pred,
-                                               _inputs(ls, W0[i], T, schedule, finish, x_plant))
-    return sim.run_many(jobs, T, stop_on_failure=stop_on_failure, workers=workers, post=post, progress=progress)
+                                               _inputs(ls, W0[i], T, schedule, finish, x_plant, on_slack))
+    return sim.run_many(jobs, T, stop_on_failure=stop_on_failure, workers=workers, post=post, progress=progress,
+                        stop_on_slack=on_slack == "stop")
 
 
 def segments(sim: Simulator, ls: LoopSetup, schedule) -> list:
@@ -71,7 +84,8 @@ def segments(sim: Simulator, ls: LoopSetup, schedule) -> list:
 
 def _acc0(sim, ls, w0, x_plant):
     s0 = initial_state(ls, w0, x_plant)
-    return sim.acc.pack(s=s0, t=0.0, peak_attitude=abs(s0[attitude_index(ls.n)]), min_vx=np.inf)
+    return sim.acc.pack(s=s0, t=0.0, peak_attitude=abs(s0[attitude_index(ls.n)]), min_vx=np.inf,
+                        min_tension=np.inf, max_tension=-np.inf, max_tow_tension=-np.inf)
 
 
 def _finish(sim, segs):
@@ -82,7 +96,7 @@ def _finish(sim, segs):
     return end_ls.end_equilibrium, t_quiet
 
 
-def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant) -> dict:
+def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant, on_slack) -> dict:
     """What the run was asked: echoed in its JSON (README, "JSON output")."""
     p = ls.design_params
     E = ENVIRONMENT.unpack(ls.e)
@@ -97,7 +111,7 @@ def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant) -> dict:
             "schedule": [{"t": sw.t, "target_depth": sw.ls.depth, "reset_integrator": sw.reset_integrator}
                          for sw in sorted(schedule, key=lambda s: s.t)],
             "design": {k: (np.asarray(v).tolist() if not np.isscalar(v) else v) for k, v in d.items()},
-            "initial": "equilibrium" if x_plant is None else "given", "finish": finish}
+            "initial": ls.initial if x_plant is None else "given", "finish": finish, "on_slack": on_slack}
 
 
 def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimResult:
@@ -121,8 +135,11 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
     peak = float(full[A.slice("peak_attitude").start, last])   # running max |attitude| up to `last`
     min_vx = float(full[A.slice("min_vx").start, last])         # running min local v_x
     peak_col = full[A.slice("peak_attitude").start]
+    run_ext = {k: float(full[A.slice(k).start, last]) for k in ("min_tension", "max_tension", "max_tow_tension")}
+    slack_col = full[A.slice("min_tension").start]
     S, t, smp = full[A.slice("s"), : last + 1].T, t[: last + 1], samp[:, : last + 1].T
-    U, Y, xhat = smp[:, SAMPLE.slice("u")], smp[:, SAMPLE.slice("y")], smp[:, SAMPLE.slice("x_hat")]
+    L = sim.samples
+    U, Y, xhat, ten = (smp[:, L.slice(k)] for k in ("u", "y", "x_hat", "tension"))
     # W with the design active at each sample (a switch changes the target and its P)
     W = np.empty(t.size)
     bounds = [k * sim.chunk_seconds for k, *_ in segs] + [np.inf]
@@ -140,13 +157,34 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
     over = np.where(peak_col[: last + 1] > defaults.ATTITUDE_LIMIT)[0]
     t_over = float(t[over[0]]) if over.size else None
     lim_deg = defaults.ATTITUDE_LIMIT_DEG
-    if diverged:
+    slack = np.where(slack_col[: last + 1] <= 0)[0]
+    slack_text = None
+    if slack.size:
+        # which link and when: the first stored sample with a link at or below zero tension, else the
+        # step-level running minimum (slack between two samples)
+        k_s = np.where(np.min(ten, axis=1) <= 0)[0]
+        if k_s.size:
+            seg = int(np.argmin(ten[k_s[0]])) + 1
+            slack_text = (f"cable segment {seg} slack (tension {float(np.min(ten[k_s[0]])):.0f} N) at t = "
+                          f"{float(t[k_s[0]]):.2f} s")
+        else:
+            slack_text = (f"a cable segment slack (tension {run_ext['min_tension']:.0f} N) before t = "
+                          f"{float(t[min(slack[0], t.size - 1)]):.2f} s")
+        slack_text += ": outside the rigid-link model"
+    stopped_at_slack = slack.size and inputs.get("on_slack", "stop") == "stop"
+    if stopped_at_slack:
+        status, t_fail = Status.INVALID_PHYSICS, float(t[min(slack[0], t.size - 1)])
+        reason = slack_text
+    elif diverged:
         t_nf = float(full[A.slice("t").start, last])
-        before = [f"peak attitude {math.degrees(peak):.1f} deg"]
+        # what preceded the divergence, first things first: a slack link (the rigid-link model's end),
+        # reversed flow (the angle of attack's), the attitude
+        before = [slack_text.split(": outside")[0]] if slack_text else []
         if min_vx <= 0:
             before.append(f"reversed flow (min local v_x {min_vx:.2f} m/s)")
+        before.append(f"peak attitude {math.degrees(peak):.1f} deg")
         status, t_fail = Status.NON_FINITE, t_nf
-        reason = f"non-finite state after t = {t_nf:.2f} s (the loop diverged; before it: {', '.join(before)})"
+        reason = f"non-finite state after t = {t_nf:.2f} s (the loop diverged; before it: {'; '.join(before)})"
     elif peak > defaults.ATTITUDE_LIMIT:
         status, t_fail = Status.ATTITUDE_LIMIT, t_over
         reason = f"attitude beyond +-{lim_deg:g} deg (peak {math.degrees(peak):.2f} deg, first at t = {t_over:.2f} s)"
@@ -168,17 +206,20 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
         reason = "converged"
     if status is not Status.CONVERGED and t_over is not None and status is not Status.ATTITUDE_LIMIT:
         reason += f"; attitude beyond +-{lim_deg:g} deg from t = {t_over:.2f} s"
-    crit = criterion_text(tol, T, sim.steps)
+    crit = criterion_text(tol, T, sim.steps, inputs.get("on_slack", "stop"))
     if predicted is not None:
         crit += (f"; simulated to t = {predicted['t']:g} s, then x(T) from the loop's linearisation "
                  f"(within {defaults.PREDICT_RADIUS:g} of the equilibrium)")
     return SimResult(status, reason, float(T), t_end, t, S[:, :nx], xhat, U, Y, W, peak, final_err, min_vx, crit,
-                     t_fail, inputs)
+                     t_fail, inputs, ten, run_ext["min_tension"], run_ext["max_tension"], run_ext["max_tow_tension"],
+                     slack_text)
 
 
-def criterion_text(tol=defaults.CONVERGENCE_TOL, T=None, steps="") -> str:
+def criterion_text(tol=defaults.CONVERGENCE_TOL, T=None, steps="", on_slack="continue") -> str:
     """The success criterion in words (every result and study table states it)."""
     horizon = (f"T = {T:g} s" if T is not None else
                f"T = max({defaults.HORIZON_MIN:g} s, {defaults.HORIZON_TIME_CONSTANTS:g}/|slowest closed-loop pole|)")
-    return (f"|attitude| <= {defaults.ATTITUDE_LIMIT_DEG:g} deg throughout, finite state, max|x(T) - x_eq| < {tol:g} "
-            f"(rad, rad/s), {horizon}" + (f"; {steps}" if steps else ""))
+    cable = ("every cable link in tension, " if on_slack == "stop" else "")
+    tail = "" if on_slack == "stop" else "; cable tension reported (a slack link flags the run invalid)"
+    return (f"|attitude| <= {defaults.ATTITUDE_LIMIT_DEG:g} deg throughout, finite state, {cable}max|x(T) - x_eq| "
+            f"< {tol:g} (rad, rad/s), {horizon}{tail}" + (f"; {steps}" if steps else ""))

@@ -8,8 +8,8 @@ pieces, and replaces pieces by name.
 Layouts:
   CONTROLLER_DATA  c: the nominal design the controller runs on (gains, CEP, reference, wing limit)
   ENVIRONMENT      e: signals of the plant's environment (today the towing-speed profile v0(t))
-  SAMPLE           what the compiled chunk stores at every sample: u, y, attitude, min v_x, x_hat
-  accumulator(ns)  what one integration step carries: loop state s, t, running max|attitude|, min v_x
+  sample_layout(n) what the compiled chunk stores at every sample: u, y, attitude, min v_x, x_hat, tensions
+  accumulator(ns)  what one integration step carries: loop state s, t, running extremes (attitude, flow, tension)
 """
 from __future__ import annotations
 
@@ -103,12 +103,29 @@ ENVIRONMENT = Layout("environment", [("v0a", ()), ("v0b", ()), ("t1", ()), ("t2"
 """e: towing speed v0a [m/s] before t1 [s], a smooth (C1 cubic) ramp to v0b between t1 and t2 (a
 constant speed is v0a = v0b, t1 = t2 = 0)."""
 
-SAMPLE = Layout("sample", [("u", (2,)), ("y", (2,)), ("attitude", ()), ("min_vx", ()), ("x_hat", (4,))])
+def _aux_fields(n: int) -> list:
+    return [("attitude", ()), ("min_vx", ()), ("x_hat", (4,)), ("tension", (n,))]
+
+
+def aux_layout(n: int) -> Layout:
+    """The loop's diagnostic output aux of an order-n plant: attitude [rad], min local v_x over the force
+    points [m/s], the controller's estimate x_hat (4), the tension of every cable link [N] (link 1 at
+    the tow point)."""
+    return Layout("aux", _aux_fields(n))
+
+
+def sample_layout(n: int) -> Layout:
+    """What the compiled chunk stores at every sample: applied wing angles u [rad], outputs y [m, rad],
+    then aux_layout(n)."""
+    return Layout("sample", [("u", (2,)), ("y", (2,))] + _aux_fields(n))
 
 
 def accumulator(ns: int) -> Layout:
-    """acc = (s (ns), t [s], max |attitude| so far [rad], min local v_x so far [m/s])."""
-    return Layout("accumulator", [("s", (ns,)), ("t", ()), ("peak_attitude", ()), ("min_vx", ())])
+    """acc = (s (ns), t [s], max |attitude| so far [rad], min local v_x so far [m/s], min and max link
+    tension so far [N], max tow-point tension so far [N]): the running extremes are taken at every
+    integration step, not only at the stored samples."""
+    return Layout("accumulator", [("s", (ns,)), ("t", ()), ("peak_attitude", ()), ("min_vx", ()),
+                                  ("min_tension", ()), ("max_tension", ()), ("max_tow_tension", ())])
 
 
 def constant_environment(v0: float) -> np.ndarray:

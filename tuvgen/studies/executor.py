@@ -45,7 +45,8 @@ def _setup_for(spec):
             prof = spec["profile"]
             prof = defaults.V0_PROFILES[prof] if isinstance(prof, str) else (tuple(prof) if prof else None)
             kw = dict(profile=prof, u_limit=np.radians(spec["u_limit_deg"]), eps=spec["eps"])
-            ls = setup(nominal, spec["n"], spec["controller"], plant=plant, depth=spec["design_depth"], **kw)
+            ls = setup(nominal, spec["n"], spec["controller"], plant=plant, depth=spec["design_depth"],
+                       initial=spec.get("initial", "equilibrium"), **kw)
             events = build_schedule(ls, spec["switches"], spec["references"], **kw)
             _SETUPS[key] = (ls, events)
         return _SETUPS[key]
@@ -64,6 +65,7 @@ def _summarise(res, ls) -> dict:
     out.pop("inputs", None)  # the spec beside it in the store is the input
     out["peak_depth_dev"] = float(np.max(np.abs(res.y[:, 0] - res.y[0, 0]))) if res.y.size else float("nan")
     out["initial_state_dev"] = [float(v) for v in res.x[0] - ls.plant_eq]
+    out["initial"] = ls.initial
     return out
 
 
@@ -84,7 +86,7 @@ def run_batch(specs: list[dict], workers: int | None = None) -> list[dict]:
     if T is None and events:
         T = max(e.t for e in events) + events[-1].ls.T_default  # the final design's settling horizon
     res = simulate_batch(sim, ls, W0, T, schedule=events, workers=workers, finish=spec0["finish"],
-                         stop_on_failure=True)
+                         stop_on_failure=True, on_slack=spec0.get("on_slack", "continue"))
     return [_summarise(r, ls) for r in res]
 
 

@@ -69,35 +69,44 @@ def id_max(ex, params="C2", n=1, controller="lq-state", *, step=0.1, search="lin
     _controllers.get(controller)
     if search not in ("linear", "bisect"):
         raise ParameterError(f"--search must be linear or bisect, got {search!r}")
-    runs = {"n": 0}
-    first_fail = {}
+    runs = {"n": 0, "invalid": 0}
+    first = {}  # (criterion, level) -> the first failing run
     k_max = int(round(max_level / step))
+    lv = lambda k: round(k * step, 10)
 
-    def level_ok(id1, id2):
+    def level_ok(id1, id2, valid_too):
         specs = [run_spec(params, n, controller, w, **spec_kw) for w in patterns(id1, id2, kind)]
         res = ex.run(specs, desc=f"{params.label} n={n} {controller} id=({id1:.1f},{id2:.1f})")
         runs["n"] += len(specs)
-        bad = [(s, r) for s, r in zip(specs, res) if not r["success"]]
-        if bad and (id1, id2) not in first_fail:
+        if res and res[0].get("status") == Status.SETUP_FAILED.value:
+            raise ParameterError(res[0]["reason"])
+        runs["invalid"] += sum(1 for r in res if not r.get("valid", True))
+        bad = [(s, r) for s, r in zip(specs, res) if not r["success"] or (valid_too and not r.get("valid", True))]
+        if bad and (valid_too, id1, id2) not in first:
             s, r = bad[0]
-            first_fail[(id1, id2)] = {"w0_deg": s["w0_deg"], "reason": r["reason"]}
-        if bad and bad[0][1].get("status") == Status.SETUP_FAILED.value:
-            raise ParameterError(bad[0][1]["reason"])
+            first[(valid_too, id1, id2)] = {"w0_deg": s["w0_deg"], "status": r.get("status"), "reason": r["reason"],
+                                            "validity": r.get("validity")}
         return not bad
 
-    lv = lambda k: round(k * step, 10)
-    k1 = _search(lambda k: level_ok(lv(k), lv(k)), 1, search, k_max)
-    id1 = lv(k1)
-    k2 = _search(lambda k: level_ok(id1, lv(k)), k1 + 1, search, k_max) if k1 > 0 else 0
-    id2 = lv(max(k2, k1))
+    def two_step(valid_too):
+        k1 = _search(lambda k: level_ok(lv(k), lv(k), valid_too), 1, search, k_max)
+        k2 = _search(lambda k: level_ok(lv(k1), lv(k), valid_too), k1 + 1, search, k_max) if k1 > 0 else 0
+        fails = [first[key] for key in ((valid_too, lv(k1 + 1), lv(k1 + 1)), (valid_too, lv(k1), lv(k2 + 1)))
+                 if key in first]
+        return lv(k1), lv(max(k2, k1)), fails
+
+    id1, id2, fails = two_step(False)  # the dissertation's criterion (the rigid-link model, tension ignored)
+    # the same search, a run counting only if the cable also stayed in tension (most runs are in the store)
+    id1v, id2v, fails_v = two_step(True) if runs["invalid"] else (id1, id2, [])
     spec0 = run_spec(params, n, controller, **spec_kw)
     out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "n": n,
            "controller": controller, "id_max_deg": [id1, id2],
-           "depth_range": depth_range(spec0, [id1, id2], kind) if k1 > 0 else [0.0, 0.0],
+           "depth_range": depth_range(spec0, [id1, id2], kind) if id1 > 0 else [0.0, 0.0],
+           "id_max_valid_deg": [id1v, id2v], "invalid_runs": runs["invalid"],
            "runs": runs["n"], "search": search, "patterns": kind, "step_deg": step,
-           "plant_notes": spec0["plant"]["notes"], "initial": "equilibrium"}
-    fails = [v for (a, b), v in first_fail.items() if (a, b) in ((lv(k1 + 1), lv(k1 + 1)), (id1, lv(k2 + 1)))]
+           "plant_notes": spec0["plant"]["notes"], "initial": spec0["initial"], "on_slack": spec0["on_slack"]}
     out["first_failures"] = fails
+    out["first_failures_valid"] = fails_v
     out["criterion"] = criterion_text(controller)
     return out
 
@@ -119,22 +128,29 @@ def criterion_text(controller):
     from tuvgen.loop.simulate import criterion_text as run_criterion
     step = (steps_text(*default_steps(controller)) + f"; once within {defaults.PREDICT_RADIUS:g} (rad, rad/s) of the "
             "equilibrium the state at T is predicted by the loop's linearisation")
-    return f"all sign patterns succeed: {run_criterion(steps=step)}"
+    return (f"all sign patterns succeed: {run_criterion(steps=step)}; id_max_deg by the dissertation's "
+            "criterion (the rigid-link equations integrated on through a slack link), id_max_valid_deg counting "
+            "a run only if every link also stayed in tension")
 
 
 def depth_range(spec: dict, idm, kind="16") -> list[float]:
     """min, max over the sign patterns at id_max of y1(x_start + deviation) - y1(x_start) [m], on the
-    plant of `spec` (a run spec: its plant's equilibrium is the starting state)."""
+    plant of `spec` from its starting state (spec["initial"]: the plant's equilibrium, or the straight
+    cable at the n = 1 CEP angle, the dissertation's reading 11)."""
+    from tuvgen.loop.setup import starting_state
     from tuvgen.model.equilibrium import find_equilibrium
     from tuvgen.model.loader import load_model
     from tuvgen.model.state import with_deviation
-    _, plant = spec_params(spec)
+    nominal, plant = spec_params(spec)
     n = spec["n"]
-    eq = find_equilibrium(plant, n)
-    if not eq.success:
-        raise TuvgenError(eq.message)
+    eq = find_equilibrium(plant, n, spec["design_depth"])
+    eq1 = find_equilibrium(nominal, 1, spec["design_depth"])
+    for e in (eq, eq1):
+        if not e.success:
+            raise TuvgenError(e.message)
+    x0 = starting_state(spec.get("initial", "equilibrium"), n, eq.x, eq1.x)
     m = load_model(n)
     pv = plant.vector()
-    y0 = m.output(eq.x, pv)[0]
-    d = [m.output(with_deviation(eq.x, n, np.radians(w)), pv)[0] - y0 for w in patterns(idm[0], idm[1], kind)]
+    y0 = m.output(x0, pv)[0]
+    d = [m.output(with_deviation(x0, n, np.radians(w)), pv)[0] - y0 for w in patterns(idm[0], idm[1], kind)]
     return [round(float(min(d)), 4), round(float(max(d)), 4)]

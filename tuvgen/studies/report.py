@@ -159,23 +159,55 @@ def table51(ex, cases, search, lines):
     return out
 
 
-def table71(ex, search, lines):
-    from tuvgen.studies.idmax import id_max_many
-    lines += ["## Table 7.1: LQI id_max (C2, n = 1)", "",
-              "| controller | id_max (ours) | published | depth range (ours) | published |", "|---|---|---|---|---|"]
+def _validity_note(r) -> str:
+    """' (cable slack)' when a result left the rigid-link model."""
+    return "" if r.get("valid", True) else " (cable slack)"
+
+
+def table71(ex, search, lines, ns=(1,)):
+    """Table 7.1: LQI id_max on n = 1 (from the equilibrium) and on n > 1 plants from the dissertation's
+    straight cable (reading 11), with the validity-aware id_max beside the dissertation's criterion."""
+    from tuvgen.studies.idmax import depth_range, id_max_many
+    from tuvgen.studies.spec import run_spec
+    lines += ["## Table 7.1: LQI id_max (C2)", "",
+              "n = 1 starts from the equilibrium; n > 1 from the dissertation's straight cable (every segment at "
+              "the n = 1 CEP angle, reading 11: the only starting state that reproduces the printed depth ranges, "
+              "below). 'cable in tension' is the id_max when a run also counts as failed once a link goes slack.", "",
+              "| n | controller | id_max (ours) | published | depth range (ours) | published | cable in tension: id_max | runs with a slack link |",
+              "|---|---|---|---|---|---|---|---|"]
     out, notes = [], []
-    found = id_max_many(ex, [("C2", "lqi-hgo"), ("C2", "lqi-kalman")], 1, search=search)
-    for (ctrl, name), r in zip((("lqi-hgo", "A (high-gain)"), ("lqi-kalman", "B (Kalman)")), found):
-        pub = PUB.get("id_max_lqi_n1", {}).get(ctrl)
-        pub_id = f"({pub[0][0]:.1f}, {pub[0][1]:.1f})" if pub else "-"
-        pub_d = f"{pub[1][0]:.3f} .. {pub[1][1]:.3f}" if pub else "-"
-        lines.append(f"| {name} | ({r['id_max_deg'][0]:.1f}, {r['id_max_deg'][1]:.1f}) | {pub_id} | "
-                     f"{r['depth_range'][0]:.3f} .. {r['depth_range'][1]:.3f} | {pub_d} |")
-        out.append(r)
-        if pub and list(r["id_max_deg"]) != list(pub[0]):
-            first = (r["first_failures"] or [{}])[-1]
-            notes.append(f"{name}: ours ({r['id_max_deg'][0]:.1f}, {r['id_max_deg'][1]:.1f}) vs published ({pub[0][0]:.1f}, "
-                         f"{pub[0][1]:.1f}); the next level fails at w(0) = {first.get('w0_deg')} ({first.get('reason')})")
+    ho = _calibration().get("id_max_lqi_depth_ranges_higher_order", {})
+    for n in ns:
+        initial = "equilibrium" if n == 1 else "cep"
+        found = id_max_many(ex, [("C2", "lqi-hgo"), ("C2", "lqi-kalman")], n, search=search, initial=initial)
+        for (ctrl, name), r in zip((("lqi-hgo", "A (high-gain)"), ("lqi-kalman", "B (Kalman)")), found):
+            if n == 1:
+                pub = PUB.get("id_max_lqi_n1", {}).get(ctrl)
+                pub_id = f"({pub[0][0]:.1f}, {pub[0][1]:.1f})" if pub else "-"
+                pub_d = f"{pub[1][0]:.3f} .. {pub[1][1]:.3f}" if pub else "-"
+            else:
+                h = ho.get(f"n{n}")
+                pub, pub_id = None, (f"id1max {h['id1_max']:.1f}" if h else "-")
+                pub_d = f"{h['depth_range_m'][0]:.3f} .. {h['depth_range_m'][1]:.3f}" if h else "-"
+            lines.append(f"| {n} | {name} | ({r['id_max_deg'][0]:.1f}, {r['id_max_deg'][1]:.1f}) | {pub_id} | "
+                         f"{r['depth_range'][0]:.3f} .. {r['depth_range'][1]:.3f} | {pub_d} | "
+                         f"({r['id_max_valid_deg'][0]:.1f}, {r['id_max_valid_deg'][1]:.1f}) | {r['invalid_runs']} of {r['runs']} |")
+            out.append(r)
+            if pub and list(r["id_max_deg"]) != list(pub[0]):
+                first = (r["first_failures"] or [{}])[-1]
+                notes.append(f"n = 1 {name}: ours ({r['id_max_deg'][0]:.1f}, {r['id_max_deg'][1]:.1f}) vs published "
+                             f"({pub[0][0]:.1f}, {pub[0][1]:.1f}); the next level fails at w(0) = {first.get('w0_deg')} "
+                             f"({first.get('reason')})")
+    if ho:
+        lines += ["", "Reading 11, the evidence: the depth range of the printed id1max from each starting state [m].", "",
+                  "| n | id1max | published | straight cable (ours) | the plant's equilibrium (ours) |", "|---|---|---|---|---|"]
+        for key, h in sorted(ho.items()):
+            n = int(key[1:])
+            i1 = h["id1_max"]
+            a = depth_range(run_spec("C2", n, "lqi-hgo", initial="cep"), [i1, i1])
+            b = depth_range(run_spec("C2", n, "lqi-hgo"), [i1, i1])
+            lines.append(f"| {n} | {i1:.1f} | {h['depth_range_m'][0]:.3f} .. {h['depth_range_m'][1]:.3f} | "
+                         f"{a[0]:.3f} .. {a[1]:.3f} | {b[0]:.3f} .. {b[1]:.3f} |")
     lines += ["", *(f"Difference: {t}." for t in notes), ""]
     return out
 
@@ -201,11 +233,19 @@ def switching_section(ex, lines):
 
 
 def ramp_section(ex, ns, perts, lines):
+    """Ramp tracking for n = 1 (from the equilibrium) and n > 1 (from the straight cable, reading 11)."""
     from tuvgen.studies.track import ramp_tracking
-    r = ramp_tracking(ex, "C2", ns=ns, perturbations=perts)
+    parts = [ramp_tracking(ex, "C2", ns=[n], perturbations=perts, refinements=(n == 1),
+                           initial="equilibrium" if n == 1 else "cep") for n in ns]
+    r = dict(parts[0])
+    r["rows"] = [row for p in parts for row in p["rows"]]
     diffs = []
     lines += ["## LQI reference ramping (C2, chapter 7.3)", "",
-              "| n | perturbation | controller | ascending dd_max [m] | descending dd_max [m] |", "|---|---|---|---|---|"]
+              "n = 1 from the equilibrium, n > 1 from the straight cable (reading 11). The first failing step of "
+              "each direction and why: '(cable slack)' marks a run whose lowest links went slack, which a rigid-link "
+              "cable cannot represent (the runs integrate the rigid-link equations on, as the dissertation does).", "",
+              "| n | perturbation | controller | ascending dd_max [m] | first ascending failure | descending dd_max [m] | first descending failure |",
+              "|---|---|---|---|---|---|---|"]
     for row in r["rows"]:
         nominal1 = row["n"] == 1 and row["perturbation"] == "nominal"
         pa = PUB.get("ramp", {}).get((row["controller"], "ascending")) if nominal1 else None
@@ -215,41 +255,55 @@ def ramp_section(ex, ns, perts, lines):
                 fail = row[f"{way}_failure"]
                 diffs.append(f"{row['controller']} {way}: {ours} m against the published {theirs} m"
                              + (f"; our first failing step is {fail['dd']} m ({fail['reason']})" if fail else ""))
+        fa, fd = row["ascending_failure"], row["descending_failure"]
+        cause = lambda f: (f"{f['dd']} m: {f.get('status')}{_validity_note(f)}" if f else "none")
         lines.append(f"| {row['n']} | {row['perturbation']} | {row['controller']} | {row['ascending_dd_max']}"
-                     f"{f' (published {pa})' if pa is not None else ''} | {row['descending_dd_max']}"
-                     f"{f' (published {pd})' if pd is not None else ''} |")
+                     f"{f' (published {pa})' if pa is not None else ''} | {cause(fa)} | {row['descending_dd_max']}"
+                     f"{f' (published {pd})' if pd is not None else ''} | {cause(fd)} |")
     for row in r.get("refinements", []):
         lines.append(f"\n{row['controller']}: 1 m steps after 220 s reach {row['descending_1m_after_220s_dd_max']} m; "
-                     f"switch to the 70.205 m LQI at 220 s with integrator reset: "
+                     f"switch to the {row['switch_depth']:g} m LQI at 220 s with integrator reset: "
                      f"{'success' if row['switch_at_220s_reset_true']['success'] else 'failure'}, without: "
                      f"{'success' if row['switch_at_220s_reset_false']['success'] else 'failure'} "
                      f"(published: works only with the reset).")
-    lines += ["", *(f"Difference: {d}." for d in diffs), ""]
+    slack = [row for row in r["rows"] for w in ("ascending", "descending")
+             if row[f"{w}_failure"] and not row[f"{w}_failure"].get("valid", True)]
+    lines += ["", f"{len(slack)} of the first failures above follow a slack cable link; the published statement is "
+              "that the ascending range is 'almost changeless' (45 m) for n = 2, 3, 5 except n = 5 with +50 % payload "
+              "and -20 % coefficients.", "", *(f"Difference: {d}." for d in diffs), ""]
     return r
 
 
 def robustness_section(ex, ns, lines):
+    """The robustness matrix; n > 1 from both starting states (the dissertation does not say which)."""
     from tuvgen.studies.robustness import matrix
-    r = matrix(ex, "C2", ns=ns)
-    lines += ["## LQI robustness (C2, chapter 7.2)", "",
-              "| n | towing | coef | payload | A | B |", "|---|---|---|---|---|---|"]
-    rows = r["rows"]
-    for i in range(0, len(rows), 2):
-        a, b = rows[i], rows[i + 1]
-        fmt = lambda x: ("success" if x["success"] else f"failure ({x['reason']})") + (
-            f", peak attitude {x['peak_attitude_deg']:.2f} deg" if x.get("peak_attitude_deg") is not None else "")
-        lines.append(f"| {a['n']} | {a['towing']} | x{a['coef_scale']:g} | x{a['payload_scale']:g} | {fmt(a)} | {fmt(b)} |")
-    worst = max((x for x in rows if x["controller"] == "B" and x.get("peak_attitude_deg") is not None),
-                key=lambda x: x["peak_attitude_deg"], default=None)
-    lines += ["", f"Published: {r['published']}. Ours: failures {', '.join(r['failures']) or 'none'}."]
-    if worst is not None:
-        lines.append(f"Controller B's largest peak is {worst['peak_attitude_deg']:.2f} deg attitude (n = {worst['n']}, "
-                     f"towing {worst['towing']}, coefficients x{worst['coef_scale']:g}, payload x{worst['payload_scale']:g}). "
-                     "Where our outcome differs from the published one, candidate causes are the dissertation's "
-                     "towing-speed ramp shape (we use a C1 cubic on 20-30 s) and Kalman design details its text "
-                     "leaves open.")
-    lines.append("")
-    return r
+    res = [matrix(ex, "C2", ns=ns, initial="equilibrium")]
+    higher = [n for n in ns if n > 1]
+    if higher:
+        res.append(matrix(ex, "C2", ns=higher, initial="cep"))
+    for r in res:
+        start = ("the plant's equilibrium" if r["initial"] == "equilibrium"
+                 else "the straight cable (reading 11), n > 1 only")
+        lines += [f"## LQI robustness (C2, chapter 7.2), starting from {start}", "",
+                  "| n | towing | coef | payload | A | B |", "|---|---|---|---|---|---|"]
+        rows = r["rows"]
+        for i in range(0, len(rows), 2):
+            a, b = rows[i], rows[i + 1]
+            fmt = lambda x: ("success" if x["success"] else f"failure ({x['reason']})") + _validity_note(x) + (
+                f", peak attitude {x['peak_attitude_deg']:.2f} deg" if x.get("peak_attitude_deg") is not None else "")
+            lines.append(f"| {a['n']} | {a['towing']} | x{a['coef_scale']:g} | x{a['payload_scale']:g} | {fmt(a)} | {fmt(b)} |")
+        worst = max((x for x in rows if x["controller"] == "B" and x.get("peak_attitude_deg") is not None),
+                    key=lambda x: x["peak_attitude_deg"], default=None)
+        lines += ["", f"Published: {r['published']}. Ours: failures {', '.join(r['failures']) or 'none'}; "
+                  f"{r['invalid']} of {len(rows)} runs saw a slack cable link."]
+        if worst is not None:
+            lines.append(f"Controller B's largest peak is {worst['peak_attitude_deg']:.2f} deg attitude (n = {worst['n']}, "
+                         f"towing {worst['towing']}, coefficients x{worst['coef_scale']:g}, payload x{worst['payload_scale']:g}). "
+                         "Where our outcome differs from the published one, candidate causes are the dissertation's "
+                         "towing-speed ramp shape (we use a C1 cubic on 20-30 s) and Kalman design details its text "
+                         "leaves open.")
+        lines.append("")
+    return res
 
 
 def _save(fig, path):

@@ -19,21 +19,23 @@ CONTROLLERS = {"A": "lqi-hgo", "B": "lqi-kalman"}
 
 
 def matrix(ex, params="C2", ns=(1, 2, 3, 5), profiles=("none", "a", "b"), hydro=(0.8, 1.2), payload=(1.0, 1.5),
-           controllers=("A", "B")) -> dict:
+           controllers=("A", "B"), initial="equilibrium") -> dict:
     """Every cell (n, towing profile, coefficient scale, payload scale, controller) with its outcome."""
     params = as_params(params)
     cells = list(product(ns, profiles, hydro, payload, controllers))
-    specs = [run_spec(params, n, CONTROLLERS[c], hydro_scale=h, payload_scale=m, profile=None if p == "none" else p)
-             for n, p, h, m, c in cells]
+    specs = [run_spec(params, n, CONTROLLERS[c], hydro_scale=h, payload_scale=m, profile=None if p == "none" else p,
+                      initial=initial) for n, p, h, m, c in cells]
     res = ex.run(specs, desc=f"{params.label} robustness")
     rows = []
     for (n, p, h, m, c), r in zip(cells, res):
         rows.append({"n": n, "towing": p, "coef_scale": h, "payload_scale": m, "controller": c,
-                     "success": r["success"], "status": r.get("status"), "reason": r["reason"],
+                     "success": r["success"], "status": r.get("status"), "valid": r.get("valid", True),
+                     "reason": r["reason"], "tension_min_N": r.get("tension_min_N"),
                      "peak_attitude_deg": r.get("peak_attitude_deg"), "peak_depth_dev": r.get("peak_depth_dev"),
                      "reversed_flow": r.get("reversed_flow")})
     fails = [f"{r['controller']} n={r['n']} towing {r['towing']} coef x{r['coef_scale']:g} payload x{r['payload_scale']:g}"
              for r in rows if not r["success"]]
     return {"params": params.label, "params_digest": params.digest(), "case": params.case,
-            "initial": "equilibrium", "rows": rows, "failures": fails,
+            "initial": initial, "rows": rows, "failures": fails,
+            "invalid": sum(1 for r in rows if not r["valid"]),
             "published": PUBLISHED if params.case == "C2" else None}

@@ -28,7 +28,7 @@ def as_params(params) -> Params:
 def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None, hydro_scale=1.0,
              payload_scale=1.0, v0=None, profile=None, switches=(), references=(),
              u_limit_deg=defaults.WING_LIMIT_DEG, eps=defaults.HGO_EPS, design_depth=None,
-             finish="predict") -> dict:
+             finish="predict", initial="equilibrium", on_slack="continue") -> dict:
     """One closed-loop run, declaratively. params: the nominal vehicle (Params or case name); the
     plant is params perturbed by hydro_scale, payload_scale and v0 [m/s]. Units at the edge: w0 in
     (deg, deg, deg/s, deg/s), depths in m, times in s. switches: [(t, depth, reset)], gain switching to
@@ -36,7 +36,12 @@ def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None,
     "a", "b" or (v0a, v0b, t1, t2); design_depth: the depth of the first controller (default: the
     CEP); finish: "predict" (default for studies: once near the end equilibrium after the last event,
     the state at T comes from the loop's linearisation, equal to the full integration within 1e-9 in
-    tests/test_simulate.py) or "simulate" (integrate to T)."""
+    tests/test_simulate.py) or "simulate" (integrate to T); initial: the plant's starting state before
+    w0, "equilibrium" or "cep" (tuvgen.loop.setup.INITIAL_STATES); on_slack: "continue" (studies'
+    default: the dissertation's rigid-link criterion decides success, and every result says whether
+    the cable stayed in tension) or "stop" (a slack link ends the run as invalid)."""
+    from tuvgen.loop.simulate import ON_SLACK
+    from tuvgen.loop.setup import INITIAL_STATES
     nominal = as_params(params)
     _controllers.get(controller)
     plant = nominal
@@ -45,6 +50,10 @@ def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None,
     w0 = [float(v) for v in w0_deg]
     if len(w0) != 4 or not all(math.isfinite(v) for v in w0):
         raise ParameterError(f"w0 needs 4 finite values (deg, deg, deg/s, deg/s), got {list(w0_deg)}")
+    if initial not in INITIAL_STATES:
+        raise ParameterError(f"--initial must be one of {', '.join(INITIAL_STATES)}, got {initial!r}")
+    if on_slack not in ON_SLACK:
+        raise ParameterError(f"--on-slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}")
     if isinstance(profile, str) and profile not in defaults.V0_PROFILES:
         raise ParameterError(f"unknown towing profile {profile!r}; known: {', '.join(defaults.V0_PROFILES)}")
     return {"params": nominal.to_spec(), "plant": plant.to_spec(), "n": int(n), "controller": controller,
@@ -53,7 +62,8 @@ def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None,
             "switches": [[float(t), float(d), bool(r)] for t, d, r in switches],
             "references": [[float(t), float(d), float(rp)] for t, d, rp in references],
             "u_limit_deg": float(u_limit_deg), "eps": float(eps),
-            "design_depth": None if design_depth is None else float(design_depth), "finish": finish}
+            "design_depth": None if design_depth is None else float(design_depth), "finish": finish,
+            "initial": initial, "on_slack": on_slack}
 
 
 def spec_params(spec) -> tuple[Params, Params]:

@@ -32,7 +32,7 @@ def _first_failure(results, values):
     best = 0
     for v, r in zip(values, results):
         if not r["success"]:
-            return best, {"dd": v, "status": r.get("status"), "reason": r["reason"]}
+            return best, {"dd": v, "status": r.get("status"), "valid": r.get("valid", True), "reason": r["reason"]}
         best = v
     return best, None
 
@@ -69,7 +69,7 @@ def _staircase(step, count, start, t0=20.0, dt=20.0):
 
 
 def ramp_tracking(ex, params="C2", controllers=("lqi-hgo", "lqi-kalman"), ns=(1,), perturbations=("nominal",),
-                  asc_max=45, desc_max=38, refinements=True) -> dict:
+                  asc_max=45, desc_max=38, refinements=True, initial="equilibrium") -> dict:
     """Reachable dd_max [m] per direction for each (n, perturbation, controller)."""
     params = as_params(params)
     CEP = round(design_depth(params), 6)
@@ -78,7 +78,7 @@ def ramp_tracking(ex, params="C2", controllers=("lqi-hgo", "lqi-kalman"), ns=(1,
         for pert in perturbations:
             hydro, payload = PERTURBATIONS[pert]
             for ctrl in controllers:
-                kw = dict(hydro_scale=hydro, payload_scale=payload)
+                kw = dict(hydro_scale=hydro, payload_scale=payload, initial=initial)
                 row = {"n": n, "perturbation": pert, "controller": ctrl}
                 asc = list(range(5, asc_max + 1, 5))
                 specs = [run_spec(params, n, ctrl, references=_staircase(-5, dd // 5, CEP), **kw) for dd in asc]
@@ -90,7 +90,7 @@ def ramp_tracking(ex, params="C2", controllers=("lqi-hgo", "lqi-kalman"), ns=(1,
                     ex.run(specs, desc=f"n={n} {pert} {ctrl} descending"), desc)
                 rows.append(row)
     out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cep_depth": CEP,
-           "step_time": 20.0, "ascending_step": 5, "descending_step": 2, "initial": "equilibrium", "rows": rows}
+           "step_time": 20.0, "ascending_step": 5, "descending_step": 2, "initial": initial, "rows": rows}
     if refinements:
         out["refinements"] = refinement_runs(ex, params, controllers)
     return out
