@@ -42,7 +42,7 @@ def gain_switching(ex, params="C2", controllers=("lq-state", "lq-hgo"), dds=rang
     params = as_params(params)
     CEP = round(design_depth(params), 6)
     out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cep_depth": CEP,
-           "controllers": {}}
+           "initial": "equilibrium", "controllers": {}}
     for ctrl in controllers:
         row = {}
         for name, sign in (("descending", +1), ("ascending", -1)):  # deeper / shallower
