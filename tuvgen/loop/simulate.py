@@ -165,8 +165,9 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
         k_s = np.where(np.min(ten, axis=1) <= 0)[0]
         if k_s.size:
             seg = int(np.argmin(ten[k_s[0]])) + 1
+            u1, u2 = np.degrees(U[k_s[0]])
             slack_text = (f"cable segment {seg} slack (tension {float(np.min(ten[k_s[0]])):.0f} N) at t = "
-                          f"{float(t[k_s[0]]):.2f} s")
+                          f"{float(t[k_s[0]]):.2f} s, wings at ({u1:.1f}, {u2:.1f}) deg")
         else:
             slack_text = (f"a cable segment slack (tension {run_ext['min_tension']:.0f} N) before t = "
                           f"{float(t[min(slack[0], t.size - 1)]):.2f} s")
