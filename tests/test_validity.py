@@ -62,6 +62,13 @@ def test_an_ascent_that_slackens_the_cable_is_invalid_not_a_controller_failure()
     on = tuvgen.simulate(sim, ls, np.zeros(4), 100.0, schedule=sched, on_slack="continue")
     assert on.status is Status.NON_FINITE and not on.valid
     assert "before it: cable segment 2 slack" in on.reason
+    # the cause: the lowest node's flow along its segment passes through zero (pure cross-flow) in the
+    # same 20 ms, where atan(v_z / v_x) flips the angle of attack by pi and the node drag reverses
+    assert on.t_reversed_flow == pytest.approx(stop.t_fail, abs=0.021)
+    m = tuvgen.load_model(2)
+    k = np.searchsorted(on.t, stop.t_fail)
+    vx_before, vx_at = (np.array(m.f["flow"](on.x[j], C2.vector())).ravel() for j in (k - 3, k))
+    assert vx_before[1] > 0 >= vx_at[1] and min(vx_at[[0, 2, 3]]) > 0  # node 2 only
 
 
 def test_the_published_id_max_deviations_compress_the_cable_at_once():

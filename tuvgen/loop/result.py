@@ -58,6 +58,7 @@ class SimResult:
     tension_max: float = float("nan")
     tow_tension_max: float = float("nan")
     validity: str | None = None  # None, or how the run left the model's validity (a slack link: where, when)
+    t_reversed_flow: float | None = None  # first sample with v_x <= 0 at a force point [s] (None: never)
 
     @property
     def success(self) -> bool:
@@ -82,7 +83,7 @@ class SimResult:
         return {"status": self.status.value, "success": self.success, "reason": self.reason,
                 "T": self.T, "t_end": self.t_end, "t_fail": self.t_fail,
                 "peak_attitude_deg": self.peak_attitude_deg, "final_error": self.final_error,
-                "min_vx": self.min_vx, "reversed_flow": self.reversed_flow, "valid": self.valid, "validity": self.validity,
+                "min_vx": self.min_vx, "reversed_flow": self.reversed_flow, "t_reversed_flow": self.t_reversed_flow, "valid": self.valid, "validity": self.validity,
                 "tension_min_N": self.tension_min, "tension_max_N": self.tension_max,
                 "tow_tension_max_N": self.tow_tension_max,
                 "final_depth": float(self.y[-1, 0]) if self.y.size else None,

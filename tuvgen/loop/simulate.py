@@ -140,6 +140,8 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
     S, t, smp = full[A.slice("s"), : last + 1].T, t[: last + 1], samp[:, : last + 1].T
     L = sim.samples
     U, Y, xhat, ten = (smp[:, L.slice(k)] for k in ("u", "y", "x_hat", "tension"))
+    rev = np.where(smp[:, L.slice("min_vx").start] <= 0)[0]
+    t_rev = float(t[rev[0]]) if rev.size else None  # first sample with reversed flow at a force point
     # W with the design active at each sample (a switch changes the target and its P)
     W = np.empty(t.size)
     bounds = [k * sim.chunk_seconds for k, *_ in segs] + [np.inf]
@@ -172,6 +174,7 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
             slack_text = (f"a cable segment slack (tension {run_ext['min_tension']:.0f} N) before t = "
                           f"{float(t[min(slack[0], t.size - 1)]):.2f} s")
         slack_text += ": outside the rigid-link model"
+    t_fail_slack = float(t[min(slack[0], t.size - 1)]) if slack.size else None
     stopped_at_slack = slack.size and inputs.get("on_slack", "stop") == "stop"
     if stopped_at_slack:
         status, t_fail = Status.INVALID_PHYSICS, float(t[min(slack[0], t.size - 1)])
@@ -180,9 +183,12 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
         t_nf = float(full[A.slice("t").start, last])
         # what preceded the divergence, first things first: a slack link (the rigid-link model's end),
         # reversed flow (the angle of attack's), the attitude
-        before = [slack_text.split(": outside")[0]] if slack_text else []
-        if min_vx <= 0:
-            before.append(f"reversed flow (min local v_x {min_vx:.2f} m/s)")
+        events = []  # (time, text): what preceded the divergence, in the order it happened
+        if slack_text:
+            events.append((t_fail_slack, slack_text.split(": outside")[0]))
+        if t_rev is not None:
+            events.append((t_rev, f"reversed flow at a force point from t = {t_rev:.2f} s"))
+        before = [txt for _, txt in sorted(events, key=lambda e: e[0])]
         before.append(f"peak attitude {math.degrees(peak):.1f} deg")
         status, t_fail = Status.NON_FINITE, t_nf
         reason = f"non-finite state after t = {t_nf:.2f} s (the loop diverged; before it: {'; '.join(before)})"
@@ -213,7 +219,7 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
                  f"(within {defaults.PREDICT_RADIUS:g} of the equilibrium)")
     return SimResult(status, reason, float(T), t_end, t, S[:, :nx], xhat, U, Y, W, peak, final_err, min_vx, crit,
                      t_fail, inputs, ten, run_ext["min_tension"], run_ext["max_tension"], run_ext["max_tow_tension"],
-                     slack_text)
+                     slack_text, t_rev)
 
 
 def criterion_text(tol=defaults.CONVERGENCE_TOL, T=None, steps="", on_slack="continue") -> str:
