@@ -271,7 +271,50 @@ def ramp_section(ex, ns, perts, lines):
     lines += ["", f"{len(slack)} of the first failures above follow a slack cable link; the published statement is "
               "that the ascending range is 'almost changeless' (45 m) for n = 2, 3, 5 except n = 5 with +50 % payload "
               "and -20 % coefficients.", "", *(f"Difference: {d}." for d in diffs), ""]
+    if any(n > 1 for n in ns):
+        r["ascent_diagnosis"] = ascent_diagnosis(lines)
     return r
+
+
+def ascent_diagnosis(lines) -> dict:
+    """Why ascents on n >= 2 fail: one run (controller A, n = 2, straight-cable start, a 5 m step up at
+    20 s) followed sample by sample through its first failure: the lowest node's flow along its segment,
+    the link tensions, the wings."""
+    import tuvgen
+    from tuvgen.loop import Switch, with_reference
+    p = case("C2")
+    sim, ls = tuvgen.Simulator(2, "lqi-hgo"), tuvgen.setup(p, 2, "lqi-hgo", initial="cep")
+    r = tuvgen.simulate(sim, ls, np.zeros(4), 30.0, schedule=[Switch(20, with_reference(ls, ls.depth - 5))],
+                        on_slack="continue")
+    m = tuvgen.load_model(2)
+    t_s = next(float(t) for t, T in zip(r.t, r.tension) if T.min() <= 0) if r.tension_min <= 0 else None
+    lines += ["### Why the ascents on n >= 2 fail", "",
+              "Controller A on the n = 2 plant from the straight cable, the depth reference 5 m up at 20 s "
+              f"(`python -m tuvgen.simulate --controller lqi-hgo --n 2 --initial cep --w0 0,0,0,0 --reference "
+              f"20:{ls.depth - 5:g} --T 30`): {r.reason}.", "",
+              "| t [s] | v_x at node 1, node 2, vehicle, tail [m/s] | link tensions [N] | attitude [deg] | wings [deg] |",
+              "|---|---|---|---|---|"]
+    out = {"reason": r.reason, "t_slack": t_s, "rows": []}
+    if t_s is not None:
+        for dt in (-0.5, -0.1, -0.04, 0.0, 0.04, 0.5):
+            k = int(np.searchsorted(r.t, t_s + dt - 1e-9))
+            if k >= r.t.size:
+                break
+            vx = np.array(m.f["flow"](r.x[k], p.vector())).ravel()
+            out["rows"].append({"t": float(r.t[k]), "vx": vx, "tension": r.tension[k]})
+            lines.append(f"| {r.t[k]:.2f} | {', '.join(f'{v:.2f}' for v in vx)} | "
+                         f"{', '.join(f'{v:.0f}' for v in r.tension[k])} | {np.degrees(r.y[k, 1]):.1f} | "
+                         f"{', '.join(f'{v:.1f}' for v in np.degrees(r.u[k]))} |")
+        lines += ["", "The lowest node moves across its segment as the vehicle climbs: its flow along the segment, "
+                  "v_x, passes through zero (pure cross-flow). There atan(v_z / v_x) (the dissertation's angle of "
+                  "attack) jumps by pi, the node drag turns to push with the flow, and the lowest link's tension "
+                  "drops below zero within one 20 ms sample; the rigid-link equations then diverge. With "
+                  "atan2 (drag always against the relative velocity) the same run converges with the cable in tension "
+                  "(measured on 2026-12-15: min 473 N; reproduce with `python -m derive.emit --n 1 --n 2 --aoa atan2 "
+                  "--out DIR` and the command above under `TUVGEN_GENERATED=DIR --on-slack continue`). So these failures are the "
+                  "angle-of-attack law at reversed flow, not the controller; neither atan nor atan2 fits every "
+                  "printed outcome (model notes), so atan stays the default.", ""]
+    return out
 
 
 def robustness_section(ex, ns, lines):
