@@ -56,134 +56,16 @@ class Bad:
         return f"{self.tool}-{self.name}"
 
 
-def B(tool, name, argv, *expect, **kw) -> Bad:
-    return Bad(tool, name, tuple(argv), tuple(expect), **kw)
+def _cases() -> list[Bad]:
+    """The table of cases, as data: tests/data/bad_inputs.toml."""
+    import tomllib
+    with open(Path(__file__).parent / "data" / "bad_inputs.toml", "rb") as fh:
+        rows = tomllib.load(fh)["case"]
+    return [Bad(r["tool"], r["name"], tuple(r["argv"]), tuple(r["expect"]), r.get("limit", DEFAULT_LIMIT),
+                tuple(r.get("forbid", ())), r.get("pattern")) for r in rows]
 
 
-CASES = [
-    # ---------------------------------------------------------------- simulate: numeric options
-    B("simulate", "w0-nan", ["--w0=nan,0,0,0"], "--w0", "nan"),
-    B("simulate", "w0-inf", ["--w0=inf,0,0,0"], "--w0", "inf"),
-    B("simulate", "w0-wrong-count", ["--w0", "1,2,3"], "--w0"),
-    B("simulate", "w0-not-numbers", ["--w0", "a,b,c,d"], "--w0", "a,b,c,d"),
-    B("simulate", "T-nan", ["--T", "nan"], "--T", "nan"),
-    B("simulate", "T-inf", ["--T", "inf"], "--T", "inf"),
-    B("simulate", "T-zero", ["--T", "0"], "--T"),
-    B("simulate", "T-negative", ["--T", "-5"], "--T", "-5"),
-    B("simulate", "v0-nan", ["--v0", "nan"], "--v0", "nan"),
-    B("simulate", "v0-zero", ["--v0", "0"], "--v0"),
-    B("simulate", "v0-negative", ["--v0", "-1"], "--v0", "-1"),
-    B("simulate", "u-limit-zero", ["--u-limit", "0"], "--u-limit"),
-    B("simulate", "u-limit-negative", ["--u-limit", "-10"], "--u-limit", "-10"),
-    B("simulate", "u-limit-95deg", ["--u-limit", "95"], "--u-limit", "95"),
-    B("simulate", "u-limit-nan", ["--u-limit", "nan"], "--u-limit", "nan"),
-    B("simulate", "eps-zero", ["--eps", "0"], "--eps"),
-    B("simulate", "eps-nan", ["--eps", "nan"], "--eps", "nan"),
-    B("simulate", "eps-negative", ["--eps", "-0.01"], "--eps", "-0.01"),
-    B("simulate", "hydro-scale-zero", ["--hydro-scale", "0"], "--hydro-scale"),
-    B("simulate", "hydro-scale-nan", ["--hydro-scale", "nan"], "--hydro-scale", "nan"),
-    B("simulate", "payload-scale-negative", ["--payload-scale", "-1"], "--payload-scale", "-1"),
-    B("simulate", "h-zero", ["--h", "0"], "--h"),
-    B("simulate", "h-nan", ["--h", "nan"], "--h", "nan"),
-    B("simulate", "n-zero", ["--n", "0"], "--n"),
-    B("simulate", "n-not-integer", ["--n", "x"], "--n", "x"),
-    B("simulate", "n-fraction", ["--n", "2.5"], "--n", "2.5"),
-    # ---------------------------------------------------------------- simulate: choices, schedules, files
-    B("simulate", "controller-unknown", ["--controller", "foo"], "foo"),
-    B("simulate", "case-unknown", ["--case", "C9"], "C9"),
-    B("simulate", "format-xml", ["--format", "xml"], "xml"),
-    B("simulate", "initial-unknown", ["--initial", "straight"], "--initial", "straight", "cep"),
-    B("simulate", "on-slack-unknown", ["--on-slack", "ignore"], "--on-slack", "ignore", "continue"),
-    B("idmax", "initial-unknown", ["--initial", "curved"], "--initial", "curved", "equilibrium"),
-    B("robustness", "initial-unknown", ["--initial", "x"], "--initial"),
-    B("track", "initial-unknown", ["--initial", "x"], "--initial"),
-    B("simulate", "unknown-option", ["--bogus-option", "1"], "--bogus-option"),
-    B("simulate", "switch-malformed", ["--switch", "10"], "--switch", "10"),
-    B("simulate", "reference-needs-lqi", ["--controller", "lq-state", "--reference", "20:48.205"], "lq-state"),
-    B("simulate", "v0-profile-t2-before-t1", ["--v0-profile", "4:2:30:20"], "4:2:30:20"),
-    B("simulate", "params-missing-file", ["--params", "/nonexistent/file.toml"], "/nonexistent/file.toml"),
-    B("simulate", "params-unknown-key", ["--params", "{tmp}/unknown_key.toml"], "bogus_key"),
-    B("simulate", "params-entry-without-value", ["--params", "{tmp}/no_value.toml"], "m_v"),
-    B("simulate", "params-parameter-missing", ["--params", "{tmp}/missing_param.toml"], "CD_m1"),
-    B("simulate", "params-wrong-unit", ["--params", "{tmp}/wrong_unit.toml"], "ft"),
-    B("simulate", "params-negative-mass", ["--params", "{tmp}/negative_mass.toml"], "m_v", "-5"),
-    B("simulate", "params-value-not-number", ["--params", "{tmp}/text_value.toml"], "m_v"),
-    B("simulate", "params-value-nan", ["--params", "{tmp}/nan_value.toml"], "m_v", "nan"),
-    B("simulate", "params-malformed-toml", ["--params", "{tmp}/malformed.toml"], "malformed.toml"),
-    B("simulate", "csv-dir-missing", ["--csv", "/nonexistent/dir/a.csv"], "/nonexistent/dir", limit=20.0),
-    B("simulate", "plot-dir-missing", ["--plot", "/nonexistent/dir/a.png"], "/nonexistent/dir"),
-    B("simulate", "csv-under-a-file", ["--csv", "{tmp}/notadir/a.csv"], "notadir", limit=20.0),
-    # ---------------------------------------------------------------- linearize
-    B("linearize", "depth-nan", ["--depth", "nan"], "--depth", "nan"),
-    B("linearize", "depth-unreachable", ["--depth", "1000"], "1000", "reachable",
-      pattern=r"reachable.*\d.*\d.*\bm\b"),
-    B("linearize", "depth-negative", ["--depth", "-3"], "--depth", "-3"),
-    B("linearize", "Q-wrong-size", ["--Q", "1,2"], "--Q"),
-    B("linearize", "Q-not-numbers", ["--Q", "a,b,c,d"], "--Q", "a,b,c,d"),
-    B("linearize", "R-not-positive-definite", ["--R", "1,-1"], "--R"),
-    B("linearize", "RI-not-positive-definite", ["--RI", "0,1"], "--RI"),
-    B("linearize", "a1-zero", ["--a1", "0"], "--a1"),
-    B("linearize", "a2-nan", ["--a2", "nan"], "--a2", "nan"),
-    B("linearize", "eps-zero", ["--eps", "0"], "--eps"),
-    B("linearize", "hydro-scale-inf", ["--hydro-scale", "inf"], "--hydro-scale", "inf"),
-    B("linearize", "v0-inf", ["--v0", "inf"], "--v0", "inf"),
-    B("linearize", "case-unknown", ["--case", "C9"], "C9"),
-    B("linearize", "n-zero", ["--n", "0"], "--n"),
-    B("linearize", "format-xml", ["--format", "xml"], "xml"),
-    B("linearize", "params-negative-mass", ["--params", "{tmp}/negative_mass.toml"], "m_v", "-5"),
-    # ---------------------------------------------------------------- idmax
-    B("idmax", "step-zero", ["--step", "0"], "--step"),
-    B("idmax", "step-nan", ["--step", "nan"], "--step", "nan"),
-    B("idmax", "step-negative", ["--step", "-0.1"], "--step", "-0.1"),
-    B("idmax", "case-unknown", ["--case", "C9"], "C9"),
-    B("idmax", "case-unknown-in-list", ["--case", "C2,C9"], "C9"),
-    B("idmax", "controller-unknown", ["--controller", "foo"], "foo"),
-    B("idmax", "controller-unknown-in-list", ["--controller", "lq-state,bogus"], "bogus"),
-    B("idmax", "n-zero", ["--n", "0"], "--n"),
-    B("idmax", "hydro-scale-nan", ["--hydro-scale", "nan"], "--hydro-scale", "nan"),
-    B("idmax", "search-unknown", ["--search", "sideways"], "sideways"),
-    B("idmax", "patterns-unknown", ["--patterns", "8"], "--patterns"),
-    B("idmax", "store-unwritable", ["--store", "/proc/forbidden/results.sqlite"], "cannot write", "/proc/forbidden",
-      forbid=("corrupt",)),
-    B("idmax", "store-under-a-file", ["--store", "{tmp}/notadir/results.sqlite"], "cannot write", "notadir",
-      forbid=("corrupt",)),
-    B("idmax", "store-text-file", ["--store", "{tmp}/notes.txt"], "notes.txt", "not a", "results store"),
-    B("idmax", "store-foreign-sqlite", ["--store", "{tmp}/foreign.sqlite"], "foreign.sqlite", "not a",
-      "results store"),
-    B("idmax", "scheduler-unreachable", ["--scheduler", "tcp://127.0.0.1:1"], "127.0.0.1:1", limit=15.0),
-    B("idmax", "scheduler-nonsense", ["--scheduler", "nonsense"], "nonsense", limit=15.0),
-    # ---------------------------------------------------------------- track
-    B("track", "perturbation-unknown", ["--perturbation", "bogus"], "bogus"),
-    B("track", "study-unknown", ["--study", "bogus"], "bogus"),
-    B("track", "n-zero", ["--n", "0"], "--n"),
-    B("track", "n-not-integer", ["--n", "x"], "--n", "x"),
-    B("track", "case-unknown", ["--case", "C9"], "C9"),
-    B("track", "format-xml", ["--format", "xml"], "xml"),
-    B("track", "store-text-file", ["--store", "{tmp}/notes.txt"], "notes.txt", "not a", "results store"),
-    # ---------------------------------------------------------------- robustness
-    B("robustness", "n-not-integer", ["--n", "x"], "--n", "x"),
-    B("robustness", "n-zero-in-list", ["--n", "1,0"], "--n"),
-    B("robustness", "case-unknown", ["--case", "C9"], "C9"),
-    B("robustness", "unknown-option", ["--bogus-option"], "--bogus-option"),
-    B("robustness", "store-unwritable", ["--store", "/proc/forbidden/results.sqlite"], "cannot write",
-      "/proc/forbidden", forbid=("corrupt",)),
-    # ---------------------------------------------------------------- roa
-    B("roa", "case-unknown", ["--case", "C9"], "C9"),
-    B("roa", "d1-wrong-count", ["--d1", "1,2,3"], "--d1"),
-    B("roa", "d1-not-numbers", ["--d1", "a,b,c,d"], "--d1", "a,b,c,d"),
-    B("roa", "neighbours-not-numbers", ["--neighbours", "abc"], "--neighbours", "abc"),
-    B("roa", "v0-nan", ["--v0", "nan"], "--v0", "nan"),
-    B("roa", "plot-dir-missing", ["--no-optimise", "--plot", "/nonexistent/dir/roa.png"], "/nonexistent/dir"),
-    # ---------------------------------------------------------------- reproduce
-    B("reproduce", "out-dir-missing", ["--quick", "--out", "/nonexistent/dir/report"], "/nonexistent/dir"),
-    B("reproduce", "out-under-a-file", ["--quick", "--out", "{tmp}/notadir/report"], "notadir"),
-    B("reproduce", "search-unknown", ["--search", "sideways"], "sideways"),
-    B("reproduce", "store-text-file", ["--quick", "--out", "{tmp}/report", "--store", "{tmp}/notes.txt"],
-      "notes.txt", "not a", "results store"),
-    # ---------------------------------------------------------------- params
-    B("params", "case-unknown", ["--case", "C9"], "C9"),
-    B("params", "unknown-option", ["--bogus-option"], "--bogus-option"),
-]
+CASES = _cases()
 
 assert len({c.id for c in CASES}) == len(CASES), "case ids must be unique"
 assert {c.tool for c in CASES} == set(TOOLS), "every tool has bad-input cases"
