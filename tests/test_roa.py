@@ -9,13 +9,7 @@ import pytest
 from scipy.optimize import minimize
 
 from tuvgen.model import params
-from tuvgen.studies.roa import (
-    D1_PUBLISHED_C2_DEG,
-    SlowSystem,
-    check,
-    estimates,
-    intercepts_deg,
-)
+from tuvgen.studies.roa import D1_PUBLISHED_C2_DEG, SlowSystem, check, estimates, intercepts_deg
 
 C2 = params.case("C2")
 
@@ -87,13 +81,7 @@ def test_searched_D1_and_certified_levels_are_true(slow, calibration):
     """The searched D1 holds on an independent, denser sampling (another seed); the sampled-certified
     levels (Lyapunov P and optimised P) converge in the nonlinear saturated loop on their boundaries."""
     from tuvgen.loop import Simulator, setup, simulate_batch
-    from tuvgen.studies.roa import (
-        certified_level,
-        honest_D1,
-        optimised_P,
-        rhombus_dense,
-        search_D1,
-    )
+    from tuvgen.studies.roa import certified_level, honest_D1, optimised_P, rhombus_dense, search_D1
     p, _ = honest_D1(slow, np.radians(D1_PUBLISHED_C2_DEG))
     p = search_D1(slow, p)
     pts = rhombus_dense(p, n_rays=6000, n_radii=50, seed=11)

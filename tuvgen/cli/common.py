@@ -15,7 +15,6 @@ import os
 import sys
 from pathlib import Path
 
-from tuvgen import defaults
 from tuvgen.errors import ParameterError, TuvgenError
 
 
@@ -26,6 +25,10 @@ def limit_blas_threads() -> None:
     this must run before numpy is imported, so the tool entry points call it first."""
     for v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(v, "1")
+
+
+class RawParserFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
+    """Keeps an epilog's line breaks (examples) and shows defaults."""
 
 
 class Parser(argparse.ArgumentParser):
@@ -50,14 +53,6 @@ def finite(text: str) -> float:
     return v
 
 
-def positive(text: str) -> float:
-    """argparse type: a finite float > 0."""
-    v = finite(text)
-    if v <= 0:
-        raise argparse.ArgumentTypeError(f"expected a number > 0, got {text!r}")
-    return v
-
-
 def numbers(text: str, count: int | None = None, what: str = "values") -> list[float]:
     """Comma-separated finite numbers (exactly `count` when given), or ParameterError naming them."""
     try:
@@ -70,43 +65,6 @@ def numbers(text: str, count: int | None = None, what: str = "values") -> list[f
     if bad:
         raise ParameterError(f"{what} must be finite numbers, got {text!r}")
     return vals
-
-
-def add_params_options(ap: argparse.ArgumentParser, case_help: str | None = None) -> None:
-    """--case / --params: the vehicle (built-in case or the user's own file)."""
-    from tuvgen.model.params import CASES
-    ap.add_argument("--case", default="C2", help=case_help or f"built-in case, one of {', '.join(CASES)}")
-    ap.add_argument("--params", metavar="FILE", default=None,
-                    help="your own vehicle/cable parameter file (TOML, SI units; replaces --case; results are "
-                         "labelled by its name and keyed by its values; write a template with: "
-                         "python -m tuvgen.params --case C2 > my_vehicle.toml)")
-
-
-def add_perturbation_options(ap: argparse.ArgumentParser) -> None:
-    ap.add_argument("--hydro-scale", type=finite, default=1.0,
-                    help="multiply every hydrodynamic force coefficient (CD_*, CL_*1, CL_v1) of the plant by this [-]")
-    ap.add_argument("--payload-scale", type=finite, default=1.0, help="multiply the plant's vehicle mass m_v by this [-]")
-    ap.add_argument("--v0", type=finite, default=None, help="towing speed of the plant [m/s] (default: the case's)")
-
-
-def add_initial_option(ap: argparse.ArgumentParser) -> None:
-    """--initial: the plant's starting state before the deviation w0."""
-    from tuvgen.loop.setup import INITIAL_STATES
-    ap.add_argument("--initial", default="equilibrium", choices=list(INITIAL_STATES),
-                    help="the plant's starting state before w0: " + "; ".join(f"{k}: {v}" for k, v in INITIAL_STATES.items()))
-
-
-def add_format_option(ap: argparse.ArgumentParser) -> None:
-    ap.add_argument("--format", choices=["table", "json"], default="table",
-                    help="table for people (degrees, units), json for programs (SI / rad; README 'JSON output')")
-
-
-def add_model_options(ap: argparse.ArgumentParser) -> None:
-    """The vehicle, the plant order, the perturbations and the output format."""
-    add_params_options(ap)
-    ap.add_argument("--n", type=str, default="1", help="cable segments of the plant model, integer >= 1")
-    add_perturbation_options(ap)
-    add_format_option(ap)
 
 
 def parse_n(text: str) -> int:
@@ -245,36 +203,9 @@ def tool(prog: str, build_parser, body):
     return main
 
 
-def study_parser(prog: str, description: str, n_help: str | None = None) -> Parser:
-    """The options every study shares: the vehicle, the plant orders, the output format, the store and
-    the executor."""
-    ap = Parser(prog=prog, description=description)
-    add_params_options(ap)
-    if n_help:
-        ap.add_argument("--n", default="1", help=n_help)
-    add_format_option(ap)
-    add_sweep_options(ap)
-    return ap
-
-
-def add_sweep_options(ap) -> None:
-    from tuvgen.studies.store import default_store
-    ap.add_argument("--store", default=None,
-                    help=f"results store (SQLite) that makes a study resumable and a re-run instant "
-                         f"(default: $TUVGEN_STORE or {default_store()})")
-    ap.add_argument("--scheduler", default=None,
-                    help="run on Dask: 'local' starts a LocalCluster of 2 workers, or a scheduler address "
-                         "tcp://HOST:PORT (default: threads in this process; needs the dask extra)")
-    ap.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
-
-
 def executor_from_args(a):
     from tuvgen.studies.executor import Executor
     return Executor(a.store, a.scheduler, progress=not a.no_progress)
 
 
-def deg_text(v) -> str:
-    return f"{v:g} deg"
-
-
-__all__ = ["Parser", "run", "dump_json", "to_jsonable", "add_model_options", "parse_n", "defaults"]
+__all__ = ["Parser", "tool", "run", "dump_json", "to_jsonable", "parse_n", "finite", "numbers"]

@@ -1,44 +1,22 @@
-"""python -m tuvgen.idmax: maximum allowable initial deviation (Tables 5.1 and 7.1)."""
+"""python -m tuvgen.idmax: maximum allowable initial deviation (Tables 5.1 and 7.1).
+
+Maximum allowable initial deviation id_max = (id1max [deg], id2max [deg/s]) of the closed loop, by the
+dissertation's two-step search over all sign patterns (Tables 5.1 and 7.1). Resumable: every run is stored as
+it finishes.
+"""
 from __future__ import annotations
 
-from tuvgen.cli.common import (
-    add_initial_option,
-    Parser,
-    add_format_option,
-    add_params_options,
-    add_perturbation_options,
-    add_sweep_options,
-    dump_json,
-    executor_from_args,
-    finite,
-    parse_n,
-    tool,
-    vehicles,
-)
+from tuvgen.cli.common import dump_json, executor_from_args, parse_n, tool, vehicles
+from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
+DESCRIPTION = __doc__.split("\n\n", 1)[1]
 PROG = "python -m tuvgen.idmax"
 
 
 def build_parser(prog: str = PROG):
-    from tuvgen.loop.controllers import names
-    ap = Parser(prog=prog, description=(
-        "Maximum allowable initial deviation id_max = (id1max [deg], id2max [deg/s]) of the closed loop, by the "
-        "dissertation's two-step search over all sign patterns (Tables 5.1 and 7.1). Resumable: every run is "
-        "stored as it finishes."))
-    add_params_options(ap, case_help="built-in case(s): a comma list of C1..C6, or all")
-    ap.add_argument("--n", default="1", help="cable segments of the plant, integer >= 1")
-    add_perturbation_options(ap)
-    add_format_option(ap)
-    ap.add_argument("--controller", default="lq-state,lq-hgo", help=f"comma list of {', '.join(names())}")
-    ap.add_argument("--search", default="linear", choices=["linear", "bisect"],
-                    help="linear: the definition, level by level; bisect: fewer levels, assumes monotone success "
-                         "(false for C5/C6 under the high-gain observer: exploration only)")
-    ap.add_argument("--patterns", default="16", choices=["16", "4"], help="sign patterns per level")
-    ap.add_argument("--step", type=finite, default=0.1, help="level step [deg, deg/s], in (0, 5]")
-    add_initial_option(ap)
-    add_sweep_options(ap)
-    return ap
+    return parser(prog, DESCRIPTION, ["cases", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controllers", "search", "patterns",
+                   "step", "initial", "store", "scheduler", "no-progress"])
 
 
 def body(a, prog: str = PROG) -> int:

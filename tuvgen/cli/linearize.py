@@ -15,16 +15,8 @@ import argparse
 import numpy as np
 
 from tuvgen import defaults
-from tuvgen.cli.common import (
-    Parser,
-    add_model_options,
-    dump_json,
-    finite,
-    numbers,
-    parse_n,
-    resolve_params,
-    tool,
-)
+from tuvgen.cli.common import dump_json, numbers, parse_n, resolve_params, tool
+from tuvgen.cli.options import parser
 from tuvgen.control.design import design
 from tuvgen.errors import EquilibriumError, ParameterError
 from tuvgen.model.equilibrium import find_equilibrium
@@ -48,24 +40,12 @@ class _Formatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaults
 
 
 def build_parser(prog: str = PROG) -> argparse.ArgumentParser:
-    ap = Parser(
-        prog=prog, formatter_class=_Formatter,
-        description="Equilibrium, exact linearisation (A, B, C from the generated Jacobians) and the "
-                    "LQ, Lyapunov, LQI, Kalman and high-gain-observer design of a towed underwater vehicle.\n"
-                    "Matrices are in SI / rad units (states rad, rad/s; inputs rad; y1 m, y2 rad).",
-        epilog=__doc__.split("Examples::")[1])
-    add_model_options(ap)
-    ap.add_argument("--depth", type=finite, default=None,
-                    help="depth of the vehicle centre [m] (default: the design point, x1 = -60 deg: L/2 + L_v)")
-    ap.add_argument("--Q", default=None, help="LQ state weight diagonal, comma-separated, in SI/rad units "
-                                              "(default: 1 for every state)")
-    ap.add_argument("--R", default=None, help="LQ input weight diagonal [1/rad^2] (default: 1,1)")
-    ap.add_argument("--QI", default=None, help="LQI weight diagonal on (w, w_e) (default: 1 for every state)")
-    ap.add_argument("--RI", default=None, help="LQI input weight diagonal (default: 40,1)")
-    ap.add_argument("--eps", type=finite, default=defaults.HGO_EPS, help="high-gain observer epsilon [-]")
-    ap.add_argument("--a1", type=finite, default=defaults.HGO_ALPHA1, help="high-gain observer alpha1 [-]")
-    ap.add_argument("--a2", type=finite, default=defaults.HGO_ALPHA2, help="high-gain observer alpha2 [-]")
-    return ap
+    return parser(prog, (
+        "Equilibrium, exact linearisation (A, B, C from the generated Jacobians) and the LQ, Lyapunov, LQI, Kalman "
+        "and high-gain-observer design of a towed underwater vehicle.\nMatrices are in SI / rad units (states rad, "
+        "rad/s; inputs rad; y1 m, y2 rad)."),
+        ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "depth", "Q", "R", "QI", "RI",
+         "eps", "a1", "a2"], epilog=__doc__.split("Examples::")[1], raw=True)
 
 
 def compute(a) -> dict:

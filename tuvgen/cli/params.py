@@ -1,21 +1,21 @@
-"""python -m tuvgen.params: write a complete parameter file (TOML, SI units) to start your own vehicle from."""
+"""python -m tuvgen.params: write a complete parameter file (TOML, SI units) to start your own vehicle from.
+
+Print a complete parameter file (TOML; SI units [m], [kg], [N], [rad] ...; each entry with its description and
+unit) for a built-in case, to edit for your own vehicle and cable and use with --params FILE.
+"""
 from __future__ import annotations
 
 import sys
 
-from tuvgen.cli.common import Parser, check_output_path, tool
+from tuvgen.cli.common import check_output_path, tool
+from tuvgen.cli.options import parser
 
+DESCRIPTION = __doc__.split("\n\n", 1)[1]
 PROG = "python -m tuvgen.params"
 
 
 def build_parser(prog: str = PROG):
-    from tuvgen.model.params import CASES
-    ap = Parser(prog=prog, description=(
-        "Print a complete parameter file (TOML; SI units [m], [kg], [N], [rad] ...; each entry with its description "
-        "and unit) for a built-in case, to edit for your own vehicle and cable and use with --params FILE."))
-    ap.add_argument("--case", default="C2", help=f"one of {', '.join(CASES)}")
-    ap.add_argument("--out", default=None, help="write to this file instead of standard output")
-    return ap
+    return parser(prog, DESCRIPTION, ["case", "out-file"])
 
 
 def body(a, prog: str = PROG) -> int:

@@ -1,34 +1,24 @@
-"""python -m tuvgen.reproduce: every study of the dissertation, side by side with its published values."""
+"""python -m tuvgen.reproduce: every study of the dissertation, side by side with its published values.
+
+Run the dissertation's studies and write a Markdown report (plus JSON and PNG) with our numbers beside the
+published ones (tuvgen/data/published.json). Depths in [m], angles in [deg], rates in [deg/s]. The full report
+takes a few minutes on 2 cores; every run is stored, so an interrupted report resumes.
+"""
 from __future__ import annotations
 
 import json
 import sys
 import time
 
-from tuvgen.cli.common import (
-    Parser,
-    add_sweep_options,
-    check_output_dir,
-    executor_from_args,
-    to_jsonable,
-    tool,
-)
+from tuvgen.cli.common import check_output_dir, executor_from_args, to_jsonable, tool
+from tuvgen.cli.options import parser
 
+DESCRIPTION = __doc__.split("\n\n", 1)[1]
 PROG = "python -m tuvgen.reproduce"
 
 
 def build_parser(prog: str = PROG):
-    ap = Parser(prog=prog, description=(
-        "Run the dissertation's studies and write a Markdown report (plus JSON and PNG) with our numbers beside the "
-        "published ones (tuvgen/data/published.json). Depths in [m], angles in [deg], rates in [deg/s]. The full "
-        "report takes a few minutes on 2 cores; every run is stored, so an interrupted report resumes."))
-    ap.add_argument("--out", default="report", help="output directory (created if its parent exists)")
-    ap.add_argument("--quick", action="store_true",
-                    help="a subset in a couple of minutes: C2 only, bisection id_max, n = 1, nominal perturbation")
-    ap.add_argument("--search", default=None, choices=["linear", "bisect"],
-                    help="id_max search (default: linear, bisect with --quick)")
-    add_sweep_options(ap)
-    return ap
+    return parser(prog, DESCRIPTION, ["out-dir", "quick", "report-search", "store", "scheduler", "no-progress"])
 
 
 def body(a, prog: str = PROG) -> int:

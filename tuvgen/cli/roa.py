@@ -1,41 +1,26 @@
-"""python -m tuvgen.roa: region-of-attraction estimates (chapter 4, Table 4.2)."""
+"""python -m tuvgen.roa: region-of-attraction estimates (chapter 4, Table 4.2).
+
+Lyapunov region-of-attraction estimates of the LQ loop (conventional and state-space-scaled), the D1 check
+(coarse and dense), sampled-certified levels with P and an optimised P, the singular-perturbation bounds of
+the observer loop, neighbouring equilibria, and a simulation-checked level. Angles in deg, rates in deg/s at
+the edges.
+"""
 from __future__ import annotations
 
 import sys
 
-from tuvgen.cli.common import (
-    Parser,
-    add_model_options,
-    check_output_path,
-    dump_json,
-    numbers,
-    plant_params,
-    tool,
-    vehicles,
-)
+from tuvgen.cli.common import check_output_path, dump_json, numbers, plant_params, tool, vehicles
+from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
+DESCRIPTION = __doc__.split("\n\n", 1)[1]
 PROG = "python -m tuvgen.roa"
 
 
 def build_parser(prog: str = PROG):
-    ap = Parser(prog=prog, description=(
-        "Lyapunov region-of-attraction estimates of the LQ loop (conventional and state-space-scaled), the D1 "
-        "check (coarse and dense), sampled-certified levels with P and an optimised P, the singular-perturbation "
-        "bounds of the observer loop, neighbouring equilibria, and a simulation-checked level. Angles in deg, rates "
-        "in deg/s at the edges."))
-    add_model_options(ap)
-    ap.add_argument("--d1", default=None,
-                    help="D1 vertex extents p1..p4 (deg, deg, deg/s, deg/s); default: the case's printed D1 where "
-                         "the dissertation has one (C2: 28.3,7.6,0.4,28.3), else a dense search")
-    ap.add_argument("--simulate", action="store_true",
-                    help="also the simulation-checked level (~300 runs) and the simulated id_max (results store)")
-    ap.add_argument("--no-optimise", action="store_true", help="skip the optimised Lyapunov matrix (~5 s a case)")
-    ap.add_argument("--neighbours", default=None,
-                    help="depths [m] of neighbouring equilibria for the overlap check, comma list, or none "
-                         "(default: the case's, C2: 49.7,50.0,50.2,50.4,50.7; none for other vehicles)")
-    ap.add_argument("--plot", default=None, help="write the (w1, w2) projection of the estimates to this PNG")
-    return ap
+    return parser(prog, DESCRIPTION, ["cases", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "d1", "simulate-region",
+                   "no-optimise", "neighbours", "plot"],
+                  plot={"help": "write the (w1, w2) projection of the estimates to this PNG"})
 
 
 def body(a, prog: str = PROG) -> int:

@@ -1,33 +1,20 @@
-"""python -m tuvgen.robustness: the LQI robustness matrix (chapter 7.2)."""
+"""python -m tuvgen.robustness: the LQI robustness matrix (chapter 7.2).
+
+LQI robustness matrix: towing-speed change x hydrodynamic coefficients x payload, controllers A (high-gain
+observer) and B (Kalman), plant orders n; each cell success/failure with its reason, peak attitude [deg] and
+peak depth deviation [m].
+"""
 from __future__ import annotations
 
-from tuvgen.cli.common import (
-    add_initial_option,
-    Parser,
-    add_format_option,
-    add_params_options,
-    add_sweep_options,
-    dump_json,
-    executor_from_args,
-    nominal_params,
-    parse_ns,
-    tool,
-)
+from tuvgen.cli.common import dump_json, executor_from_args, nominal_params, parse_ns, tool
+from tuvgen.cli.options import parser
 
+DESCRIPTION = __doc__.split("\n\n", 1)[1]
 PROG = "python -m tuvgen.robustness"
 
 
 def build_parser(prog: str = PROG):
-    ap = Parser(prog=prog, description=(
-        "LQI robustness matrix: towing-speed change x hydrodynamic coefficients x payload, controllers A (high-gain "
-        "observer) and B (Kalman), plant orders n; each cell success/failure with its reason, peak attitude [deg] "
-        "and peak depth deviation [m]."))
-    add_params_options(ap)
-    ap.add_argument("--n", default="1,2,3,5", help="plant orders, comma list of integers >= 1")
-    add_initial_option(ap)
-    add_format_option(ap)
-    add_sweep_options(ap)
-    return ap
+    return parser(prog, DESCRIPTION, ["case", "params", "ns", "initial", "format", "store", "scheduler", "no-progress"], ns={"default": "1,2,3,5"})
 
 
 def body(a, prog: str = PROG) -> int:

@@ -16,19 +16,8 @@ import sys
 import numpy as np
 
 from tuvgen import defaults
-from tuvgen.cli.common import (
-    add_initial_option,
-    Parser,
-    add_model_options,
-    check_output_path,
-    dump_json,
-    finite,
-    nominal_params,
-    numbers,
-    parse_n,
-    plant_params,
-    tool,
-)
+from tuvgen.cli.common import check_output_path, dump_json, nominal_params, numbers, parse_n, plant_params, tool
+from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
 PROG = "python -m tuvgen.simulate"
@@ -75,44 +64,14 @@ def parse_schedule(a) -> tuple[list, list]:
 
 
 def build_parser(prog: str = PROG):
-    from tuvgen.loop.controllers import REGISTRY
-    ap = Parser(prog=prog, formatter_class=_Formatter, epilog=__doc__.split("Examples::")[1], description=(
+    return parser(prog, (
         "Simulate the closed loop of a towed underwater vehicle: the nominal n = 1 design (LQ or LQI, state "
         "feedback or high-gain / Kalman observer, wings saturated) on a plant of order n, integrated to T. "
-        "Exit code 0 when the run was done, whatever its outcome (SUCCESS or FAILURE is the result)."))
-    add_model_options(ap)
-    ap.add_argument("--controller", default="lq-hgo",
-                    help="; ".join(f"{k}: {c.label}" for k, c in REGISTRY.items()))
-    ap.add_argument("--w0", default="-0.5,0.5,0.5,0.5",
-                    help="initial deviation of (x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s]) from the plant's "
-                         "equilibrium; negative first value: write --w0=-2,2,2,2")
-    ap.add_argument("--T", type=finite, default=None,
-                    help="horizon [s] (default: max(300 s, 20/|slowest closed-loop pole|), plus the last switch)")
-    ap.add_argument("--v0-profile", default="none",
-                    help="towing speed change: none, a (4->2 m/s on 20-30 s), b (4->6 m/s), or V0A:V0B:T1:T2 "
-                         "(m/s, m/s, s, s)")
-    ap.add_argument("--u-limit", type=finite, default=defaults.WING_LIMIT_DEG,
-                    help="wing saturation on the total angle [deg], in (0, 90)")
-    ap.add_argument("--eps", type=finite, default=defaults.HGO_EPS, help="high-gain observer epsilon [-]")
-    ap.add_argument("--h", type=finite, default=None,
-                    help="RK4 step [s] throughout (default: 0.005, with 0.001 for the first 1 s under the "
-                         "high-gain observer, whose peaking needs it)")
-    add_initial_option(ap)
-    from tuvgen.loop.simulate import ON_SLACK
-    ap.add_argument("--on-slack", default="stop", choices=list(ON_SLACK),
-                    help="at a slack cable link (tension <= 0 N, outside the rigid-link model): "
-                         + "; ".join(f"{k}: {v}" for k, v in ON_SLACK.items()))
-    ap.add_argument("--stop-on-failure", action="store_true",
-                    help="end the run at its first failure (attitude beyond +-45 deg) instead of integrating to T")
-    ap.add_argument("--csv", default=None, help="write the time series to this CSV file (t [s], depth [m], deg, deg/s)")
-    ap.add_argument("--plot", default=None, help="write the run's figure (depth, attitude, wings, errors, W, v0) to this PNG")
-    ap.add_argument("--switch", default="", metavar="T:DEPTH[:reset],...",
-                    help="gain switching: at T [s] switch to the controller designed at DEPTH [m] (reset: zero "
-                         "the LQI integrator), e.g. 10:85.205,200:50.205; T a multiple of 1 s")
-    ap.add_argument("--reference", default="", metavar="T:DEPTH[:RAMP],...",
-                    help="LQI reference schedule: from T [s] the depth reference is DEPTH [m], reached by a ramp "
-                         "of RAMP seconds (0: a step), e.g. 20:48.205,40:46.205")
-    return ap
+        "Exit code 0 when the run was done, whatever its outcome (SUCCESS or FAILURE is the result)."),
+        ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controller", "w0", "T", "v0-profile",
+         "u-limit", "eps", "h", "initial", "on-slack", "stop-on-failure", "csv", "plot", "switch", "reference"],
+        epilog=__doc__.split("Examples::")[1], raw=True,
+        plot={"help": "write the run's figure (depth, attitude, wings, errors, W, v0, tension) to this PNG"})
 
 
 class _Formatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):

@@ -1,40 +1,22 @@
-"""python -m tuvgen.track: depth tracking by LQ gain switching and by LQI reference ramping."""
+"""python -m tuvgen.track: depth tracking by LQ gain switching and by LQI reference ramping.
+
+Depth tracking: LQ gain switching over the bank of equilibria (patterns 1-4, dd_max, operating range) and LQI
+reference ramping (reachable dd_max per direction). Depths [m] relative to the vehicle's design depth (the n =
+1 CEP), times [s].
+"""
 from __future__ import annotations
 
-from tuvgen.cli.common import (
-    add_initial_option,
-    Parser,
-    add_format_option,
-    add_params_options,
-    add_sweep_options,
-    dump_json,
-    executor_from_args,
-    nominal_params,
-    parse_ns,
-    tool,
-)
+from tuvgen.cli.common import dump_json, executor_from_args, nominal_params, parse_ns, tool
+from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
+DESCRIPTION = __doc__.split("\n\n", 1)[1]
 PROG = "python -m tuvgen.track"
 
 
 def build_parser(prog: str = PROG):
-    from tuvgen.studies.track import PERTURBATIONS
-    ap = Parser(prog=prog, description=(
-        "Depth tracking: LQ gain switching over the bank of equilibria (patterns 1-4, dd_max, operating range) and "
-        "LQI reference ramping (reachable dd_max per direction). Depths [m] relative to the vehicle's design depth "
-        "(the n = 1 CEP), times [s]."))
-    add_params_options(ap)
-    ap.add_argument("--study", default="switching,ramp", help="comma list of switching, ramp")
-    ap.add_argument("--n", default="1", help="plant orders for ramp tracking, comma list of integers >= 1")
-    ap.add_argument("--perturbation", default="nominal",
-                    help=f"semicolon or comma list of {'; '.join(PERTURBATIONS).replace('%', '%%')}, or all "
-                         "(hydrodynamic coefficients and payload of the plant)")
-    ap.add_argument("--no-refinements", action="store_true", help="skip the 1 m steps and controller-switch runs")
-    add_initial_option(ap)
-    add_format_option(ap)
-    add_sweep_options(ap)
-    return ap
+    return parser(prog, DESCRIPTION, ["case", "params", "study", "ns", "perturbation", "no-refinements", "initial", "format", "store", "scheduler", "no-progress"],
+                  ns={"help": "plant orders for ramp tracking, comma list of integers >= 1"})
 
 
 def body(a, prog: str = PROG) -> int:

@@ -13,7 +13,6 @@ from tuvgen.loop.setup import LoopSetup, initial_state
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT
 from tuvgen.model.state import attitude_index, rate_slice, state_size
 
-
 ON_SLACK = {
     "stop": "end the run at the first slack cable link (status 'invalid physics')",
     "continue": "integrate the rigid-link equations on, as the dissertation does, and flag the run invalid",

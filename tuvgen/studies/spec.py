@@ -40,8 +40,8 @@ def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None,
     w0, "equilibrium" or "cep" (tuvgen.loop.setup.INITIAL_STATES); on_slack: "continue" (studies'
     default: the dissertation's rigid-link criterion decides success, and every result says whether
     the cable stayed in tension) or "stop" (a slack link ends the run as invalid)."""
-    from tuvgen.loop.simulate import ON_SLACK
     from tuvgen.loop.setup import INITIAL_STATES
+    from tuvgen.loop.simulate import ON_SLACK
     nominal = as_params(params)
     _controllers.get(controller)
     plant = nominal

@@ -1,0 +1,77 @@
+"""The tools' options from one table (tuvgen/cli/options.toml): a tool names the options it takes.
+
+    ap = parser(prog, description, ["case", "params", "n", "format"], n={"default": "1,2,3,5"})
+
+Placeholders in the table ({cases}, {controllers}, {WING_LIMIT_DEG} ...) are filled from the package,
+so help texts and defaults follow the data and tuvgen/defaults.py.
+"""
+from __future__ import annotations
+
+import argparse
+import tomllib
+from functools import lru_cache
+from importlib import resources
+
+
+@lru_cache(maxsize=None)
+def table() -> dict:
+    with resources.files("tuvgen.cli").joinpath("options.toml").open("rb") as fh:
+        return tomllib.load(fh)
+
+
+def _context() -> dict:
+    """The values the placeholders name (computed when a parser is built, not at import)."""
+    from tuvgen import defaults
+    from tuvgen.loop.controllers import REGISTRY
+    from tuvgen.loop.setup import INITIAL_STATES
+    from tuvgen.loop.simulate import ON_SLACK
+    from tuvgen.model.params import CASES
+    from tuvgen.studies.store import default_store
+    from tuvgen.studies.track import PERTURBATIONS
+    return {
+        "cases": ", ".join(CASES), "controllers": ", ".join(REGISTRY),
+        "controller_help": "; ".join(f"{k}: {c.label}" for k, c in REGISTRY.items()),
+        "initial_states": list(INITIAL_STATES), "initial_help": "; ".join(f"{k}: {v}" for k, v in INITIAL_STATES.items()),
+        "on_slack_choices": list(ON_SLACK), "on_slack_help": "; ".join(f"{k}: {v}" for k, v in ON_SLACK.items()),
+        "perturbations": "; ".join(PERTURBATIONS), "default_store": str(default_store()),
+        **{k: getattr(defaults, k) for k in ("HGO_EPS", "HGO_ALPHA1", "HGO_ALPHA2", "WING_LIMIT_DEG")},
+    }
+
+
+def _fill(value, ctx):
+    if isinstance(value, str) and value.startswith("{") and value.endswith("}") and value[1:-1] in ctx:
+        return ctx[value[1:-1]]  # a whole placeholder keeps its type (a list of choices, a number)
+    return value.format(**ctx) if isinstance(value, str) else value
+
+
+def add(ap: argparse.ArgumentParser, name: str, ctx: dict | None = None, **override) -> None:
+    """Add the option `name` of the table to ap (override: default, help, ... for this tool)."""
+    from tuvgen.cli.common import finite
+    ctx = ctx if ctx is not None else _context()
+    spec = {**table()[name], **override}
+    kind = spec.pop("type", "str")
+    flags = spec.pop("flags")
+    kw = {k: _fill(v, ctx) for k, v in spec.items()}
+    # argparse %-formats help texts: a literal % (the perturbation names) must be doubled
+    kw["help"] = kw.get("help", "").replace("%", "%%")
+    if kind == "finite":
+        kw["type"] = finite
+        if "default" in kw:
+            kw["default"] = float(kw["default"])
+    elif kind == "flag":
+        kw["action"] = "store_true"
+    elif kind != "choice" and kind != "str":
+        raise ValueError(f"options.toml: option {name} has unknown type {kind!r}")
+    kw.setdefault("default", None)
+    ap.add_argument(*flags, dest=flags[0].lstrip("-").replace("-", "_"), **kw)
+
+
+def parser(prog: str, description: str, names, *, epilog: str | None = None, raw: bool = False, **overrides):
+    """A Parser for prog with the named options in that order; overrides: {name: {key: value}}."""
+    from tuvgen.cli.common import Parser, RawParserFormatter
+    kw = {"formatter_class": RawParserFormatter} if raw else {}
+    ap = Parser(prog=prog, description=description, epilog=epilog, **kw)
+    ctx = _context()
+    for name in names:
+        add(ap, name, ctx, **overrides.get(name.replace("-", "_"), {}))
+    return ap
