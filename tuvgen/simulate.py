@@ -1,7 +1,20 @@
-"""python -m tuvgen.simulate (the tool lives in tuvgen/cli/simulate.py)."""
+"""python -m tuvgen.simulate (the tool lives in tuvgen/cli/simulate.py), and the API function tuvgen.simulate.
+
+The tool's entry point must be the module tuvgen.simulate, whose import would otherwise replace the API
+function of the same name on the package (import sets the attribute): so this module is callable and
+calls tuvgen.loop.simulate.simulate.
+"""
 import sys
+import types
 
 from tuvgen.cli.common import limit_blas_threads
+
+
+class _ToolAndFunction(types.ModuleType):
+    def __call__(self, *args, **kwargs):
+        from tuvgen.loop.simulate import simulate
+        return simulate(*args, **kwargs)
+
 
 if __name__ == "__main__":
     limit_blas_threads()  # before numpy is imported
@@ -9,3 +22,4 @@ if __name__ == "__main__":
     sys.exit(main())
 else:
     from tuvgen.cli.simulate import main  # noqa: F401
+    sys.modules[__name__].__class__ = _ToolAndFunction
