@@ -1,0 +1,107 @@
+"""Waves and the ship's heave at the tow point.
+
+An irregular sea is a JONSWAP spectrum S(w) (significant height Hs [m], peak period Tp [s], peak
+enhancement gamma) realised as a sum of harmonics with random phases (reproducible from the seed), one
+frequency drawn at random in each of N equal bins so that the record does not repeat. The tow point's
+heave is the sea surface passed through the ship's heave RAO (default: the tow point follows the
+surface, |RAO| = 1, phase 0; or a table of |RAO|(w) and phase(w), interpolated). z0 is positive down,
+like Z0: a crest lifts the tow point (z0 = -eta).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from tuvgen.errors import ParameterError
+
+G = 9.80665  # [m/s^2] for the dispersion-free spectrum shape (the model's g is a parameter)
+
+
+def jonswap(w, Hs: float, Tp: float, gamma: float = 3.3) -> np.ndarray:
+    """S(w) [m^2 s/rad] of the JONSWAP spectrum at angular frequencies w [rad/s], scaled so that its
+    zeroth moment is Hs^2 / 16 (the definition of the significant height)."""
+    _check_sea(Hs, Tp, gamma)
+    w = np.asarray(w, float)
+    wp = 2 * math.pi / Tp
+    ww = np.linspace(0.2 * wp, 8 * wp, 20000)
+
+    def shape(x):
+        x = np.maximum(x, 1e-12)
+        sigma = np.where(x <= wp, 0.07, 0.09)
+        r = np.exp(-((x - wp) ** 2) / (2 * sigma ** 2 * wp ** 2))
+        return G ** 2 * x ** -5.0 * np.exp(-1.25 * (wp / x) ** 4) * gamma ** r
+
+    m0 = np.trapezoid(shape(ww), ww)
+    return (Hs ** 2 / 16) / m0 * np.where(w > 0, shape(w), 0.0)
+
+
+def _check_sea(Hs, Tp, gamma):
+    if not (math.isfinite(Hs) and Hs > 0):
+        raise ParameterError(f"--sea: the significant height Hs must be > 0 m, got {Hs!r}")
+    if not (math.isfinite(Tp) and 2 <= Tp <= 30):
+        raise ParameterError(f"--sea: the peak period Tp must be within 2-30 s, got {Tp!r}")
+    if not (math.isfinite(gamma) and 1 <= gamma <= 10):
+        raise ParameterError(f"--sea: the peak enhancement gamma must be within 1-10, got {gamma!r}")
+
+
+@dataclass(frozen=True)
+class Heave:
+    """z0(t) = sum_i a_i cos(w_i t + phi_i) [m] (positive down) and its derivatives, at any t [s]."""
+
+    a: np.ndarray    # amplitudes [m]
+    w: np.ndarray    # angular frequencies [rad/s]
+    phi: np.ndarray  # phases [rad]
+
+    def z0(self, t):
+        t = np.asarray(t, float)[..., None]
+        return np.sum(self.a * np.cos(self.w * t + self.phi), axis=-1)
+
+    def z0dot(self, t):
+        t = np.asarray(t, float)[..., None]
+        return np.sum(-self.a * self.w * np.sin(self.w * t + self.phi), axis=-1)
+
+    def z0ddot(self, t):
+        t = np.asarray(t, float)[..., None]
+        return np.sum(-self.a * self.w ** 2 * np.cos(self.w * t + self.phi), axis=-1)
+
+    @property
+    def significant_height(self) -> float:
+        """4 sqrt(m0) of the realised harmonics [m]."""
+        return 4 * math.sqrt(0.5 * float(np.sum(self.a ** 2)))
+
+
+def regular_heave(amplitude: float, period: float, phase: float = 0.0) -> Heave:
+    """A regular swell at the tow point: z0 = A cos(2 pi t / T + phase), A [m], T [s]."""
+    if not (math.isfinite(amplitude) and amplitude >= 0):
+        raise ParameterError(f"--heave: the amplitude must be >= 0 m, got {amplitude!r}")
+    if not (math.isfinite(period) and period > 0):
+        raise ParameterError(f"--heave: the period must be > 0 s, got {period!r}")
+    return Heave(np.array([float(amplitude)]), np.array([2 * math.pi / period]), np.array([float(phase)]))
+
+
+def realise_sea(Hs: float, Tp: float, gamma: float = 3.3, *, seed: int = 0, n: int = 200,
+                rao=None, w_range=(0.3, 4.0)) -> Heave:
+    """The tow-point heave of one realisation of the sea: n harmonics, one random frequency in each of n
+    equal bins of w_range x (2 pi / Tp) [rad/s], random phases (numpy default_rng(seed)); rao: None (the
+    tow point follows the surface) or (w [rad/s], |RAO| [-], phase [rad]) arrays."""
+    _check_sea(Hs, Tp, gamma)
+    if not (isinstance(n, int) and n >= 8):
+        raise ParameterError(f"a sea needs at least 8 harmonics, got {n!r}")
+    rng = np.random.default_rng(seed)
+    wp = 2 * math.pi / Tp
+    edges = np.linspace(w_range[0] * wp, w_range[1] * wp, n + 1)
+    dw = np.diff(edges)
+    w = edges[:-1] + rng.uniform(0, 1, n) * dw
+    phi = rng.uniform(0, 2 * math.pi, n)
+    a = np.sqrt(2 * jonswap(w, Hs, Tp, gamma) * dw)
+    if rao is not None:
+        rw, ramp, rph = (np.asarray(v, float) for v in rao)
+        if not (rw.ndim == ramp.ndim == rph.ndim == 1 and rw.size == ramp.size == rph.size >= 2
+                and np.all(np.diff(rw) > 0) and np.all(ramp >= 0)):
+            raise ParameterError("an RAO table needs increasing frequencies [rad/s] with |RAO| >= 0 and a phase [rad] each")
+        a = a * np.interp(w, rw, ramp)
+        phi = phi + np.interp(w, rw, rph)
+    # z0 is positive down: the surface elevation eta = sum a cos(...) lifts the tow point
+    return Heave(-a, w, phi)
