@@ -1,7 +1,10 @@
-# tuvgen: make derive [N=5] | make check-generated | make test | make bench
+# tuvgen: make derive [N=5] [CABLE=crossflow,distributed] | make check-generated | make test | make bench
 PY ?= python3
 ORDERS := 1 2 3 5
 N ?= $(ORDERS)
+# cable model: drag law dissertation | crossflow, force placement lumped | distributed (derive/lagrange.py);
+# the default is the dissertation's, written to generated/n{N}/, any other to generated/n{N}_{drag}_{placement}/
+CABLE ?= dissertation,lumped
 # SymPy's internal ordering must not depend on the hash seed: regeneration is byte-identical.
 export PYTHONHASHSEED = 0
 
@@ -11,7 +14,7 @@ setup:
 	$(PY) -m pip install -e '.[derive,test]'
 
 derive:
-	$(PY) -m derive.emit $(foreach n,$(N),--n $(n))
+	$(PY) -m derive.emit $(foreach n,$(N),--n $(n)) --cable $(CABLE)
 
 check-generated:
 	$(PY) -m derive.emit --check $(foreach n,$(ORDERS),--n $(n))

@@ -1,12 +1,14 @@
 """Build the named CasADi functions of the order-n model and write them into generated/.
 
-Usage (through the Makefile):  python -m derive.emit --n 5 [--aoa atan] [--out generated]
+Usage (through the Makefile):  python -m derive.emit --n 5 [--aoa atan] [--cable crossflow,distributed] [--out generated]
 
-For each n it writes generated/n{n}/:
+For each n it writes generated/n{n}/ (another cable option: generated/n{n}_{drag}_{placement}/):
   tuv_n{n}.c          C source of the model functions (ode, eom, output, lie, T, energy, flow, tension[, Tinv])
   tuv_n{n}_jac.c      C source of their Jacobians (kept apart: they dominate compile time)
+  tuv_n{n}_statics.c  C source of the static balance and its Jacobian (statics, statics_jac): equilibria and
+                      the cable study without the dynamics' large Jacobians
   casadi/<name>.casadi serialized CasADi functions (the virtual-machine fallback)
-  manifest.json       model hash, versions, functions with their inputs/outputs, file hashes
+  manifest.json       model hash, versions, cable option, functions with their inputs/outputs, file hashes
 
 Every function takes its arguments in the one order (x, u, p) (or (x, p), (z, p)), named.
 State ordering: x = (x_1..x_n, x_{n+1}, xd_1..xd_n, xd_{n+1}) [rad, rad/s];
@@ -29,6 +31,7 @@ from derive.lagrange import ANGLE_OF_ATTACK_OPTIONS, derive
 from derive.to_casadi import SympyToCasadi
 from tuvgen.model import GENERATOR_VERSION
 from tuvgen.model import model_hash as _runtime_model_hash
+from tuvgen.model.loader import DEFAULT_CABLE, cable_dirname, derive_command, parse_cable
 
 ROOT = Path(__file__).resolve().parent.parent
 # Inputs of the model definition: a change in any of them makes generated code stale.
@@ -45,9 +48,14 @@ def param_names() -> list[str]:
     return list(NAMES)
 
 
-def model_hash(aoa: str) -> str:
+# the C files of an order and the functions in each (a group can be emitted alone: the runtime derives
+# the statics of an order on demand for the cable study)
+GROUPS = ("model", "jacobians", "statics")
+
+
+def model_hash(aoa: str, cable: str = DEFAULT_CABLE) -> str:
     """sha256 over the model-definition sources and the derive options (tuvgen.model checks it)."""
-    return _runtime_model_hash(ROOT, MODEL_SOURCES, aoa, GENERATOR_VERSION)
+    return _runtime_model_hash(ROOT, MODEL_SOURCES, aoa, GENERATOR_VERSION, cable)
 
 
 def ldl_solve(E: ca.SX, rhs: ca.SX) -> ca.SX:
@@ -88,11 +96,12 @@ def ldl_solve(E: ca.SX, rhs: ca.SX) -> ca.SX:
     return ca.horzcat(*cols)
 
 
-def build_functions(n: int, aoa: str = "atan") -> tuple[list[ca.Function], list[ca.Function], dict]:
-    """Derive the model and return (model functions, Jacobian functions, timing info)."""
+def build_functions(n: int, aoa: str = "atan", cable: str = DEFAULT_CABLE,
+                    groups: tuple = GROUPS) -> tuple[dict[str, list[ca.Function]], dict]:
+    """Derive the model and return ({group: its functions}, timing info) for the groups asked."""
     names = param_names()
     t0 = time.perf_counter()
-    m = derive(n, names, aoa=aoa)
+    m = derive(n, names, aoa=aoa, cable=cable)
     t_derive = time.perf_counter() - t0
     N = n + 1
     x = ca.SX.sym("x", 2 * N)
@@ -107,8 +116,29 @@ def build_functions(n: int, aoa: str = "atan") -> tuple[list[ca.Function], list[
     for i, s in enumerate(m.p):
         symmap[s] = p[i]
     conv = SympyToCasadi(symmap)
+    pre = f"tuv_n{n}"
+    out: dict[str, list[ca.Function]] = {g: [] for g in groups}
+
+    def F_(name, ins, outs, in_names, out_names, group):
+        if group in out:
+            out[group].append(ca.Function(f"{pre}_{name}", ins, outs, in_names, out_names))
 
     t1 = time.perf_counter()
+    if "statics" in groups:
+        # the static balance at the angles of x (rates and accelerations zero; v0dot as in p):
+        # r = tau_bg + tau_h - F = E qdd vanishes at an equilibrium; the constraint forces there
+        zero = ca.SX(0)
+        conv_s = SympyToCasadi({**symmap, **{s_: zero for s_ in m.qd}, **{s_: zero for s_ in m.qdd}})
+        r_s = conv_s.matrix(m.tau_bg) - conv_s.matrix(m.F) + conv_s.matrix(m.tau_h)
+        E_s = conv_s.matrix(m.E)
+        y_s = conv_s.matrix(m.y)
+        T_s, Ftow_s, Fveh_s = (conv_s.matrix(m.tension), conv_s.matrix(m.F_tow), conv_s.matrix(m.F_vehicle))
+        F_("statics", [x, u, p], [r_s, E_s, y_s, T_s, Ftow_s, Fveh_s], ["x", "u", "p"],
+           ["r", "E", "y", "T", "F_tow", "F_vehicle"], "statics")
+        F_("statics_jac", [x, u, p], [ca.jacobian(r_s, x), ca.jacobian(r_s, u), ca.jacobian(y_s, x)],
+           ["x", "u", "p"], ["dr_dx", "dr_du", "dy_dx"], "statics")
+    if "model" not in groups and "jacobians" not in groups:
+        return out, {"derive_s": t_derive, "convert_s": time.perf_counter() - t1}
     E = conv.matrix(m.E)
     F = conv.matrix(m.F)
     tau_bg = conv.matrix(m.tau_bg)
@@ -139,15 +169,7 @@ def build_functions(n: int, aoa: str = "atan") -> tuple[list[ca.Function], list[
     F_tow = conv.matrix(m.F_tow)
     F_vehicle = conv.matrix(m.F_vehicle)
     t_convert = time.perf_counter() - t1
-
-    pre = f"tuv_n{n}"
-    fun = []
-    jac = []
-
-    def F_(name, ins, outs, in_names, out_names, target):
-        f = ca.Function(f"{pre}_{name}", ins, outs, in_names, out_names)
-        target.append(f)
-        return f
+    fun, jac = "model", "jacobians"
 
     F_("ode", [x, u, p], [xdot], ["x", "u", "p"], ["xdot"], fun)
     F_("eom", [x, u, p], [E, F, tau_bg, tau_h], ["x", "u", "p"], ["E", "F", "tau_bg", "tau_h"], fun)
@@ -163,7 +185,7 @@ def build_functions(n: int, aoa: str = "atan") -> tuple[list[ca.Function], list[
     F_("lie_jac", [x, u, p], [ca.jacobian(phi, x), ca.jacobian(phi, u)],
        ["x", "u", "p"], ["dphi_dx", "dphi_du"], jac)
     F_("T_jac", [x, p], [ca.jacobian(Tz, x)], ["x", "p"], ["dz_dx"], jac)
-    if n == 1:
+    if n == 1 and (fun in out or jac in out):
         # inverse transform, arccos argument clipped to [-1, 1] (an observer estimate may
         # leave the physical set)
         zs = sp.symbols("z1:5", real=True)
@@ -176,17 +198,17 @@ def build_functions(n: int, aoa: str = "atan") -> tuple[list[ca.Function], list[
         F_("Tinv", [z, p], [Tinv], ["z", "p"], ["x"], fun)
         F_("Tinv_jac", [z, p], [ca.jacobian(Tinv, z)], ["z", "p"], ["dx_dz"], jac)
     info = {"derive_s": t_derive, "convert_s": t_convert}
-    return fun, jac, info
+    return out, info
 
 
-def _header(n: int, aoa: str, what: str) -> str:
+def _header(n: int, aoa: str, what: str, cable: str = DEFAULT_CABLE) -> str:
     return (
         "/* GENERATED FILE: do NOT edit by hand.\n"
         f" * {what} of the tuvgen towed-underwater-vehicle model, n = {n} cable segments.\n"
         f" * Generator: derive/emit.py (tuvgen generator {GENERATOR_VERSION}); inputs: "
-        + ", ".join(MODEL_SOURCES) + f"; option aoa={aoa}.\n"
+        + ", ".join(MODEL_SOURCES) + f"; options aoa={aoa}, cable={cable}.\n"
         f" * SymPy {sp.__version__}, CasADi {ca.__version__}.\n"
-        f" * Regenerate with: make derive N={n}\n"
+        f" * Regenerate with: {derive_command(n, cable)}\n"
         " * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];\n"
         " * p in the order of tuvgen/data/parameters.toml (listed in manifest.json beside this file).\n"
         " */\n"
@@ -210,38 +232,54 @@ def _write_if_changed(path: Path, data: bytes) -> bool:
     return True
 
 
-def render(n: int, aoa: str = "atan") -> tuple[dict[str, bytes], dict]:
-    """All generated files of order n, as {relative path: bytes}, plus timing info."""
-    fun, jac, info = build_functions(n, aoa)
+C_FILES = {"model": ("", "Model functions"), "jacobians": ("_jac", "Jacobians"),
+           "statics": ("_statics", "Static balance (equilibria, constraint forces at rest) and its Jacobian")}
+
+
+def render(n: int, aoa: str = "atan", cable: str = DEFAULT_CABLE, groups: tuple = GROUPS) -> tuple[dict[str, bytes], dict]:
+    """The generated files of order n (every group unless asked for fewer), as {relative path: bytes},
+    plus timing info."""
+    cable = parse_cable(cable)
+    funcs, info = build_functions(n, aoa, cable, groups)
     t0 = time.perf_counter()
     files: dict[str, bytes] = {}
     base = f"tuv_n{n}"
-    files[f"{base}.c"] = (_header(n, aoa, "Model functions") + _c_source(fun, f"{base}.c")).encode()
-    files[f"{base}_jac.c"] = (_header(n, aoa, "Jacobians") + _c_source(jac, f"{base}_jac.c")).encode()
-    for f in fun + jac:
+    c_sources = {}
+    every = []
+    for g in GROUPS:
+        if g not in funcs:
+            continue
+        suffix, what = C_FILES[g]
+        fname = f"{base}{suffix}.c"
+        files[fname] = (_header(n, aoa, what, cable) + _c_source(funcs[g], fname)).encode()
+        c_sources[fname] = [f.name() for f in funcs[g]]
+        every += funcs[g]
+    for f in every:
         files[f"casadi/{f.name()}.casadi"] = f.serialize().encode()
     info["emit_s"] = time.perf_counter() - t0
     names = param_names()
     manifest = {
-        "about": "GENERATED FILE: do NOT edit. Regenerate with: make derive N=%d" % n,
+        "about": f"GENERATED FILE: do NOT edit. Regenerate with: {derive_command(n, cable)}",
         "generator": "derive/emit.py",
         "generator_version": GENERATOR_VERSION,
         "n": n,
         "aoa": aoa,
-        "model_hash": model_hash(aoa),
+        "cable": cable,
+        "groups": [g for g in GROUPS if g in funcs],
+        "model_hash": model_hash(aoa, cable),
         "model_sources": MODEL_SOURCES,
         "sympy": sp.__version__,
         "casadi": ca.__version__,
         "parameters": names,
         "state": [f"x{i + 1}" for i in range(n + 1)] + [f"xd{i + 1}" for i in range(n + 1)],
         "inputs": ["u1", "u2"],
-        "c_sources": {f"{base}.c": [f.name() for f in fun], f"{base}_jac.c": [f.name() for f in jac]},
+        "c_sources": c_sources,
         "functions": {
             f.name(): {
                 "inputs": {f.name_in(i): list(f.size_in(i)) for i in range(f.n_in())},
                 "outputs": {f.name_out(i): list(f.size_out(i)) for i in range(f.n_out())},
             }
-            for f in fun + jac
+            for f in every
         },
         "files": {k: hashlib.sha256(v).hexdigest() for k, v in sorted(files.items())},
     }
@@ -249,10 +287,12 @@ def render(n: int, aoa: str = "atan") -> tuple[dict[str, bytes], dict]:
     return files, info
 
 
-def emit(n: int, out: Path, aoa: str = "atan", quiet: bool = False) -> dict:
+def emit(n: int, out: Path, aoa: str = "atan", quiet: bool = False, cable: str = DEFAULT_CABLE,
+         groups: tuple = GROUPS) -> dict:
+    """Write the generated files of order n and a cable option into out/<n{n}[_drag_placement]>/."""
     t0 = time.perf_counter()
-    files, info = render(n, aoa)
-    d = out / f"n{n}"
+    files, info = render(n, aoa, cable, groups)
+    d = out / cable_dirname(n, cable)
     changed = [rel for rel, data in sorted(files.items()) if _write_if_changed(d / rel, data)]
     # remove files of this order that the generator no longer writes
     if d.exists():
@@ -262,7 +302,8 @@ def emit(n: int, out: Path, aoa: str = "atan", quiet: bool = False) -> dict:
                 changed.append(path.relative_to(d).as_posix() + " (removed)")
     info["total_s"] = time.perf_counter() - t0
     if not quiet:
-        print(f"n = {n}: derivation {info['derive_s']:.2f} s, SymPy->CasADi {info['convert_s']:.2f} s, "
+        print(f"n = {n} (cable {parse_cable(cable)}): derivation {info['derive_s']:.2f} s, "
+              f"SymPy->CasADi {info['convert_s']:.2f} s, "
               f"emission {info['emit_s']:.2f} s, total {info['total_s']:.2f} s; "
               f"{len(changed)} file(s) changed in {d.relative_to(ROOT) if d.is_relative_to(ROOT) else d}")
     info["changed"] = changed
@@ -274,12 +315,21 @@ def main(argv=None) -> int:
     ap.add_argument("--n", required=True, action="append",
                     help="cable segments (integer >= 1); repeat or comma-separate for several")
     ap.add_argument("--aoa", default="atan", help="angle-of-attack function: atan (default, as printed) or atan2")
+    ap.add_argument("--cable", default=DEFAULT_CABLE,
+                    help="cable model: drag law dissertation | crossflow, force placement lumped | distributed, "
+                         f"comma-separated (default {DEFAULT_CABLE}, the dissertation's)")
     ap.add_argument("--out", default=str(ROOT / "generated"), help="output folder (default: generated/)")
     ap.add_argument("--check", action="store_true",
                     help="do not write: exit 1 naming every committed file that differs from a fresh derivation")
     a = ap.parse_args(argv)
     if a.aoa not in ANGLE_OF_ATTACK_OPTIONS:
         print(f"error: unknown --aoa {a.aoa!r}: use one of {', '.join(ANGLE_OF_ATTACK_OPTIONS)}", file=sys.stderr)
+        return 2
+    from tuvgen.errors import ParameterError
+    try:
+        cable = parse_cable(a.cable)
+    except ParameterError as exc:
+        print(f"error: --cable: {exc}", file=sys.stderr)
         return 2
     ns = []
     for tok in ",".join(a.n).split(","):
@@ -297,20 +347,19 @@ def main(argv=None) -> int:
     if a.check:
         stale = []
         for n in ns:
-            files, _ = render(n, a.aoa)
-            d = out / f"n{n}"
+            files, _ = render(n, a.aoa, cable)
+            d = out / cable_dirname(n, cable)
             for rel, data in sorted(files.items()):
                 path = d / rel
                 if not path.exists() or path.read_bytes() != data:
-                    stale.append(path)
-        for path in stale:
-            n_ = path.relative_to(out).parts[0][1:]
-            print(f"stale generated file: {path} (run: make derive N={n_})", file=sys.stderr)
+                    stale.append((n, path))
+        for n, path in stale:
+            print(f"stale generated file: {path} (run: {derive_command(n, cable)})", file=sys.stderr)
         if not stale:
             print(f"generated code for n = {', '.join(map(str, ns))} is up to date")
         return 1 if stale else 0
     for n in ns:
-        emit(n, out, a.aoa)
+        emit(n, out, a.aoa, cable=cable)
     return 0
 
 

@@ -41,6 +41,18 @@ alpha = atan(v_z / v_x) (or atan2), V^2 = v_x^2 + v_z^2, unit drag direction
   vehicle weight m_v g at G = O_{n+1} + x_g X_b + z_g Z_b, buoyancy B_v (up) at O_{n+1} + x_b X_b;
   vehicle inertia: T_v = 1/2 nu^T M nu with the added-mass matrix M, nu = (v.X_b, v.Z_b, xd_{n+1}).
 
+Cable options (``cable = "drag,placement"``; the default ``dissertation,lumped`` is the model above):
+
+  drag ``dissertation``: the law above; ``crossflow``: the Morison cross-flow form of MoorDyn and OrcaFlex
+      from the velocity v relative to the water resolved along the link (v_t = v.Z_i) and normal to it
+      (v_n = v.X_i), per unit length  -1/2 rho d_c (Cd_n |v_n| v_n X_i + pi Cd_t |v_t| v_t Z_i);
+  placement ``lumped``: the loads of link i (mass and added mass, weight minus buoyancy, drag) at its
+      lower node, as above (the link lies along the continuous cable's tangent at its upper end: first
+      order in 1/n); ``distributed``: the same loads per unit length integrated over each link by two-point
+      Gauss-Legendre quadrature (exact for the rigid link's kinetic and potential energy, so each link's
+      rotational inertia is kept; fourth order for the drag of a rotating link), which puts half of a link's
+      load on each of its ends (second order in 1/n).
+
 Constraint forces (``tension``, ``F_tow``, ``F_vehicle``) by Lagrange multipliers: see
 ``_constraint_forces``.
 """
@@ -50,7 +62,11 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from tuvgen.model.loader import CABLE_DRAG_LAWS, CABLE_PLACEMENTS, DEFAULT_CABLE, parse_cable
+
 ANGLE_OF_ATTACK_OPTIONS = ("atan", "atan2")
+# two-point Gauss-Legendre rule on a link: fractions of the link from its upper end, weights
+GAUSS_2 = ((sp.Rational(1, 2) - sp.sqrt(3) / 6, sp.Rational(1, 2)), (sp.Rational(1, 2) + sp.sqrt(3) / 6, sp.Rational(1, 2)))
 
 
 @dataclass
@@ -75,6 +91,7 @@ class TUVModel:
     F_tow: sp.Matrix = None  # (2) force of the cable on the ship at the towing point (X0, Z0) [N]
     F_vehicle: sp.Matrix = None  # (2) force of node n on the vehicle at the hinge (X0, Z0) [N]
     vx: list = field(default_factory=list)  # local x-velocity of each force point (reversed flow check)
+    cable: str = DEFAULT_CABLE  # the cable option "drag,placement"
 
     @property
     def x(self):
@@ -98,18 +115,27 @@ def _Zv(a):
     return sp.Matrix([sp.sin(a), sp.cos(a)])
 
 
-def _points(q, lengths, hinge, P):
+def _points(q, lengths, hinge, P, placement="lumped", origin=None):
     """Positions (X0, Z0 coordinates, Z down, origin at the towing point) of every point of the model.
 
     lengths : the n link lengths (L/n in the model; symbols for the constraint forces);
-    hinge : offset (2x1) of the vehicle's hinge from node n (zero in the model; symbols likewise).
-    Returns {name: 2x1 Matrix}: node1..node{n}, O_v (vehicle centre O_{n+1}), O_t (tail-wing
-    centre), CM (point of action of the body lift), G (centre of gravity), B (centre of buoyancy).
+    hinge : offset (2x1) of the vehicle's hinge from node n (zero in the model; symbols likewise);
+    placement : "distributed" adds the Gauss points of each link (a link's extra length l_i - L/n, for
+    the constraint forces, is inserted at its upper end, so every point of link i moves with l_i);
+    origin : offset (2x1) of the towing point (None: zero; symbols for the force on the ship).
+    Returns {name: 2x1 Matrix}: node1..node{n}, seg{i}g{j} (distributed), O_v (vehicle centre O_{n+1}),
+    O_t (tail-wing centre), CM (point of action of the body lift), G (centre of gravity), B (centre of
+    buoyancy).
     """
     n = len(lengths)
+    ell = P["L"] / n
     pts = {}
-    r = sp.zeros(2, 1)
+    r = sp.zeros(2, 1) if origin is None else origin
     for i in range(n):
+        if placement == "distributed":
+            extra = lengths[i] - ell
+            for j, (xi, _) in enumerate(GAUSS_2):
+                pts[f"seg{i + 1}g{j + 1}"] = r + (xi * ell if extra == 0 else extra + xi * ell) * _Zv(q[i])
         r = r + lengths[i] * _Zv(q[i])
         pts[f"node{i + 1}"] = r
     th = q[n]
@@ -123,21 +149,41 @@ def _points(q, lengths, hinge, P):
     return pts
 
 
-def _potential(pts, n, P):
-    """Potential energy of gravity and buoyancy (height = -Z); node weights fixed at (m_c g - B_c) L/n."""
-    w_node = (P["m_c"] * P["g"] - P["B_c"]) * (P["L"] / n)
-    V = sum((w_node * (-pts[f"node{i + 1}"][1]) for i in range(n)), sp.S.Zero)
+def _cable_loads(n, P, placement):
+    """Where the cable's loads act: [(point name, link index, share of the cable length at the point)].
+
+    lumped: node i carries link i (share L/n); distributed: the two Gauss points of link i, L/(2n) each.
+    Mass and added mass (m_c + a_c) share, weight minus buoyancy (m_c g - B_c) share, drag share x the
+    per-length law, all at these points.
+    """
+    ell = P["L"] / n
+    if placement == "lumped":
+        return [(f"node{i + 1}", i, ell) for i in range(n)]
+    return [(f"seg{i + 1}g{j + 1}", i, w * ell) for i in range(n) for j, (_, w) in enumerate(GAUSS_2)]
+
+
+def _potential(pts, n, P, placement="lumped"):
+    """Potential energy of gravity and buoyancy (height = -Z); cable weights fixed at (m_c g - B_c) x the
+    length share of each load point (``_cable_loads``)."""
+    w_len = P["m_c"] * P["g"] - P["B_c"]
+    if placement == "lumped":
+        w_node = w_len * (P["L"] / n)
+        V = sum((w_node * (-pts[f"node{i + 1}"][1]) for i in range(n)), sp.S.Zero)
+    else:
+        V = sum((w_len * share * (-pts[name][1]) for name, _, share in _cable_loads(n, P, placement)), sp.S.Zero)
     return V + P["m_v"] * P["g"] * (-pts["G"][1]) - P["B_v"] * (-pts["B"][1])
 
 
-def _hydrodynamic_forces(q, v_nodes, nu, v_t, u, P, n, aoa):
+def _hydrodynamic_forces(q, v_cable, nu, v_t, u, P, n, aoa, drag="dissertation", placement="lumped"):
     """Every hydrodynamic force of the model, as [(point name, 2x1 force in X0 Z0)], and the
-    local x-velocities of the force points [node1..node{n}, vehicle, tail] (reversed-flow check).
+    local x-velocities of the force points whose law needs forward flow (reversed-flow check): the
+    cable's load points under the dissertation's drag law (none under cross-flow drag, which holds for
+    any direction), then the vehicle and the tail.
 
-    v_nodes : velocities relative to water of the nodes (X0 Z0); nu : body-axis velocity of the
-    vehicle (u, w, q); v_t : velocity relative to water of the tail-wing centre (X0 Z0).
+    v_cable : {load point name: velocity relative to water (X0 Z0)} of the cable's load points
+    (``_cable_loads``); nu : body-axis velocity of the vehicle (u, w, q); v_t : velocity relative to
+    water of the tail-wing centre (X0 Z0).
     """
-    ell = P["L"] / n
 
     def force_dirs(vloc_x, vloc_z, Xf, Zf):
         a = _aoa(vloc_z, vloc_x, aoa)
@@ -147,14 +193,18 @@ def _hydrodynamic_forces(q, v_nodes, nu, v_t, u, P, n, aoa):
 
     forces = []
     vx_list = []
-    for i in range(n):
+    for name, i, share in _cable_loads(n, P, placement):
         Xi, Zi = _Xv(q[i]), _Zv(q[i])
-        vx_i = (v_nodes[i].T * Xi)[0, 0]
-        vz_i = (v_nodes[i].T * Zi)[0, 0]
-        vx_list.append(vx_i)
-        a, dd, _, v2 = force_dirs(vx_i, vz_i, Xi, Zi)
-        h_c = ell * (P["CD_c1"] * a ** 2 + P["CD_c2"]) * v2
-        forces.append((f"node{i + 1}", h_c * dd))
+        vx_i = (v_cable[name].T * Xi)[0, 0]  # normal to the link
+        vz_i = (v_cable[name].T * Zi)[0, 0]  # along the link
+        if drag == "dissertation":
+            vx_list.append(vx_i)
+            a, dd, _, v2 = force_dirs(vx_i, vz_i, Xi, Zi)
+            h_c = share * (P["CD_c1"] * a ** 2 + P["CD_c2"]) * v2
+            forces.append((name, h_c * dd))
+        else:
+            k = share * P["rho"] * P["d_c"] / 2
+            forces.append((name, -k * (P["Cd_n"] * sp.Abs(vx_i) * vx_i * Xi + sp.pi * P["Cd_t"] * sp.Abs(vz_i) * vz_i * Zi)))
     # vehicle (main wing and body lift use the velocity of O_{n+1})
     th = q[n]
     Xb, Zb = _Xv(th), _Zv(th)
@@ -194,7 +244,7 @@ def _mass_matrix(P):
     ])
 
 
-def derive(n: int, param_names: list[str], aoa: str = "atan") -> TUVModel:
+def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAULT_CABLE) -> TUVModel:
     """Derive the equations of motion of the order-n model.
 
     Parameters
@@ -202,11 +252,16 @@ def derive(n: int, param_names: list[str], aoa: str = "atan") -> TUVModel:
     n : int >= 1, number of cable segments.
     param_names : names of the parameter vector p, in order (parameters.toml).
     aoa : "atan" (as printed in the dissertation) or "atan2" (correct under reversed flow).
+    cable : "drag,placement": drag law dissertation | crossflow, placement lumped | distributed
+        (module docstring); the default is the dissertation's model.
     """
     if not isinstance(n, int) or isinstance(n, bool) or n < 1:
         raise ValueError(f"n must be an integer >= 1, got {n!r}")
     if aoa not in ANGLE_OF_ATTACK_OPTIONS:
         raise ValueError(f"unknown angle-of-attack option {aoa!r}: use one of {ANGLE_OF_ATTACK_OPTIONS}")
+    cable = parse_cable(cable)
+    drag, placement = cable.split(",")
+    assert drag in CABLE_DRAG_LAWS and placement in CABLE_PLACEMENTS
     P = {name: sp.Symbol(name, real=True) for name in param_names}
     L = P["L"]
     m_c, a_c = P["m_c"], P["a_c"]
@@ -221,16 +276,19 @@ def derive(n: int, param_names: list[str], aoa: str = "atan") -> TUVModel:
     e_X = sp.Matrix([v0, 0])
 
     # --- positions (inertial X0 Z0 coordinates, Z down): rigid links of length L/n, vehicle pinned ---
-    pts = _points(q, [ell] * n, sp.zeros(2, 1), P)
-    nodes = [pts[f"node{i + 1}"] for i in range(n)]
+    pts = _points(q, [ell] * n, sp.zeros(2, 1), P, placement)
+    loads = _cable_loads(n, P, placement)  # the cable's load points (mass, weight, drag)
+    cable_pts = [pts[name] for name, _, _ in loads]
+    # mass of each load point: (m_c + a_c) x its length share (m_node = (m_c + a_c) L/n when lumped)
+    m_pts = [m_node if placement == "lumped" else (m_c + a_c) * share for _, _, share in loads]
     th = q[n]
     r_v = pts["O_v"]
 
     # --- kinetic energy relative to water ---
     # Velocities relative to water are linear in (qd, v0):  v_P = v0 e_X + J_P(q) qd.
-    J_nodes = [rk.jacobian(q) for rk in nodes]
+    J_nodes = [rk.jacobian(q) for rk in cable_pts]
     v_nodes = [e_X + Jk * sp.Matrix(qd) for Jk in J_nodes]
-    T_cable = sum((sp.Rational(1, 2) * m_node * (vk.T * vk)[0, 0] for vk in v_nodes), sp.S.Zero)
+    T_cable = sum((sp.Rational(1, 2) * mk * (vk.T * vk)[0, 0] for mk, vk in zip(m_pts, v_nodes)), sp.S.Zero)
     J_v = r_v.jacobian(q)
     v_v = e_X + J_v * sp.Matrix(qd)
     # body-axis velocities nu = (u, w, q) = A(q) qd + v0 d(q)
@@ -240,13 +298,13 @@ def derive(n: int, param_names: list[str], aoa: str = "atan") -> TUVModel:
     T = T_cable + T_vehicle
 
     # --- potential energy (height = -Z) ---
-    V = _potential(pts, n, P)
+    V = _potential(pts, n, P, placement)
 
     # --- Lagrange's equations with v0 = v0(t) ---
     # d/dt f(q, qd, v0) = sum_i df/dq_i qd_i + sum_i df/dqd_i qdd_i + df/dv0 v0dot. We split
     # d/dt(dT/dqd) - dT/dq = E qdd + F and build E and F directly, never expanding T (the
     # literal expansion is the expression swell that makes n = 20 intractable):
-    #  * cable nodes (point masses): d/dt(dT/dqd) - dT/dq = sum_k m J_k^T a_k exactly, because
+    #  * cable load points (point masses): d/dt(dT/dqd) - dT/dq = sum_k m J_k^T a_k exactly, because
     #    dJ_k[:, j]/dq_i = d2 r_k/dq_i dq_j is symmetric; a_k = J_k qdd + a0_k.
     #  * vehicle (body-axis M with added mass, so the Munk moment appears): literal Lagrange on
     #    T_v = 1/2 nu^T M nu with nu = A qd + v0 d:
@@ -258,11 +316,11 @@ def derive(n: int, param_names: list[str], aoa: str = "atan") -> TUVModel:
     E = sp.zeros(N, N)
     F = sp.zeros(N, 1)
     a0_nodes = []
-    for Jk, vk in zip(J_nodes, v_nodes):
+    for mk, Jk, vk in zip(m_pts, J_nodes, v_nodes):
         a0 = vk.applyfunc(ddt0)
         a0_nodes.append(a0)
-        E += m_node * (Jk.T * Jk)
-        F += m_node * (Jk.T * a0)
+        E += mk * (Jk.T * Jk)
+        F += mk * (Jk.T * a0)
     A_nu = nu.jacobian(qd)  # 3 x N, a function of q only
     E += A_nu.T * M * A_nu
     Mnu = M * nu
@@ -274,26 +332,31 @@ def derive(n: int, param_names: list[str], aoa: str = "atan") -> TUVModel:
 
     # --- hydrodynamic forces by virtual work ---
     v_t = e_X + pts["O_t"].jacobian(q) * sp.Matrix(qd)
-    forces, vx_list = _hydrodynamic_forces(q, v_nodes, nu, v_t, u, P, n, aoa)
+    v_cable = {name: vk for (name, _, _), vk in zip(loads, v_nodes)}
+    forces, vx_list = _hydrodynamic_forces(q, v_cable, nu, v_t, u, P, n, aoa, drag, placement)
     tau_h = sp.zeros(N, 1)
     for name, Fvec in forces:
         tau_h += pts[name].jacobian(q).T * Fvec
 
-    # --- constraint forces (link tensions, hinge force) ---
+    # --- constraint forces (link tensions, hinge force, force on the ship) ---
     lam = _constraint_forces(
         q, qd, qdd, P, n, forces=forces, J_nodes=J_nodes, a0_nodes=a0_nodes, nu=nu, A_nu=A_nu,
-        nu_dot0=nu_dot0, M=M, ddt0=ddt0)
+        nu_dot0=nu_dot0, M=M, ddt0=ddt0, placement=placement, m_pts=m_pts)
     tension = -lam[:n, 0]
-    F_vehicle = lam[n:, 0]
-    F_tow = tension[0] * _Zv(q[0])
+    F_vehicle = lam[n:n + 2, 0]
+    if placement == "lumped":
+        F_tow = tension[0] * _Zv(q[0])  # massless links carry their pull along them
+    else:
+        F_tow = -lam[n + 2:, 0]  # a loaded link also carries shear: the ship's own multiplier
 
     y = sp.Matrix([r_v[1], q[n]])
     return TUVModel(n=n, aoa=aoa, q=q, qd=qd, u=u, p=[P[k] for k in param_names],
                     E=E, F=F, tau_bg=tau_bg, tau_h=tau_h, y=y, kinetic=T, potential=V,
-                    qdd=qdd, tension=tension, F_tow=F_tow, F_vehicle=F_vehicle, vx=vx_list)
+                    qdd=qdd, tension=tension, F_tow=F_tow, F_vehicle=F_vehicle, vx=vx_list, cable=cable)
 
 
-def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, nu, A_nu, nu_dot0, M, ddt0):
+def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, nu, A_nu, nu_dot0, M, ddt0,
+                       placement="lumped", m_pts=None):
     """Constraint forces of the rigid links and of the vehicle's hinge, by Lagrange multipliers.
 
     Method. The generalised coordinates are augmented by c = (l_1..l_n, s_X, s_Z): the length
@@ -316,7 +379,12 @@ def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, nu, A_nu,
     (as in E, F); the vehicle, literal Lagrange on T_v = 1/2 nu^T M nu with nu(q, qd, c, cd, v0):
     A_c^T M nu_dot + (d/dt A_c)^T M nu - (dnu/dc)^T M nu, A_c = dnu/dcd, which carries the added
     mass consistently (a Newton-Euler balance would need the vehicle's impulse, not m a).
-    Returns lambda (n + 2) as a SymPy matrix, linear in the symbols qdd.
+    Distributed loads (``placement="distributed"``): the loads of link k sit at its Gauss points,
+    which move with l_k (the extra length enters at the link's upper end), so lambda_{l_k} = -T_k is
+    the axial force at the upper end of link k; the link's pins also carry shear, so the force on the
+    ship is not T_1 Z_1: the towing point's offset o (X0 Z0) joins c, everything moves with it, and
+    lambda_o is the force of the ship on the cable (F_tow = -lambda_o).
+    Returns lambda (n + 2, or n + 4 when distributed) as a SymPy matrix, linear in the symbols qdd.
     """
     ell = P["L"] / n
     m_node = (P["m_c"] + P["a_c"]) * ell
@@ -325,17 +393,24 @@ def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, nu, A_nu,
     c = lsym + ssym
     cd = [sp.Symbol(f"ld{k + 1}", real=True) for k in range(n)] + [sp.Symbol("sd_X", real=True),
                                                                     sp.Symbol("sd_Z", real=True)]
-    on_model = {**{lk: ell for lk in lsym}, **{sk: 0 for sk in ssym}, **{ck: 0 for ck in cd}}
-    pts_c = _points(q, lsym, sp.Matrix(ssym), P)
+    origin = None
+    if placement == "distributed":
+        osym = [sp.Symbol("o_X", real=True), sp.Symbol("o_Z", real=True)]
+        c = c + osym
+        cd = cd + [sp.Symbol("od_X", real=True), sp.Symbol("od_Z", real=True)]
+        origin = sp.Matrix(osym)
+    on_model = {**{lk: ell for lk in lsym}, **{ck: 0 for ck in c[n:]}, **{ck: 0 for ck in cd}}
+    pts_c = _points(q, lsym, sp.Matrix(ssym), P, placement, origin)
+    loads = _cable_loads(n, P, placement)
     # virtual displacements dr_P/dc on the model (functions of q only: the points are linear in c)
     Jc = {name: r.jacobian(c).xreplace(on_model) for name, r in pts_c.items()}
     qdd_v = sp.Matrix(qdd)
 
-    lam = sp.zeros(n + 2, 1)
-    # cable nodes: sum_i m (dr_i/dc)^T a_i
-    for i in range(n):
+    lam = sp.zeros(len(c), 1)
+    # cable load points: sum_i m (dr_i/dc)^T a_i
+    for i, (name, _, _) in enumerate(loads):
         a_i = J_nodes[i] * qdd_v + a0_nodes[i]
-        lam += m_node * (Jc[f"node{i + 1}"].T * a_i)
+        lam += (m_node if placement == "lumped" else m_pts[i]) * (Jc[name].T * a_i)
     # vehicle: literal Lagrange on T_v = 1/2 nu^T M nu in the augmented coordinates
     r_v = pts_c["O_v"]
     v_v = sp.Matrix([P["v0"], 0]) + r_v.jacobian(q) * sp.Matrix(qd) + r_v.jacobian(c) * sp.Matrix(cd)
@@ -346,7 +421,7 @@ def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, nu, A_nu,
     nu_dot = A_nu * qdd_v + nu_dot0
     lam += A_c.T * (M * nu_dot) + A_c.applyfunc(ddt0).T * Mnu - dnu_dc.T * Mnu
     # gravity and buoyancy: + dV/dc
-    V_c = _potential(pts_c, n, P)
+    V_c = _potential(pts_c, n, P, placement)
     lam += sp.Matrix([sp.diff(V_c, ck) for ck in c]).xreplace(on_model)
     # hydrodynamic forces: - Q_c
     for name, Fvec in forces:

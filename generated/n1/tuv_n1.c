@@ -1,6 +1,6 @@
 /* GENERATED FILE: do NOT edit by hand.
  * Model functions of the tuvgen towed-underwater-vehicle model, n = 1 cable segments.
- * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; option aoa=atan.
+ * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; options aoa=atan, cable=dissertation,lumped.
  * SymPy 1.14.0, CasADi 3.8.2.
  * Regenerate with: make derive N=1
  * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];
@@ -91,12 +91,12 @@ CASADI_SYMBOL_EXPORT int tuv_n1_casadi_real_size(void) { return (int) sizeof(cas
 
 static const casadi_int casadi_s0[3] = {4, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
-static const casadi_int casadi_s2[3] = {31, 1, 1};
+static const casadi_int casadi_s2[3] = {35, 1, 1};
 static const casadi_int casadi_s3[3] = {2, 2, 1};
 static const casadi_int casadi_s4[3] = {1, 1, 1};
 static const casadi_int casadi_s5[3] = {3, 1, 1};
 
-/* tuv_n1_ode:(x[4],u[2],p[31])->(xdot[4]) */
+/* tuv_n1_ode:(x[4],u[2],p[35])->(xdot[4]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -113,7 +113,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=sin(a05);
   a04=(a04*a06);
   a07=casadi_sq(a03);
-  a08=arg[2]? arg[2][28] : 0;
+  a08=arg[2]? arg[2][31] : 0;
   a09=arg[2]? arg[2][1] : 0;
   a10=(a08*a09);
   a11=arg[2]? arg[2][3] : 0;
@@ -150,7 +150,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a19=(a01*a18);
   a20=arg[2]? arg[2][10] : 0;
   a20=(a20+a11);
-  a21=arg[2]? arg[2][29] : 0;
+  a21=arg[2]? arg[2][33] : 0;
   a22=(a03*a00);
   a22=(a22*a05);
   a23=(a21+a22);
@@ -217,7 +217,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a38=arg[2]? arg[2][2] : 0;
   a38=(a38+a09);
   a09=(a03*a38);
-  a39=arg[2]? arg[2][30] : 0;
+  a39=arg[2]? arg[2][34] : 0;
   a40=casadi_sq(a00);
   a41=(a03*a40);
   a41=(a41*a06);
@@ -313,7 +313,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a02=(a02/a04);
   a15=(a10*a02);
   a38=(a38-a15);
-  a15=arg[2]? arg[2][21] : 0;
+  a15=arg[2]? arg[2][24] : 0;
   a18=casadi_sq(a36);
   a08=casadi_sq(a29);
   a08=(a18+a08);
@@ -330,15 +330,15 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a19=(a13/a18);
   a25=(a25-a19);
   a20=(a20*a25);
-  a19=arg[2]? arg[2][22] : 0;
+  a19=arg[2]? arg[2][25] : 0;
   a27=arg[1]? arg[1][0] : 0;
   a19=(a19+a27);
   a27=(a36/a29);
   a27=atan(a27);
   a19=(a19+a27);
   a20=(a20*a19);
-  a32=arg[2]? arg[2][20] : 0;
-  a39=arg[2]? arg[2][19] : 0;
+  a32=arg[2]? arg[2][23] : 0;
+  a39=arg[2]? arg[2][22] : 0;
   a30=casadi_sq(a19);
   a39=(a39*a30);
   a32=(a32+a39);
@@ -352,7 +352,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a20-a39);
   a39=(a03*a20);
   a39=(a39*a05);
-  a16=arg[2]? arg[2][25] : 0;
+  a16=arg[2]? arg[2][28] : 0;
   a33=arg[1]? arg[1][1] : 0;
   a11=arg[2]? arg[2][16] : 0;
   a17=(a11*a12);
@@ -391,8 +391,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a42=(a13/a37);
   a40=(a40-a42);
   a35=(a35*a40);
-  a40=arg[2]? arg[2][24] : 0;
-  a42=arg[2]? arg[2][23] : 0;
+  a40=arg[2]? arg[2][27] : 0;
+  a42=arg[2]? arg[2][26] : 0;
   a43=casadi_sq(a33);
   a42=(a42*a43);
   a40=(a40+a42);
@@ -481,7 +481,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a07=(a07*a41);
   a07=(a07*a06);
   a39=(a39-a07);
-  a07=arg[2]? arg[2][26] : 0;
+  a07=arg[2]? arg[2][29] : 0;
   a41=(a07*a03);
   a41=(a41*a08);
   a41=(a41*a25);
@@ -505,7 +505,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a24=(a24*a13);
   a17=(a17-a24);
   a24=(a07*a08);
-  a32=arg[2]? arg[2][27] : 0;
+  a32=arg[2]? arg[2][30] : 0;
   a13=(a32*a13);
   a28=(a28-a13);
   a24=(a24*a28);
@@ -606,7 +606,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_ode_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n1_eom:(x[4],u[2],p[31])->(E[2x2],F[2],tau_bg[2],tau_h[2]) */
+/* tuv_n1_eom:(x[4],u[2],p[35])->(E[2x2],F[2],tau_bg[2],tau_h[2]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -688,7 +688,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a21=(a15*a21);
   a19=(a19+a21);
   a21=(a15*a16);
-  a22=arg[2]? arg[2][29] : 0;
+  a22=arg[2]? arg[2][33] : 0;
   a23=(a00*a18);
   a23=(a23*a02);
   a24=(a22+a23);
@@ -741,7 +741,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a34=(a31*a33);
   a19=(a19+a34);
   a10=(a00*a10);
-  a34=arg[2]? arg[2][30] : 0;
+  a34=arg[2]? arg[2][34] : 0;
   a35=casadi_sq(a18);
   a36=(a00*a35);
   a36=(a36*a01);
@@ -797,7 +797,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a16=arg[2]? arg[2][9] : 0;
   a07=(a16*a00);
   a07=(a07*a01);
-  a10=arg[2]? arg[2][28] : 0;
+  a10=arg[2]? arg[2][31] : 0;
   a12=(a10*a12);
   a31=arg[2]? arg[2][3] : 0;
   a12=(a12-a31);
@@ -822,7 +822,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a10=(a10*a07);
   a16=(a16-a10);
   if (res[2]!=0) res[2][1]=a16;
-  a16=arg[2]? arg[2][21] : 0;
+  a16=arg[2]? arg[2][24] : 0;
   a10=casadi_sq(a32);
   a07=casadi_sq(a29);
   a07=(a10+a07);
@@ -839,15 +839,15 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a31=(a04/a10);
   a12=(a12-a31);
   a17=(a17*a12);
-  a31=arg[2]? arg[2][22] : 0;
+  a31=arg[2]? arg[2][25] : 0;
   a25=arg[1]? arg[1][0] : 0;
   a31=(a31+a25);
   a25=(a32/a29);
   a25=atan(a25);
   a31=(a31+a25);
   a17=(a17*a31);
-  a21=arg[2]? arg[2][20] : 0;
-  a27=arg[2]? arg[2][19] : 0;
+  a21=arg[2]? arg[2][23] : 0;
+  a27=arg[2]? arg[2][22] : 0;
   a06=casadi_sq(a31);
   a27=(a27*a06);
   a21=(a21+a27);
@@ -861,7 +861,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a17=(a17-a27);
   a27=(a00*a17);
   a27=(a27*a02);
-  a34=arg[2]? arg[2][25] : 0;
+  a34=arg[2]? arg[2][28] : 0;
   a19=arg[1]? arg[1][1] : 0;
   a11=arg[2]? arg[2][16] : 0;
   a28=(a11*a05);
@@ -900,8 +900,8 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a37=(a04/a24);
   a35=(a35-a37);
   a09=(a09*a35);
-  a35=arg[2]? arg[2][24] : 0;
-  a37=arg[2]? arg[2][23] : 0;
+  a35=arg[2]? arg[2][27] : 0;
+  a37=arg[2]? arg[2][26] : 0;
   a38=casadi_sq(a19);
   a37=(a37*a38);
   a35=(a35+a37);
@@ -990,7 +990,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a14=(a14*a13);
   a14=(a14*a01);
   a27=(a27-a14);
-  a14=arg[2]? arg[2][26] : 0;
+  a14=arg[2]? arg[2][29] : 0;
   a13=(a14*a00);
   a13=(a13*a07);
   a13=(a13*a12);
@@ -1014,7 +1014,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a20*a04);
   a28=(a28-a20);
   a20=(a14*a07);
-  a21=arg[2]? arg[2][27] : 0;
+  a21=arg[2]? arg[2][30] : 0;
   a04=(a21*a04);
   a03=(a03-a04);
   a20=(a20*a03);
@@ -1113,7 +1113,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_eom_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n1_output:(x[4],p[31])->(y[2]) */
+/* tuv_n1_output:(x[4],p[35])->(y[2]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[1]? arg[1][0] : 0;
@@ -1203,7 +1203,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_output_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* tuv_n1_lie:(x[4],u[2],p[31])->(H[2],G[2],phi[2]) */
+/* tuv_n1_lie:(x[4],u[2],p[35])->(H[2],G[2],phi[2]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1230,7 +1230,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a11=(a10*a00);
   a11=(a11*a03);
   a12=casadi_sq(a00);
-  a13=arg[2]? arg[2][28] : 0;
+  a13=arg[2]? arg[2][31] : 0;
   a14=arg[2]? arg[2][1] : 0;
   a15=(a13*a14);
   a16=arg[2]? arg[2][3] : 0;
@@ -1264,7 +1264,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a22=(a06*a21);
   a23=arg[2]? arg[2][10] : 0;
   a23=(a23+a16);
-  a24=arg[2]? arg[2][29] : 0;
+  a24=arg[2]? arg[2][33] : 0;
   a25=(a00*a01);
   a25=(a25*a04);
   a26=(a24+a25);
@@ -1330,7 +1330,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a40=arg[2]? arg[2][2] : 0;
   a40=(a40+a14);
   a14=(a00*a40);
-  a41=arg[2]? arg[2][30] : 0;
+  a41=arg[2]? arg[2][34] : 0;
   a42=casadi_sq(a01);
   a43=(a00*a42);
   a43=(a43*a03);
@@ -1434,7 +1434,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a40=(-a02);
   if (res[0]!=0) res[0][0]=a40;
   if (res[0]!=0) res[0][1]=a10;
-  a40=arg[2]? arg[2][21] : 0;
+  a40=arg[2]? arg[2][24] : 0;
   a21=casadi_sq(a38);
   a13=casadi_sq(a31);
   a13=(a21+a13);
@@ -1451,15 +1451,15 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a22=(a08/a21);
   a27=(a27-a22);
   a23=(a23*a27);
-  a22=arg[2]? arg[2][22] : 0;
+  a22=arg[2]? arg[2][25] : 0;
   a29=arg[1]? arg[1][0] : 0;
   a22=(a22+a29);
   a29=(a38/a31);
   a29=atan(a29);
   a22=(a22+a29);
   a23=(a23*a22);
-  a34=arg[2]? arg[2][20] : 0;
-  a41=arg[2]? arg[2][19] : 0;
+  a34=arg[2]? arg[2][23] : 0;
+  a41=arg[2]? arg[2][22] : 0;
   a32=casadi_sq(a22);
   a41=(a41*a32);
   a34=(a34+a41);
@@ -1473,7 +1473,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a23=(a23-a41);
   a41=(a00*a23);
   a41=(a41*a04);
-  a19=arg[2]? arg[2][25] : 0;
+  a19=arg[2]? arg[2][28] : 0;
   a35=arg[1]? arg[1][1] : 0;
   a16=arg[2]? arg[2][16] : 0;
   a20=(a16*a09);
@@ -1511,8 +1511,8 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a42=(a08/a30);
   a33=(a33-a42);
   a14=(a14*a33);
-  a33=arg[2]? arg[2][24] : 0;
-  a42=arg[2]? arg[2][23] : 0;
+  a33=arg[2]? arg[2][27] : 0;
+  a42=arg[2]? arg[2][26] : 0;
   a44=casadi_sq(a35);
   a42=(a42*a44);
   a33=(a33+a42);
@@ -1601,7 +1601,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a12=(a12*a43);
   a12=(a12*a03);
   a41=(a41-a12);
-  a12=arg[2]? arg[2][26] : 0;
+  a12=arg[2]? arg[2][29] : 0;
   a43=(a12*a00);
   a43=(a43*a13);
   a43=(a43*a27);
@@ -1625,7 +1625,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05*a08);
   a20=(a20-a05);
   a05=(a12*a13);
-  a34=arg[2]? arg[2][27] : 0;
+  a34=arg[2]? arg[2][30] : 0;
   a08=(a34*a08);
   a37=(a37-a08);
   a05=(a05*a37);
@@ -1737,7 +1737,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_lie_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n1_T:(x[4],p[31])->(z[4]) */
+/* tuv_n1_T:(x[4],p[35])->(z[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5;
   a0=arg[1]? arg[1][0] : 0;
@@ -1839,7 +1839,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_T_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-/* tuv_n1_energy:(x[4],p[31])->(kinetic,potential) */
+/* tuv_n1_energy:(x[4],p[35])->(kinetic,potential) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
@@ -1855,7 +1855,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=arg[1]? arg[1][7] : 0;
   a07=(a05*a06);
   a04=(a04+a07);
-  a07=arg[1]? arg[1][29] : 0;
+  a07=arg[1]? arg[1][33] : 0;
   a08=arg[1]? arg[1][0] : 0;
   a09=arg[0]? arg[0][2] : 0;
   a10=(a08*a09);
@@ -1923,7 +1923,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=(a00*a07);
   a02=(a02+a00);
   if (res[0]!=0) res[0][0]=a02;
-  a02=arg[1]? arg[1][28] : 0;
+  a02=arg[1]? arg[1][31] : 0;
   a05=(a02*a05);
   a20=(a20*a16);
   a08=(a08*a12);
@@ -2025,10 +2025,10 @@ CASADI_SYMBOL_EXPORT int tuv_n1_energy_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* tuv_n1_flow:(x[4],p[31])->(vx[3]) */
+/* tuv_n1_flow:(x[4],p[35])->(vx[3]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
-  a00=arg[1]? arg[1][29] : 0;
+  a00=arg[1]? arg[1][33] : 0;
   a01=arg[1]? arg[1][0] : 0;
   a02=arg[0]? arg[0][2] : 0;
   a03=(a01*a02);
@@ -2153,7 +2153,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_flow_work_bytes(casadi_int *sz_arg, casadi_int* 
   return 0;
 }
 
-/* tuv_n1_tension:(x[4],u[2],p[31])->(T,F_tow[2],F_vehicle[2]) */
+/* tuv_n1_tension:(x[4],u[2],p[35])->(T,F_tow[2],F_vehicle[2]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -2170,7 +2170,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=(a00*a05);
   a07=arg[2]? arg[2][10] : 0;
   a07=(a07+a02);
-  a08=arg[2]? arg[2][29] : 0;
+  a08=arg[2]? arg[2][33] : 0;
   a09=arg[2]? arg[2][0] : 0;
   a10=arg[0]? arg[0][2] : 0;
   a11=(a09*a10);
@@ -2221,9 +2221,9 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a29=(a29-a30);
   a29=(a26*a29);
   a23=(a23+a29);
-  a29=arg[2]? arg[2][20] : 0;
-  a30=arg[2]? arg[2][19] : 0;
-  a31=arg[2]? arg[2][22] : 0;
+  a29=arg[2]? arg[2][23] : 0;
+  a30=arg[2]? arg[2][22] : 0;
+  a31=arg[2]? arg[2][25] : 0;
   a32=arg[1]? arg[1][0] : 0;
   a31=(a31+a32);
   a32=(a28/a22);
@@ -2248,7 +2248,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a38=(a38*a18);
   a36=(a36-a38);
   a34=(a34*a36);
-  a38=arg[2]? arg[2][21] : 0;
+  a38=arg[2]? arg[2][24] : 0;
   a39=(a38*a33);
   a40=(a18/a30);
   a41=(a37/a22);
@@ -2273,8 +2273,8 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a39=(a39-a30);
   a30=(a39*a12);
   a23=(a23+a30);
-  a30=arg[2]? arg[2][24] : 0;
-  a28=arg[2]? arg[2][23] : 0;
+  a30=arg[2]? arg[2][27] : 0;
+  a28=arg[2]? arg[2][26] : 0;
   a22=arg[1]? arg[1][1] : 0;
   a41=arg[2]? arg[2][16] : 0;
   a42=(a41*a18);
@@ -2315,7 +2315,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a50=(a50*a18);
   a48=(a48-a50);
   a47=(a47*a48);
-  a50=arg[2]? arg[2][25] : 0;
+  a50=arg[2]? arg[2][28] : 0;
   a51=(a50*a22);
   a51=(a51*a44);
   a52=(a18/a28);
@@ -2370,7 +2370,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a54=(a54*a18);
   a54=(a46+a54);
   a54=(a28*a54);
-  a55=arg[2]? arg[2][28] : 0;
+  a55=arg[2]? arg[2][31] : 0;
   a56=(a55*a02);
   a25=(a25*a18);
   a46=(a46+a25);
@@ -2378,7 +2378,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a46=(a46+a03);
   a56=(a56*a46);
   a54=(a54-a56);
-  a56=arg[2]? arg[2][30] : 0;
+  a56=arg[2]? arg[2][34] : 0;
   a46=(a56*a18);
   a03=(a09*a10);
   a03=(a03*a13);
@@ -2532,9 +2532,9 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a41=(a15*a34);
   a41=(a41*a17);
   a42=(a42-a41);
-  a41=arg[2]? arg[2][26] : 0;
+  a41=arg[2]? arg[2][29] : 0;
   a01=(a41*a33);
-  a60=arg[2]? arg[2][27] : 0;
+  a60=arg[2]? arg[2][30] : 0;
   a62=(a60*a17);
   a45=(a45-a62);
   a01=(a01*a45);
@@ -2835,7 +2835,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_tension_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* tuv_n1_Tinv:(z[4],p[31])->(x[4]) */
+/* tuv_n1_Tinv:(z[4],p[35])->(x[4]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5;
   a0=-1.;

@@ -1,6 +1,6 @@
 /* GENERATED FILE: do NOT edit by hand.
  * Jacobians of the tuvgen towed-underwater-vehicle model, n = 1 cable segments.
- * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; option aoa=atan.
+ * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; options aoa=atan, cable=dissertation,lumped.
  * SymPy 1.14.0, CasADi 3.8.2.
  * Regenerate with: make derive N=1
  * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];
@@ -90,7 +90,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_jac_casadi_real_size(void) { return (int) sizeof
 
 static const casadi_int casadi_s0[3] = {4, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
-static const casadi_int casadi_s2[3] = {31, 1, 1};
+static const casadi_int casadi_s2[3] = {35, 1, 1};
 static const casadi_int casadi_s3[17] = 
   {4, 4, 0, 2, 4, 7, 10, 2,
   3, 2, 3, 0, 2, 3, 1, 2,
@@ -107,7 +107,7 @@ static const casadi_int casadi_s8[15] =
   {4, 4, 0, 2, 5, 6, 8, 0,
   2, 0, 1, 2, 2, 2, 3};
 
-/* tuv_n1_ode_jac:(x[4],u[2],p[31])->(df_dx[4x4,10nz],df_du[4x2,4nz]) */
+/* tuv_n1_ode_jac:(x[4],u[2],p[35])->(df_dx[4x4,10nz],df_du[4x2,4nz]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -136,7 +136,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a004=cos(a003);
   a005=(a002*a004);
   a006=casadi_sq(a001);
-  a007=arg[2]? arg[2][28] : 0;
+  a007=arg[2]? arg[2][31] : 0;
   a008=arg[2]? arg[2][1] : 0;
   a009=(a007*a008);
   a010=arg[2]? arg[2][3] : 0;
@@ -157,7 +157,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a017=(a012*a016);
   a018=arg[2]? arg[2][10] : 0;
   a018=(a018+a011);
-  a019=arg[2]? arg[2][29] : 0;
+  a019=arg[2]? arg[2][33] : 0;
   a020=arg[0]? arg[0][2] : 0;
   a021=(a001*a020);
   a022=cos(a003);
@@ -306,7 +306,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a074=(a073*a004);
   a074=(a001*a074);
   a074=(a022*a074);
-  a077=arg[2]? arg[2][30] : 0;
+  a077=arg[2]? arg[2][34] : 0;
   a073=(a073*a031);
   a073=(a077-a073);
   a073=(a001*a073);
@@ -482,7 +482,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a093=(a068*a092);
   a088=(a088+a093);
   a071=(a071-a088);
-  a088=arg[2]? arg[2][22] : 0;
+  a088=arg[2]? arg[2][25] : 0;
   a093=arg[1]? arg[1][0] : 0;
   a088=(a088+a093);
   a093=(a053/a037);
@@ -500,7 +500,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a096=(a095*a028);
   a097=(a034/a080);
   a096=(a096-a097);
-  a098=arg[2]? arg[2][21] : 0;
+  a098=arg[2]? arg[2][24] : 0;
   a099=(2.*a037);
   a100=(a099*a047);
   a101=(2.*a053);
@@ -550,8 +550,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a116=(a115*a053);
   a117=(a116*a034);
   a117=(a114+a117);
-  a118=arg[2]? arg[2][20] : 0;
-  a119=arg[2]? arg[2][19] : 0;
+  a118=arg[2]? arg[2][23] : 0;
+  a119=arg[2]? arg[2][22] : 0;
   a120=casadi_sq(a088);
   a120=(a119*a120);
   a118=(a118+a120);
@@ -614,7 +614,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a143=(a142*a028);
   a144=(a034/a139);
   a143=(a143-a144);
-  a145=arg[2]? arg[2][25] : 0;
+  a145=arg[2]? arg[2][28] : 0;
   a146=arg[1]? arg[1][1] : 0;
   a147=(a032/a136);
   a148=atan(a147);
@@ -674,8 +674,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a165=(a164*a032);
   a166=(a165*a034);
   a166=(a162+a166);
-  a167=arg[2]? arg[2][24] : 0;
-  a168=arg[2]? arg[2][23] : 0;
+  a167=arg[2]? arg[2][27] : 0;
+  a168=arg[2]? arg[2][26] : 0;
   a169=casadi_sq(a146);
   a169=(a168*a169);
   a167=(a167+a169);
@@ -928,7 +928,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a201=(a214*a004);
   a030=(a030+a201);
   a120=(a120-a030);
-  a030=arg[2]? arg[2][26] : 0;
+  a030=arg[2]? arg[2][29] : 0;
   a201=(a030*a001);
   a195=(a201*a100);
   a195=(a096*a195);
@@ -989,7 +989,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a191=(a047*a034);
   a075=(a075-a191);
   a191=(a030*a045);
-  a214=arg[2]? arg[2][27] : 0;
+  a214=arg[2]? arg[2][30] : 0;
   a207=(a214*a034);
   a133=(a133-a207);
   a207=(a191*a133);
@@ -2233,7 +2233,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_ode_jac_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* tuv_n1_output_jac:(x[4],p[31])->(dy_dx[2x4,3nz]) */
+/* tuv_n1_output_jac:(x[4],p[35])->(dy_dx[2x4,3nz]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1;
   a0=arg[1]? arg[1][0] : 0;
@@ -2326,7 +2326,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_output_jac_work_bytes(casadi_int *sz_arg, casadi
   return 0;
 }
 
-/* tuv_n1_lie_jac:(x[4],u[2],p[31])->(dphi_dx[2x4],dphi_du[2x2]) */
+/* tuv_n1_lie_jac:(x[4],u[2],p[35])->(dphi_dx[2x4],dphi_du[2x2]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -2356,7 +2356,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a004=sin(a003);
   a005=(a002*a004);
   a006=casadi_sq(a001);
-  a007=arg[2]? arg[2][28] : 0;
+  a007=arg[2]? arg[2][31] : 0;
   a008=arg[2]? arg[2][1] : 0;
   a009=(a007*a008);
   a010=arg[2]? arg[2][3] : 0;
@@ -2395,7 +2395,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a029=(a021*a028);
   a030=arg[2]? arg[2][10] : 0;
   a030=(a030+a011);
-  a031=arg[2]? arg[2][29] : 0;
+  a031=arg[2]? arg[2][33] : 0;
   a032=(a001*a012);
   a033=(a032*a013);
   a034=(a031+a033);
@@ -2462,7 +2462,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a067=arg[2]? arg[2][2] : 0;
   a067=(a067+a008);
   a008=(a001*a067);
-  a068=arg[2]? arg[2][30] : 0;
+  a068=arg[2]? arg[2][34] : 0;
   a069=casadi_sq(a012);
   a070=(a001*a069);
   a071=(a070*a004);
@@ -2716,7 +2716,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a096=(a069*a003);
   a096=(a012*a096);
   a085=(a085-a096);
-  a096=arg[2]? arg[2][21] : 0;
+  a096=arg[2]? arg[2][24] : 0;
   a071=casadi_sq(a056);
   a002=casadi_sq(a043);
   a002=(a071+a002);
@@ -2733,15 +2733,15 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a100=(a016/a070);
   a099=(a099-a100);
   a101=(a019*a099);
-  a102=arg[2]? arg[2][22] : 0;
+  a102=arg[2]? arg[2][25] : 0;
   a103=arg[1]? arg[1][0] : 0;
   a102=(a102+a103);
   a103=(a056/a043);
   a104=atan(a103);
   a102=(a102+a104);
   a105=(a101*a102);
-  a106=arg[2]? arg[2][20] : 0;
-  a107=arg[2]? arg[2][19] : 0;
+  a106=arg[2]? arg[2][23] : 0;
+  a107=arg[2]? arg[2][22] : 0;
   a108=casadi_sq(a102);
   a108=(a107*a108);
   a106=(a106+a108);
@@ -2755,7 +2755,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a105=(a105-a113);
   a113=(a001*a105);
   a114=(a113*a013);
-  a115=arg[2]? arg[2][25] : 0;
+  a115=arg[2]? arg[2][28] : 0;
   a116=arg[1]? arg[1][1] : 0;
   a117=arg[2]? arg[2][16] : 0;
   a118=(a117*a018);
@@ -2793,8 +2793,8 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a135=(a016/a130);
   a134=(a134-a135);
   a136=(a128*a134);
-  a137=arg[2]? arg[2][24] : 0;
-  a138=arg[2]? arg[2][23] : 0;
+  a137=arg[2]? arg[2][27] : 0;
+  a138=arg[2]? arg[2][26] : 0;
   a139=casadi_sq(a116);
   a139=(a138*a139);
   a137=(a137+a139);
@@ -2883,7 +2883,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a189=(a184*a188);
   a190=(a189*a004);
   a114=(a114-a190);
-  a190=arg[2]? arg[2][26] : 0;
+  a190=arg[2]? arg[2][29] : 0;
   a191=(a190*a001);
   a192=(a191*a002);
   a193=(a192*a099);
@@ -2907,7 +2907,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a201=(a150*a016);
   a200=(a200-a201);
   a201=(a190*a002);
-  a202=arg[2]? arg[2][27] : 0;
+  a202=arg[2]? arg[2][30] : 0;
   a203=(a202*a016);
   a121=(a121-a203);
   a203=(a201*a121);
@@ -4519,7 +4519,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_lie_jac_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* tuv_n1_T_jac:(x[4],p[31])->(dz_dx[4x4,8nz]) */
+/* tuv_n1_T_jac:(x[4],p[35])->(dz_dx[4x4,8nz]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[1]? arg[1][0] : 0;
@@ -4633,7 +4633,7 @@ CASADI_SYMBOL_EXPORT int tuv_n1_T_jac_work_bytes(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
-/* tuv_n1_Tinv_jac:(z[4],p[31])->(dx_dz[4x4,8nz]) */
+/* tuv_n1_Tinv_jac:(z[4],p[35])->(dx_dz[4x4,8nz]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;

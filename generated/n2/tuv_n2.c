@@ -1,6 +1,6 @@
 /* GENERATED FILE: do NOT edit by hand.
  * Model functions of the tuvgen towed-underwater-vehicle model, n = 2 cable segments.
- * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; option aoa=atan.
+ * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; options aoa=atan, cable=dissertation,lumped.
  * SymPy 1.14.0, CasADi 3.8.2.
  * Regenerate with: make derive N=2
  * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];
@@ -71,13 +71,13 @@ CASADI_SYMBOL_EXPORT int tuv_n2_casadi_real_size(void) { return (int) sizeof(cas
 
 static const casadi_int casadi_s0[3] = {6, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
-static const casadi_int casadi_s2[3] = {31, 1, 1};
+static const casadi_int casadi_s2[3] = {35, 1, 1};
 static const casadi_int casadi_s3[3] = {3, 3, 1};
 static const casadi_int casadi_s4[3] = {3, 1, 1};
 static const casadi_int casadi_s5[3] = {4, 1, 1};
 static const casadi_int casadi_s6[3] = {1, 1, 1};
 
-/* tuv_n2_ode:(x[6],u[2],p[31])->(xdot[6]) */
+/* tuv_n2_ode:(x[6],u[2],p[35])->(xdot[6]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -101,7 +101,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a09=-5.0000000000000000e-01;
   a10=casadi_sq(a06);
   a11=(a09*a10);
-  a12=arg[2]? arg[2][28] : 0;
+  a12=arg[2]? arg[2][31] : 0;
   a13=arg[2]? arg[2][1] : 0;
   a14=(a12*a13);
   a15=arg[2]? arg[2][3] : 0;
@@ -143,7 +143,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a23=(a02*a22);
   a24=arg[2]? arg[2][10] : 0;
   a24=(a24+a15);
-  a25=arg[2]? arg[2][29] : 0;
+  a25=arg[2]? arg[2][33] : 0;
   a26=arg[2]? arg[2][15] : 0;
   a27=(a26*a02);
   a27=(a27*a16);
@@ -229,7 +229,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a46=(a42*a45);
   a18=(a18-a46);
   a46=(a24*a39);
-  a47=arg[2]? arg[2][30] : 0;
+  a47=arg[2]? arg[2][34] : 0;
   a48=(a47*a16);
   a38=(a00*a38);
   a48=(a48+a38);
@@ -501,7 +501,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a19=(a11*a04);
   a46=(a46-a19);
   a19=(a03*a06);
-  a22=arg[2]? arg[2][21] : 0;
+  a22=arg[2]? arg[2][24] : 0;
   a05=casadi_sq(a44);
   a12=casadi_sq(a37);
   a12=(a05+a12);
@@ -518,15 +518,15 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a23=(a17/a05);
   a32=(a32-a23);
   a24=(a24*a32);
-  a23=arg[2]? arg[2][22] : 0;
+  a23=arg[2]? arg[2][25] : 0;
   a34=arg[1]? arg[1][0] : 0;
   a23=(a23+a34);
   a34=(a44/a37);
   a34=atan(a34);
   a23=(a23+a34);
   a24=(a24*a23);
-  a40=arg[2]? arg[2][20] : 0;
-  a27=arg[2]? arg[2][19] : 0;
+  a40=arg[2]? arg[2][23] : 0;
+  a27=arg[2]? arg[2][22] : 0;
   a39=casadi_sq(a23);
   a27=(a27*a39);
   a40=(a40+a27);
@@ -541,7 +541,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a19=(a19*a24);
   a19=(a19*a07);
   a27=(a03*a06);
-  a20=arg[2]? arg[2][25] : 0;
+  a20=arg[2]? arg[2][28] : 0;
   a41=arg[1]? arg[1][1] : 0;
   a15=arg[2]? arg[2][16] : 0;
   a49=(a15*a16);
@@ -582,8 +582,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a56=(a17/a47);
   a14=(a14-a56);
   a36=(a36*a14);
-  a14=arg[2]? arg[2][24] : 0;
-  a56=arg[2]? arg[2][23] : 0;
+  a14=arg[2]? arg[2][27] : 0;
+  a56=arg[2]? arg[2][26] : 0;
   a57=casadi_sq(a41);
   a56=(a56*a57);
   a14=(a14+a56);
@@ -722,7 +722,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a27=(a27*a48);
   a27=(a27*a07);
   a19=(a19-a27);
-  a27=arg[2]? arg[2][26] : 0;
+  a27=arg[2]? arg[2][29] : 0;
   a29=(a03*a27);
   a29=(a29*a06);
   a29=(a29*a12);
@@ -792,7 +792,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a26*a17);
   a49=(a49-a26);
   a26=(a27*a12);
-  a40=arg[2]? arg[2][27] : 0;
+  a40=arg[2]? arg[2][30] : 0;
   a17=(a40*a17);
   a38=(a38-a17);
   a26=(a26*a38);
@@ -901,7 +901,7 @@ CASADI_SYMBOL_EXPORT int tuv_n2_ode_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n2_eom:(x[6],u[2],p[31])->(E[3x3],F[3],tau_bg[3],tau_h[3]) */
+/* tuv_n2_eom:(x[6],u[2],p[35])->(E[3x3],F[3],tau_bg[3],tau_h[3]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1050,7 +1050,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a23=(a07*a23);
   a27=(a27+a23);
   a23=(a07*a24);
-  a29=arg[2]? arg[2][29] : 0;
+  a29=arg[2]? arg[2][33] : 0;
   a30=(a28*a07);
   a30=(a30*a06);
   a30=(a29+a30);
@@ -1120,7 +1120,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a44=(a41*a43);
   a27=(a27-a44);
   a02=(a08*a02);
-  a44=arg[2]? arg[2][30] : 0;
+  a44=arg[2]? arg[2][34] : 0;
   a45=(a44*a06);
   a40=(a26*a40);
   a45=(a45+a40);
@@ -1273,7 +1273,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a01);
   a08=(a08*a03);
   a45=(a11*a17);
-  a41=arg[2]? arg[2][28] : 0;
+  a41=arg[2]? arg[2][31] : 0;
   a14=(a41*a14);
   a34=arg[2]? arg[2][3] : 0;
   a14=(a14-a34);
@@ -1314,7 +1314,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a24=(a24-a41);
   if (res[2]!=0) res[2][2]=a24;
   a24=(a00*a01);
-  a41=arg[2]? arg[2][21] : 0;
+  a41=arg[2]? arg[2][24] : 0;
   a08=casadi_sq(a42);
   a25=casadi_sq(a39);
   a25=(a08+a25);
@@ -1331,15 +1331,15 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a23=(a05/a08);
   a14=(a14-a23);
   a22=(a22*a14);
-  a23=arg[2]? arg[2][22] : 0;
+  a23=arg[2]? arg[2][25] : 0;
   a36=arg[1]? arg[1][0] : 0;
   a23=(a23+a36);
   a36=(a42/a39);
   a36=atan(a36);
   a23=(a23+a36);
   a22=(a22*a23);
-  a20=arg[2]? arg[2][20] : 0;
-  a02=arg[2]? arg[2][19] : 0;
+  a20=arg[2]? arg[2][23] : 0;
+  a02=arg[2]? arg[2][22] : 0;
   a27=casadi_sq(a23);
   a02=(a02*a27);
   a20=(a20+a02);
@@ -1354,7 +1354,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a24=(a24*a22);
   a24=(a24*a04);
   a02=(a00*a01);
-  a13=arg[2]? arg[2][25] : 0;
+  a13=arg[2]? arg[2][28] : 0;
   a12=arg[1]? arg[1][1] : 0;
   a44=arg[2]? arg[2][16] : 0;
   a48=(a44*a06);
@@ -1395,8 +1395,8 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a46=(a05/a33);
   a30=(a30-a46);
   a15=(a15*a30);
-  a30=arg[2]? arg[2][24] : 0;
-  a46=arg[2]? arg[2][23] : 0;
+  a30=arg[2]? arg[2][27] : 0;
+  a46=arg[2]? arg[2][26] : 0;
   a47=casadi_sq(a12);
   a46=(a46*a47);
   a30=(a30+a46);
@@ -1535,7 +1535,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a02=(a02*a09);
   a02=(a02*a04);
   a24=(a24-a02);
-  a02=arg[2]? arg[2][26] : 0;
+  a02=arg[2]? arg[2][29] : 0;
   a32=(a00*a02);
   a32=(a32*a01);
   a32=(a32*a25);
@@ -1603,7 +1603,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a28=(a28*a05);
   a48=(a48-a28);
   a28=(a02*a25);
-  a20=arg[2]? arg[2][27] : 0;
+  a20=arg[2]? arg[2][30] : 0;
   a05=(a20*a05);
   a40=(a40-a05);
   a28=(a28*a40);
@@ -1702,7 +1702,7 @@ CASADI_SYMBOL_EXPORT int tuv_n2_eom_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n2_output:(x[6],p[31])->(y[2]) */
+/* tuv_n2_output:(x[6],p[35])->(y[2]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5;
   a0=arg[1]? arg[1][15] : 0;
@@ -1799,7 +1799,7 @@ CASADI_SYMBOL_EXPORT int tuv_n2_output_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* tuv_n2_lie:(x[6],u[2],p[31])->(H[2],G[2],phi[2]) */
+/* tuv_n2_lie:(x[6],u[2],p[35])->(H[2],G[2],phi[2]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1841,7 +1841,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a16=(a16*a04);
   a17=casadi_sq(a01);
   a18=(a00*a17);
-  a19=arg[2]? arg[2][28] : 0;
+  a19=arg[2]? arg[2][31] : 0;
   a20=arg[2]? arg[2][1] : 0;
   a21=(a19*a20);
   a22=arg[2]? arg[2][3] : 0;
@@ -1880,7 +1880,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a28=(a10*a27);
   a29=arg[2]? arg[2][10] : 0;
   a29=(a29+a22);
-  a30=arg[2]? arg[2][29] : 0;
+  a30=arg[2]? arg[2][33] : 0;
   a31=(a06*a10);
   a31=(a31*a13);
   a31=(a30+a31);
@@ -1963,7 +1963,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a48=(a44*a47);
   a23=(a23-a48);
   a48=(a29*a41);
-  a49=arg[2]? arg[2][30] : 0;
+  a49=arg[2]? arg[2][34] : 0;
   a50=(a49*a13);
   a40=(a03*a40);
   a50=(a50+a40);
@@ -2246,7 +2246,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][0]=a02;
   if (res[0]!=0) res[0][1]=a15;
   a48=(a14*a01);
-  a27=arg[2]? arg[2][21] : 0;
+  a27=arg[2]? arg[2][24] : 0;
   a16=casadi_sq(a46);
   a19=casadi_sq(a39);
   a19=(a16+a19);
@@ -2263,15 +2263,15 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a28=(a12/a16);
   a34=(a34-a28);
   a29=(a29*a34);
-  a28=arg[2]? arg[2][22] : 0;
+  a28=arg[2]? arg[2][25] : 0;
   a36=arg[1]? arg[1][0] : 0;
   a28=(a28+a36);
   a36=(a46/a39);
   a36=atan(a36);
   a28=(a28+a36);
   a29=(a29*a28);
-  a42=arg[2]? arg[2][20] : 0;
-  a31=arg[2]? arg[2][19] : 0;
+  a42=arg[2]? arg[2][23] : 0;
+  a31=arg[2]? arg[2][22] : 0;
   a41=casadi_sq(a28);
   a31=(a31*a41);
   a42=(a42+a31);
@@ -2286,7 +2286,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a48=(a48*a29);
   a48=(a48*a05);
   a31=(a14*a01);
-  a25=arg[2]? arg[2][25] : 0;
+  a25=arg[2]? arg[2][28] : 0;
   a43=arg[1]? arg[1][1] : 0;
   a22=arg[2]? arg[2][16] : 0;
   a51=(a22*a13);
@@ -2326,8 +2326,8 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a21=(a12/a40);
   a07=(a07-a21);
   a26=(a26*a07);
-  a07=arg[2]? arg[2][24] : 0;
-  a21=arg[2]? arg[2][23] : 0;
+  a07=arg[2]? arg[2][27] : 0;
+  a21=arg[2]? arg[2][26] : 0;
   a58=casadi_sq(a43);
   a21=(a21*a58);
   a07=(a07+a21);
@@ -2466,7 +2466,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a31=(a31*a50);
   a31=(a31*a05);
   a48=(a48-a31);
-  a31=arg[2]? arg[2][26] : 0;
+  a31=arg[2]? arg[2][29] : 0;
   a33=(a14*a31);
   a33=(a33*a01);
   a33=(a33*a19);
@@ -2536,7 +2536,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=(a06*a12);
   a51=(a51-a06);
   a06=(a31*a19);
-  a42=arg[2]? arg[2][27] : 0;
+  a42=arg[2]? arg[2][30] : 0;
   a12=(a42*a12);
   a45=(a45-a12);
   a06=(a06*a45);
@@ -2654,7 +2654,7 @@ CASADI_SYMBOL_EXPORT int tuv_n2_lie_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n2_T:(x[6],p[31])->(z[4]) */
+/* tuv_n2_T:(x[6],p[35])->(z[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[1]? arg[1][15] : 0;
@@ -2770,7 +2770,7 @@ CASADI_SYMBOL_EXPORT int tuv_n2_T_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-/* tuv_n2_energy:(x[6],p[31])->(kinetic,potential) */
+/* tuv_n2_energy:(x[6],p[35])->(kinetic,potential) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -2787,7 +2787,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=arg[1]? arg[1][7] : 0;
   a07=(a05*a06);
   a04=(a04+a07);
-  a07=arg[1]? arg[1][29] : 0;
+  a07=arg[1]? arg[1][33] : 0;
   a08=arg[1]? arg[1][15] : 0;
   a09=(a08*a01);
   a10=arg[0]? arg[0][2] : 0;
@@ -2882,7 +2882,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a01=(a01*a23);
   a02=(a02+a01);
   if (res[0]!=0) res[0][0]=a02;
-  a02=arg[1]? arg[1][28] : 0;
+  a02=arg[1]? arg[1][31] : 0;
   a05=(a02*a05);
   a18=(a18*a10);
   a08=(a08*a11);
@@ -2996,10 +2996,10 @@ CASADI_SYMBOL_EXPORT int tuv_n2_energy_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* tuv_n2_flow:(x[6],p[31])->(vx[4]) */
+/* tuv_n2_flow:(x[6],p[35])->(vx[4]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  a00=arg[1]? arg[1][29] : 0;
+  a00=arg[1]? arg[1][33] : 0;
   a01=5.0000000000000000e-01;
   a02=arg[1]? arg[1][0] : 0;
   a03=(a01*a02);
@@ -3150,7 +3150,7 @@ CASADI_SYMBOL_EXPORT int tuv_n2_flow_work_bytes(casadi_int *sz_arg, casadi_int* 
   return 0;
 }
 
-/* tuv_n2_tension:(x[6],u[2],p[31])->(T[2],F_tow[2],F_vehicle[2]) */
+/* tuv_n2_tension:(x[6],u[2],p[35])->(T[2],F_tow[2],F_vehicle[2]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -3169,7 +3169,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=(a00*a05);
   a07=arg[2]? arg[2][10] : 0;
   a07=(a07+a02);
-  a08=arg[2]? arg[2][29] : 0;
+  a08=arg[2]? arg[2][33] : 0;
   a09=arg[2]? arg[2][15] : 0;
   a10=(a09*a00);
   a11=arg[0]? arg[0][2] : 0;
@@ -3236,9 +3236,9 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a36=(a36-a37);
   a36=(a33*a36);
   a30=(a30+a36);
-  a36=arg[2]? arg[2][20] : 0;
-  a37=arg[2]? arg[2][19] : 0;
-  a38=arg[2]? arg[2][22] : 0;
+  a36=arg[2]? arg[2][23] : 0;
+  a37=arg[2]? arg[2][22] : 0;
+  a38=arg[2]? arg[2][25] : 0;
   a39=arg[1]? arg[1][0] : 0;
   a38=(a38+a39);
   a39=(a35/a29);
@@ -3263,7 +3263,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a45=(a45*a12);
   a43=(a43-a45);
   a41=(a41*a43);
-  a45=arg[2]? arg[2][21] : 0;
+  a45=arg[2]? arg[2][24] : 0;
   a46=(a45*a40);
   a47=(a12/a37);
   a48=(a44/a29);
@@ -3288,8 +3288,8 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a46=(a46-a37);
   a37=(a46*a17);
   a30=(a30+a37);
-  a37=arg[2]? arg[2][24] : 0;
-  a35=arg[2]? arg[2][23] : 0;
+  a37=arg[2]? arg[2][27] : 0;
+  a35=arg[2]? arg[2][26] : 0;
   a29=arg[1]? arg[1][1] : 0;
   a48=arg[2]? arg[2][16] : 0;
   a49=(a48*a12);
@@ -3332,7 +3332,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a58=(a58*a12);
   a56=(a56-a58);
   a55=(a55*a56);
-  a58=arg[2]? arg[2][25] : 0;
+  a58=arg[2]? arg[2][28] : 0;
   a59=(a58*a29);
   a59=(a59*a51);
   a60=(a12/a35);
@@ -3387,7 +3387,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a62=(a62*a12);
   a62=(a54+a62);
   a62=(a35*a62);
-  a63=arg[2]? arg[2][28] : 0;
+  a63=arg[2]? arg[2][31] : 0;
   a64=(a63*a02);
   a32=(a32*a12);
   a54=(a54+a32);
@@ -3395,7 +3395,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a54=(a54+a03);
   a64=(a64*a54);
   a62=(a62-a64);
-  a64=arg[2]? arg[2][30] : 0;
+  a64=arg[2]? arg[2][34] : 0;
   a54=(a64*a12);
   a03=(a13*a14);
   a03=(a03*a16);
@@ -3732,9 +3732,9 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a48=(a09*a41);
   a48=(a48*a11);
   a49=(a49-a48);
-  a48=arg[2]? arg[2][26] : 0;
+  a48=arg[2]? arg[2][29] : 0;
   a01=(a48*a40);
-  a73=arg[2]? arg[2][27] : 0;
+  a73=arg[2]? arg[2][30] : 0;
   a72=(a73*a11);
   a53=(a53-a72);
   a01=(a01*a53);

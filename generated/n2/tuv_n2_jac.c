@@ -1,6 +1,6 @@
 /* GENERATED FILE: do NOT edit by hand.
  * Jacobians of the tuvgen towed-underwater-vehicle model, n = 2 cable segments.
- * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; option aoa=atan.
+ * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; options aoa=atan, cable=dissertation,lumped.
  * SymPy 1.14.0, CasADi 3.8.2.
  * Regenerate with: make derive N=2
  * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];
@@ -69,7 +69,7 @@ CASADI_SYMBOL_EXPORT int tuv_n2_jac_casadi_real_size(void) { return (int) sizeof
 
 static const casadi_int casadi_s0[3] = {6, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
-static const casadi_int casadi_s2[3] = {31, 1, 1};
+static const casadi_int casadi_s2[3] = {35, 1, 1};
 static const casadi_int casadi_s3[30] = 
   {6, 6, 0, 3, 6, 9, 13, 17,
   21, 3, 4, 5, 3, 4, 5, 3,
@@ -88,7 +88,7 @@ static const casadi_int casadi_s8[20] =
   11, 0, 2, 0, 2, 0, 1, 2,
   2, 2, 2, 3};
 
-/* tuv_n2_ode_jac:(x[6],u[2],p[31])->(df_dx[6x6,21nz],df_du[6x2,6nz]) */
+/* tuv_n2_ode_jac:(x[6],u[2],p[35])->(df_dx[6x6,21nz],df_du[6x2,6nz]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -134,7 +134,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a007=-5.0000000000000000e-01;
   a008=casadi_sq(a003);
   a009=(a007*a008);
-  a010=arg[2]? arg[2][28] : 0;
+  a010=arg[2]? arg[2][31] : 0;
   a011=arg[2]? arg[2][1] : 0;
   a012=(a010*a011);
   a013=arg[2]? arg[2][3] : 0;
@@ -156,7 +156,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a020=(a015*a019);
   a021=arg[2]? arg[2][10] : 0;
   a021=(a021+a014);
-  a022=arg[2]? arg[2][29] : 0;
+  a022=arg[2]? arg[2][33] : 0;
   a023=arg[2]? arg[2][15] : 0;
   a024=(a023*a015);
   a025=arg[0]? arg[0][2] : 0;
@@ -317,7 +317,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a083=(a068*a092);
   a094=(a094+a083);
   a057=(a057-a094);
-  a094=arg[2]? arg[2][30] : 0;
+  a094=arg[2]? arg[2][34] : 0;
   a083=(a094*a026);
   a095=(a029*a088);
   a083=(a083+a095);
@@ -766,7 +766,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a171=(a171+a190);
   a126=(a126-a171);
   a171=(a000*a003);
-  a190=arg[2]? arg[2][22] : 0;
+  a190=arg[2]? arg[2][25] : 0;
   a196=arg[1]? arg[1][0] : 0;
   a190=(a190+a196);
   a196=(a070/a052);
@@ -784,7 +784,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a198=(a197*a026);
   a199=(a045/a105);
   a198=(a198-a199);
-  a200=arg[2]? arg[2][21] : 0;
+  a200=arg[2]? arg[2][24] : 0;
   a201=(2.*a070);
   a202=(a201*a080);
   a203=(2.*a052);
@@ -834,12 +834,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a218=(a217*a070);
   a219=(a218*a045);
   a219=(a216+a219);
-  a220=arg[2]? arg[2][19] : 0;
+  a220=arg[2]? arg[2][22] : 0;
   a221=(2.*a190);
   a222=(a221*a214);
   a222=(a220*a222);
   a223=(a006*a222);
-  a224=arg[2]? arg[2][20] : 0;
+  a224=arg[2]? arg[2][23] : 0;
   a225=casadi_sq(a190);
   a225=(a220*a225);
   a224=(a224+a225);
@@ -903,7 +903,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a247=(a247-a248);
   a249=casadi_sq(a240);
   a239=(a239+a249);
-  a249=arg[2]? arg[2][25] : 0;
+  a249=arg[2]? arg[2][28] : 0;
   a250=(a026*a041);
   a251=(a045*a030);
   a250=(a250-a251);
@@ -961,12 +961,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a270=(a269*a235);
   a271=(a270*a045);
   a271=(a264+a271);
-  a272=arg[2]? arg[2][23] : 0;
+  a272=arg[2]? arg[2][26] : 0;
   a273=(2.*a257);
   a274=(a273*a251);
   a274=(a272*a274);
   a275=(a239*a274);
-  a276=arg[2]? arg[2][24] : 0;
+  a276=arg[2]? arg[2][27] : 0;
   a277=casadi_sq(a257);
   a277=(a272*a277);
   a276=(a276+a277);
@@ -1336,7 +1336,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a337=(a341*a004);
   a326=(a326-a337);
   a223=(a223-a326);
-  a326=arg[2]? arg[2][26] : 0;
+  a326=arg[2]? arg[2][29] : 0;
   a337=(a000*a326);
   a337=(a337*a003);
   a351=(a337*a204);
@@ -1447,7 +1447,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a374=(a212*a045);
   a373=(a373-a374);
   a374=(a326*a006);
-  a375=arg[2]? arg[2][27] : 0;
+  a375=arg[2]? arg[2][30] : 0;
   a376=(a375*a045);
   a237=(a237-a376);
   a376=(a374*a237);
@@ -4171,7 +4171,7 @@ CASADI_SYMBOL_EXPORT int tuv_n2_ode_jac_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* tuv_n2_output_jac:(x[6],p[31])->(dy_dx[2x6,4nz]) */
+/* tuv_n2_output_jac:(x[6],p[35])->(dy_dx[2x6,4nz]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=5.0000000000000000e-01;
@@ -4272,7 +4272,7 @@ CASADI_SYMBOL_EXPORT int tuv_n2_output_jac_work_bytes(casadi_int *sz_arg, casadi
   return 0;
 }
 
-/* tuv_n2_lie_jac:(x[6],u[2],p[31])->(dphi_dx[2x6],dphi_du[2x2]) */
+/* tuv_n2_lie_jac:(x[6],u[2],p[35])->(dphi_dx[2x6],dphi_du[2x2]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -4337,7 +4337,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a020=(a013+a019);
   a021=cos(a017);
   a022=(a020*a021);
-  a023=arg[2]? arg[2][29] : 0;
+  a023=arg[2]? arg[2][33] : 0;
   a024=5.0000000000000000e-01;
   a025=(a024*a003);
   a026=(a025*a010);
@@ -4511,7 +4511,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a112=(a080/a073);
   a110=(a110+a112);
   a112=(a049*a110);
-  a113=arg[2]? arg[2][26] : 0;
+  a113=arg[2]? arg[2][29] : 0;
   a114=(a008*a113);
   a114=(a114*a003);
   a115=arg[0]? arg[0][5] : 0;
@@ -4671,8 +4671,8 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a168=(a139*a181);
   a112=(a112+a168);
   a168=(a008*a003);
-  a172=arg[2]? arg[2][24] : 0;
-  a176=arg[2]? arg[2][23] : 0;
+  a172=arg[2]? arg[2][27] : 0;
+  a176=arg[2]? arg[2][26] : 0;
   a182=arg[1]? arg[1][1] : 0;
   a184=arg[2]? arg[2][16] : 0;
   a185=(a184*a059);
@@ -4714,7 +4714,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a197=(a196*a059);
   a197=(a193-a197);
   a198=(a190*a197);
-  a199=arg[2]? arg[2][25] : 0;
+  a199=arg[2]? arg[2][28] : 0;
   a200=(a199*a182);
   a201=(a200*a189);
   a202=(a059/a192);
@@ -4728,9 +4728,9 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a207=(a206*a110);
   a112=(a112+a207);
   a207=(a008*a003);
-  a208=arg[2]? arg[2][20] : 0;
-  a209=arg[2]? arg[2][19] : 0;
-  a210=arg[2]? arg[2][22] : 0;
+  a208=arg[2]? arg[2][23] : 0;
+  a209=arg[2]? arg[2][22] : 0;
+  a210=arg[2]? arg[2][25] : 0;
   a211=arg[1]? arg[1][0] : 0;
   a210=(a210+a211);
   a210=(a210+a136);
@@ -4744,7 +4744,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a215=(a214*a059);
   a215=(a212-a215);
   a216=(a211*a215);
-  a217=arg[2]? arg[2][21] : 0;
+  a217=arg[2]? arg[2][24] : 0;
   a218=(a217*a125);
   a219=(a218*a133);
   a220=(a219*a210);
@@ -4869,7 +4869,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a283=(a216*a056);
   a282=(a282-a283);
   a283=(a113*a125);
-  a284=arg[2]? arg[2][27] : 0;
+  a284=arg[2]? arg[2][30] : 0;
   a285=(a284*a056);
   a187=(a187-a285);
   a285=(a283*a187);
@@ -4896,7 +4896,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a295=(a294*a059);
   a295=(a293+a295);
   a295=(a292*a295);
-  a296=arg[2]? arg[2][28] : 0;
+  a296=arg[2]? arg[2][31] : 0;
   a297=(a296*a051);
   a298=(a052*a059);
   a293=(a293+a298);
@@ -4904,7 +4904,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a293=(a293+a298);
   a293=(a297*a293);
   a295=(a295-a293);
-  a293=arg[2]? arg[2][30] : 0;
+  a293=arg[2]? arg[2][34] : 0;
   a298=(a293*a059);
   a299=(a024*a003);
   a300=(a299*a010);
@@ -7383,7 +7383,7 @@ CASADI_SYMBOL_EXPORT int tuv_n2_lie_jac_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* tuv_n2_T_jac:(x[6],p[31])->(dz_dx[4x6,11nz]) */
+/* tuv_n2_T_jac:(x[6],p[35])->(dz_dx[4x6,11nz]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
   a0=5.0000000000000000e-01;

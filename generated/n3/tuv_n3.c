@@ -1,6 +1,6 @@
 /* GENERATED FILE: do NOT edit by hand.
  * Model functions of the tuvgen towed-underwater-vehicle model, n = 3 cable segments.
- * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; option aoa=atan.
+ * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; options aoa=atan, cable=dissertation,lumped.
  * SymPy 1.14.0, CasADi 3.8.2.
  * Regenerate with: make derive N=3
  * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];
@@ -72,14 +72,14 @@ CASADI_SYMBOL_EXPORT int tuv_n3_casadi_real_size(void) { return (int) sizeof(cas
 
 static const casadi_int casadi_s0[3] = {8, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
-static const casadi_int casadi_s2[3] = {31, 1, 1};
+static const casadi_int casadi_s2[3] = {35, 1, 1};
 static const casadi_int casadi_s3[3] = {4, 4, 1};
 static const casadi_int casadi_s4[3] = {4, 1, 1};
 static const casadi_int casadi_s5[3] = {1, 1, 1};
 static const casadi_int casadi_s6[3] = {5, 1, 1};
 static const casadi_int casadi_s7[3] = {3, 1, 1};
 
-/* tuv_n3_ode:(x[8],u[2],p[31])->(xdot[8]) */
+/* tuv_n3_ode:(x[8],u[2],p[35])->(xdot[8]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -99,7 +99,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=arg[2]? arg[2][0] : 0;
   a06=casadi_sq(a05);
   a07=(a04*a06);
-  a08=arg[2]? arg[2][28] : 0;
+  a08=arg[2]? arg[2][31] : 0;
   a09=arg[2]? arg[2][1] : 0;
   a10=(a08*a09);
   a11=arg[2]? arg[2][3] : 0;
@@ -168,7 +168,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a30=(a30*a32);
   a26=(a26+a30);
   a33=(a26*a18);
-  a34=arg[2]? arg[2][29] : 0;
+  a34=arg[2]? arg[2][33] : 0;
   a35=(a25*a03);
   a35=(a35*a18);
   a35=(a34+a35);
@@ -245,7 +245,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a51=(a22*a50);
   a15=(a15-a51);
   a51=(a46*a19);
-  a52=arg[2]? arg[2][30] : 0;
+  a52=arg[2]? arg[2][34] : 0;
   a53=(a52*a18);
   a40=(a00*a40);
   a53=(a53+a40);
@@ -725,9 +725,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a41=(a39*a14);
   a51=(a51-a41);
   a41=(a04*a05);
-  a44=arg[2]? arg[2][20] : 0;
-  a64=arg[2]? arg[2][19] : 0;
-  a07=arg[2]? arg[2][22] : 0;
+  a44=arg[2]? arg[2][23] : 0;
+  a64=arg[2]? arg[2][22] : 0;
+  a07=arg[2]? arg[2][25] : 0;
   a08=arg[1]? arg[1][0] : 0;
   a07=(a07+a08);
   a08=(a33/a49);
@@ -752,7 +752,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a26*a18);
   a47=(a47-a26);
   a53=(a53*a47);
-  a47=arg[2]? arg[2][21] : 0;
+  a47=arg[2]? arg[2][24] : 0;
   a26=(a47*a46);
   a20=(a18/a64);
   a35=(a45/a49);
@@ -765,8 +765,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a41=(a41*a53);
   a41=(a41*a12);
   a26=(a04*a05);
-  a35=arg[2]? arg[2][24] : 0;
-  a62=arg[2]? arg[2][23] : 0;
+  a35=arg[2]? arg[2][27] : 0;
+  a62=arg[2]? arg[2][26] : 0;
   a42=arg[1]? arg[1][1] : 0;
   a21=arg[2]? arg[2][16] : 0;
   a16=(a21*a18);
@@ -811,7 +811,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a59=(a59*a18);
   a54=(a54-a59);
   a55=(a55*a54);
-  a54=arg[2]? arg[2][25] : 0;
+  a54=arg[2]? arg[2][28] : 0;
   a59=(a54*a42);
   a59=(a59*a40);
   a02=(a18/a62);
@@ -994,7 +994,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a26*a22);
   a26=(a26*a11);
   a41=(a41-a26);
-  a26=arg[2]? arg[2][26] : 0;
+  a26=arg[2]? arg[2][29] : 0;
   a38=(a04*a26);
   a38=(a38*a05);
   a38=(a38*a46);
@@ -1122,7 +1122,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a25=(a25*a17);
   a16=(a16-a25);
   a25=(a26*a46);
-  a53=arg[2]? arg[2][27] : 0;
+  a53=arg[2]? arg[2][30] : 0;
   a17=(a53*a17);
   a48=(a48-a17);
   a25=(a25*a48);
@@ -1241,7 +1241,7 @@ CASADI_SYMBOL_EXPORT int tuv_n3_ode_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n3_eom:(x[8],u[2],p[31])->(E[4x4],F[4],tau_bg[4],tau_h[4]) */
+/* tuv_n3_eom:(x[8],u[2],p[35])->(E[4x4],F[4],tau_bg[4],tau_h[4]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1483,7 +1483,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a37=(a37*a24);
   a22=(a22+a37);
   a39=(a22*a04);
-  a40=arg[2]? arg[2][29] : 0;
+  a40=arg[2]? arg[2][33] : 0;
   a41=(a34*a08);
   a41=(a41*a04);
   a41=(a40+a41);
@@ -1545,7 +1545,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a51=(a20*a50);
   a33=(a33-a51);
   a11=(a13*a11);
-  a51=arg[2]? arg[2][30] : 0;
+  a51=arg[2]? arg[2][34] : 0;
   a52=(a51*a04);
   a45=(a32*a45);
   a52=(a52+a45);
@@ -1795,7 +1795,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a30=(a30+a13);
   if (res[1]!=0) res[1][3]=a30;
   a30=(a00*a17);
-  a13=arg[2]? arg[2][28] : 0;
+  a13=arg[2]? arg[2][31] : 0;
   a14=(a13*a14);
   a52=arg[2]? arg[2][3] : 0;
   a14=(a14-a52);
@@ -1854,9 +1854,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a52=(a52-a13);
   if (res[2]!=0) res[2][3]=a52;
   a52=(a00*a01);
-  a13=arg[2]? arg[2][20] : 0;
-  a20=arg[2]? arg[2][19] : 0;
-  a31=arg[2]? arg[2][22] : 0;
+  a13=arg[2]? arg[2][23] : 0;
+  a20=arg[2]? arg[2][22] : 0;
+  a31=arg[2]? arg[2][25] : 0;
   a28=arg[1]? arg[1][0] : 0;
   a31=(a31+a28);
   a28=(a39/a49);
@@ -1881,7 +1881,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a26*a04);
   a46=(a46-a26);
   a14=(a14*a46);
-  a46=arg[2]? arg[2][21] : 0;
+  a46=arg[2]? arg[2][24] : 0;
   a26=(a46*a10);
   a11=(a04/a20);
   a33=(a22/a49);
@@ -1894,8 +1894,8 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a52=(a52*a14);
   a52=(a52*a06);
   a26=(a00*a01);
-  a33=arg[2]? arg[2][24] : 0;
-  a09=arg[2]? arg[2][23] : 0;
+  a33=arg[2]? arg[2][27] : 0;
+  a09=arg[2]? arg[2][26] : 0;
   a12=arg[1]? arg[1][1] : 0;
   a54=arg[2]? arg[2][16] : 0;
   a57=(a54*a04);
@@ -1940,7 +1940,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a58=(a58*a04);
   a21=(a21-a58);
   a38=(a38*a21);
-  a21=arg[2]? arg[2][25] : 0;
+  a21=arg[2]? arg[2][28] : 0;
   a58=(a21*a12);
   a58=(a58*a23);
   a61=(a04/a09);
@@ -2123,7 +2123,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a26*a47);
   a26=(a26*a05);
   a52=(a52-a26);
-  a26=arg[2]? arg[2][26] : 0;
+  a26=arg[2]? arg[2][29] : 0;
   a44=(a00*a26);
   a44=(a44*a01);
   a44=(a44*a10);
@@ -2245,7 +2245,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a34=(a34*a03);
   a57=(a57-a34);
   a34=(a26*a10);
-  a14=arg[2]? arg[2][27] : 0;
+  a14=arg[2]? arg[2][30] : 0;
   a03=(a14*a03);
   a53=(a53-a03);
   a34=(a34*a53);
@@ -2344,7 +2344,7 @@ CASADI_SYMBOL_EXPORT int tuv_n3_eom_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n3_output:(x[8],p[31])->(y[2]) */
+/* tuv_n3_output:(x[8],p[35])->(y[2]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5;
   a0=arg[1]? arg[1][15] : 0;
@@ -2446,7 +2446,7 @@ CASADI_SYMBOL_EXPORT int tuv_n3_output_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* tuv_n3_lie:(x[8],u[2],p[31])->(H[2],G[2],phi[2]) */
+/* tuv_n3_lie:(x[8],u[2],p[35])->(H[2],G[2],phi[2]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -2492,7 +2492,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a14=(a14*a04);
   a17=casadi_sq(a01);
   a18=(a00*a17);
-  a19=arg[2]? arg[2][28] : 0;
+  a19=arg[2]? arg[2][31] : 0;
   a20=arg[2]? arg[2][1] : 0;
   a21=(a19*a20);
   a22=arg[2]? arg[2][3] : 0;
@@ -2553,7 +2553,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a34=(a34*a11);
   a32=(a32+a34);
   a35=(a32*a16);
-  a36=arg[2]? arg[2][29] : 0;
+  a36=arg[2]? arg[2][33] : 0;
   a37=(a06*a13);
   a37=(a37*a16);
   a37=(a36+a37);
@@ -2628,7 +2628,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a53=(a29*a52);
   a24=(a24-a53);
   a53=(a48*a26);
-  a54=arg[2]? arg[2][30] : 0;
+  a54=arg[2]? arg[2][34] : 0;
   a55=(a54*a16);
   a42=(a03*a42);
   a55=(a55+a42);
@@ -3123,9 +3123,9 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][0]=a02;
   if (res[0]!=0) res[0][1]=a23;
   a53=(a00*a01);
-  a46=arg[2]? arg[2][20] : 0;
-  a66=arg[2]? arg[2][19] : 0;
-  a18=arg[2]? arg[2][22] : 0;
+  a46=arg[2]? arg[2][23] : 0;
+  a66=arg[2]? arg[2][22] : 0;
+  a18=arg[2]? arg[2][25] : 0;
   a19=arg[1]? arg[1][0] : 0;
   a18=(a18+a19);
   a19=(a35/a51);
@@ -3150,7 +3150,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a32=(a32*a16);
   a49=(a49-a32);
   a55=(a55*a49);
-  a49=arg[2]? arg[2][21] : 0;
+  a49=arg[2]? arg[2][24] : 0;
   a32=(a49*a48);
   a27=(a16/a66);
   a37=(a47/a51);
@@ -3163,8 +3163,8 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a53=(a53*a55);
   a53=(a53*a04);
   a32=(a00*a01);
-  a37=arg[2]? arg[2][24] : 0;
-  a64=arg[2]? arg[2][23] : 0;
+  a37=arg[2]? arg[2][27] : 0;
+  a64=arg[2]? arg[2][26] : 0;
   a44=arg[1]? arg[1][1] : 0;
   a28=arg[2]? arg[2][16] : 0;
   a25=(a28*a16);
@@ -3208,7 +3208,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a58=(a58*a16);
   a57=(a57-a58);
   a50=(a50*a57);
-  a57=arg[2]? arg[2][25] : 0;
+  a57=arg[2]? arg[2][28] : 0;
   a58=(a57*a44);
   a58=(a58*a26);
   a61=(a16/a64);
@@ -3391,7 +3391,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a32=(a32*a29);
   a32=(a32*a05);
   a53=(a53-a32);
-  a32=arg[2]? arg[2][26] : 0;
+  a32=arg[2]? arg[2][29] : 0;
   a40=(a00*a32);
   a40=(a40*a01);
   a40=(a40*a48);
@@ -3519,7 +3519,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=(a06*a15);
   a25=(a25-a06);
   a06=(a32*a48);
-  a55=arg[2]? arg[2][27] : 0;
+  a55=arg[2]? arg[2][30] : 0;
   a15=(a55*a15);
   a45=(a45-a15);
   a06=(a06*a45);
@@ -3647,7 +3647,7 @@ CASADI_SYMBOL_EXPORT int tuv_n3_lie_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n3_T:(x[8],p[31])->(z[4]) */
+/* tuv_n3_T:(x[8],p[35])->(z[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
   a0=arg[1]? arg[1][15] : 0;
@@ -3774,7 +3774,7 @@ CASADI_SYMBOL_EXPORT int tuv_n3_T_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-/* tuv_n3_energy:(x[8],p[31])->(kinetic,potential) */
+/* tuv_n3_energy:(x[8],p[35])->(kinetic,potential) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -3791,7 +3791,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=arg[1]? arg[1][7] : 0;
   a07=(a05*a06);
   a04=(a04+a07);
-  a07=arg[1]? arg[1][29] : 0;
+  a07=arg[1]? arg[1][33] : 0;
   a08=arg[1]? arg[1][15] : 0;
   a09=(a08*a01);
   a10=arg[0]? arg[0][3] : 0;
@@ -3912,7 +3912,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=(a00*a28);
   a02=(a02+a00);
   if (res[0]!=0) res[0][0]=a02;
-  a02=arg[1]? arg[1][28] : 0;
+  a02=arg[1]? arg[1][31] : 0;
   a05=(a02*a05);
   a23=(a23*a10);
   a08=(a08*a11);
@@ -4036,11 +4036,11 @@ CASADI_SYMBOL_EXPORT int tuv_n3_energy_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* tuv_n3_flow:(x[8],p[31])->(vx[5]) */
+/* tuv_n3_flow:(x[8],p[35])->(vx[5]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13;
-  a00=arg[1]? arg[1][29] : 0;
+  a00=arg[1]? arg[1][33] : 0;
   a01=3.3333333333333331e-01;
   a02=arg[1]? arg[1][0] : 0;
   a03=(a01*a02);
@@ -4214,7 +4214,7 @@ CASADI_SYMBOL_EXPORT int tuv_n3_flow_work_bytes(casadi_int *sz_arg, casadi_int* 
   return 0;
 }
 
-/* tuv_n3_tension:(x[8],u[2],p[31])->(T[3],F_tow[2],F_vehicle[2]) */
+/* tuv_n3_tension:(x[8],u[2],p[35])->(T[3],F_tow[2],F_vehicle[2]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -4235,7 +4235,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a006=(a000*a005);
   a007=arg[2]? arg[2][10] : 0;
   a007=(a007+a002);
-  a008=arg[2]? arg[2][29] : 0;
+  a008=arg[2]? arg[2][33] : 0;
   a009=arg[2]? arg[2][15] : 0;
   a010=(a009*a000);
   a011=arg[0]? arg[0][3] : 0;
@@ -4314,9 +4314,9 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a041=(a041-a042);
   a041=(a038*a041);
   a035=(a035+a041);
-  a041=arg[2]? arg[2][20] : 0;
-  a042=arg[2]? arg[2][19] : 0;
-  a043=arg[2]? arg[2][22] : 0;
+  a041=arg[2]? arg[2][23] : 0;
+  a042=arg[2]? arg[2][22] : 0;
+  a043=arg[2]? arg[2][25] : 0;
   a044=arg[1]? arg[1][0] : 0;
   a043=(a043+a044);
   a044=(a040/a034);
@@ -4341,7 +4341,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a050=(a050*a012);
   a048=(a048-a050);
   a046=(a046*a048);
-  a050=arg[2]? arg[2][21] : 0;
+  a050=arg[2]? arg[2][24] : 0;
   a051=(a050*a045);
   a052=(a012/a042);
   a053=(a049/a034);
@@ -4366,8 +4366,8 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a051=(a051-a042);
   a042=(a051*a017);
   a035=(a035+a042);
-  a042=arg[2]? arg[2][24] : 0;
-  a040=arg[2]? arg[2][23] : 0;
+  a042=arg[2]? arg[2][27] : 0;
+  a040=arg[2]? arg[2][26] : 0;
   a034=arg[1]? arg[1][1] : 0;
   a053=arg[2]? arg[2][16] : 0;
   a054=(a053*a012);
@@ -4412,7 +4412,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a063=(a063*a012);
   a061=(a061-a063);
   a060=(a060*a061);
-  a063=arg[2]? arg[2][25] : 0;
+  a063=arg[2]? arg[2][28] : 0;
   a064=(a063*a034);
   a064=(a064*a056);
   a065=(a012/a040);
@@ -4467,7 +4467,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a067=(a067*a012);
   a067=(a059+a067);
   a067=(a040*a067);
-  a068=arg[2]? arg[2][28] : 0;
+  a068=arg[2]? arg[2][31] : 0;
   a069=(a068*a002);
   a037=(a037*a012);
   a059=(a059+a037);
@@ -4475,7 +4475,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a059=(a059+a003);
   a069=(a069*a059);
   a067=(a067-a069);
-  a069=arg[2]? arg[2][30] : 0;
+  a069=arg[2]? arg[2][34] : 0;
   a059=(a069*a012);
   a003=(a028*a014);
   a003=(a003*a016);
@@ -5013,9 +5013,9 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a053=(a009*a046);
   a053=(a053*a011);
   a054=(a054-a053);
-  a053=arg[2]? arg[2][26] : 0;
+  a053=arg[2]? arg[2][29] : 0;
   a001=(a053*a045);
-  a082=arg[2]? arg[2][27] : 0;
+  a082=arg[2]? arg[2][30] : 0;
   a079=(a082*a011);
   a058=(a058-a079);
   a001=(a001*a058);

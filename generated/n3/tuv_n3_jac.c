@@ -1,6 +1,6 @@
 /* GENERATED FILE: do NOT edit by hand.
  * Jacobians of the tuvgen towed-underwater-vehicle model, n = 3 cable segments.
- * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; option aoa=atan.
+ * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; options aoa=atan, cable=dissertation,lumped.
  * SymPy 1.14.0, CasADi 3.8.2.
  * Regenerate with: make derive N=3
  * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];
@@ -69,7 +69,7 @@ CASADI_SYMBOL_EXPORT int tuv_n3_jac_casadi_real_size(void) { return (int) sizeof
 
 static const casadi_int casadi_s0[3] = {8, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
-static const casadi_int casadi_s2[3] = {31, 1, 1};
+static const casadi_int casadi_s2[3] = {35, 1, 1};
 static const casadi_int casadi_s3[47] = 
   {8, 8, 0, 4, 8, 12, 16, 21,
   26, 31, 36, 4, 5, 6, 7, 4,
@@ -91,7 +91,7 @@ static const casadi_int casadi_s8[25] =
   2, 0, 1, 2, 2, 2, 2, 2,
   3};
 
-/* tuv_n3_ode_jac:(x[8],u[2],p[31])->(df_dx[8x8,36nz],df_du[8x2,8nz]) */
+/* tuv_n3_ode_jac:(x[8],u[2],p[35])->(df_dx[8x8,36nz],df_du[8x2,8nz]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -144,7 +144,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a001=arg[2]? arg[2][0] : 0;
   a002=casadi_sq(a001);
   a003=(a000*a002);
-  a004=arg[2]? arg[2][28] : 0;
+  a004=arg[2]? arg[2][31] : 0;
   a005=arg[2]? arg[2][1] : 0;
   a006=(a004*a005);
   a007=arg[2]? arg[2][3] : 0;
@@ -200,7 +200,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a029=(a029+a041);
   a042=cos(a027);
   a043=(a029*a042);
-  a044=arg[2]? arg[2][29] : 0;
+  a044=arg[2]? arg[2][33] : 0;
   a045=(a025*a015);
   a046=(a045*a042);
   a046=(a044+a046);
@@ -346,7 +346,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a098=(a018*a102);
   a104=(a104+a098);
   a060=(a060-a104);
-  a104=arg[2]? arg[2][30] : 0;
+  a104=arg[2]? arg[2][34] : 0;
   a098=(a104*a042);
   a105=(a021*a093);
   a098=(a098+a105);
@@ -1139,8 +1139,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a122=(a284-a122);
   a091=casadi_sq(a078);
   a293=(a293+a091);
-  a091=arg[2]? arg[2][19] : 0;
-  a102=arg[2]? arg[2][22] : 0;
+  a091=arg[2]? arg[2][22] : 0;
+  a102=arg[2]? arg[2][25] : 0;
   a303=arg[1]? arg[1][0] : 0;
   a102=(a102+a303);
   a303=(a043/a078);
@@ -1157,7 +1157,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a308=(a305*a306);
   a308=(a091*a308);
   a309=(a293*a308);
-  a310=arg[2]? arg[2][20] : 0;
+  a310=arg[2]? arg[2][23] : 0;
   a311=casadi_sq(a102);
   a311=(a091*a311);
   a310=(a310+a311);
@@ -1198,7 +1198,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a323=(a320*a043);
   a324=(a323*a028);
   a324=(a318+a324);
-  a325=arg[2]? arg[2][21] : 0;
+  a325=arg[2]? arg[2][24] : 0;
   a326=(a325*a314);
   a326=(a324*a326);
   a327=(a325*a293);
@@ -1264,7 +1264,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a351=(a347-a351);
   a352=casadi_sq(a343);
   a342=(a342+a352);
-  a352=arg[2]? arg[2][23] : 0;
+  a352=arg[2]? arg[2][26] : 0;
   a353=arg[1]? arg[1][1] : 0;
   a354=(a338/a343);
   a355=atan(a354);
@@ -1286,7 +1286,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a360=(a355*a357);
   a360=(a352*a360);
   a361=(a342*a360);
-  a362=arg[2]? arg[2][24] : 0;
+  a362=arg[2]? arg[2][27] : 0;
   a363=casadi_sq(a353);
   a363=(a352*a363);
   a362=(a362+a363);
@@ -1327,7 +1327,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a375=(a372*a338);
   a376=(a375*a028);
   a376=(a370+a376);
-  a377=arg[2]? arg[2][25] : 0;
+  a377=arg[2]? arg[2][28] : 0;
   a378=(a377*a357);
   a378=(a342*a378);
   a379=(a377*a353);
@@ -1814,7 +1814,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a473=(a477*a007);
   a495=(a495-a473);
   a326=(a326-a495);
-  a495=arg[2]? arg[2][26] : 0;
+  a495=arg[2]? arg[2][29] : 0;
   a473=(a000*a495);
   a473=(a473*a001);
   a487=(a473*a314);
@@ -1987,7 +1987,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a546=(a331*a028);
   a545=(a545-a546);
   a546=(a495*a293);
-  a547=arg[2]? arg[2][27] : 0;
+  a547=arg[2]? arg[2][30] : 0;
   a548=(a547*a028);
   a340=(a340-a548);
   a548=(a546*a340);
@@ -6953,7 +6953,7 @@ CASADI_SYMBOL_EXPORT int tuv_n3_ode_jac_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* tuv_n3_output_jac:(x[8],p[31])->(dy_dx[2x8,5nz]) */
+/* tuv_n3_output_jac:(x[8],p[35])->(dy_dx[2x8,5nz]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=3.3333333333333331e-01;
@@ -7060,7 +7060,7 @@ CASADI_SYMBOL_EXPORT int tuv_n3_output_jac_work_bytes(casadi_int *sz_arg, casadi
   return 0;
 }
 
-/* tuv_n3_lie_jac:(x[8],u[2],p[31])->(dphi_dx[2x8],dphi_du[2x2]) */
+/* tuv_n3_lie_jac:(x[8],u[2],p[35])->(dphi_dx[2x8],dphi_du[2x2]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -7148,7 +7148,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a020=(a020+a026);
   a027=cos(a024);
   a028=(a020*a027);
-  a029=arg[2]? arg[2][29] : 0;
+  a029=arg[2]? arg[2][33] : 0;
   a030=3.3333333333333331e-01;
   a031=(a030*a003);
   a032=(a031*a010);
@@ -7423,7 +7423,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a160=(a090/a083);
   a157=(a157+a160);
   a160=(a059*a157);
-  a161=arg[2]? arg[2][26] : 0;
+  a161=arg[2]? arg[2][29] : 0;
   a162=(a008*a161);
   a162=(a162*a003);
   a163=arg[0]? arg[0][7] : 0;
@@ -7618,8 +7618,8 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a236=(a187*a249);
   a160=(a160+a236);
   a236=(a008*a003);
-  a240=arg[2]? arg[2][24] : 0;
-  a244=arg[2]? arg[2][23] : 0;
+  a240=arg[2]? arg[2][27] : 0;
+  a244=arg[2]? arg[2][26] : 0;
   a250=arg[1]? arg[1][1] : 0;
   a252=arg[2]? arg[2][16] : 0;
   a253=(a252*a065);
@@ -7663,7 +7663,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a263=(a262*a065);
   a263=(a259-a263);
   a264=(a256*a263);
-  a265=arg[2]? arg[2][25] : 0;
+  a265=arg[2]? arg[2][28] : 0;
   a266=(a265*a250);
   a267=(a266*a255);
   a268=(a065/a258);
@@ -7677,9 +7677,9 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a273=(a272*a157);
   a160=(a160+a273);
   a273=(a008*a003);
-  a274=arg[2]? arg[2][20] : 0;
-  a275=arg[2]? arg[2][19] : 0;
-  a276=arg[2]? arg[2][22] : 0;
+  a274=arg[2]? arg[2][23] : 0;
+  a275=arg[2]? arg[2][22] : 0;
+  a276=arg[2]? arg[2][25] : 0;
   a277=arg[1]? arg[1][0] : 0;
   a276=(a276+a277);
   a276=(a276+a184);
@@ -7693,7 +7693,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a281=(a280*a065);
   a281=(a278-a281);
   a282=(a277*a281);
-  a283=arg[2]? arg[2][21] : 0;
+  a283=arg[2]? arg[2][24] : 0;
   a284=(a283*a173);
   a285=(a284*a181);
   a286=(a285*a276);
@@ -7888,7 +7888,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a389=(a282*a070);
   a388=(a388-a389);
   a389=(a161*a173);
-  a390=arg[2]? arg[2][27] : 0;
+  a390=arg[2]? arg[2][30] : 0;
   a391=(a390*a070);
   a013=(a013-a391);
   a391=(a389*a013);
@@ -7917,7 +7917,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a401=(a400*a065);
   a401=(a399+a401);
   a401=(a398*a401);
-  a402=arg[2]? arg[2][28] : 0;
+  a402=arg[2]? arg[2][31] : 0;
   a403=(a402*a061);
   a404=(a062*a065);
   a399=(a399+a404);
@@ -7925,7 +7925,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a399=(a399+a404);
   a399=(a403*a399);
   a401=(a401-a399);
-  a399=arg[2]? arg[2][30] : 0;
+  a399=arg[2]? arg[2][34] : 0;
   a404=(a399*a065);
   a405=(a008*a003);
   a406=(a405*a010);
@@ -11558,7 +11558,7 @@ CASADI_SYMBOL_EXPORT int tuv_n3_lie_jac_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* tuv_n3_T_jac:(x[8],p[31])->(dz_dx[4x8,14nz]) */
+/* tuv_n3_T_jac:(x[8],p[35])->(dz_dx[4x8,14nz]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;

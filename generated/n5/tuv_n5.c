@@ -1,6 +1,6 @@
 /* GENERATED FILE: do NOT edit by hand.
  * Model functions of the tuvgen towed-underwater-vehicle model, n = 5 cable segments.
- * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; option aoa=atan.
+ * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; options aoa=atan, cable=dissertation,lumped.
  * SymPy 1.14.0, CasADi 3.8.2.
  * Regenerate with: make derive N=5
  * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];
@@ -73,7 +73,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_casadi_real_size(void) { return (int) sizeof(cas
 
 static const casadi_int casadi_s0[3] = {12, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
-static const casadi_int casadi_s2[3] = {31, 1, 1};
+static const casadi_int casadi_s2[3] = {35, 1, 1};
 static const casadi_int casadi_s3[3] = {6, 6, 1};
 static const casadi_int casadi_s4[3] = {6, 1, 1};
 static const casadi_int casadi_s5[3] = {4, 1, 1};
@@ -81,7 +81,7 @@ static const casadi_int casadi_s6[3] = {1, 1, 1};
 static const casadi_int casadi_s7[3] = {7, 1, 1};
 static const casadi_int casadi_s8[3] = {5, 1, 1};
 
-/* tuv_n5_ode:(x[12],u[2],p[31])->(xdot[12]) */
+/* tuv_n5_ode:(x[12],u[2],p[35])->(xdot[12]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -108,7 +108,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a007=arg[2]? arg[2][0] : 0;
   a008=casadi_sq(a007);
   a009=(a006*a008);
-  a010=arg[2]? arg[2][28] : 0;
+  a010=arg[2]? arg[2][31] : 0;
   a011=arg[2]? arg[2][1] : 0;
   a012=(a010*a011);
   a013=arg[2]? arg[2][3] : 0;
@@ -189,7 +189,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a038=(a038*a040);
   a028=(a028+a038);
   a041=(a028*a020);
-  a042=arg[2]? arg[2][29] : 0;
+  a042=arg[2]? arg[2][33] : 0;
   a043=(a027*a005);
   a043=(a043*a020);
   a043=(a042+a043);
@@ -276,7 +276,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a061=(a024*a060);
   a017=(a017-a061);
   a061=(a056*a021);
-  a062=arg[2]? arg[2][30] : 0;
+  a062=arg[2]? arg[2][34] : 0;
   a063=(a062*a020);
   a050=(a000*a050);
   a063=(a063+a050);
@@ -1313,9 +1313,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a051=(a049*a016);
   a061=(a061-a051);
   a051=(a006*a007);
-  a054=arg[2]? arg[2][20] : 0;
-  a083=arg[2]? arg[2][19] : 0;
-  a082=arg[2]? arg[2][22] : 0;
+  a054=arg[2]? arg[2][23] : 0;
+  a083=arg[2]? arg[2][22] : 0;
+  a082=arg[2]? arg[2][25] : 0;
   a086=arg[1]? arg[1][0] : 0;
   a082=(a082+a086);
   a086=(a041/a059);
@@ -1340,7 +1340,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a057=(a057*a020);
   a063=(a063-a057);
   a010=(a010*a063);
-  a063=arg[2]? arg[2][21] : 0;
+  a063=arg[2]? arg[2][24] : 0;
   a057=(a063*a009);
   a055=(a020/a083);
   a028=(a024/a059);
@@ -1353,8 +1353,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a051=(a051*a010);
   a051=(a051*a014);
   a057=(a006*a007);
-  a028=arg[2]? arg[2][24] : 0;
-  a022=arg[2]? arg[2][23] : 0;
+  a028=arg[2]? arg[2][27] : 0;
+  a022=arg[2]? arg[2][26] : 0;
   a043=arg[1]? arg[1][1] : 0;
   a064=arg[2]? arg[2][16] : 0;
   a052=(a064*a020);
@@ -1403,7 +1403,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a058=(a058*a020);
   a065=(a065-a058);
   a021=(a021*a065);
-  a065=arg[2]? arg[2][25] : 0;
+  a065=arg[2]? arg[2][28] : 0;
   a058=(a065*a043);
   a058=(a058*a018);
   a069=(a020/a022);
@@ -1684,7 +1684,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a057=(a057*a056);
   a057=(a057*a013);
   a051=(a051-a057);
-  a057=arg[2]? arg[2][26] : 0;
+  a057=arg[2]? arg[2][29] : 0;
   a048=(a006*a057);
   a048=(a048*a007);
   a048=(a048*a009);
@@ -1970,7 +1970,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a027=(a027*a019);
   a052=(a052-a027);
   a027=(a057*a009);
-  a010=arg[2]? arg[2][27] : 0;
+  a010=arg[2]? arg[2][30] : 0;
   a019=(a010*a019);
   a076=(a076-a019);
   a027=(a027*a076);
@@ -2115,7 +2115,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_ode_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n5_eom:(x[12],u[2],p[31])->(E[6x6],F[6],tau_bg[6],tau_h[6]) */
+/* tuv_n5_eom:(x[12],u[2],p[35])->(E[6x6],F[6],tau_bg[6],tau_h[6]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -2573,7 +2573,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a49=(a49*a36);
   a48=(a48+a49);
   a51=(a48*a04);
-  a52=arg[2]? arg[2][29] : 0;
+  a52=arg[2]? arg[2][33] : 0;
   a53=(a46*a08);
   a53=(a53*a04);
   a53=(a52+a53);
@@ -2643,7 +2643,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a65=(a32*a64);
   a45=(a45-a65);
   a11=(a13*a11);
-  a65=arg[2]? arg[2][30] : 0;
+  a65=arg[2]? arg[2][34] : 0;
   a66=(a65*a04);
   a59=(a44*a59);
   a66=(a66+a59);
@@ -3134,7 +3134,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a42=(a42+a13);
   if (res[1]!=0) res[1][5]=a42;
   a42=(a00*a17);
-  a13=arg[2]? arg[2][28] : 0;
+  a13=arg[2]? arg[2][31] : 0;
   a14=(a13*a14);
   a66=arg[2]? arg[2][3] : 0;
   a14=(a14-a66);
@@ -3221,9 +3221,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a66=(a66-a13);
   if (res[2]!=0) res[2][5]=a66;
   a66=(a00*a01);
-  a13=arg[2]? arg[2][20] : 0;
-  a32=arg[2]? arg[2][19] : 0;
-  a43=arg[2]? arg[2][22] : 0;
+  a13=arg[2]? arg[2][23] : 0;
+  a32=arg[2]? arg[2][22] : 0;
+  a43=arg[2]? arg[2][25] : 0;
   a40=arg[1]? arg[1][0] : 0;
   a43=(a43+a40);
   a40=(a51/a63);
@@ -3248,7 +3248,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a38=(a38*a04);
   a60=(a60-a38);
   a14=(a14*a60);
-  a60=arg[2]? arg[2][21] : 0;
+  a60=arg[2]? arg[2][24] : 0;
   a38=(a60*a10);
   a11=(a04/a32);
   a45=(a48/a63);
@@ -3261,8 +3261,8 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a66=(a66*a14);
   a66=(a66*a06);
   a38=(a00*a01);
-  a45=arg[2]? arg[2][24] : 0;
-  a09=arg[2]? arg[2][23] : 0;
+  a45=arg[2]? arg[2][27] : 0;
+  a09=arg[2]? arg[2][26] : 0;
   a12=arg[1]? arg[1][1] : 0;
   a72=arg[2]? arg[2][16] : 0;
   a74=(a72*a04);
@@ -3311,7 +3311,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a82=(a82*a04);
   a33=(a33-a82);
   a50=(a50*a33);
-  a33=arg[2]? arg[2][25] : 0;
+  a33=arg[2]? arg[2][28] : 0;
   a82=(a33*a12);
   a82=(a82*a35);
   a87=(a04/a09);
@@ -3592,7 +3592,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a38=(a38*a61);
   a38=(a38*a05);
   a66=(a66-a38);
-  a38=arg[2]? arg[2][26] : 0;
+  a38=arg[2]? arg[2][29] : 0;
   a58=(a00*a38);
   a58=(a58*a01);
   a58=(a58*a10);
@@ -3858,7 +3858,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a46=(a46*a03);
   a74=(a74-a46);
   a46=(a38*a10);
-  a14=arg[2]? arg[2][27] : 0;
+  a14=arg[2]? arg[2][30] : 0;
   a03=(a14*a03);
   a69=(a69-a03);
   a46=(a46*a69);
@@ -3957,7 +3957,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_eom_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n5_output:(x[12],p[31])->(y[2]) */
+/* tuv_n5_output:(x[12],p[35])->(y[2]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5;
   a0=arg[1]? arg[1][15] : 0;
@@ -4069,7 +4069,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_output_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* tuv_n5_lie:(x[12],u[2],p[31])->(H[2],G[2],phi[2]) */
+/* tuv_n5_lie:(x[12],u[2],p[35])->(H[2],G[2],phi[2]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -4134,7 +4134,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a020=(a020*a004);
   a023=casadi_sq(a001);
   a024=(a000*a023);
-  a025=arg[2]? arg[2][28] : 0;
+  a025=arg[2]? arg[2][31] : 0;
   a026=arg[2]? arg[2][1] : 0;
   a027=(a025*a026);
   a028=arg[2]? arg[2][3] : 0;
@@ -4205,7 +4205,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a042=(a042*a017);
   a038=(a038+a042);
   a043=(a038*a022);
-  a044=arg[2]? arg[2][29] : 0;
+  a044=arg[2]? arg[2][33] : 0;
   a045=(a006*a019);
   a045=(a045*a022);
   a045=(a044+a045);
@@ -4288,7 +4288,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a063=(a035*a062);
   a030=(a030-a063);
   a063=(a058*a032);
-  a064=arg[2]? arg[2][30] : 0;
+  a064=arg[2]? arg[2][34] : 0;
   a065=(a064*a022);
   a052=(a003*a052);
   a065=(a065+a052);
@@ -5348,9 +5348,9 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][0]=a002;
   if (res[0]!=0) res[0][1]=a029;
   a063=(a000*a001);
-  a056=arg[2]? arg[2][20] : 0;
-  a085=arg[2]? arg[2][19] : 0;
-  a084=arg[2]? arg[2][22] : 0;
+  a056=arg[2]? arg[2][23] : 0;
+  a085=arg[2]? arg[2][22] : 0;
+  a084=arg[2]? arg[2][25] : 0;
   a088=arg[1]? arg[1][0] : 0;
   a084=(a084+a088);
   a088=(a043/a061);
@@ -5375,7 +5375,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a059=(a059*a022);
   a065=(a065-a059);
   a025=(a025*a065);
-  a065=arg[2]? arg[2][21] : 0;
+  a065=arg[2]? arg[2][24] : 0;
   a059=(a065*a024);
   a057=(a022/a085);
   a038=(a035/a061);
@@ -5388,8 +5388,8 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a063=(a063*a025);
   a063=(a063*a004);
   a059=(a000*a001);
-  a038=arg[2]? arg[2][24] : 0;
-  a033=arg[2]? arg[2][23] : 0;
+  a038=arg[2]? arg[2][27] : 0;
+  a033=arg[2]? arg[2][26] : 0;
   a045=arg[1]? arg[1][1] : 0;
   a066=arg[2]? arg[2][16] : 0;
   a054=(a066*a022);
@@ -5437,7 +5437,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a055=(a055*a022);
   a032=(a032-a055);
   a078=(a078*a032);
-  a032=arg[2]? arg[2][25] : 0;
+  a032=arg[2]? arg[2][28] : 0;
   a055=(a032*a045);
   a055=(a055*a034);
   a060=(a022/a033);
@@ -5718,7 +5718,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a059=(a059*a058);
   a059=(a059*a005);
   a063=(a063-a059);
-  a059=arg[2]? arg[2][26] : 0;
+  a059=arg[2]? arg[2][29] : 0;
   a050=(a000*a059);
   a050=(a050*a001);
   a050=(a050*a024);
@@ -6004,7 +6004,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a006=(a006*a021);
   a054=(a054-a006);
   a006=(a059*a024);
-  a025=arg[2]? arg[2][27] : 0;
+  a025=arg[2]? arg[2][30] : 0;
   a021=(a025*a021);
   a052=(a052-a021);
   a006=(a006*a052);
@@ -6158,7 +6158,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_lie_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* tuv_n5_T:(x[12],p[31])->(z[4]) */
+/* tuv_n5_T:(x[12],p[35])->(z[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[1]? arg[1][15] : 0;
@@ -6307,7 +6307,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_T_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-/* tuv_n5_energy:(x[12],p[31])->(kinetic,potential) */
+/* tuv_n5_energy:(x[12],p[35])->(kinetic,potential) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -6325,7 +6325,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=arg[1]? arg[1][7] : 0;
   a07=(a05*a06);
   a04=(a04+a07);
-  a07=arg[1]? arg[1][29] : 0;
+  a07=arg[1]? arg[1][33] : 0;
   a08=arg[1]? arg[1][15] : 0;
   a09=(a08*a01);
   a10=arg[0]? arg[0][5] : 0;
@@ -6500,7 +6500,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=(a00*a36);
   a02=(a02+a00);
   if (res[0]!=0) res[0][0]=a02;
-  a02=arg[1]? arg[1][28] : 0;
+  a02=arg[1]? arg[1][31] : 0;
   a05=(a02*a05);
   a31=(a31*a10);
   a08=(a08*a11);
@@ -6647,11 +6647,11 @@ CASADI_SYMBOL_EXPORT int tuv_n5_energy_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* tuv_n5_flow:(x[12],p[31])->(vx[7]) */
+/* tuv_n5_flow:(x[12],p[35])->(vx[7]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17;
-  a00=arg[1]? arg[1][29] : 0;
+  a00=arg[1]? arg[1][33] : 0;
   a01=2.0000000000000001e-01;
   a02=arg[1]? arg[1][0] : 0;
   a03=(a01*a02);
@@ -6877,7 +6877,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_flow_work_bytes(casadi_int *sz_arg, casadi_int* 
   return 0;
 }
 
-/* tuv_n5_tension:(x[12],u[2],p[31])->(T[5],F_tow[2],F_vehicle[2]) */
+/* tuv_n5_tension:(x[12],u[2],p[35])->(T[5],F_tow[2],F_vehicle[2]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -6903,7 +6903,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a006=(a000*a005);
   a007=arg[2]? arg[2][10] : 0;
   a007=(a007+a002);
-  a008=arg[2]? arg[2][29] : 0;
+  a008=arg[2]? arg[2][33] : 0;
   a009=arg[2]? arg[2][15] : 0;
   a010=(a009*a000);
   a011=arg[0]? arg[0][5] : 0;
@@ -7006,9 +7006,9 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a051=(a051-a052);
   a051=(a048*a051);
   a045=(a045+a051);
-  a051=arg[2]? arg[2][20] : 0;
-  a052=arg[2]? arg[2][19] : 0;
-  a053=arg[2]? arg[2][22] : 0;
+  a051=arg[2]? arg[2][23] : 0;
+  a052=arg[2]? arg[2][22] : 0;
+  a053=arg[2]? arg[2][25] : 0;
   a054=arg[1]? arg[1][0] : 0;
   a053=(a053+a054);
   a054=(a050/a044);
@@ -7033,7 +7033,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a060=(a060*a012);
   a058=(a058-a060);
   a056=(a056*a058);
-  a060=arg[2]? arg[2][21] : 0;
+  a060=arg[2]? arg[2][24] : 0;
   a061=(a060*a055);
   a062=(a012/a052);
   a063=(a059/a044);
@@ -7058,8 +7058,8 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a061=(a061-a052);
   a052=(a061*a017);
   a045=(a045+a052);
-  a052=arg[2]? arg[2][24] : 0;
-  a050=arg[2]? arg[2][23] : 0;
+  a052=arg[2]? arg[2][27] : 0;
+  a050=arg[2]? arg[2][26] : 0;
   a044=arg[1]? arg[1][1] : 0;
   a063=arg[2]? arg[2][16] : 0;
   a064=(a063*a012);
@@ -7108,7 +7108,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a073=(a073*a012);
   a071=(a071-a073);
   a070=(a070*a071);
-  a073=arg[2]? arg[2][25] : 0;
+  a073=arg[2]? arg[2][28] : 0;
   a074=(a073*a044);
   a074=(a074*a066);
   a075=(a012/a050);
@@ -7163,7 +7163,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a077=(a077*a012);
   a077=(a069+a077);
   a077=(a050*a077);
-  a078=arg[2]? arg[2][28] : 0;
+  a078=arg[2]? arg[2][31] : 0;
   a079=(a078*a002);
   a047=(a047*a012);
   a069=(a069+a047);
@@ -7171,7 +7171,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a069=(a069+a003);
   a079=(a079*a069);
   a077=(a077-a079);
-  a079=arg[2]? arg[2][30] : 0;
+  a079=arg[2]? arg[2][34] : 0;
   a069=(a079*a012);
   a003=(a036*a014);
   a003=(a003*a016);
@@ -8246,9 +8246,9 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a063=(a009*a056);
   a063=(a063*a011);
   a064=(a064-a063);
-  a063=arg[2]? arg[2][26] : 0;
+  a063=arg[2]? arg[2][29] : 0;
   a001=(a063*a055);
-  a100=arg[2]? arg[2][27] : 0;
+  a100=arg[2]? arg[2][30] : 0;
   a093=(a100*a011);
   a068=(a068-a093);
   a001=(a001*a068);

@@ -1,6 +1,6 @@
 /* GENERATED FILE: do NOT edit by hand.
  * Jacobians of the tuvgen towed-underwater-vehicle model, n = 5 cable segments.
- * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; option aoa=atan.
+ * Generator: derive/emit.py (tuvgen generator 1); inputs: derive/lagrange.py, derive/to_casadi.py, derive/emit.py, tuvgen/data/parameters.toml; options aoa=atan, cable=dissertation,lumped.
  * SymPy 1.14.0, CasADi 3.8.2.
  * Regenerate with: make derive N=5
  * State x = (x_1..x_n, x_{n+1}, xd_1..xd_{n+1}) [rad, rad/s]; u = (u1, u2) [rad];
@@ -69,7 +69,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_jac_casadi_real_size(void) { return (int) sizeof
 
 static const casadi_int casadi_s0[3] = {12, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
-static const casadi_int casadi_s2[3] = {31, 1, 1};
+static const casadi_int casadi_s2[3] = {35, 1, 1};
 static const casadi_int casadi_s3[93] = 
   {12, 12, 0, 6, 12, 18, 24, 30,
   36, 43, 50, 57, 64, 71, 78, 6,
@@ -100,7 +100,7 @@ static const casadi_int casadi_s8[35] =
   2, 0, 1, 2, 2, 2, 2, 2,
   2, 2, 3};
 
-/* tuv_n5_ode_jac:(x[12],u[2],p[31])->(df_dx[12x12,78nz],df_du[12x2,12nz]) */
+/* tuv_n5_ode_jac:(x[12],u[2],p[35])->(df_dx[12x12,78nz],df_du[12x2,12nz]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -189,7 +189,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a001=arg[2]? arg[2][0] : 0;
   a002=casadi_sq(a001);
   a003=(a000*a002);
-  a004=arg[2]? arg[2][28] : 0;
+  a004=arg[2]? arg[2][31] : 0;
   a005=arg[2]? arg[2][1] : 0;
   a006=(a004*a005);
   a007=arg[2]? arg[2][3] : 0;
@@ -259,7 +259,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a029=(a029+a053);
   a054=cos(a027);
   a055=(a029*a054);
-  a056=arg[2]? arg[2][29] : 0;
+  a056=arg[2]? arg[2][33] : 0;
   a057=(a025*a015);
   a058=(a057*a054);
   a058=(a056+a058);
@@ -415,7 +415,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a118=(a018*a122);
   a124=(a124+a118);
   a080=(a080-a124);
-  a124=arg[2]? arg[2][30] : 0;
+  a124=arg[2]? arg[2][34] : 0;
   a118=(a124*a054);
   a125=(a021*a113);
   a118=(a118+a125);
@@ -2151,8 +2151,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a526=(a114-a526);
   a009=casadi_sq(a098);
   a377=(a377+a009);
-  a009=arg[2]? arg[2][19] : 0;
-  a089=arg[2]? arg[2][22] : 0;
+  a009=arg[2]? arg[2][22] : 0;
+  a089=arg[2]? arg[2][25] : 0;
   a105=arg[1]? arg[1][0] : 0;
   a089=(a089+a105);
   a105=(a055/a098);
@@ -2169,7 +2169,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a577=(a111*a122);
   a577=(a009*a577);
   a578=(a377*a577);
-  a579=arg[2]? arg[2][20] : 0;
+  a579=arg[2]? arg[2][23] : 0;
   a580=casadi_sq(a089);
   a580=(a009*a580);
   a579=(a579+a580);
@@ -2210,7 +2210,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a592=(a589*a055);
   a593=(a592*a028);
   a593=(a587+a593);
-  a594=arg[2]? arg[2][21] : 0;
+  a594=arg[2]? arg[2][24] : 0;
   a595=(a594*a583);
   a595=(a593*a595);
   a596=(a594*a377);
@@ -2280,7 +2280,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a620=(a616-a620);
   a621=casadi_sq(a612);
   a611=(a611+a621);
-  a621=arg[2]? arg[2][23] : 0;
+  a621=arg[2]? arg[2][26] : 0;
   a622=arg[1]? arg[1][1] : 0;
   a623=(a607/a612);
   a624=atan(a623);
@@ -2302,7 +2302,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a629=(a624*a626);
   a629=(a621*a629);
   a630=(a611*a629);
-  a631=arg[2]? arg[2][24] : 0;
+  a631=arg[2]? arg[2][27] : 0;
   a632=casadi_sq(a622);
   a632=(a621*a632);
   a631=(a631+a632);
@@ -2343,7 +2343,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a644=(a641*a607);
   a645=(a644*a028);
   a645=(a639+a645);
-  a646=arg[2]? arg[2][25] : 0;
+  a646=arg[2]? arg[2][28] : 0;
   a647=(a646*a626);
   a647=(a611*a647);
   a648=(a646*a622);
@@ -3070,7 +3070,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a806=(a810*a007);
   a838=(a838-a806);
   a595=(a595-a838);
-  a838=arg[2]? arg[2][26] : 0;
+  a838=arg[2]? arg[2][29] : 0;
   a806=(a000*a838);
   a806=(a806*a001);
   a820=(a806*a583);
@@ -3409,7 +3409,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a975=(a600*a028);
   a974=(a974-a975);
   a975=(a838*a377);
-  a976=arg[2]? arg[2][27] : 0;
+  a976=arg[2]? arg[2][30] : 0;
   a977=(a976*a028);
   a609=(a609-a977);
   a977=(a975*a609);
@@ -15918,7 +15918,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_ode_jac_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* tuv_n5_output_jac:(x[12],p[31])->(dy_dx[2x12,7nz]) */
+/* tuv_n5_output_jac:(x[12],p[35])->(dy_dx[2x12,7nz]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
@@ -16037,7 +16037,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_output_jac_work_bytes(casadi_int *sz_arg, casadi
   return 0;
 }
 
-/* tuv_n5_lie_jac:(x[12],u[2],p[31])->(dphi_dx[2x12],dphi_du[2x2]) */
+/* tuv_n5_lie_jac:(x[12],u[2],p[35])->(dphi_dx[2x12],dphi_du[2x2]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0000, a0001, a0002, a0003, a0004, a0005, a0006, a0007, a0008, a0009, a0010, a0011;
   casadi_real a0012, a0013, a0014, a0015, a0016, a0017, a0018, a0019, a0020, a0021, a0022, a0023;
@@ -16178,7 +16178,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0020=(a0020+a0038);
   a0039=cos(a0036);
   a0040=(a0020*a0039);
-  a0041=arg[2]? arg[2][29] : 0;
+  a0041=arg[2]? arg[2][33] : 0;
   a0042=2.0000000000000001e-01;
   a0043=(a0042*a0003);
   a0044=(a0043*a0010);
@@ -16757,7 +16757,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0293=(a0110/a0103);
   a0288=(a0288+a0293);
   a0293=(a0079*a0288);
-  a0294=arg[2]? arg[2][26] : 0;
+  a0294=arg[2]? arg[2][29] : 0;
   a0295=(a0008*a0294);
   a0295=(a0295*a0003);
   a0296=arg[0]? arg[0][11] : 0;
@@ -17028,8 +17028,8 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0409=(a0320*a0422);
   a0293=(a0293+a0409);
   a0409=(a0008*a0003);
-  a0413=arg[2]? arg[2][24] : 0;
-  a0417=arg[2]? arg[2][23] : 0;
+  a0413=arg[2]? arg[2][27] : 0;
+  a0417=arg[2]? arg[2][26] : 0;
   a0423=arg[1]? arg[1][1] : 0;
   a0425=arg[2]? arg[2][16] : 0;
   a0426=(a0425*a0085);
@@ -17077,7 +17077,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0432=(a0431*a0085);
   a0432=(a0428-a0432);
   a0433=(a0046*a0432);
-  a0434=arg[2]? arg[2][25] : 0;
+  a0434=arg[2]? arg[2][28] : 0;
   a0435=(a0434*a0423);
   a0436=(a0435*a0051);
   a0437=(a0085/a0013);
@@ -17091,9 +17091,9 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0442=(a0441*a0288);
   a0293=(a0293+a0442);
   a0442=(a0008*a0003);
-  a0443=arg[2]? arg[2][20] : 0;
-  a0444=arg[2]? arg[2][19] : 0;
-  a0445=arg[2]? arg[2][22] : 0;
+  a0443=arg[2]? arg[2][23] : 0;
+  a0444=arg[2]? arg[2][22] : 0;
+  a0445=arg[2]? arg[2][25] : 0;
   a0446=arg[1]? arg[1][0] : 0;
   a0445=(a0445+a0446);
   a0445=(a0445+a0317);
@@ -17107,7 +17107,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0450=(a0449*a0085);
   a0450=(a0447-a0450);
   a0451=(a0446*a0450);
-  a0452=arg[2]? arg[2][21] : 0;
+  a0452=arg[2]? arg[2][24] : 0;
   a0453=(a0452*a0306);
   a0454=(a0453*a0314);
   a0455=(a0454*a0445);
@@ -17484,7 +17484,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0662=(a0451*a0090);
   a0661=(a0661-a0662);
   a0662=(a0294*a0306);
-  a0663=arg[2]? arg[2][27] : 0;
+  a0663=arg[2]? arg[2][30] : 0;
   a0664=(a0663*a0090);
   a0026=(a0026-a0664);
   a0664=(a0662*a0026);
@@ -17517,7 +17517,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0674=(a0673*a0085);
   a0674=(a0672+a0674);
   a0674=(a0671*a0674);
-  a0675=arg[2]? arg[2][28] : 0;
+  a0675=arg[2]? arg[2][31] : 0;
   a0676=(a0675*a0081);
   a0677=(a0082*a0085);
   a0672=(a0672+a0677);
@@ -17525,7 +17525,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0672=(a0672+a0677);
   a0672=(a0676*a0672);
   a0674=(a0674-a0672);
-  a0672=arg[2]? arg[2][30] : 0;
+  a0672=arg[2]? arg[2][34] : 0;
   a0677=(a0672*a0085);
   a0678=(a0008*a0003);
   a0679=(a0678*a0010);
@@ -24143,7 +24143,7 @@ CASADI_SYMBOL_EXPORT int tuv_n5_lie_jac_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* tuv_n5_T_jac:(x[12],p[31])->(dz_dx[4x12,20nz]) */
+/* tuv_n5_T_jac:(x[12],p[35])->(dz_dx[4x12,20nz]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;

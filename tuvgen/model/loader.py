@@ -36,6 +36,62 @@ REPO = Path(__file__).resolve().parents[2]
 GENERATOR_VERSION = "1"
 
 
+# ---- cable model options (derive/lagrange.py implements them; the dissertation's model is the default) ----
+CABLE_DRAG_LAWS = {
+    "dissertation": "the dissertation's law: (CD_c1 alpha^2 + CD_c2) V^2 along the flow, alpha the angle of "
+                    "attack of the link",
+    "crossflow": "Morison cross-flow drag (MoorDyn, OrcaFlex): 1/2 rho d (Cd_n |v_n| v_n + pi Cd_t |v_t| v_t) "
+                 "from the normal and tangential velocity relative to the water",
+}
+CABLE_PLACEMENTS = {
+    "lumped": "each segment's mass, weight, buoyancy and drag at its lower node (the dissertation's; first "
+              "order in 1/n)",
+    "distributed": "each segment's mass, added mass, weight, buoyancy and drag integrated over it by two-point "
+                   "Gauss quadrature (second order in 1/n)",
+}
+DEFAULT_CABLE = "dissertation,lumped"
+
+
+def cable_choices(default: bool = True) -> str:
+    return (f"a drag law ({', '.join(CABLE_DRAG_LAWS)}) and a force placement ({', '.join(CABLE_PLACEMENTS)}), "
+            f"comma-separated, e.g. crossflow,distributed" + (f" (default {DEFAULT_CABLE})" if default else ""))
+
+
+def parse_cable(cable: str | None) -> str:
+    """The canonical form 'drag,placement' of a cable option ('crossflow' alone means crossflow,lumped;
+    the order of the two words does not matter). Raises ParameterError listing the choices."""
+    from tuvgen.errors import ParameterError
+    if cable is None:
+        return DEFAULT_CABLE
+    if not isinstance(cable, str):
+        raise ParameterError(f"cable option must be a string, got {cable!r}: choose {cable_choices()}")
+    words = [w.strip().lower() for w in cable.split(",") if w.strip()]
+    drag = [w for w in words if w in CABLE_DRAG_LAWS]
+    place = [w for w in words if w in CABLE_PLACEMENTS]
+    unknown = [w for w in words if w not in CABLE_DRAG_LAWS and w not in CABLE_PLACEMENTS]
+    if unknown or not words:
+        what = f"unknown cable option {unknown[0]!r}" if unknown else "empty cable option"
+        raise ParameterError(f"{what} in {cable!r}: choose {cable_choices()}")
+    if len(drag) > 1 or len(place) > 1:
+        raise ParameterError(f"cable option {cable!r} names more than one drag law or placement: choose "
+                             f"{cable_choices()}")
+    d0, p0 = DEFAULT_CABLE.split(",")
+    return f"{drag[0] if drag else d0},{place[0] if place else p0}"
+
+
+def cable_dirname(n: int, cable: str = DEFAULT_CABLE) -> str:
+    """Folder of the generated code of order n and a cable option: n{n} (the default), else
+    n{n}_{drag}_{placement}."""
+    cable = parse_cable(cable)
+    return f"n{n}" if cable == DEFAULT_CABLE else f"n{n}_" + cable.replace(",", "_")
+
+
+def derive_command(n: int, cable: str = DEFAULT_CABLE) -> str:
+    """The command that (re)generates the code of order n with this cable option."""
+    cable = parse_cable(cable)
+    return f"make derive N={n}" + ("" if cable == DEFAULT_CABLE else f" CABLE={cable}")
+
+
 class CompilerWarning(UserWarning):
     """No working C compiler: the slower CasADi virtual machine is used instead."""
 
@@ -54,56 +110,161 @@ def cache_dir() -> Path:
     return Path(os.environ.get("TUVGEN_CACHE", Path.home() / ".cache" / "tuvgen"))
 
 
-def model_hash(root: Path, sources: list[str], aoa: str, generator_version: str = GENERATOR_VERSION) -> str:
+def model_hash(root: Path, sources: list[str], aoa: str, generator_version: str = GENERATOR_VERSION,
+               cable: str = DEFAULT_CABLE) -> str:
     """sha256 over the model-definition sources and derive options (shared with derive/emit.py)."""
     h = hashlib.sha256()
     for rel in sources:
         h.update(rel.encode())
         h.update((root / rel).read_bytes().replace(b"\r\n", b"\n"))
-    h.update(f"aoa={aoa};generator={generator_version}".encode())
+    h.update(f"aoa={aoa};cable={parse_cable(cable)};generator={generator_version}".encode())
     return h.hexdigest()
 
 
-def available_orders() -> list[int]:
-    d = generated_dir()
+def available_orders(cable: str = DEFAULT_CABLE, directory: Path | None = None) -> list[int]:
+    """The orders n generated (in `directory`, default generated_dir()) for a cable option."""
+    d = generated_dir() if directory is None else Path(directory)
+    cable = parse_cable(cable)
     out = []
     for sub in d.glob("n*/manifest.json"):
         try:
-            out.append(int(sub.parent.name[1:]))
+            n = int(sub.parent.name.partition("_")[0][1:])
         except ValueError:
-            pass
+            continue
+        if sub.parent.name == cable_dirname(n, cable):
+            out.append(n)
     return sorted(out)
 
 
-def check_generated(n: int) -> dict:
-    """Return the manifest of order n after checking it is present, intact and current."""
+def _cable_text(cable: str) -> str:
+    return "" if cable == DEFAULT_CABLE else f" with cable {cable}"
+
+
+def check_generated(n: int, cable: str = DEFAULT_CABLE, directory: Path | None = None) -> dict:
+    """Return the manifest of order n (and cable option) after checking it is present, of that cable
+    option, intact and current. `directory`: the folder holding n{n}[_drag_placement]/ (default
+    generated_dir())."""
     if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 1:
         raise ModelError(f"n must be an integer >= 1, got {n!r}")
-    d = generated_dir() / f"n{n}"
+    cable = parse_cable(cable)
+    fix = derive_command(n, cable)
+    base = generated_dir() if directory is None else Path(directory)
+    d = base / cable_dirname(n, cable)
     man_path = d / "manifest.json"
     if not man_path.is_file():
-        have = ", ".join(map(str, available_orders())) or "none"
-        raise ModelError(f"no generated model for n = {n} in {d.parent} (have: {have}): run make derive N={n}")
+        have = ", ".join(map(str, available_orders(cable, base))) or "none"
+        raise ModelError(f"no generated model for n = {n}{_cable_text(cable)} in {d.parent} (have: {have}): run {fix}")
     try:
         man = json.loads(man_path.read_text())
     except json.JSONDecodeError as exc:
-        raise ModelError(f"{man_path} is corrupt ({exc}): run make derive N={n}") from None
+        raise ModelError(f"{man_path} is corrupt ({exc}): run {fix}") from None
+    built = man.get("cable", DEFAULT_CABLE)
+    if built != cable or man.get("n") not in (None, n):
+        raise ModelError(f"generated code in {d} is of the model n = {man.get('n')} with cable {built}, not "
+                         f"n = {n} with cable {cable}: run {fix}")
     for rel, digest in man["files"].items():
         path = d / rel
         if not path.is_file():
-            raise ModelError(f"generated file {path} is missing: run make derive N={n}")
+            raise ModelError(f"generated file {path} is missing: run {fix}")
         if hashlib.sha256(path.read_bytes()).hexdigest() != digest:
-            raise ModelError(f"generated file {path} differs from its manifest (edited by hand?): run make derive N={n}")
+            raise ModelError(f"generated file {path} differs from its manifest (edited by hand?): run {fix}")
     if man["parameters"] != _params.NAMES:
-        raise ModelError(f"generated model n = {n} was built for another parameter order "
-                         f"(tuvgen/data/parameters.toml changed): run make derive N={n}")
+        raise ModelError(f"generated model n = {n}{_cable_text(cable)} was built for another parameter order "
+                         f"(tuvgen/data/parameters.toml changed): run {fix}")
     # In a source checkout the model definition is beside us: refuse stale code.
     if (REPO / "derive").is_dir() and all((REPO / s).is_file() for s in man["model_sources"]):
-        now = model_hash(REPO, man["model_sources"], man["aoa"], man.get("generator_version", GENERATOR_VERSION))
+        now = model_hash(REPO, man["model_sources"], man["aoa"], man.get("generator_version", GENERATOR_VERSION),
+                         built)
         if now != man["model_hash"]:
-            raise ModelError(f"generated model n = {n} is stale (the model definition in "
-                             f"{', '.join(man['model_sources'])} changed since it was derived): run make derive N={n}")
+            raise ModelError(f"generated model n = {n}{_cable_text(cable)} is stale (the model definition in "
+                             f"{', '.join(man['model_sources'])} changed since it was derived): run {fix}")
     return man
+
+
+# ---- code derived on demand (the cable study's higher orders) ----
+# the generated C files of an order and the functions in each (derive/emit.py writes them)
+FUNCTION_GROUPS = {
+    "model": ("ode", "eom", "output", "lie", "T", "energy", "flow", "tension", "Tinv"),
+    "jacobians": ("ode_jac", "output_jac", "lie_jac", "T_jac", "Tinv_jac"),
+    "statics": ("statics", "statics_jac"),
+}
+
+
+def groups_for(functions) -> tuple:
+    """The groups (C files) holding the named functions (every group for None)."""
+    if functions is None:
+        return tuple(FUNCTION_GROUPS)
+    out = []
+    for f in functions:
+        g = [k for k, names in FUNCTION_GROUPS.items() if f in names]
+        if not g:
+            raise ModelError(f"no generated function {f!r}; known: "
+                             + ", ".join(n for names in FUNCTION_GROUPS.values() for n in names))
+        out += g
+    return tuple(k for k in FUNCTION_GROUPS if k in out)
+
+
+def _derive_emit():
+    """derive.emit of the source checkout beside the package (ModelError if there is none or SymPy is missing)."""
+    import sys
+    if not (REPO / "derive" / "emit.py").is_file():
+        raise ModelError(f"no derive/ beside the package in {REPO}: deriving on demand needs a source checkout")
+    if str(REPO) not in sys.path:
+        sys.path.insert(0, str(REPO))
+    try:
+        from derive import emit
+    except ImportError as exc:
+        raise ModelError(f"cannot derive on demand ({exc}): install the derive extra (pip install -e '.[derive]')") from None
+    return emit
+
+
+def on_demand_dir() -> Path:
+    """Folder of code derived on demand: cache_dir()/generated/<hash of the model definition>/, so two
+    checkouts sharing a cache do not overwrite each other's code (stale code is refused as ever)."""
+    h = hashlib.sha256()
+    for rel in _derive_emit().MODEL_SOURCES:
+        h.update(rel.encode())
+        h.update((REPO / rel).read_bytes().replace(b"\r\n", b"\n"))
+    return cache_dir() / "generated" / h.hexdigest()[:16]
+
+
+def generate_on_demand(n: int, cable: str = DEFAULT_CABLE, functions=None, quiet: bool = True) -> Path:
+    """The folder holding current code of order n (and cable option) with `functions` (default: all):
+    generated_dir() if it has it, else on_demand_dir(), where it is derived (only the C files those
+    functions need) the first time. Code in generated_dir() that is stale or edited is refused, as by
+    load_model. Needs a source checkout with SymPy (derive/ beside the package)."""
+    import shutil
+    cable = parse_cable(cable)
+    want = set(groups_for(functions))
+    if (generated_dir() / cable_dirname(n, cable) / "manifest.json").is_file():
+        man = check_generated(n, cable)
+        if want <= set(man.get("groups", FUNCTION_GROUPS)):
+            return generated_dir()
+    try:
+        emit = _derive_emit()
+    except ModelError as exc:
+        raise ModelError(f"no generated model for n = {n}{_cable_text(cable)} in {generated_dir()} and {exc}; or "
+                         f"run {derive_command(n, cable)} in a source checkout") from None
+    base = on_demand_dir()
+    have: set = set()
+    try:
+        have = set(check_generated(n, cable, base).get("groups", ()))
+        if want <= have:
+            return base
+    except ModelError:
+        have = set()  # absent, or stale (another derivation): derive afresh
+    groups = tuple(g for g in FUNCTION_GROUPS if g in want | have)
+    base.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=".derive-", dir=base))
+    try:
+        emit.emit(int(n), tmp, cable=cable, groups=groups, quiet=quiet)
+        final = base / cable_dirname(n, cable)
+        if final.exists():  # replace as a whole (a reader sees the old or the new folder)
+            os.replace(final, tmp / "old")
+        os.replace(tmp / cable_dirname(n, cable), final)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return base
 
 
 def _compiler() -> str | None:
@@ -134,30 +295,44 @@ def compile_library(src: Path, opt: str) -> Path:
 
 
 class Model:
-    """The generated functions of one order n, ready to call.
+    """The generated functions of one order n (and cable option), ready to call.
 
     Attributes
     ----------
     n : number of cable segments; nx = 2(n+1) states, nu = 2 inputs.
+    cable : the cable option "drag,placement" of the generated code (DEFAULT_CABLE: the dissertation's).
     backend : "c" (compiled, cached shared library) or "vm" (CasADi virtual machine).
-    f : dict name -> casadi.Function (names without the tuv_n{n}_ prefix: ode, ode_jac, eom, ...).
+    f : dict name -> casadi.Function (names without the tuv_n{n}_ prefix: ode, ode_jac, eom, ...); only the
+        `functions` asked for (and the others of their C files) when given.
     manifest : the generated manifest (model hash, versions, functions).
+    directory : the folder holding n{n}[_drag_placement]/ (default generated_dir()).
     """
 
-    def __init__(self, n: int, backend: str | None = None):
+    def __init__(self, n: int, backend: str | None = None, *, cable: str = DEFAULT_CABLE, functions=None,
+                 directory: Path | None = None):
         self.n = int(n)
         self.nx = 2 * (self.n + 1)
-        self.manifest = check_generated(self.n)
-        d = generated_dir() / f"n{self.n}"
+        self.cable = parse_cable(cable)
+        self.manifest = check_generated(self.n, self.cable, directory)
+        d = (generated_dir() if directory is None else Path(directory)) / cable_dirname(self.n, self.cable)
         want = backend or os.environ.get("TUVGEN_BACKEND", "c")
         if want not in ("c", "vm"):
             raise ModelError(f"unknown backend {want!r}: use 'c' or 'vm'")
+        prefix = f"tuv_n{self.n}_"
+        have = {name[len(prefix):] for name in self.manifest["functions"]}
+        if functions is not None:
+            missing = [f for f in functions if f not in have]
+            if missing:
+                raise ModelError(f"generated code in {d} has no function {', '.join(missing)}: run "
+                                 f"{derive_command(self.n, self.cable)}")
+        needed = None if functions is None else set(functions)
         self.f: dict[str, ca.Function] = {}
         self.backend = "vm"
         self.libraries: list[Path] = []
         if want == "c":
             try:
-                srcs = list(self.manifest["c_sources"].items())
+                srcs = [(s, names) for s, names in self.manifest["c_sources"].items()
+                        if needed is None or any(nm[len(prefix):] in needed for nm in names)]
                 # compile the model and its Jacobians side by side (2 cores); -O1 for large
                 # Jacobians, whose -O2 compile time explodes with n
                 with ThreadPoolExecutor(max_workers=2) as pool:
@@ -175,6 +350,8 @@ class Model:
                 self.f = {}
         if not self.f:
             for name in self.manifest["functions"]:
+                if needed is not None and name[len(prefix):] not in needed:
+                    continue
                 text = (d / "casadi" / f"{name}.casadi").read_text()
                 self.f[name.split("_", 2)[2]] = ca.Function.deserialize(text)
 
@@ -216,12 +393,25 @@ class Model:
 
 
 @lru_cache(maxsize=None)
-def _load(n: int, backend: str | None) -> Model:
-    return Model(n, backend)
+def _load(n: int, backend: str | None, cable: str, functions: tuple | None, directory: str | None) -> Model:
+    return Model(n, backend, cable=cable, functions=functions, directory=None if directory is None else Path(directory))
 
 
-def load_model(n: int, backend: str | None = None) -> Model:
-    """The generated model of order n (cached per process)."""
+def load_model(n: int, backend: str | None = None, *, cable: str = DEFAULT_CABLE, functions=None,
+               generate: bool = False) -> Model:
+    """The generated model of order n (cached per process).
+
+    cable : the cable option "drag,placement" (DEFAULT_CABLE, the dissertation's; parse_cable); its code is
+        generated/n{n}_{drag}_{placement}/ (make derive N=n CABLE=drag,placement).
+    functions : only these functions (and the others of their C files) are compiled and loaded (default: all);
+        the cable study asks for ("statics", "statics_jac") and never compiles the dynamics' Jacobians.
+    generate : derive an order that is not generated on demand into the cache (generate_on_demand; a
+        source checkout with SymPy), instead of refusing it with the make derive command.
+    """
     if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 1:
         raise ModelError(f"n must be an integer >= 1, got {n!r}")
-    return _load(int(n), backend)
+    cable = parse_cable(cable)
+    functions = None if functions is None else tuple(sorted(set(functions)))
+    # the folder is part of the cache key: TUVGEN_GENERATED may point elsewhere later in the process
+    base = generate_on_demand(int(n), cable, functions) if generate else generated_dir()
+    return _load(int(n), backend, cable, functions, str(base))
