@@ -1,9 +1,16 @@
-"""Equilibria ("central equilibrium points") of the generated model, for any n.
+"""Equilibria ("central equilibrium points") of the generated model, for any n and cable option.
 
 n = 1: the attitude is 0 and the cable angle is fixed by the depth (x1 = -arccos((d - L_v)/L));
 the unknowns are the wing angles u* (2 equations qdd = 0).
 n > 1: x_{n+1} = 0 and the depth y1 = d are imposed; the unknowns are x_1..x_n and u*
 (n + 1 equations qdd = 0 plus the depth). Both by Newton's method on the generated Jacobians.
+
+Two solvers (``solver``): "ode", on the generated ode and its Jacobian, the default for the dissertation's
+cable as it always was (every published comparison rests on those numbers to the last digit); "statics", on
+the generated static balance (``statics``: r = tau_bg + tau_h - F = E qdd at rest, and its Jacobian), the
+default for the other cable options, which needs neither the dynamics nor their Jacobians compiled:
+qdd = E^-1 r is the same residual, and E^-1 dr/dw its exact Jacobian at the solution, where r = 0.
+``equilibrium_at_inputs`` finds the rest state of given wing angles (on the static balance).
 """
 from __future__ import annotations
 
@@ -14,8 +21,10 @@ import numpy as np
 
 from tuvgen import defaults
 from tuvgen.errors import EquilibriumError
-from tuvgen.model.loader import load_model
+from tuvgen.model.loader import DEFAULT_CABLE, load_model, parse_cable
 from tuvgen.model.params import Params
+
+STATICS = ("statics", "statics_jac")
 
 
 @dataclass
@@ -35,6 +44,7 @@ class Equilibrium:
     message: str
     iterations: int = 0
     params: Params | None = None  # the parameter set it was found for (a design uses exactly these)
+    cable: str = DEFAULT_CABLE  # the cable option of the model it is an equilibrium of
 
     def __iter__(self):
         return iter((self.x, self.u))
@@ -64,14 +74,45 @@ def cable_angle_for_depth(params: Params, depth: float) -> float:
     return -math.acos(c)
 
 
+class _Statics:
+    """The static balance of a generated model as the ode-shaped residual qdd = E^-1 r and its Jacobian
+    (E^-1 dr/dx, E^-1 dr/du: exact where r = 0), for the cable options."""
+
+    def __init__(self, m, p):
+        self.m, self.p, self.N = m, p, m.n + 1
+
+    def qdd(self, xv, uv):
+        r, E, y = (np.array(v) for v in self.m.f["statics"](xv, uv, self.p)[:3])
+        return np.linalg.solve(E, r.ravel()), y.ravel()
+
+    def jac(self, xv, uv):
+        r, E, y = (np.array(v) for v in self.m.f["statics"](xv, uv, self.p)[:3])
+        dr_dx, dr_du, dy_dx = (np.array(v) for v in self.m.f["statics_jac"](xv, uv, self.p))
+        lu = np.linalg.solve(E, np.hstack([r.reshape(-1, 1), dr_dx[:, :self.N], dr_du]))
+        return lu[:, 0], lu[:, 1:1 + self.N], lu[:, 1 + self.N:], y.ravel(), dy_dx
+
+
 def find_equilibrium(params: Params, n: int = 1, depth: float | None = None, *,
-                     tol: float = 1e-11, max_iter: int = 60, wing_limit: float = defaults.WING_LIMIT) -> Equilibrium:
+                     tol: float = 1e-11, max_iter: int = 60, wing_limit: float = defaults.WING_LIMIT,
+                     cable: str = DEFAULT_CABLE, generate: bool = False, solver: str | None = None) -> Equilibrium:
     """Equilibrium of the order-n model at `depth` [m] (default: the design depth).
 
+    cable : the cable option (tuvgen.model.loader.parse_cable; default the dissertation's model);
+    generate : derive the code of an order that is not generated on demand (load_model);
+    solver : "ode" (the generated ode and its Jacobian: the default for the dissertation's cable) or
+        "statics" (the static balance: the default for the other options; it needs neither the dynamics
+        nor their Jacobians compiled). Both solve qdd = 0 to tol; their last digits may differ.
     Never raises for a non-convergent solve: returns success=False with the reason; raises
     EquilibriumError for an unreachable depth (a question with no answer).
     """
-    m = load_model(n)
+    cable = parse_cable(cable)
+    solver = solver or ("ode" if cable == DEFAULT_CABLE else "statics")
+    if solver not in ("ode", "statics"):
+        raise ValueError(f"solver must be 'ode' or 'statics', got {solver!r}")
+    if solver == "statics":
+        return _find_equilibrium_statics(params, n, depth, tol=tol, max_iter=max_iter, wing_limit=wing_limit,
+                                         cable=cable, generate=generate)
+    m = load_model(n, cable=cable, generate=generate)
     p = params.vector()
     d = design_depth(params) if depth is None else float(depth)
     x1 = cable_angle_for_depth(params, d)
@@ -81,7 +122,15 @@ def find_equilibrium(params: Params, n: int = 1, depth: float | None = None, *,
     x[:n] = x1
     u = np.zeros(2)
 
-    def residual_and_jac(xv, uv):
+    def unpack(w):
+        if n == 1:
+            return x, w
+        xv = x.copy()
+        xv[:n] = w[:n]
+        return xv, w[n:]
+
+    def residual_and_jac(w):
+        xv, uv = unpack(w)
         xdot = m.ode(xv, uv, p)
         A, B = m.ode_jac(xv, uv, p)
         r = xdot[N:]
@@ -96,11 +145,21 @@ def find_equilibrium(params: Params, n: int = 1, depth: float | None = None, *,
         J[N, :n] = C[0, :n]
         return r, J
 
-    it = 0
-    ok = False
-    res_norm = np.inf
+    w, ok, res_norm, it = _newton(residual_and_jac, u.copy() if n == 1 else np.concatenate([x[:n], u]),
+                                  max_iter, tol)
+    x, u = unpack(w)
+    xdot = m.ode(x, u, p)
+    residual = float(np.max(np.abs(xdot)))
+    depth_now = float(m.output(x, p)[0])
+    return _result(params, n, d, x, u, depth_now, residual, ok, res_norm, it, wing_limit, cable)
+
+
+def _newton(residual_and_jac, w, max_iter, tol):
+    """Damped Newton on residual_and_jac(w) -> (r, J): (w, converged, max |r|, iterations); the step is
+    halved until the residual decreases (robust far from the solution)."""
+    it, ok, res_norm = 0, False, np.inf
     for it in range(1, max_iter + 1):
-        r, J = residual_and_jac(x, u)
+        r, J = residual_and_jac(w)
         res_norm = float(np.max(np.abs(r)))
         if not np.all(np.isfinite(r)):
             break
@@ -111,30 +170,96 @@ def find_equilibrium(params: Params, n: int = 1, depth: float | None = None, *,
             step = np.linalg.lstsq(J, -r, rcond=None)[0]
         except np.linalg.LinAlgError:
             break
-        # damped Newton: halve the step until the residual decreases (robust far from the solution)
         lam = 1.0
         for _ in range(30):
-            xt, ut = x.copy(), u.copy()
-            if n == 1:
-                ut = u + lam * step
-            else:
-                xt[:n] = x[:n] + lam * step[:n]
-                ut = u + lam * step[n:]
-            rt, _ = residual_and_jac(xt, ut)
+            wt = w + lam * step
+            rt, _ = residual_and_jac(wt)
             if np.all(np.isfinite(rt)) and np.max(np.abs(rt)) < res_norm:
                 break
             lam *= 0.5
-        x, u = xt, ut
-    xdot = m.ode(x, u, p)
-    residual = float(np.max(np.abs(xdot)))
-    depth_now = float(m.output(x, p)[0])
+        w = wt
+    return w, ok, res_norm, it
+
+
+def _find_equilibrium_statics(params, n, depth, *, tol, max_iter, wing_limit, cable, generate):
+    m = load_model(n, cable=cable, functions=STATICS, generate=generate)
+    p = params.vector()
+    d = design_depth(params) if depth is None else float(depth)
+    x1 = cable_angle_for_depth(params, d)
+    N = n + 1
+    st = _Statics(m, p)
+    x0 = np.zeros(2 * N)
+    x0[:n] = x1
+
+    def unpack(w):
+        x = x0.copy()
+        if n == 1:
+            return x, w
+        x[:n] = w[:n]
+        return x, w[n:]
+
+    def residual_and_jac(w):
+        x, u = unpack(w)
+        qdd, A, B, y, C = st.jac(x, u)
+        if n == 1:
+            return qdd, B
+        r = np.concatenate([qdd, [y[0] - d]])
+        J = np.zeros((N + 1, n + 2))
+        J[:N, :n] = A[:, :n]
+        J[:N, n:] = B
+        J[N, :n] = C[0, :n]
+        return r, J
+
+    w0 = np.zeros(2) if n == 1 else np.concatenate([x0[:n], np.zeros(2)])
+    w, ok, res_norm, it = _newton(residual_and_jac, w0, max_iter, tol)
+    x, u = unpack(w)
+    qdd, y = st.qdd(x, u)
+    return _result(params, n, d, x, u, float(y[0]), float(np.max(np.abs(qdd))), ok, res_norm, it, wing_limit, cable)
+
+
+def equilibrium_at_inputs(params: Params, n: int, u, *, cable: str = DEFAULT_CABLE, x0=None, tol: float = 1e-11,
+                          max_iter: int = 60, generate: bool = False) -> Equilibrium:
+    """The rest state of the order-n model with the wing angles held at u [rad]: the unknowns are all n + 1
+    angles (cable and attitude), the equations qdd = 0; the depth is what it comes to. x0: the starting
+    guess (default: the equilibrium at the design depth). Solved on the static balance (any cable option)."""
+    cable = parse_cable(cable)
+    m = load_model(n, cable=cable, functions=STATICS, generate=generate)
+    p = params.vector()
+    N = n + 1
+    u = np.asarray(u, dtype=float).ravel()
+    if x0 is None:
+        x0 = find_equilibrium(params, n, cable=cable, generate=generate, solver="statics").x
+    st = _Statics(m, p)
+    base = np.zeros(2 * N)
+
+    def residual_and_jac(w):
+        x = base.copy()
+        x[:N] = w
+        qdd, A, _, _, _ = st.jac(x, u)
+        return qdd, A
+
+    w, ok, res_norm, it = _newton(residual_and_jac, np.asarray(x0, float)[:N].copy(), max_iter, tol)
+    x = base.copy()
+    x[:N] = w
+    qdd, y = st.qdd(x, u)
+    residual = float(np.max(np.abs(qdd)))
+    if ok and residual < 1e-8:
+        return Equilibrium(n, x, u, float(y[0]), residual, True,
+                           f"converged in {it} Newton steps at fixed inputs, residual {residual:.1e} rad/s^2",
+                           it, params, cable)
+    return Equilibrium(n, x, u, float(y[0]), residual, False,
+                       f"no rest state found at inputs ({math.degrees(u[0]):.3f}, {math.degrees(u[1]):.3f}) deg "
+                       f"after {it} steps (residual {res_norm:.2e})", it, params, cable)
+
+
+def _result(params, n, d, x, u, depth_now, residual, ok, res_norm, it, wing_limit, cable) -> Equilibrium:
     if ok and residual < 1e-8:
         if np.max(np.abs(u)) > wing_limit:
             msg = (f"equilibrium at depth {d:g} m needs wing angles ({math.degrees(u[0]):.3f}, "
                    f"{math.degrees(u[1]):.3f}) deg, beyond the +-{math.degrees(wing_limit):g} deg wing limit")
-            return Equilibrium(n, x, u, depth_now, residual, False, msg, it, params)
+            return Equilibrium(n, x, u, depth_now, residual, False, msg, it, params, cable)
         return Equilibrium(n, x, u, depth_now, residual, True,
-                           f"converged in {it} Newton steps, residual {residual:.1e} rad/s^2", it, params)
+                           f"converged in {it} Newton steps, residual {residual:.1e} rad/s^2", it, params, cable)
     return Equilibrium(n, x, u, depth_now, residual, False,
                        f"equilibrium solve did not converge at depth {d:g} m after {it} steps "
-                       f"(residual {res_norm:.2e}): the depth may be unreachable for this vehicle", it, params)
+                       f"(residual {res_norm:.2e}): the depth may be unreachable for this vehicle", it, params, cable)

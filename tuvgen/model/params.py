@@ -42,6 +42,8 @@ WING_SCALED = [e["name"] for e in SPEC if e.get("wing")]
 DOCS: dict[str, str] = {e["name"]: e.get("doc", "") for e in SPEC}
 _CASES = _data("cases.toml")
 CASES: list[str] = sorted(_CASES)
+# the cross-flow cable's coefficients and the water density (cable option crossflow)
+CROSSFLOW = ["Cd_n", "Cd_t", "d_c", "rho"]
 # environment signals fed at run time (not vehicle properties): excluded from the vehicle's identity
 RUNTIME = [e["name"] for e in SPEC if e["kind"] == "towing"]
 
@@ -149,6 +151,11 @@ def validate(values: dict) -> None:
     unknown = [k for k in values if k not in INDEX]
     if unknown:
         raise ParameterError(f"unknown parameter(s): {', '.join(unknown)}; known: {', '.join(NAMES)}")
+    for k in CROSSFLOW:  # named with their meaning: the cross-flow cable has no drag or size at <= 0
+        val = values[k]
+        if isinstance(val, (int, float)) and not isinstance(val, bool) and math.isfinite(val) and val <= 0:
+            unit = "" if UNITS[k] == "1" else f" {UNITS[k]}"
+            raise ParameterError(f"parameter {k} = {val!r}{unit} must be positive: {DOCS[k]}")
     for e in SPEC:
         k = e["name"]
         val = values[k]
