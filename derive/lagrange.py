@@ -169,6 +169,8 @@ def _potential(pts, n, P, placement="lumped"):
     if placement == "lumped":
         w_node = w_len * (P["L"] / n)
         V = sum((w_node * (-pts[f"node{i + 1}"][1]) for i in range(n)), sp.S.Zero)
+    elif placement == "vehicle":  # the vehicle's part alone
+        V = sp.S.Zero
     else:
         V = sum((w_len * share * (-pts[name][1]) for name, _, share in _cable_loads(n, P, placement)), sp.S.Zero)
     return V + P["m_v"] * P["g"] * (-pts["G"][1]) - P["B_v"] * (-pts["B"][1])
@@ -204,7 +206,9 @@ def _hydrodynamic_forces(q, v_cable, nu, v_t, u, P, n, aoa, drag="dissertation",
             forces.append((name, h_c * dd))
         else:
             k = share * P["rho"] * P["d_c"] / 2
-            forces.append((name, -k * (P["Cd_n"] * sp.Abs(vx_i) * vx_i * Xi + sp.pi * P["Cd_t"] * sp.Abs(vz_i) * vz_i * Zi)))
+            # unevaluated |.|: SymPy would query the sign of the whole velocity expression
+            an, at = sp.Abs(vx_i, evaluate=False), sp.Abs(vz_i, evaluate=False)
+            forces.append((name, -k * (P["Cd_n"] * an * vx_i * Xi + sp.pi * P["Cd_t"] * at * vz_i * Zi)))
     # vehicle (main wing and body lift use the velocity of O_{n+1})
     th = q[n]
     Xb, Zb = _Xv(th), _Zv(th)
@@ -227,6 +231,58 @@ def _hydrodynamic_forces(q, v_cable, nu, v_t, u, P, n, aoa, drag="dissertation",
     h_tL = P["CL_t1"] * at * v2_t
     forces.append(("O_t", h_tD * dd_t + h_tL * ll_t))
     return forces, vx_list
+
+
+def _sum_matrices(mats, rows, cols) -> sp.Matrix:
+    """The sum of SymPy matrices, each entry one Add of all its terms."""
+    return sp.Matrix(rows, cols, lambda i, j: sp.Add(*[m_[i, j] for m_ in mats]))
+
+
+def _distributed_E_F(q, qd, P, n, v0dot):
+    """The cable's part of E and F for the distributed placement, sum_p m_p J_p^T J_p and sum_p m_p J_p^T a0_p,
+    in closed form. With m_p = (m_c + a_c) L/n w_p and the columns c_pi X_i of J_p (c_pi = L/n f_pi: f = 1 for a
+    link above the point's, its fraction xi_p for its own), the Gauss sums over the points of links k >= i, j
+    are C_ij = sum_p w_p f_pi f_pj = (n - 1 - max(i, j)) + (1/3 if i = j else 1/2) and B_i = sum_p w_p f_pi =
+    (n - 1 - i) + 1/2 (0-based; the rule integrates xi and xi^2 exactly), so
+        E_ij = mu l^3 C_ij X_i.X_j,  F_i = mu l^2 v0dot B_i X_i.e_X - mu l^3 sum_j C_ij qd_j^2 X_i.Z_j."""
+    mu, ell = P["m_c"] + P["a_c"], P["L"] / n
+    N = n + 1
+    X = [_Xv(a) for a in q[:n]]
+    Z = [_Zv(a) for a in q[:n]]
+    C = lambda i, j: (n - 1 - max(i, j)) + (sp.Rational(1, 3) if i == j else sp.Rational(1, 2))
+    E = sp.zeros(N, N)
+    F = sp.zeros(N, 1)
+    for i in range(n):
+        for j in range(i, n):
+            E[i, j] = E[j, i] = mu * ell ** 3 * C(i, j) * (X[i].T * X[j])[0, 0]
+        F[i] = (mu * ell ** 2 * v0dot * (n - 1 - i + sp.Rational(1, 2)) * X[i][0]
+                - mu * ell ** 3 * sp.Add(*[C(i, j) * qd[j] ** 2 * (X[i].T * Z[j])[0, 0] for j in range(n)]))
+    return E, F
+
+
+def _gauss_kinematics(q, qd, P, n, e_X, v0dot):
+    """Jacobians J_p (2 x (n+1)), velocities relative to water v_p and accelerations at qdd = 0 a0_p of the
+    Gauss points of every link (``_cable_loads`` order), written down: a point at the fraction xi of link k
+    is node_{k-1} + xi L/n Z_k, so column j < k of J_p is L/n X_j, column k is xi L/n X_k (dZ/dq = X,
+    dX/dq = -Z), v_p = v0 e_X + J_p qd and a0_p = v0dot e_X - sum_j J_p[:, j]-coefficient qd_j^2 Z_j."""
+    ell = P["L"] / n
+    N = n + 1
+    Js, vs, a0s = [], [], []
+    for k in range(n):
+        for xi, _ in GAUSS_2:
+            coef = [ell] * k + [xi * ell]
+            J = sp.zeros(2, N)
+            v = e_X
+            a0 = sp.Matrix([v0dot, 0])
+            for j, cj in enumerate(coef):
+                Xj, Zj = _Xv(q[j]), _Zv(q[j])
+                J[:, j] = cj * Xj
+                v = v + cj * qd[j] * Xj
+                a0 = a0 - cj * qd[j] ** 2 * Zj
+            Js.append(J)
+            vs.append(v)
+            a0s.append(a0)
+    return Js, vs, a0s
 
 
 def _body_velocity(v_v, th, thd):
@@ -286,8 +342,11 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
 
     # --- kinetic energy relative to water ---
     # Velocities relative to water are linear in (qd, v0):  v_P = v0 e_X + J_P(q) qd.
-    J_nodes = [rk.jacobian(q) for rk in cable_pts]
-    v_nodes = [e_X + Jk * sp.Matrix(qd) for Jk in J_nodes]
+    if placement == "lumped":
+        J_nodes = [rk.jacobian(q) for rk in cable_pts]
+        v_nodes = [e_X + Jk * sp.Matrix(qd) for Jk in J_nodes]
+    else:
+        J_nodes, v_nodes, a0_gauss = _gauss_kinematics(q, qd, P, n, e_X, v0dot)
     T_cable = sum((sp.Rational(1, 2) * mk * (vk.T * vk)[0, 0] for mk, vk in zip(m_pts, v_nodes)), sp.S.Zero)
     J_v = r_v.jacobian(q)
     v_v = e_X + J_v * sp.Matrix(qd)
@@ -316,11 +375,15 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
     E = sp.zeros(N, N)
     F = sp.zeros(N, 1)
     a0_nodes = []
-    for mk, Jk, vk in zip(m_pts, J_nodes, v_nodes):
-        a0 = vk.applyfunc(ddt0)
-        a0_nodes.append(a0)
-        E += mk * (Jk.T * Jk)
-        F += mk * (Jk.T * a0)
+    if placement == "lumped":
+        for mk, Jk, vk in zip(m_pts, J_nodes, v_nodes):
+            a0 = vk.applyfunc(ddt0)
+            a0_nodes.append(a0)
+            E += mk * (Jk.T * Jk)
+            F += mk * (Jk.T * a0)
+    else:
+        a0_nodes = a0_gauss
+        E, F = _distributed_E_F(q, qd, P, n, v0dot)
     A_nu = nu.jacobian(qd)  # 3 x N, a function of q only
     E += A_nu.T * M * A_nu
     Mnu = M * nu
@@ -328,15 +391,26 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
     A_dot = A_nu.applyfunc(ddt0)
     dnu_dq = nu.jacobian(q)
     F += A_dot.T * Mnu + A_nu.T * (M * nu_dot0) - dnu_dq.T * Mnu
-    tau_bg = sp.Matrix([-sp.diff(V, q[k]) for k in range(N)])
+    if placement == "lumped":
+        tau_bg = sp.Matrix([-sp.diff(V, q[k]) for k in range(N)])
+    else:  # -dV/dq: the virtual work of the cable's weights at their points, and the vehicle's potential
+        w_len = m_c * P["g"] - P["B_c"]
+        V_veh = _potential(pts, n, P, "vehicle")
+        tau_bg = _sum_matrices([Jk.T * sp.Matrix([0, w_len * share]) for Jk, (_, _, share) in zip(J_nodes, loads)]
+                               + [sp.Matrix([-sp.diff(V_veh, q[k]) for k in range(N)])], N, 1)
 
     # --- hydrodynamic forces by virtual work ---
     v_t = e_X + pts["O_t"].jacobian(q) * sp.Matrix(qd)
     v_cable = {name: vk for (name, _, _), vk in zip(loads, v_nodes)}
     forces, vx_list = _hydrodynamic_forces(q, v_cable, nu, v_t, u, P, n, aoa, drag, placement)
-    tau_h = sp.zeros(N, 1)
-    for name, Fvec in forces:
-        tau_h += pts[name].jacobian(q).T * Fvec
+    if placement == "lumped":
+        tau_h = sp.zeros(N, 1)
+        for name, Fvec in forces:
+            tau_h += pts[name].jacobian(q).T * Fvec
+    else:
+        J_of = {name: Jk for (name, _, _), Jk in zip(loads, J_nodes)}
+        tau_h = _sum_matrices([(J_of[name] if name in J_of else pts[name].jacobian(q)).T * Fvec
+                               for name, Fvec in forces], N, 1)
 
     # --- constraint forces (link tensions, hinge force, force on the ship) ---
     lam = _constraint_forces(
@@ -402,15 +476,27 @@ def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, nu, A_nu,
     on_model = {**{lk: ell for lk in lsym}, **{ck: 0 for ck in c[n:]}, **{ck: 0 for ck in cd}}
     pts_c = _points(q, lsym, sp.Matrix(ssym), P, placement, origin)
     loads = _cable_loads(n, P, placement)
-    # virtual displacements dr_P/dc on the model (functions of q only: the points are linear in c)
-    Jc = {name: r.jacobian(c).xreplace(on_model) for name, r in pts_c.items()}
     qdd_v = sp.Matrix(qdd)
-
-    lam = sp.zeros(len(c), 1)
-    # cable load points: sum_i m (dr_i/dc)^T a_i
-    for i, (name, _, _) in enumerate(loads):
-        a_i = J_nodes[i] * qdd_v + a0_nodes[i]
-        lam += (m_node if placement == "lumped" else m_pts[i]) * (Jc[name].T * a_i)
+    # virtual displacements dr_P/dc on the model (functions of q only: the points are linear in c)
+    if placement == "lumped":
+        Jc = {name: r.jacobian(c).xreplace(on_model) for name, r in pts_c.items()}
+        lam = sp.zeros(len(c), 1)
+        # cable load points: sum_i m (dr_i/dc)^T a_i
+        for i, (name, _, _) in enumerate(loads):
+            a_i = J_nodes[i] * qdd_v + a0_nodes[i]
+            lam += m_node * (Jc[name].T * a_i)
+    else:
+        # a Gauss point of link k moves with l_j along Z_j for j <= k and with o: written down
+        Jc = {name: r.jacobian(c).xreplace(on_model) for name, r in pts_c.items()
+              if not name.startswith(("seg", "node"))}
+        for name, k, _ in loads:
+            J = sp.zeros(2, len(c))
+            for j in range(k + 1):
+                J[:, j] = _Zv(q[j])
+            J[0, n + 2], J[1, n + 3] = 1, 1
+            Jc[name] = J
+        lam = _sum_matrices([m_pts[i] * (Jc[name].T * (J_nodes[i] * qdd_v + a0_nodes[i]))
+                             for i, (name, _, _) in enumerate(loads)], len(c), 1)
     # vehicle: literal Lagrange on T_v = 1/2 nu^T M nu in the augmented coordinates
     r_v = pts_c["O_v"]
     v_v = sp.Matrix([P["v0"], 0]) + r_v.jacobian(q) * sp.Matrix(qd) + r_v.jacobian(c) * sp.Matrix(cd)
@@ -421,9 +507,18 @@ def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, nu, A_nu,
     nu_dot = A_nu * qdd_v + nu_dot0
     lam += A_c.T * (M * nu_dot) + A_c.applyfunc(ddt0).T * Mnu - dnu_dc.T * Mnu
     # gravity and buoyancy: + dV/dc
-    V_c = _potential(pts_c, n, P, placement)
-    lam += sp.Matrix([sp.diff(V_c, ck) for ck in c]).xreplace(on_model)
+    if placement == "lumped":
+        V_c = _potential(pts_c, n, P, placement)
+        lam += sp.Matrix([sp.diff(V_c, ck) for ck in c]).xreplace(on_model)
+    else:  # the cable's weights by their virtual work, the vehicle's potential by differentiation
+        w_len = P["m_c"] * P["g"] - P["B_c"]
+        V_veh = _potential(pts_c, n, P, "vehicle")
+        lam = lam - _sum_matrices([Jc[name].T * sp.Matrix([0, w_len * share]) for name, _, share in loads], len(c), 1)
+        lam += sp.Matrix([sp.diff(V_veh, ck) for ck in c]).xreplace(on_model)
     # hydrodynamic forces: - Q_c
-    for name, Fvec in forces:
-        lam -= Jc[name].T * Fvec
+    if placement == "lumped":
+        for name, Fvec in forces:
+            lam -= Jc[name].T * Fvec
+    else:
+        lam = lam - _sum_matrices([Jc[name].T * Fvec for name, Fvec in forces], len(c), 1)
     return lam
