@@ -1,0 +1,599 @@
+"""Beyond the dissertation: how the cable model converges in n, and MoorDyn as a peer (python -m tuvgen.cable).
+
+For each plant order n of a cable option (tuvgen.model.loader.parse_cable; the study's default is the
+cross-flow, distributed cable) at the vehicle's design depth: the equilibrium inputs u*, every segment angle,
+the link tensions, the tow-point and vehicle-end forces; the depth the cable comes to with the inputs held
+fixed (by default the dissertation's C2 design inputs, the n = 1 equilibrium of its own model, which its
+controllers are designed around); and the observed order of convergence of each quantity from three
+consecutive orders. The orders come from the generated code's static balance (``statics``), derived on demand
+into the cache for the orders not committed (a source checkout with SymPy); neither the dynamics nor their
+Jacobians are compiled.
+
+MoorDyn (``pip install moordyn``, the lumped-mass cable code of OpenFAST) builds the same cable (mass, displaced
+volume, cross-flow drag coefficients of parameters.toml, nearly inextensible), towed as tuvgen tows it (the
+tow point fixed, the water flowing past at v0: a uniform current), with tuvgen's vehicle-end force applied at its
+free end, and is time-stepped to steady state; its shape and tensions are compared with tuvgen's.
+
+Units: SI and radians inside; keys in other units say so (``*_deg``). Positions (x, z) in the towing frame
+X0 Z0 (x towards the towing direction, z down, origin at the tow point).
+"""
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+import time
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+
+from tuvgen.errors import ModelError, ParameterError
+from tuvgen.model.equilibrium import STATICS, design_depth, equilibrium_at_inputs, find_equilibrium
+from tuvgen.model.loader import DEFAULT_CABLE, generate_on_demand, load_model, parse_cable
+from tuvgen.model.params import Params
+
+DEFAULT_NS = (1, 2, 3, 5, 10, 20, 40)
+STUDY_CABLE = "crossflow,distributed"
+CHORD = 20.0  # [m] the cable is compared with MoorDyn chord by chord, 20 m at a time
+MOORDYN = {"segments": 50, "EA": 1.0e7, "cfl": 0.1, "t_max": 900.0, "tol_end": 1e-4, "tol_tension": 1e-5}
+
+
+# ---------------------------------------------------------------- tuvgen's cable at one order
+
+
+def shape(params: Params, x, n: int) -> np.ndarray:
+    """Cable nodes (n+1, 2) [m] from the tow point to the vehicle's hinge, (x, z) in X0 Z0, for state x."""
+    ell = params["L"] / n
+    a = np.asarray(x, float)[:n]
+    steps = ell * np.column_stack([np.sin(a), np.cos(a)])
+    return np.vstack([np.zeros(2), np.cumsum(steps, axis=0)])
+
+
+def chord_angles(nodes: np.ndarray, length: float, chord: float = CHORD) -> np.ndarray:
+    """Angle [rad] of each chord of `chord` metres of cable (from the downward vertical, positive towards
+    the towing direction, as x_i), for nodes evenly spaced along a cable of `length` metres."""
+    k = (len(nodes) - 1) * chord / length
+    if abs(k - round(k)) > 1e-9 or round(k) < 1:
+        raise ParameterError(f"{len(nodes) - 1} segments of a {length:g} m cable have no nodes every {chord:g} m")
+    idx = np.arange(0, len(nodes), round(k))
+    d = np.diff(nodes[idx], axis=0)
+    return np.arctan2(d[:, 0], d[:, 1])
+
+
+def _statics(params, n, cable, x, u):
+    m = load_model(n, cable=cable, functions=STATICS, generate=True)
+    return [np.array(v).ravel() for v in m.f["statics"](x, u, params.vector())]
+
+
+def solve_order(params: Params, n: int, cable: str = STUDY_CABLE, *, depth: float | None = None,
+                inputs=None) -> dict:
+    """One order of the study: the equilibrium at `depth` (default: the design depth) and the rest state at
+    fixed `inputs` [rad] (default: the dissertation's design inputs). JSON-able dict (SI, rad; *_deg keys)."""
+    cable = parse_cable(cable)
+    d = design_depth(params) if depth is None else float(depth)
+    if inputs is None:
+        inputs = find_equilibrium(params, 1, d).u
+    inputs = np.asarray(inputs, float)
+    t0 = time.perf_counter()
+    generate_on_demand(n, cable, STATICS)
+    t1 = time.perf_counter()
+    load_model(n, cable=cable, functions=STATICS, generate=True)
+    t2 = time.perf_counter()
+    eq = find_equilibrium(params, n, d, cable=cable, generate=True, solver="statics")
+    t3 = time.perf_counter()
+    out = {"n": n, "cable": cable, "success": bool(eq.success), "message": eq.message,
+           "timing_s": {"derive": t1 - t0, "compile": t2 - t1, "equilibrium": t3 - t2}}
+    if not eq.success:
+        return out
+    _, _, y, T, F_tow, F_veh = _statics(params, n, cable, eq.x, eq.u)
+    nodes = shape(params, eq.x, n)
+    fixed = equilibrium_at_inputs(params, n, inputs, cable=cable, x0=eq.x, generate=True)
+    out.update({
+        "depth": float(y[0]), "u": eq.u.tolist(), "u_deg": np.degrees(eq.u).tolist(),
+        "angles_deg": np.degrees(eq.x[:n]).tolist(), "attitude_deg": float(np.degrees(eq.x[n])),
+        "tension": T.tolist(), "F_tow": F_tow.tolist(), "F_vehicle": F_veh.tolist(),
+        "tow_tension": float(np.linalg.norm(F_tow)), "vehicle_tension": float(np.linalg.norm(F_veh)),
+        "nodes": nodes.tolist(), "end_depth": float(nodes[-1, 1]),
+        "fixed_inputs": {"inputs_deg": np.degrees(inputs).tolist(), "success": bool(fixed.success),
+                         "message": fixed.message, "depth": float(fixed.depth),
+                         "angles_deg": np.degrees(fixed.x[:n]).tolist(),
+                         "attitude_deg": float(np.degrees(fixed.x[n]))},
+    })
+    return out
+
+
+# ---------------------------------------------------------------- convergence
+
+
+def observed_order(ns, values) -> float | None:
+    """Order p of f(n) = f* + C n^-p through three orders n_a < n_b < n_c: the p with
+    (f_a - f_b) / (f_b - f_c) = (n_a^-p - n_b^-p) / (n_b^-p - n_c^-p); None where the differences change sign
+    or shrink more slowly than any positive order."""
+    (na, nb, nc), (fa, fb, fc) = ns, values
+    if None in (fa, fb, fc) or fb == fc or fa == fb:
+        return None
+    R = (fa - fb) / (fb - fc)
+    if not math.isfinite(R) or R <= 0:
+        return None
+    g = lambda p: (na ** -p - nb ** -p) / (nb ** -p - nc ** -p)
+    lo, hi = 1e-6, 12.0
+    if not g(lo) < R < g(hi):
+        return None
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if g(mid) < R else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+QUANTITIES = {  # what the observed orders are computed for: key -> (label, value of an entry)
+    "u1": ("u1* [deg]", lambda e: e["u_deg"][0]),
+    "u2": ("u2* [deg]", lambda e: e["u_deg"][1]),
+    "tow_tension": ("tow-point tension [N]", lambda e: e["tow_tension"]),
+    "vehicle_tension": ("vehicle-end tension [N]", lambda e: e["vehicle_tension"]),
+    "depth_fixed": ("depth at fixed inputs [m]", lambda e: e["fixed_inputs"]["depth"] if e["fixed_inputs"]["success"] else None),
+}
+
+
+def _orders(entries):
+    ok = [e for e in entries if e["success"]]
+    for i, e in enumerate(ok):
+        e["order"] = {}
+        for k, (_, f) in QUANTITIES.items():
+            e["order"][k] = (observed_order([x["n"] for x in ok[i - 2:i + 1]], [f(x) for x in ok[i - 2:i + 1]])
+                             if i >= 2 else None)
+
+
+def _extrapolated(entries) -> dict:
+    """Richardson's estimate of each quantity's n -> infinity limit from the three finest orders."""
+    ok = [e for e in entries if e["success"]][-3:]
+    out = {}
+    if len(ok) < 3:
+        return out
+    for k, (_, f) in QUANTITIES.items():
+        ns, v = [e["n"] for e in ok], [f(e) for e in ok]
+        p = observed_order(ns, v)
+        out[k] = None if p is None else v[2] + (v[2] - v[1]) / ((ns[2] / ns[1]) ** p - 1)
+    return out
+
+
+def _store_key(spec):
+    from tuvgen.studies.spec import run_key
+    return run_key(spec)
+
+
+def _cached(store, spec, compute):
+    """compute() through the results store (keyed by the spec's content and the code signature)."""
+    if store is None:
+        return compute()
+    key = _store_key(spec)
+    have = store.get_many([key])
+    if key in have:
+        return {**have[key], "reused": True}
+    res = compute()
+    store.put_many([(key, spec, res)])
+    return res
+
+
+def convergence(params: Params, ns=DEFAULT_NS, cable: str = STUDY_CABLE, *, depth: float | None = None,
+                inputs=None, moordyn: bool | None = None, reference_n: int | None = None, store=None) -> dict:
+    """The convergence study of one vehicle and cable option over the orders ns (a JSON-able dict).
+
+    inputs : the fixed wing angles [rad] of the depth at fixed inputs (default: the dissertation's design
+    inputs, find_equilibrium(params, 1)); moordyn : run MoorDyn with the vehicle-end force of order
+    reference_n (default 20 if studied, else the finest order with nodes every 20 m) and compare (None: if
+    moordyn is installed); store : a results store (tuvgen.studies.store.Store) the orders and the MoorDyn
+    run go through, so a repeated study is instant.
+    """
+    cable = parse_cable(cable)
+    ns = sorted({int(n) for n in ns})
+    if not ns or ns[0] < 1:
+        raise ParameterError(f"orders must be integers >= 1, got {ns}")
+    d = design_depth(params) if depth is None else float(depth)
+    eq1 = find_equilibrium(params, 1, d)
+    if inputs is None:
+        if not eq1.success:
+            raise ParameterError(f"no design inputs: {eq1.message}; give the fixed inputs explicitly")
+        inputs = eq1.u
+    inputs = np.asarray(inputs, float)
+    entries = []
+    for n in ns:
+        spec = {"study": "cable", "params": params.to_spec(), "n": n, "cable": cable, "depth": d,
+                "inputs": inputs.tolist()}
+        entries.append(_cached(store, spec, lambda n=n: solve_order(params, n, cable, depth=d, inputs=inputs)))
+    _orders(entries)
+    out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cable": cable, "ns": ns,
+           "depth": d, "inputs_deg": np.degrees(inputs).tolist(),
+           "inputs_from": "the dissertation's design inputs (n = 1, its own cable)" if np.allclose(inputs, eq1.u)
+           else "given", "entries": entries, "extrapolated": _extrapolated(entries), "moordyn": None}
+    if moordyn is None:
+        moordyn = moordyn_available()
+    if moordyn:
+        ok = [e for e in entries if e["success"]]
+        ref = reference_n or (20 if any(e["n"] == 20 for e in ok) else
+                              max((e["n"] for e in ok if e["n"] % 5 == 0), default=ok[-1]["n"] if ok else None))
+        e = next((x for x in ok if x["n"] == ref), None)
+        if e is None:
+            raise ParameterError(f"the MoorDyn comparison needs order {ref}, which is not among the solved orders")
+        spec = {"study": "cable-moordyn", "params": params.to_spec(), "F_vehicle": e["F_vehicle"],
+                "end": e["nodes"][-1], "options": MOORDYN}
+        md = _cached(store, spec, lambda: moordyn_steady_state(params, e["F_vehicle"], e["nodes"][-1]))
+        out["moordyn"] = {**md, "comparison": compare(e, md, params)}
+    return out
+
+
+def compare(entry: dict, md: dict, params: Params) -> dict:
+    """tuvgen's order-n cable against MoorDyn's: each 20 m chord angle, the end depth, the tensions."""
+    nodes = np.asarray(entry["nodes"])
+    out = {"n": entry["n"], "cable": entry["cable"]}
+    try:
+        a_t = chord_angles(nodes, params["L"])
+        a_m = chord_angles(np.asarray(md["nodes"]), params["L"])
+        out["chord_angles_deg"] = np.degrees(a_t).tolist()
+        out["moordyn_chord_angles_deg"] = np.degrees(a_m).tolist()
+        out["chord_angle_diff_deg"] = np.degrees(a_t - a_m).tolist()
+    except ParameterError:
+        out["chord_angle_diff_deg"] = None
+    out["end_depth"] = float(nodes[-1, 1])
+    out["moordyn_end_depth"] = float(md["nodes"][-1][1])
+    out["end_depth_diff"] = out["end_depth"] - out["moordyn_end_depth"]
+    out["tow_tension"] = entry["tow_tension"]
+    out["moordyn_tow_tension"] = md["tow_tension"]
+    out["tow_tension_rel_diff"] = entry["tow_tension"] / md["tow_tension"] - 1
+    out["vehicle_tension"] = entry["vehicle_tension"]
+    out["moordyn_end_segment_tension"] = md["end_segment_tension"]
+    return out
+
+
+# ---------------------------------------------------------------- MoorDyn
+
+
+def moordyn_available() -> bool:
+    try:
+        import moordyn  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def moordyn_input(params: Params, F_end, end_guess, *, segments: int = MOORDYN["segments"], EA: float = MOORDYN["EA"],
+                  cfl: float = MOORDYN["cfl"], tow_point: str = "Fixed", depth_of_water: float | None = None) -> str:
+    """The MoorDyn v2 input file of tuvgen's cable (text). Towing frame: MoorDyn's x is X0, its z is up (-Z0);
+    the tow point (point 1) at the origin, the vehicle end (point 2) free, starting at end_guess (x, z down)
+    [m] with the constant force F_end [N] (X0, Z0) applied; line type: diameter d_c, mass m_c, drag Cd_n
+    (on d_c) and Cd_t (on pi d_c), added mass a_c as the coefficient a_c / (rho pi d_c^2/4) across and along
+    the line, EA [N] (nearly inextensible), critical internal damping. The water flows past at -v0 (the
+    uniform current of current_profile.txt beside the input file)."""
+    d, rho = params["d_c"], params["rho"]
+    Ca = params["a_c"] / (rho * math.pi * d * d / 4)
+    displaced = rho * math.pi * d * d / 4
+    wd = depth_of_water or 10 * params["L"]
+    xe, ze = float(end_guess[0]), -float(end_guess[1])
+    fx, fz = float(F_end[0]), -float(F_end[1])
+    return f"""--------------------- MoorDyn Input File ------------------------------------
+tuvgen cable ({params.label}): {params['L']:g} m, {params['m_c']:g} kg/m, displaced {displaced:.4g} kg/m, towed at {params['v0']:g} m/s
+---------------------- LINE TYPES ----------------------------------------------------------------------
+TypeName   Diam    Mass/m     EA     BA/-zeta    EI    Cd     Ca     CdAx    CaAx
+(name)     (m)     (kg/m)     (N)    (N-s/-)     (N-m^2)  (-)    (-)    (-)     (-)
+cable  {d!r}  {params['m_c']!r}  {EA!r}  -1.0  0  {params['Cd_n']!r}  {Ca!r}  {params['Cd_t']!r}  {Ca!r}
+---------------------- POINTS ---------------------------------------
+ID   Attachment  X       Y     Z      Mass   Volume  FX  FY  FZ  CdA    Ca
+(#)   (word/ID) (m)     (m)   (m)    (kg)   (m^3)   (N) (N) (N) (m^2)  (-)
+1     {tow_point}   0.0   0.0   0.0   0   0   0 0 0  0   0
+2     Free  {xe!r}  0.0  {ze!r}  0   0  {fx!r} 0 {fz!r}  0   0
+---------------------- LINES ----------------------------------------
+ID   LineType   AttachA  AttachB  UnstrLen  NumSegs  LineOutputs
+(#)   (name)     (ID)     (ID)      (m)       (-)      (-)
+1     cable       1        2        {params['L']!r}        {segments}       -
+---------------------- OPTIONS -----------------------------------------
+0             writeLog
+{params['g']!r}    g
+{rho!r}    rho
+{wd!r}    WtrDpth
+1             Currents
+1             ICgenDynamic
+0.001         TmaxIC
+1.0           CdScaleIC
+{cfl!r}    CFL
+---------------------- OUTPUTS -----------------------------------------
+------------------------- need this line -------------------------------------
+"""
+
+
+def _current_profile(params: Params, wd: float) -> str:
+    return ("--------------------- MoorDyn steady currents File ----------------------------------\n"
+            "the water flows past the towed cable at the towing speed\n"
+            "z (m), ux (m/s), uy (m/s), uz (m/s)\n"
+            f"{-wd!r} {-params['v0']!r} 0 0\n0.0 {-params['v0']!r} 0 0\n")
+
+
+@contextmanager
+def _quiet_stdout():
+    """MoorDyn writes its banner and progress to the process's stdout; keep them off ours (JSON)."""
+    import sys
+    sys.stdout.flush()
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, ValueError, OSError):
+        yield
+        return
+    saved = os.dup(fd)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, fd)
+        yield
+    finally:
+        os.dup2(saved, fd)
+        os.close(saved)
+        os.close(devnull)
+
+
+class _MoorDyn:
+    """A MoorDyn system of tuvgen's cable (moordyn_input) in a temporary folder."""
+
+    def __init__(self, params, F_end, end_guess, **kw):
+        import moordyn
+        self.md = moordyn
+        self.tmp = tempfile.TemporaryDirectory(prefix="tuvgen-moordyn-")
+        self.text = moordyn_input(params, F_end, end_guess, **kw)
+        path = Path(self.tmp.name) / "cable.dat"
+        path.write_text(self.text)
+        (Path(self.tmp.name) / "current_profile.txt").write_text(_current_profile(params, kw.get("depth_of_water") or 10 * params["L"]))
+        self.coupled = kw.get("tow_point", "Fixed") == "Coupled"
+        with _quiet_stdout():
+            self.sys = moordyn.Create(str(path))
+            moordyn.SetVerbosity(self.sys, moordyn.LEVEL_ERR)
+            x0 = [0.0, 0.0, 0.0] if self.coupled else []
+            moordyn.Init(self.sys, x0, [0.0] * len(x0))
+        self.line = moordyn.GetLine(self.sys, 1)
+        self.N = moordyn.GetLineN(self.line)
+        self.dt = _moordyn_dt(self.sys)
+        self.t = 0.0
+
+    def step(self, dt, x=None, v=None):
+        with _quiet_stdout():
+            self.md.Step(self.sys, x or [], v or [], self.t, dt)
+        self.t += dt
+
+    def nodes(self) -> np.ndarray:
+        """Node positions (N+1, 2), (x, z down) in X0 Z0."""
+        r = np.array([self.md.GetLineNodePos(self.line, i) for i in range(self.N + 1)])
+        return np.column_stack([r[:, 0], -r[:, 2]])
+
+    def tow_force(self) -> np.ndarray:
+        """The cable's pull on the tow point (X0, Z0) [N]: the net force on the line's node there (tension,
+        its half segment's drag and weight), which the tow point holds."""
+        f = np.array(self.md.GetLineNodeForce(self.line, 0))
+        return np.array([f[0], -f[2]])
+
+    def segment_tensions(self) -> np.ndarray:
+        return np.array([np.linalg.norm(self.md.GetLineNodeTen(self.line, i)) for i in (0, self.N)])
+
+    def close(self):
+        with _quiet_stdout():
+            self.md.Close(self.sys)
+        self.tmp.cleanup()
+
+
+def moordyn_steady_state(params: Params, F_vehicle, end_guess, *, segments: int = MOORDYN["segments"],
+                         EA: float = MOORDYN["EA"], cfl: float = MOORDYN["cfl"], t_max: float = MOORDYN["t_max"],
+                         tol_end: float = MOORDYN["tol_end"], tol_tension: float = MOORDYN["tol_tension"]) -> dict:
+    """MoorDyn's steady state of tuvgen's cable with the vehicle-end force -F_vehicle (F_vehicle: the cable's
+    force on the vehicle at the hinge, X0 Z0 [N], as the generated tension function gives it), by
+    time-stepping (1 s at a time) until the end moves less than tol_end [m] and the tow-point force changes
+    by less than tol_tension (relative) in 5 s. JSON-able dict: nodes, tow_tension, tow_force,
+    end_segment_tension, t_sim, wall_s, converged, input (the input file's text)."""
+    if not moordyn_available():
+        raise ModelError("MoorDyn is not installed: pip install moordyn (it is in the test extra)")
+    t0 = time.perf_counter()
+    F_end = -np.asarray(F_vehicle, float)
+    sim = _MoorDyn(params, F_end, end_guess, segments=segments, EA=EA, cfl=cfl)
+    try:
+        hist = []
+        converged = False
+        while sim.t < t_max:
+            sim.step(1.0)
+            hist.append((sim.nodes()[-1], sim.tow_force()))
+            if len(hist) > 25:
+                (e0, f0), (e1, f1) = hist[-6], hist[-1]
+                if (np.linalg.norm(e1 - e0) < tol_end
+                        and np.linalg.norm(f1 - f0) < tol_tension * np.linalg.norm(f1)):
+                    converged = True
+                    break
+        nodes = sim.nodes()
+        F_tow = sim.tow_force()
+        T_ends = sim.segment_tensions()
+        return {"nodes": nodes.tolist(), "tow_force": F_tow.tolist(), "tow_tension": float(np.linalg.norm(F_tow)),
+                "tow_segment_tension": float(T_ends[0]), "end_segment_tension": float(T_ends[1]),
+                "end_force": F_end.tolist(), "segments": segments, "EA": EA, "dt": sim.dt, "t_sim": sim.t,
+                "wall_s": time.perf_counter() - t0, "converged": converged, "input": sim.text,
+                "moordyn": _moordyn_version()}
+    finally:
+        sim.close()
+
+
+def moordyn_heave_response(params: Params, F_vehicle, end_guess, *, amplitude: float = 1.0, period: float = 8.0,
+                           cycles: int = 5, settle: float = 300.0, segments: int = MOORDYN["segments"],
+                           EA: float = MOORDYN["EA"], cfl: float = MOORDYN["cfl"], sample: float = 0.05) -> dict:
+    """MoorDyn's tow-point tension under a tow-point heave z0(t) = -amplitude sin(2 pi t / period) (up at
+    first; t from the end of `settle` seconds at rest), the vehicle-end force held at -F_vehicle:
+    t [s], heave (X0 Z0 z of the tow point) [m] and tow_tension [N], sampled every `sample` seconds."""
+    sim = _MoorDyn(params, -np.asarray(F_vehicle, float), end_guess, segments=segments, EA=EA, cfl=cfl,
+                   tow_point="Coupled")
+    try:
+        while sim.t < settle:
+            sim.step(1.0, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+        ts, zs, Ts = [], [], []
+        t_start = sim.t
+        w = 2 * math.pi / period
+        while sim.t - t_start < cycles * period - 1e-9:
+            tau = sim.t - t_start + sample
+            z_up, vz_up = amplitude * math.sin(w * tau), amplitude * w * math.cos(w * tau)
+            sim.step(sample, [0.0, 0.0, z_up], [0.0, 0.0, vz_up])
+            ts.append(tau)
+            zs.append(-z_up)
+            Ts.append(float(np.linalg.norm(sim.tow_force())))
+        return {"t": ts, "heave": zs, "tow_tension": Ts, "amplitude": amplitude, "period": period}
+    finally:
+        sim.close()
+
+
+def _moordyn_dt(system) -> float:
+    """MoorDyn's time step [s] (moordyn.GetDt of 2.7.2 drops its value: ask the extension module)."""
+    try:
+        import cmoordyn
+        return float(cmoordyn.get_dt(system))
+    except (ImportError, AttributeError, TypeError):
+        return float("nan")
+
+
+def _moordyn_version() -> str:
+    try:
+        from importlib.metadata import version
+        return version("moordyn")
+    except Exception:  # noqa: BLE001 - a version string is informative only
+        return "unknown"
+
+
+# ---------------------------------------------------------------- figure and report section
+
+
+def plot(result: dict, fig=None):
+    """The cable shapes (x, z) of every order over MoorDyn's, the whole cable and its lowest 30 m. Returns
+    the Figure."""
+    import matplotlib.pyplot as plt
+    if fig is None:
+        fig = plt.figure(figsize=(11, 4.8))
+    ax1, ax2 = fig.subplots(1, 2)
+    entries = [e for e in result["entries"] if e["success"]]
+    cmap = plt.get_cmap("viridis")
+    md = result.get("moordyn")
+    for ax in (ax1, ax2):
+        for i, e in enumerate(entries):
+            p = np.asarray(e["nodes"])
+            ax.plot(p[:, 0], p[:, 1], "-o", ms=2.5 if e["n"] <= 10 else 0, lw=1.1,
+                    color=cmap(i / max(1, len(entries) - 1)), label=f"tuvgen n = {e['n']}")
+        if md:
+            p = np.asarray(md["nodes"])
+            ax.plot(p[:, 0], p[:, 1], "k--", lw=1.4,
+                    label=f"MoorDyn {md.get('moordyn', '')} ({md['segments']} segments, end force of n = "
+                          f"{md['comparison']['n']})")
+        ax.set(xlabel="x (towing direction) [m]", ylabel="depth z [m]")
+        ax.grid(alpha=0.3)
+    ax1.set_aspect("equal", adjustable="datalim")
+    ax1.invert_yaxis()
+    if entries:
+        end = np.asarray(entries[-1]["nodes"])[-1]
+        ax2.set_xlim(end[0] - 8, end[0] + 24)
+        ax2.set_ylim(end[1] + 3, end[1] - 27)
+        ax2.set_aspect("equal", adjustable="box")
+    ax1.set_title(f"{result['params']}: cable {result['cable']}, shapes at depth {result['depth']:.3f} m")
+    ax2.set_title("the lowest 30 m, near the vehicle")
+    ax1.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def table_lines(result: dict) -> list[str]:
+    """The convergence table (Markdown): one row per order."""
+    o = lambda v: "-" if v is None else f"{v:.2f}"
+    lines = [("| n | u1* [deg] | u2* [deg] | tow-point tension [N] | vehicle-end tension [N] | depth at fixed inputs [m] "
+              "| top / bottom segment [deg] | order: u1*, tow tension, depth |"), "|---|---|---|---|---|---|---|---|"]
+    for e in result["entries"]:
+        if not e["success"]:
+            lines.append(f"| {e['n']} | no equilibrium: {e['message']} | | | | | | |")
+            continue
+        fx = e["fixed_inputs"]
+        r = e.get("order", {})
+        lines.append(f"| {e['n']} | {e['u_deg'][0]:.4f} | {e['u_deg'][1]:.4f} | {e['tow_tension']:.1f} | "
+                     f"{e['vehicle_tension']:.1f} | {fx['depth']:.3f}{'' if fx['success'] else ' (not converged)'} | "
+                     f"{e['angles_deg'][0]:.2f} / {e['angles_deg'][-1]:.2f} | "
+                     f"{o(r.get('u1'))}, {o(r.get('tow_tension'))}, {o(r.get('depth_fixed'))} |")
+    x = result.get("extrapolated") or {}
+    if x:
+        f = lambda k, fmt: "-" if x.get(k) is None else format(x[k], fmt)
+        lines.append(f"| extrapolated | {f('u1', '.4f')} | {f('u2', '.4f')} | {f('tow_tension', '.1f')} | "
+                     f"{f('vehicle_tension', '.1f')} | {f('depth_fixed', '.3f')} | | |")
+    return lines
+
+
+def comparison_lines(result: dict) -> list[str]:
+    md = result.get("moordyn")
+    if not md:
+        return ["MoorDyn was not run (pip install moordyn)."]
+    c = md["comparison"]
+    lines = [(f"MoorDyn {md.get('moordyn', '')}: {md['segments']} segments, EA = {md['EA']:.3g} N, time step "
+              f"{md['dt']:.3g} s, steady after {md['t_sim']:.0f} s of simulated time "
+              f"({'converged' if md['converged'] else 'NOT converged'}; {md['wall_s']:.1f} s), the vehicle-end force of "
+              f"tuvgen's n = {c['n']} ({np.linalg.norm(md['end_force']):.1f} N) applied at the free end."), "",
+             "| quantity | tuvgen | MoorDyn | difference |", "|---|---|---|---|"]
+    if c.get("chord_angle_diff_deg") is not None:
+        for k, (a, b, dd) in enumerate(zip(c["chord_angles_deg"], c["moordyn_chord_angles_deg"], c["chord_angle_diff_deg"])):
+            lines.append(f"| chord {k * CHORD:g}-{(k + 1) * CHORD:g} m [deg] | {a:.2f} | {b:.2f} | {dd:+.2f} |")
+    lines.append(f"| end depth [m] | {c['end_depth']:.3f} | {c['moordyn_end_depth']:.3f} | {c['end_depth_diff']:+.3f} |")
+    lines.append(f"| tow-point tension [N] | {c['tow_tension']:.1f} | {c['moordyn_tow_tension']:.1f} | "
+                 f"{100 * c['tow_tension_rel_diff']:+.2f} % |")
+    lines.append(f"| vehicle-end tension [N] | {c['vehicle_tension']:.1f} | {c['moordyn_end_segment_tension']:.1f} "
+                 f"(last segment) | |")
+    return lines
+
+
+def _summary(res: dict, ref: dict) -> str:
+    """What the two tables say, in numbers."""
+    def at(r, n):
+        return next((e for e in r["entries"] if e["n"] == n and e["success"]), None)
+    parts = []
+    lim_d, lim_c = ref.get("extrapolated") or {}, res.get("extrapolated") or {}
+    d5, c5 = at(ref, 5), at(res, 5)
+    if d5 and lim_d.get("u1") is not None:
+        parts.append(f"The dissertation's cable at n = 5 needs u1* = {d5['u_deg'][0]:.3f} deg, {lim_d['u1'] - d5['u_deg'][0]:+.3f} "
+                     f"deg from its own n -> infinity limit ({lim_d['u1']:.3f} deg), and pulls the ship with "
+                     f"{d5['tow_tension']:.0f} N (limit {lim_d['tow_tension']:.0f} N): first-order convergence.")
+    fine = [e for e in res["entries"] if e["success"]]
+    if fine and lim_c.get("u1") is not None:
+        e = fine[-1]
+        parts.append(f"The {res['cable']} cable converges at second order: at n = {e['n']} u1* = {e['u_deg'][0]:.3f} deg "
+                     f"({e['u_deg'][0] - lim_c['u1']:+.4f} deg from its limit {lim_c['u1']:.3f} deg)"
+                     + (f", at n = 5 {c5['u_deg'][0]:.3f} deg" if c5 else "") +
+                     f"; its tow-point tension is {e['tow_tension']:.0f} N"
+                     + (f", {d5['tow_tension'] / e['tow_tension']:.2f} times less than the dissertation's n = 5 model"
+                        if d5 else "")
+                     + f", and with the dissertation's design inputs held it settles at {e['fixed_inputs']['depth']:.2f} m "
+                       f"instead of {res['depth']:.3f} m.")
+    return " ".join(parts)
+
+
+def cable_section(ex, out_dir, lines, *, params: Params | None = None, ns=DEFAULT_NS, cable: str = STUDY_CABLE) -> dict:
+    """Append the Markdown section "Beyond the dissertation: the cable model" (the convergence table of `cable`
+    and of the dissertation's cable, the figure cable_shapes.png in out_dir, the MoorDyn comparison) to
+    `lines`; return its data (the two convergence studies, JSON-able). ex: an Executor whose results store
+    the studies go through (or None). Orders not generated are derived on demand (a source checkout)."""
+    import matplotlib.pyplot as plt
+
+    from tuvgen.model.params import case
+    p = params or case("C2")
+    store = getattr(ex, "store", None)
+    res = convergence(p, ns, cable, store=store)
+    ref = convergence(p, ns, DEFAULT_CABLE, store=store, moordyn=False)
+    out_dir = Path(out_dir)
+    fig = plot(res)
+    fig.savefig(out_dir / "cable_shapes.png", dpi=90)
+    plt.close(fig)
+    cmd = f"python -m tuvgen.cable --case {p.case or 'C2'} --n {','.join(map(str, ns))} --cable {cable}"
+    lines += ["## Beyond the dissertation: the cable model", "",
+              ("The dissertation lumps each segment's weight, drag and inertia at its lower node and applies the full "
+               "drag (CD_c1 alpha^2 + CD_c2) V^2 along the flow. The cable options of `derive/` (`make derive N=... "
+               "CABLE=crossflow,distributed`) replace them by the cross-flow (Morison) drag of MoorDyn and OrcaFlex "
+               "and by loads integrated over each segment (two-point Gauss). Parameters (tuvgen/data/parameters.toml): "
+               f"d_c = {p['d_c']:g} m (displaces B_c / g), Cd_n = {p['Cd_n']:g} (normal drag = CD_c2), Cd_t = "
+               f"{p['Cd_t']:g} (axial drag = the dissertation's at alpha = 90 deg)."), "",
+              (f"### Convergence in n ({p.label}, depth {res['depth']:.3f} m; depth at the fixed inputs "
+               f"({res['inputs_deg'][0]:.4f}, {res['inputs_deg'][1]:.4f}) deg, the dissertation's design inputs)"), "",
+              f"Cable {cable}:", "", *table_lines(res), "",
+              f"The dissertation's cable ({DEFAULT_CABLE}):", "", *table_lines(ref), "",
+              _summary(res, ref), "",
+              "![cable shapes](cable_shapes.png)", "",
+              "### MoorDyn as a peer", "", *comparison_lines(res), "",
+              (f"`{cmd}` gives these numbers; tests/test_moordyn.py checks the comparison (every 20 m chord within "
+               "1 deg, the end depth within 0.5 m, the tow tension within 5 %)."), ""]
+    return {"cable": res, "dissertation": ref}
