@@ -25,7 +25,8 @@ sys.path.insert(0, str(ROOT))
 from tuvgen.loop import Simulator, initial_state, setup, simulate, simulate_batch  # noqa: E402
 from tuvgen.model.params import case  # noqa: E402
 
-W0 = np.radians([-1.15, 1.15, 1.2, 1.2])  # half the published id_max: a run that succeeds for both controllers
+W0 = np.radians([-1.15, 1.15, 1.2, 1.2])  # half the published id_max: succeeds for both controllers (the
+# cable goes slack at once, so the runs integrate the rigid-link equations on, as the dissertation's do)
 
 
 def timed(fn, repeat=3):
@@ -46,7 +47,7 @@ def main(argv=None):
     res = {}
     for ctrl in ("lq-state", "lq-hgo"):
         sim, ls = Simulator(1, ctrl), setup(p, 1, ctrl)
-        t = timed(lambda: simulate(sim, ls, W0, 400.0))
+        t = timed(lambda: simulate(sim, ls, W0, 400.0, on_slack="continue"))
         res[ctrl] = t
         rows.append((f"compiled RK4, {ctrl} ({sim.steps})", t))
     # SciPy RK45 on the generated closed-loop RHS through CasADi calls from Python (20 s, scaled)
@@ -88,8 +89,8 @@ def main(argv=None):
                   for s3 in (1, -1) for s4 in (1, -1)])
     W = np.radians(W)
     sim_h, ls_h = Simulator(1, "lq-state"), setup(p, 1, "lq-state")
-    tb = timed(lambda: simulate_batch(sim_h, ls_h, W, 400.0), repeat=1)
-    ts = timed(lambda: [simulate(sim_h, ls_h, w, 400.0) for w in W], repeat=1)
+    tb = timed(lambda: simulate_batch(sim_h, ls_h, W, 400.0, on_slack="continue"), repeat=1)
+    ts = timed(lambda: [simulate(sim_h, ls_h, w, 400.0, on_slack="continue") for w in W], repeat=1)
     lines = ["# tuvgen simulation benchmarks", "", "Produced by `python bench/bench_simulate.py` (part of `make bench`). "
              "C2, n = 1, 400 s from w(0) = (-1.15, 1.15, 1.2, 1.2) deg, deg/s (batch: the 16 sign patterns of (2.3, 2.4)).", "",
              "| path | wall time [s] | vs compiled lq-state |", "|---|---|---|"]
