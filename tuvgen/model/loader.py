@@ -371,6 +371,9 @@ class Model:
 
     def call(self, name: str, *args):
         """Evaluate function `name` on numpy arguments; returns a tuple of numpy arrays."""
+        if name not in self.f:
+            raise ModelError(f"function {name!r} of n = {self.n} (cable {self.cable}) is not loaded (loaded: "
+                             f"{', '.join(sorted(self.f))}): load_model(..., functions=None) loads every function")
         res = self.f[name](*args)
         if isinstance(res, (list, tuple)):
             return tuple(np.array(r) for r in res)

@@ -30,7 +30,7 @@ import numpy as np
 
 from tuvgen.errors import ModelError, ParameterError
 from tuvgen.model.equilibrium import STATICS, design_depth, equilibrium_at_inputs, find_equilibrium
-from tuvgen.model.loader import DEFAULT_CABLE, generate_on_demand, load_model, parse_cable
+from tuvgen.model.loader import DEFAULT_CABLE, generate_on_demand, load_model, on_demand_dir, parse_cable
 from tuvgen.model.params import Params
 
 DEFAULT_NS = (1, 2, 3, 5, 10, 20, 40)
@@ -157,6 +157,14 @@ def _extrapolated(entries) -> dict:
     return out
 
 
+def _model_key() -> str:
+    """The model definition the orders are derived from (derive/ changes without a runtime change)."""
+    try:
+        return on_demand_dir().name
+    except ModelError:
+        return "installed"
+
+
 def _store_key(spec):
     from tuvgen.studies.spec import run_key
     return run_key(spec)
@@ -197,9 +205,10 @@ def convergence(params: Params, ns=DEFAULT_NS, cable: str = STUDY_CABLE, *, dept
         inputs = eq1.u
     inputs = np.asarray(inputs, float)
     entries = []
+    model = _model_key()
     for n in ns:
         spec = {"study": "cable", "params": params.to_spec(), "n": n, "cable": cable, "depth": d,
-                "inputs": inputs.tolist()}
+                "inputs": inputs.tolist(), "model": model}
         entries.append(_cached(store, spec, lambda n=n: solve_order(params, n, cable, depth=d, inputs=inputs)))
     _orders(entries)
     out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cable": cable, "ns": ns,
