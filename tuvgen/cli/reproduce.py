@@ -44,6 +44,9 @@ def body(a, prog: str = PROG) -> int:
                  ("switching", lambda: R.switching_section(ex, lines)),
                  ("ramp", lambda: R.ramp_section(ex, ns, perts, lines)),
                  ("robustness", lambda: R.robustness_section(ex, ns, lines))]
+        if not a.quick:  # beyond the dissertation: the cable model (derives n = 10, 20, 40 on first use)
+            from tuvgen.studies.cable import cable_section
+            steps.append(("cable", lambda: cable_section(ex, out, lines)))
         for name, fn in steps:
             print(f"{prog}: {name} ...", file=sys.stderr, flush=True)
             res[name] = fn()
