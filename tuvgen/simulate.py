@@ -1,25 +1,5 @@
-"""python -m tuvgen.simulate (the tool lives in tuvgen/cli/simulate.py), and the API function tuvgen.simulate.
+"""python -m tuvgen.simulate (the tool lives in tuvgen/cli/simulate.py); imported, also the API function
+tuvgen.simulate (tuvgen.loop.simulate.simulate): see tuvgen/cli/entry.py."""
+from tuvgen.cli.entry import entry_point
 
-The tool's entry point must be the module tuvgen.simulate, whose import would otherwise replace the API
-function of the same name on the package (import sets the attribute): so this module is callable and
-calls tuvgen.loop.simulate.simulate.
-"""
-import sys
-import types
-
-from tuvgen.cli.common import limit_blas_threads
-
-
-class _ToolAndFunction(types.ModuleType):
-    def __call__(self, *args, **kwargs):
-        from tuvgen.loop.simulate import simulate
-        return simulate(*args, **kwargs)
-
-
-if __name__ == "__main__":
-    limit_blas_threads()  # before numpy is imported
-    from tuvgen.cli.simulate import main
-    sys.exit(main())
-else:
-    from tuvgen.cli.simulate import main  # noqa: F401
-    sys.modules[__name__].__class__ = _ToolAndFunction
+entry_point(__name__, "tuvgen.loop.simulate:simulate")

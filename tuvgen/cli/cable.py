@@ -14,7 +14,7 @@ import sys
 
 import numpy as np
 
-from tuvgen.cli.common import check_output_path, dump_json, numbers, parse_ns, tool, vehicles
+from tuvgen.cli.common import check_output_path, dump_json, numbers, parse_ns, save_figure, tool, vehicles
 from tuvgen.cli.options import parser
 
 DESCRIPTION = __doc__.split("\n\n", 1)[1]
@@ -58,15 +58,14 @@ def body(a, prog: str = PROG) -> int:
         results.append(convergence(p, ns, cable, depth=a.depth, inputs=inputs,
                                    moordyn=False if a.no_moordyn else None, store=store))
     if plot_path is not None:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig = plt.figure(figsize=(11, 4.8 * len(results)))
-        subs = fig.subfigures(len(results), 1) if len(results) > 1 else [fig]
-        for sf, r in zip(np.atleast_1d(subs), results):
-            plot(r, sf)
-        fig.savefig(plot_path, dpi=100)
-        plt.close(fig)
+        def draw():
+            import matplotlib.pyplot as plt
+            fig = plt.figure(figsize=(11, 4.8 * len(results)))
+            subs = fig.subfigures(len(results), 1) if len(results) > 1 else [fig]
+            for sf, r in zip(np.atleast_1d(subs), results):
+                plot(r, sf)
+            return fig
+        save_figure(draw, plot_path, dpi=100)
     if a.format == "json":
         dump_json(results)
         return 0

@@ -136,6 +136,16 @@ def check_output_dir(path, option: str) -> Path:
     return p
 
 
+def save_figure(draw, path, dpi=90) -> None:
+    """draw() -> a matplotlib Figure, drawn off-screen (Agg) and written to path (PNG)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig = draw()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+
+
 def to_jsonable(obj):
     """numpy to JSON: arrays as (nested) lists, complex numbers as [re, im] pairs, enums by value."""
     import enum

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sys
 
-from tuvgen.cli.common import check_output_path, dump_json, numbers, plant_params, tool, vehicles
+from tuvgen.cli.common import check_output_path, dump_json, numbers, plant_params, save_figure, tool, vehicles
 from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
@@ -47,12 +47,7 @@ def body(a, prog: str = PROG) -> int:
                 r["id_max_deg"] = id_max(ex, p, 1, "lq-state", search="bisect")["id_max_deg"]
         results.append(r)
     if plot_path:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig = plot(results)
-        fig.savefig(plot_path, dpi=90)
-        plt.close(fig)
+        save_figure(lambda: plot(results), plot_path)
     if a.format == "json":
         dump_json(results)
         return 0

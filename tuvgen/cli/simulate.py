@@ -16,7 +16,16 @@ import sys
 import numpy as np
 
 from tuvgen import defaults
-from tuvgen.cli.common import check_output_path, dump_json, nominal_params, numbers, parse_n, plant_params, tool
+from tuvgen.cli.common import (
+    check_output_path,
+    dump_json,
+    nominal_params,
+    numbers,
+    parse_n,
+    plant_params,
+    save_figure,
+    tool,
+)
 from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
@@ -130,14 +139,8 @@ def body(a, prog: str = PROG) -> int:
         from tuvgen.loop.output import write_csv
         write_csv(res, csv_path)
     if plot_path:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
         from tuvgen.loop.output import plot_run
-        fig = plot_run(res, ls, schedule)
-        fig.savefig(plot_path, dpi=90)
-        plt.close(fig)
+        save_figure(lambda: plot_run(res, ls, schedule), plot_path)
     if a.format == "json":
         dump_json(res.to_dict())
     else:

@@ -1,0 +1,33 @@
+"""The `python -m tuvgen.<tool>` entry points: each tuvgen/<tool>.py calls entry_point().
+
+Running the module runs the tool (BLAS threads limited before numpy loads). Imported, the module
+offers the tool's main(); where the tool shares its name with an API function (tuvgen.simulate,
+tuvgen.linearize), the module is made callable as that function, because importing tuvgen.<tool>
+sets the package attribute of that name to the module and would otherwise hide the function.
+"""
+from __future__ import annotations
+
+import importlib
+import sys
+import types
+
+
+def entry_point(module_name: str, api: str | None = None) -> None:
+    """For the entry-point module `module_name` (its __name__): run the tool when it is __main__, else
+    give it the tool's main and, with api = "package.module:function", make it callable as that."""
+    tool = module_name.rsplit(".", 1)[-1] if module_name != "__main__" else None
+    if module_name == "__main__":
+        from tuvgen.cli.common import limit_blas_threads
+        limit_blas_threads()  # before numpy is imported
+        tool = sys.modules["__main__"].__spec__.name.rsplit(".", 1)[-1]
+        sys.exit(importlib.import_module(f"tuvgen.cli.{tool}").main())
+    mod = sys.modules[module_name]
+    mod.main = importlib.import_module(f"tuvgen.cli.{tool}").main
+    if api:
+        target_mod, target = api.split(":")
+
+        class _ToolAndFunction(types.ModuleType):
+            def __call__(self, *args, **kwargs):
+                return getattr(importlib.import_module(target_mod), target)(*args, **kwargs)
+
+        mod.__class__ = _ToolAndFunction
