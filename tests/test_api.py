@@ -48,3 +48,13 @@ def test_results_to_dict_and_pandas():
     assert "tension1_N" in df.columns
     fig = tuvgen.plot_run(r, tuvgen.setup(p, 1, "lq-state"))
     assert len(fig.axes) >= 8
+
+
+def test_a_negative_first_value_needs_no_equals_sign(capsys):
+    """`--w0 -1,1,1,1` (argparse alone takes '-1,1,1,1' for an option and wants `--w0=-1,1,1,1`)."""
+    import json
+
+    from tuvgen.cli.simulate import main
+    assert main(["--controller", "lq-state", "--w0", "-0.2,0.2,0.2,0.2", "--T", "2", "--format", "json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["inputs"]["w0_deg"] == pytest.approx([-0.2, 0.2, 0.2, 0.2])

@@ -41,6 +41,24 @@ class Parser(argparse.ArgumentParser):
     def error(self, message):
         self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
 
+    def parse_known_args(self, args=None, namespace=None):
+        # `--w0 -1,1,1,1`: argparse takes a value that starts with '-' (and is not a plain negative number)
+        # for an option; a value-taking option followed by '-<digit>' or '-.' gets its value attached
+        import re
+        import sys as _sys
+        args = list(_sys.argv[1:] if args is None else args)
+        takes_value = {o for a in self._actions if a.option_strings and a.nargs is None and a.const is None
+                       for o in a.option_strings}
+        out, i = [], 0
+        while i < len(args):
+            if args[i] in takes_value and i + 1 < len(args) and re.match(r"^-[\d.]", args[i + 1]):
+                out.append(f"{args[i]}={args[i + 1]}")
+                i += 2
+            else:
+                out.append(args[i])
+                i += 1
+        return super().parse_known_args(out, namespace)
+
 
 def finite(text: str) -> float:
     """argparse type: a finite float."""
