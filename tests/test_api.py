@@ -58,3 +58,18 @@ def test_a_negative_first_value_needs_no_equals_sign(capsys):
     assert main(["--controller", "lq-state", "--w0", "-0.2,0.2,0.2,0.2", "--T", "2", "--format", "json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["inputs"]["w0_deg"] == pytest.approx([-0.2, 0.2, 0.2, 0.2])
+
+
+def test_tool_list_into_a_closed_pipe_and_the_console_script_prog():
+    """`python -m tuvgen | head -n 1` (CI's last step) exits 0 without a traceback; `tuvgen TOOL` names itself."""
+    r = subprocess.run(f"set -o pipefail; {sys.executable} -m tuvgen | head -n 1", shell=True, capture_output=True,
+                       text=True, executable="/bin/bash")
+    assert r.returncode == 0 and "Traceback" not in r.stderr and r.stdout.startswith("tuvgen ")
+    import contextlib
+    import io
+
+    from tuvgen.cli import main
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        assert main(["linearize", "--case", "C9"]) == 2
+    assert err.getvalue().startswith("tuvgen linearize: error: unknown case 'C9'")

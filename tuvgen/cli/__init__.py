@@ -27,21 +27,18 @@ def usage() -> str:
 
 def main(argv=None) -> int:
     """`tuvgen TOOL ...` = `python -m tuvgen.TOOL ...`; no tool (or --help) lists them."""
-    from tuvgen.cli.common import limit_blas_threads
+    from tuvgen.cli.common import limit_blas_threads, run
     limit_blas_threads()
     argv = sys.argv[1:] if argv is None else list(argv)
-    if not argv or argv[0] in ("-h", "--help"):
-        print(usage())
-        return 0
-    if argv[0] in ("--version", "-V"):
-        from tuvgen import __version__
-        print(f"tuvgen {__version__}")
-        return 0
+    if not argv or argv[0] in ("-h", "--help", "--version", "-V"):
+        def show():
+            from tuvgen import __version__
+            print(usage() if not argv or argv[0] in ("-h", "--help") else f"tuvgen {__version__}")
+            return 0
+        return run(show, "tuvgen")  # a closed pipe (| head) ends it quietly
     tool, rest = argv[0], argv[1:]
     if tool not in TOOLS:
         print(f"tuvgen: error: unknown tool {tool!r}; known: {', '.join(TOOLS)} (see tuvgen --help)", file=sys.stderr)
         return 2
     import importlib
-    mod = importlib.import_module(f"tuvgen.cli.{tool}")
-    mod.PROG = f"tuvgen {tool}"
-    return mod.main(rest)
+    return importlib.import_module(f"tuvgen.cli.{tool}").main(rest, prog=f"tuvgen {tool}")
