@@ -81,3 +81,20 @@ def test_the_published_id_max_deviations_compress_the_cable_at_once():
     tmin = lambda a, b: min(float(np.array(f(with_deviation(eq.x, 1, np.radians(w)), eq.u, C2.vector())[0])[0, 0])
                             for w in patterns(a, b))
     assert tmin(0.5, 0.5) > 2e3 and tmin(1.0, 1.0) < 0 and tmin(3.0, 3.1) < -3e4
+
+
+def test_the_loop_runs_on_the_improved_cable():
+    """Controller B on the n = 5 plant with the cross-flow, distributed cable (issue 14's model): the loop
+    settles at that plant's own equilibrium, whose link tensions the statics give independently (the
+    tow-point tension 2462 N of the convergence table, against 4632 N of the dissertation's cable)."""
+    cable = "crossflow,distributed"
+    ls = tuvgen.setup(C2, 5, "lqi-kalman", cable=cable)
+    r = tuvgen.simulate(tuvgen.Simulator(5, "lqi-kalman", cable=cable), ls, np.zeros(4))
+    assert r.success and r.valid and r.inputs["cable"] == cable
+    eq = tuvgen.find_equilibrium(C2, 5, cable=cable, generate=True)
+    T_eq = np.array(tuvgen.load_model(5, backend="vm", cable=cable, generate=True).f["tension"](
+        eq.x, eq.u, C2.vector())[0]).ravel()
+    assert r.tension[-1] == pytest.approx(T_eq, rel=1e-4)
+    assert r.tension[-1][0] == pytest.approx(2462.2, abs=1.0)
+    with pytest.raises(Exception, match="cable"):
+        tuvgen.simulate(tuvgen.Simulator(5, "lqi-kalman"), ls, np.zeros(4))

@@ -16,7 +16,7 @@ PROG = "python -m tuvgen.idmax"
 
 def build_parser(prog: str = PROG):
     return parser(prog, DESCRIPTION, ["cases", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controllers", "search", "patterns",
-                   "step", "initial", "store", "scheduler", "no-progress"])
+                   "step", "initial", "cable", "store", "scheduler", "no-progress"])
 
 
 def body(a, prog: str = PROG) -> int:
@@ -33,6 +33,7 @@ def body(a, prog: str = PROG) -> int:
     for p in vs:  # validate the perturbations before any run
         p.perturbed(**kw)
     kw["initial"] = a.initial
+    kw["cable"] = a.cable
     with executor_from_args(a) as ex:
         results = id_max_many(ex, [(p, k) for p in vs for k in ctrls], n, step=a.step, search=a.search,
                               kind=a.patterns, **kw)

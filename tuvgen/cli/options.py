@@ -25,6 +25,7 @@ def _context() -> dict:
     from tuvgen.loop.controllers import REGISTRY
     from tuvgen.loop.setup import INITIAL_STATES
     from tuvgen.loop.simulate import ON_SLACK
+    from tuvgen.model.loader import cable_choices
     from tuvgen.model.params import CASES
     from tuvgen.studies.store import default_store
     from tuvgen.studies.track import PERTURBATIONS
@@ -34,6 +35,7 @@ def _context() -> dict:
         "initial_states": list(INITIAL_STATES), "initial_help": "; ".join(f"{k}: {v}" for k, v in INITIAL_STATES.items()),
         "on_slack_choices": list(ON_SLACK), "on_slack_help": "; ".join(f"{k}: {v}" for k, v in ON_SLACK.items()),
         "perturbations": "; ".join(PERTURBATIONS), "default_store": str(default_store()),
+        "cable_choices": cable_choices(default=False),
         **{k: getattr(defaults, k) for k in ("HGO_EPS", "HGO_ALPHA1", "HGO_ALPHA2", "WING_LIMIT_DEG")},
     }
 

@@ -47,6 +47,7 @@ def body(a, prog: str = PROG) -> int:
         if not a.quick:  # beyond the dissertation: the cable model (derives n = 10, 20, 40 on first use)
             from tuvgen.studies.cable import cable_section
             steps.append(("cable", lambda: cable_section(ex, out, lines)))
+            steps.append(("cable_control", lambda: R.cable_control_section(ex, search, lines)))
         for name, fn in steps:
             print(f"{prog}: {name} ...", file=sys.stderr, flush=True)
             res[name] = fn()

@@ -14,7 +14,7 @@ PROG = "python -m tuvgen.robustness"
 
 
 def build_parser(prog: str = PROG):
-    return parser(prog, DESCRIPTION, ["case", "params", "ns", "initial", "format", "store", "scheduler", "no-progress"], ns={"default": "1,2,3,5"})
+    return parser(prog, DESCRIPTION, ["case", "params", "ns", "initial", "cable", "format", "store", "scheduler", "no-progress"], ns={"default": "1,2,3,5"})
 
 
 def body(a, prog: str = PROG) -> int:
@@ -22,7 +22,7 @@ def body(a, prog: str = PROG) -> int:
     p = nominal_params(a)
     ns = parse_ns(a.n)
     with executor_from_args(a) as ex:
-        out = matrix(ex, p, ns=ns, initial=a.initial)
+        out = matrix(ex, p, ns=ns, initial=a.initial, cable=a.cable)
         computed, reused, store = ex.computed, ex.reused, ex.store.path
     if a.format == "json":
         dump_json([out])

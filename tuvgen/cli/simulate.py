@@ -78,7 +78,7 @@ def build_parser(prog: str = PROG):
         "feedback or high-gain / Kalman observer, wings saturated) on a plant of order n, integrated to T. "
         "Exit code 0 when the run was done, whatever its outcome (SUCCESS or FAILURE is the result)."),
         ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controller", "w0", "T", "v0-profile",
-         "u-limit", "eps", "h", "initial", "on-slack", "stop-on-failure", "csv", "plot", "switch", "reference"],
+         "u-limit", "eps", "h", "initial", "cable", "on-slack", "stop-on-failure", "csv", "plot", "switch", "reference"],
         epilog=__doc__.split("Examples::")[1], raw=True,
         plot={"help": "write the run's figure (depth, attitude, wings, errors, W, v0, tension) to this PNG"})
 
@@ -122,14 +122,14 @@ def body(a, prog: str = PROG) -> int:
     nominal = nominal_params(a)
     plant = plant_params(a, nominal)
     kw = dict(profile=prof, u_limit=math.radians(a.u_limit), eps=a.eps)
-    ls = setup(nominal, n, ctrl, plant=plant, initial=a.initial, **kw)
+    ls = setup(nominal, n, ctrl, plant=plant, initial=a.initial, cable=a.cable, **kw)
     schedule = build_schedule(ls, switches, references, **kw)
     T = a.T
     if T is None and schedule:
         T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
     T = check_horizon(ls.T_default if T is None else T)
     print(f"{prog}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
-    sim = Simulator(n, ctrl, h=a.h)
+    sim = Simulator(n, ctrl, h=a.h, cable=ls.cable)
     cb = _progress(T)
     res = simulate(sim, ls, np.radians(w0), T, schedule=schedule, stop_on_failure=a.stop_on_failure, progress=cb,
                    on_slack=a.on_slack)

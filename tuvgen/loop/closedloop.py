@@ -18,7 +18,7 @@ import casadi as ca
 from tuvgen.loop import controllers as _controllers
 from tuvgen.loop.observers.base import LoopContext
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, with_parameters
-from tuvgen.model.loader import load_model
+from tuvgen.model.loader import DEFAULT_CABLE, load_model, parse_cable
 from tuvgen.model.state import attitude_index, state_size
 
 
@@ -37,15 +37,18 @@ def v0_profile(t, v0a, v0b, t1, t2):
     return v, dv
 
 
-def build(n: int, controller) -> ca.Function:
-    """The closed-loop right-hand side of an order-n plant under `controller` (name or Controller):
+def build(n: int, controller, cable: str = DEFAULT_CABLE) -> ca.Function:
+    """The closed-loop right-hand side of an order-n plant with the cable model `cable` (the dissertation's
+    by default; tuvgen.model.loader.parse_cable) under `controller` (name or Controller):
 
     rhs(s, t, pp, pc, c, e) -> (sdot, u_applied, y, aux), aux = (attitude [rad], min local v_x over
     the plant's force points [m/s], x_hat (4), link tensions (n) [N]): the layout
     vectors.sample_layout(n) without u and y. The tensions share the model's accelerations with
     sdot (common subexpressions), so they cost little beside it."""
     ctrl_def = _controllers.get(controller)
-    plant = load_model(n, backend="vm").f  # SX functions: calling them on SX inlines the expressions
+    cable = parse_cable(cable)
+    # SX functions: calling them on SX inlines the expressions; another cable option is derived on demand
+    plant = load_model(n, backend="vm", cable=cable, generate=cable != DEFAULT_CABLE).f
     ctrl = load_model(1, backend="vm").f
     nx = state_size(n)
     ns = nx + ctrl_def.extra_states
@@ -69,6 +72,6 @@ def build(n: int, controller) -> ca.Function:
                       ctrl_def.law.derivative(xl, ctx))
     tension = plant["tension"](x, u, pp_t)[0]
     aux = ca.vertcat(x[attitude_index(n)], ca.mmin(plant["flow"](x, pp_t)), x_hat, tension)
-    tag = ctrl_def.name.replace("-", "_")
+    tag = ctrl_def.name.replace("-", "_") + ("" if cable == DEFAULT_CABLE else "_" + cable.replace(",", "_"))
     return ca.Function(f"cl_n{n}_{tag}_rhs", [s, t, pp, pc, c, e], [sdot, u, y, aux],
                        ["s", "t", "pp", "pc", "c", "e"], ["sdot", "u", "y", "aux"])

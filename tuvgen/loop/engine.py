@@ -26,7 +26,7 @@ from tuvgen.loop import controllers as _controllers
 from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
 from tuvgen.loop.vectors import CONTROLLER_DATA, Layout, accumulator, aux_layout, sample_layout
-from tuvgen.model.loader import cache_dir, compile_library
+from tuvgen.model.loader import DEFAULT_CABLE, cache_dir, compile_library, parse_cable
 from tuvgen.model.state import state_size
 
 
@@ -92,8 +92,10 @@ class Simulator:
 
     def __init__(self, n: int, controller, h: float | None = None, *, h_start: float | None = None,
                  t_start: float | None = None, sample: float = defaults.SAMPLE,
-                 samples_per_chunk: int = defaults.CHUNK_SAMPLES, compiled: bool = True):
+                 samples_per_chunk: int = defaults.CHUNK_SAMPLES, compiled: bool = True,
+                 cable: str = DEFAULT_CABLE):
         self.controller = _controllers.get(controller)
+        self.cable = parse_cable(cable)
         d_hs, d_ts, d_h = default_steps(self.controller)
         if h is None:
             h = d_h
@@ -108,7 +110,7 @@ class Simulator:
                                      f"(e.g. 0.005, 0.002, 0.001)")
         self.n, self.h, self.h_start, self.sample = n, h, h_start, sample
         self.samples_per_chunk = samples_per_chunk
-        self.rhs = build(n, self.controller)
+        self.rhs = build(n, self.controller, self.cable)
         self.ns = state_size(n) + self.controller.extra_states
         self.acc = accumulator(self.ns)
         self.samples = sample_layout(n)
@@ -121,7 +123,7 @@ class Simulator:
         # too: in the VM they cost ~0.4 ms a call and hold the GIL against the other threads
         sx = [ca.SX.sym(nm, self.rhs.size1_in(i)) for i, nm in enumerate(["s", "t", "pp", "pc", "c", "e"])]
         sdot, u_app, y_, aux_ = self.rhs(*sx)
-        tag = f"n{n}_{self.controller.name.replace('-', '_')}"
+        tag = self.rhs.name()
         loop_fns = (ca.Function(f"loop_jac_{tag}", sx, [ca.densify(ca.jacobian(sdot, sx[0])), sdot]),
                     ca.Function(f"loop_du_{tag}", sx, [ca.densify(ca.jacobian(u_app, sx[0])), u_app]),
                     ca.Function(f"loop_out_{tag}", sx, [u_app, y_, aux_]))
@@ -157,7 +159,7 @@ class Simulator:
         _, u_s, y_s, aux_s = self.rhs(last[:self.ns], last[self.ns], pp, pc, c, e)
         macro = ca.Function("macro", syms, [last, ca.vertcat(u_s, y_s, aux_s)])
         chunk = macro.mapaccum("chunk", self.samples_per_chunk)
-        name = f"sim_n{self.n}_{self.controller.name.replace('-', '_')}_h{int(round(h * 1e6))}us"
+        name = f"sim_{self.rhs.name()}_h{int(round(h * 1e6))}us"
         traj, samp = chunk(*syms)
         fn = ca.Function(name, syms, [traj, samp], ["acc", "pp", "pc", "c", "e"], ["traj", "samples"])
         if self.backend == "c":

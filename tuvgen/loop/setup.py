@@ -50,6 +50,7 @@ class LoopSetup:
     design: Design | None = None
     initial: str = "equilibrium"
     x_start: np.ndarray | None = None  # the plant's state before the deviation w0 (None: plant_eq)
+    cable: str = "dissertation,lumped"  # the plant's cable model (tuvgen.model.loader.parse_cable)
 
     @property
     def end_equilibrium(self) -> np.ndarray:
@@ -116,14 +117,18 @@ def check_profile(profile):
 def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | None = None,
           depth: float | None = None, profile=None, u_limit: float = defaults.WING_LIMIT,
           eps: float = defaults.HGO_EPS, a1: float = defaults.HGO_ALPHA1, a2: float = defaults.HGO_ALPHA2,
-          initial: str = "equilibrium", **weights) -> LoopSetup:
+          initial: str = "equilibrium", cable: str | None = None, **weights) -> LoopSetup:
     """Design the nominal n = 1 controller for `params` at `depth` [m] (default: the CEP) and find the
     order-n plant's equilibrium there. plant: the plant's own parameters (default: params; e.g.
     perturbed); profile = (v0a [m/s], v0b [m/s], t1 [s], t2 [s]) or None; u_limit [rad] on the
     total wing angle; eps, a1, a2 and weights (Q, R, Q_I, R_I, Q_l, R_l) go to tuvgen.design;
-    initial: the plant's starting state before w0, one of INITIAL_STATES.
+    initial: the plant's starting state before w0, one of INITIAL_STATES; cable: the plant's cable model
+    (default the dissertation's; the controller's n = 1 design model is always the dissertation's).
     Raises EquilibriumError when the depth is out of reach."""
+    from tuvgen.model.loader import DEFAULT_CABLE, parse_cable
     ctrl = _controllers.get(controller)
+    cable = parse_cable(cable)
+    gen = cable != DEFAULT_CABLE
     plant = plant or params
     if initial not in INITIAL_STATES:
         raise ParameterError(f"--initial must be one of {', '.join(INITIAL_STATES)}, got {initial!r}")
@@ -133,7 +138,7 @@ def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | 
     if not eq1.success:
         raise EquilibriumError(eq1.message)
     d = design(eq1, eps=eps, a1=a1, a2=a2, **weights)
-    peq = find_equilibrium(plant, n, eq1.depth)
+    peq = find_equilibrium(plant, n, eq1.depth, cable=cable, generate=gen)
     if not peq.success:
         raise EquilibriumError(f"plant (n = {n}): {peq.message}")
     y_star = np.array([eq1.depth, 0.0])
@@ -143,15 +148,16 @@ def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | 
          else constant_environment(plant["v0"]))
     ev = ctrl.law.closed_loop_eigs(d)
     T_default = max(defaults.HORIZON_MIN, defaults.HORIZON_TIME_CONSTANTS / abs(ev.real.max()))
-    final = _final_equilibrium(plant, n, eq1.depth, profile) if profile else None
+    final = _final_equilibrium(plant, n, eq1.depth, profile, cable) if profile else None
     return LoopSetup(n, ctrl, params, plant, eq1.x, eq1.u, peq.x, c, e, d.P, T_default, float(eq1.depth), final, d,
-                     initial, starting_state(initial, n, peq.x, eq1.x))
+                     initial, starting_state(initial, n, peq.x, eq1.x), cable)
 
 
-def _final_equilibrium(plant: Params, n: int, depth: float, profile):
+def _final_equilibrium(plant: Params, n: int, depth: float, profile, cable: str = "dissertation,lumped"):
     """The plant's equilibrium at `depth` after the towing speed has changed to profile[1] (for n > 1
     the cable shape depends on v0, so that, not the initial equilibrium, is where a run must end)."""
-    peq = find_equilibrium(plant.perturbed(v0=profile[1]), n, depth)
+    peq = find_equilibrium(plant.perturbed(v0=profile[1]), n, depth, cable=cable,
+                           generate=cable != "dissertation,lumped")
     if not peq.success:
         raise EquilibriumError(f"plant (n = {n}) at v0 = {profile[1]:g} m/s: {peq.message}")
     return peq.x
@@ -167,14 +173,14 @@ def with_reference(ls: LoopSetup, depth: float, slope: float = 0.0, t0: float = 
         raise ParameterError(f"a reference schedule needs an integral (LQI) controller ({', '.join(lqi)}), "
                              f"not {ls.controller.name}")
     target = depth + slope * max(t1 - t0, 0.0)
-    peq = find_equilibrium(ls.plant_params, ls.n, target)
+    peq = find_equilibrium(ls.plant_params, ls.n, target, cable=ls.cable, generate=ls.cable != "dissertation,lumped")
     if not peq.success:
         raise EquilibriumError(f"reference depth {target:.3f} m: {peq.message}")
     r = CONTROLLER_DATA.get(ls.c, "r")
     c = CONTROLLER_DATA.replace(ls.c, r=[depth, r[1]], r_slope=slope, t_r0=t0, t_r1=t1)
     E = ENVIRONMENT.unpack(ls.e)
     profile = (E["v0a"], E["v0b"], E["t1"], E["t2"]) if E["t2"] > E["t1"] else None
-    final = _final_equilibrium(ls.plant_params, ls.n, target, profile) if profile else None
+    final = _final_equilibrium(ls.plant_params, ls.n, target, profile, ls.cable) if profile else None
     return dataclasses.replace(ls, c=c, plant_eq=peq.x, depth=float(target), final_eq=final)
 
 
@@ -200,7 +206,8 @@ def build_schedule(ls: LoopSetup, switches=(), references=(), **setup_kw) -> lis
         if not (math.isfinite(t) and math.isfinite(d)):
             raise ParameterError(f"schedule entries need finite times [s] and depths [m], got t = {t}, depth = {d}")
         if kind == 0:
-            current = setup(ls.design_params, ls.n, ls.controller, plant=ls.plant_params, depth=d, **setup_kw)
+            current = setup(ls.design_params, ls.n, ls.controller, plant=ls.plant_params, depth=d, cable=ls.cable,
+                            **setup_kw)
             events.append(Switch(t, current, bool(extra)))
         else:
             if not (math.isfinite(extra) and extra >= 0):

@@ -51,9 +51,9 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
         raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
     if on_slack not in ON_SLACK:
         raise ParameterError(f"--on-slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}")
-    if sim.controller is not ls.controller or sim.n != ls.n:
-        raise ParameterError(f"the simulator is for n = {sim.n}, {sim.controller.name}; the setup for n = {ls.n}, "
-                             f"{ls.controller.name}")
+    if sim.controller is not ls.controller or sim.n != ls.n or sim.cable != ls.cable:
+        raise ParameterError(f"the simulator is for n = {sim.n}, {sim.controller.name}, cable {sim.cable}; the setup for "
+                             f"n = {ls.n}, {ls.controller.name}, cable {ls.cable}")
     T = check_horizon(ls.T_default if T is None else T)
     W0 = np.atleast_2d(np.asarray(W0, float))
     segs = segments(sim, ls, schedule)
@@ -110,7 +110,8 @@ def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant, on_slack) -> dict:
             "schedule": [{"t": sw.t, "target_depth": sw.ls.depth, "reset_integrator": sw.reset_integrator}
                          for sw in sorted(schedule, key=lambda s: s.t)],
             "design": {k: (np.asarray(v).tolist() if not np.isscalar(v) else v) for k, v in d.items()},
-            "initial": ls.initial if x_plant is None else "given", "finish": finish, "on_slack": on_slack}
+            "initial": ls.initial if x_plant is None else "given", "finish": finish, "on_slack": on_slack,
+            "cable": ls.cable}
 
 
 def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimResult:

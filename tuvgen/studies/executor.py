@@ -46,18 +46,20 @@ def _setup_for(spec):
             prof = defaults.V0_PROFILES[prof] if isinstance(prof, str) else (tuple(prof) if prof else None)
             kw = dict(profile=prof, u_limit=np.radians(spec["u_limit_deg"]), eps=spec["eps"])
             ls = setup(nominal, spec["n"], spec["controller"], plant=plant, depth=spec["design_depth"],
-                       initial=spec.get("initial", "equilibrium"), **kw)
+                       initial=spec.get("initial", "equilibrium"), cable=spec.get("cable"), **kw)
             events = build_schedule(ls, spec["switches"], spec["references"], **kw)
             _SETUPS[key] = (ls, events)
         return _SETUPS[key]
 
 
-def _simulator(n, controller):
+def _simulator(n, controller, cable=None):
     from tuvgen.loop.engine import Simulator
+    from tuvgen.model.loader import parse_cable
+    key = (n, controller, parse_cable(cable))
     with _BUILD_LOCK:
-        if (n, controller) not in _SIMS:
-            _SIMS[(n, controller)] = Simulator(n, controller)
-        return _SIMS[(n, controller)]
+        if key not in _SIMS:
+            _SIMS[key] = Simulator(n, controller, cable=key[2])
+        return _SIMS[key]
 
 
 def _summarise(res, ls) -> dict:
@@ -80,7 +82,7 @@ def run_batch(specs: list[dict], workers: int | None = None) -> list[dict]:
     except TuvgenError as exc:
         return [{"status": Status.SETUP_FAILED.value, "success": False, "reason": f"setup failed: {exc}"}
                 for _ in specs]
-    sim = _simulator(spec0["n"], spec0["controller"])
+    sim = _simulator(spec0["n"], spec0["controller"], spec0.get("cable"))
     W0 = np.radians([s["w0_deg"] for s in specs])
     T = spec0["T"]
     if T is None and events:

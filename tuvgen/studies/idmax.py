@@ -104,7 +104,8 @@ def id_max(ex, params="C2", n=1, controller="lq-state", *, step=0.1, search="lin
            "depth_range": depth_range(spec0, [id1, id2], kind) if id1 > 0 else [0.0, 0.0],
            "id_max_valid_deg": [id1v, id2v], "invalid_runs": runs["invalid"],
            "runs": runs["n"], "search": search, "patterns": kind, "step_deg": step,
-           "plant_notes": spec0["plant"]["notes"], "initial": spec0["initial"], "on_slack": spec0["on_slack"]}
+           "plant_notes": spec0["plant"]["notes"], "initial": spec0["initial"], "on_slack": spec0["on_slack"],
+           "cable": spec0["cable"]}
     out["first_failures"] = fails
     out["first_failures_valid"] = fails_v
     out["criterion"] = criterion_text(controller)
@@ -143,7 +144,8 @@ def depth_range(spec: dict, idm, kind="16") -> list[float]:
     from tuvgen.model.state import with_deviation
     nominal, plant = spec_params(spec)
     n = spec["n"]
-    eq = find_equilibrium(plant, n, spec["design_depth"])
+    cable = spec.get("cable", "dissertation,lumped")
+    eq = find_equilibrium(plant, n, spec["design_depth"], cable=cable, generate=cable != "dissertation,lumped")
     eq1 = find_equilibrium(nominal, 1, spec["design_depth"])
     for e in (eq, eq1):
         if not e.success:

@@ -349,6 +349,36 @@ def robustness_section(ex, ns, lines):
     return res
 
 
+def cable_control_section(ex, search, lines, n=5, cable="crossflow,distributed") -> dict:
+    """Issue 14's question for the controllers: C2's LQI id_max and robustness on the n = 5 plant with the
+    improved cable, beside the dissertation's cable (both from the straight cable, reading 11). n = 20 waits
+    for a faster engine (an RK4 run of the n = 20 loop costs seconds)."""
+    from tuvgen.studies.idmax import id_max_many
+    from tuvgen.studies.robustness import matrix
+    lines += [f"### The controllers on the improved cable (n = {n})", "",
+              f"LQI id_max from the straight cable, and the robustness matrix, on the {cable} plant beside the "
+              "dissertation's (dissertation,lumped); the controllers are the same nominal n = 1 designs.", "",
+              "| controller | id_max, dissertation's cable | id_max, improved cable | cable in tension: dissertation's | improved |",
+              "|---|---|---|---|---|"]
+    out = {"n": n, "cable": cable, "id_max": {}, "robustness": {}}
+    for cab in ("dissertation,lumped", cable):
+        out["id_max"][cab] = id_max_many(ex, [("C2", "lqi-hgo"), ("C2", "lqi-kalman")], n, search=search,
+                                         initial="cep", cable=cab)
+    for i, name in enumerate(("A (high-gain)", "B (Kalman)")):
+        a, b = (out["id_max"][c][i] for c in ("dissertation,lumped", cable))
+        f = lambda v: f"({v[0]:.1f}, {v[1]:.1f})"
+        lines.append(f"| {name} | {f(a['id_max_deg'])} | {f(b['id_max_deg'])} | {f(a['id_max_valid_deg'])} | "
+                     f"{f(b['id_max_valid_deg'])} |")
+    for cab in ("dissertation,lumped", cable):
+        r = matrix(ex, "C2", ns=(n,), initial="cep", cable=cab)
+        out["robustness"][cab] = r
+        lines += ["", f"Robustness on the {cab} plant (n = {n}): failures {', '.join(r['failures']) or 'none'}; "
+                  f"{r['invalid']} of {len(r['rows'])} runs saw a slack link; controller B's largest peak "
+                  f"{max(x['peak_attitude_deg'] for x in r['rows'] if x['controller'] == 'B'):.2f} deg."]
+    lines.append("")
+    return out
+
+
 def _save(fig, path):
     import matplotlib.pyplot as plt
     fig.savefig(path, dpi=90)

@@ -19,12 +19,12 @@ CONTROLLERS = {"A": "lqi-hgo", "B": "lqi-kalman"}
 
 
 def matrix(ex, params="C2", ns=(1, 2, 3, 5), profiles=("none", "a", "b"), hydro=(0.8, 1.2), payload=(1.0, 1.5),
-           controllers=("A", "B"), initial="equilibrium") -> dict:
+           controllers=("A", "B"), initial="equilibrium", cable=None) -> dict:
     """Every cell (n, towing profile, coefficient scale, payload scale, controller) with its outcome."""
     params = as_params(params)
     cells = list(product(ns, profiles, hydro, payload, controllers))
     specs = [run_spec(params, n, CONTROLLERS[c], hydro_scale=h, payload_scale=m, profile=None if p == "none" else p,
-                      initial=initial) for n, p, h, m, c in cells]
+                      initial=initial, cable=cable) for n, p, h, m, c in cells]
     res = ex.run(specs, desc=f"{params.label} robustness")
     rows = []
     for (n, p, h, m, c), r in zip(cells, res):
@@ -36,6 +36,6 @@ def matrix(ex, params="C2", ns=(1, 2, 3, 5), profiles=("none", "a", "b"), hydro=
     fails = [f"{r['controller']} n={r['n']} towing {r['towing']} coef x{r['coef_scale']:g} payload x{r['payload_scale']:g}"
              for r in rows if not r["success"]]
     return {"params": params.label, "params_digest": params.digest(), "case": params.case,
-            "initial": initial, "rows": rows, "failures": fails,
+            "initial": initial, "cable": specs[0]["cable"] if specs else None, "rows": rows, "failures": fails,
             "invalid": sum(1 for r in rows if not r["valid"]),
             "published": PUBLISHED if params.case == "C2" else None}

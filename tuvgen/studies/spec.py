@@ -28,7 +28,7 @@ def as_params(params) -> Params:
 def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None, hydro_scale=1.0,
              payload_scale=1.0, v0=None, profile=None, switches=(), references=(),
              u_limit_deg=defaults.WING_LIMIT_DEG, eps=defaults.HGO_EPS, design_depth=None,
-             finish="predict", initial="equilibrium", on_slack="continue") -> dict:
+             finish="predict", initial="equilibrium", on_slack="continue", cable=None) -> dict:
     """One closed-loop run, declaratively. params: the nominal vehicle (Params or case name); the
     plant is params perturbed by hydro_scale, payload_scale and v0 [m/s]. Units at the edge: w0 in
     (deg, deg, deg/s, deg/s), depths in m, times in s. switches: [(t, depth, reset)], gain switching to
@@ -39,9 +39,11 @@ def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None,
     tests/test_simulate.py) or "simulate" (integrate to T); initial: the plant's starting state before
     w0, "equilibrium" or "cep" (tuvgen.loop.setup.INITIAL_STATES); on_slack: "continue" (studies'
     default: the dissertation's rigid-link criterion decides success, and every result says whether
-    the cable stayed in tension) or "stop" (a slack link ends the run as invalid)."""
+    the cable stayed in tension) or "stop" (a slack link ends the run as invalid); cable: the plant's cable
+    model (default the dissertation's; tuvgen.model.loader.parse_cable)."""
     from tuvgen.loop.setup import INITIAL_STATES
     from tuvgen.loop.simulate import ON_SLACK
+    from tuvgen.model.loader import parse_cable
     nominal = as_params(params)
     _controllers.get(controller)
     plant = nominal
@@ -63,7 +65,7 @@ def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None,
             "references": [[float(t), float(d), float(rp)] for t, d, rp in references],
             "u_limit_deg": float(u_limit_deg), "eps": float(eps),
             "design_depth": None if design_depth is None else float(design_depth), "finish": finish,
-            "initial": initial, "on_slack": on_slack}
+            "initial": initial, "on_slack": on_slack, "cable": parse_cable(cable)}
 
 
 def spec_params(spec) -> tuple[Params, Params]:
