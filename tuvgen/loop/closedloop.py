@@ -18,13 +18,8 @@ import casadi as ca
 from tuvgen.loop import controllers as _controllers
 from tuvgen.loop.observers.base import LoopContext
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, with_parameters
-from tuvgen.model.loader import DEFAULT_CABLE, load_model, parse_cable
+from tuvgen.model.loader import DEFAULT_CABLE, derive_on_first_use, load_model, parse_cable
 from tuvgen.model.state import attitude_index, state_size
-
-
-def loop_state_size(n: int, controller) -> int:
-    """Plant states plus the controller's own (observer, then law)."""
-    return state_size(n) + _controllers.get(controller).extra_states
 
 
 def v0_profile(t, v0a, v0b, t1, t2):
@@ -48,7 +43,7 @@ def build(n: int, controller, cable: str = DEFAULT_CABLE) -> ca.Function:
     ctrl_def = _controllers.get(controller)
     cable = parse_cable(cable)
     # SX functions: calling them on SX inlines the expressions; another cable option is derived on demand
-    plant = load_model(n, backend="vm", cable=cable, generate=cable != DEFAULT_CABLE).f
+    plant = load_model(n, backend="vm", cable=cable, generate=derive_on_first_use(cable)).f
     ctrl = load_model(1, backend="vm").f
     nx = state_size(n)
     ns = nx + ctrl_def.extra_states

@@ -18,6 +18,7 @@ from tuvgen.errors import EquilibriumError, ParameterError
 from tuvgen.loop import controllers as _controllers
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, constant_environment
 from tuvgen.model.equilibrium import find_equilibrium
+from tuvgen.model.loader import DEFAULT_CABLE, derive_on_first_use, parse_cable
 from tuvgen.model.params import Params
 from tuvgen.model.state import with_deviation
 
@@ -50,7 +51,7 @@ class LoopSetup:
     design: Design | None = None
     initial: str = "equilibrium"
     x_start: np.ndarray | None = None  # the plant's state before the deviation w0 (None: plant_eq)
-    cable: str = "dissertation,lumped"  # the plant's cable model (tuvgen.model.loader.parse_cable)
+    cable: str = DEFAULT_CABLE  # the plant's cable model (tuvgen.model.loader.parse_cable)
 
     @property
     def end_equilibrium(self) -> np.ndarray:
@@ -125,10 +126,9 @@ def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | 
     initial: the plant's starting state before w0, one of INITIAL_STATES; cable: the plant's cable model
     (default the dissertation's; the controller's n = 1 design model is always the dissertation's).
     Raises EquilibriumError when the depth is out of reach."""
-    from tuvgen.model.loader import DEFAULT_CABLE, parse_cable
     ctrl = _controllers.get(controller)
     cable = parse_cable(cable)
-    gen = cable != DEFAULT_CABLE
+    gen = derive_on_first_use(cable)
     plant = plant or params
     if initial not in INITIAL_STATES:
         raise ParameterError(f"--initial must be one of {', '.join(INITIAL_STATES)}, got {initial!r}")
@@ -153,11 +153,11 @@ def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | 
                      initial, starting_state(initial, n, peq.x, eq1.x), cable)
 
 
-def _final_equilibrium(plant: Params, n: int, depth: float, profile, cable: str = "dissertation,lumped"):
+def _final_equilibrium(plant: Params, n: int, depth: float, profile, cable: str = DEFAULT_CABLE):
     """The plant's equilibrium at `depth` after the towing speed has changed to profile[1] (for n > 1
     the cable shape depends on v0, so that, not the initial equilibrium, is where a run must end)."""
     peq = find_equilibrium(plant.perturbed(v0=profile[1]), n, depth, cable=cable,
-                           generate=cable != "dissertation,lumped")
+                           generate=derive_on_first_use(cable))
     if not peq.success:
         raise EquilibriumError(f"plant (n = {n}) at v0 = {profile[1]:g} m/s: {peq.message}")
     return peq.x
@@ -173,7 +173,7 @@ def with_reference(ls: LoopSetup, depth: float, slope: float = 0.0, t0: float = 
         raise ParameterError(f"a reference schedule needs an integral (LQI) controller ({', '.join(lqi)}), "
                              f"not {ls.controller.name}")
     target = depth + slope * max(t1 - t0, 0.0)
-    peq = find_equilibrium(ls.plant_params, ls.n, target, cable=ls.cable, generate=ls.cable != "dissertation,lumped")
+    peq = find_equilibrium(ls.plant_params, ls.n, target, cable=ls.cable, generate=derive_on_first_use(ls.cable))
     if not peq.success:
         raise EquilibriumError(f"reference depth {target:.3f} m: {peq.message}")
     r = CONTROLLER_DATA.get(ls.c, "r")

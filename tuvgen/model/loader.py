@@ -57,6 +57,12 @@ def cable_choices(default: bool = True) -> str:
             f"comma-separated, e.g. crossflow,distributed" + (f" (default {DEFAULT_CABLE})" if default else ""))
 
 
+def derive_on_first_use(cable: str) -> bool:
+    """Whether the runtime derives a missing order on first use: for every cable option but the committed
+    default (whose orders 1, 2, 3, 5 ship; another order of it is refused with its make derive command)."""
+    return parse_cable(cable) != DEFAULT_CABLE
+
+
 def parse_cable(cable: str | None) -> str:
     """The canonical form 'drag,placement' of a cable option ('crossflow' alone means crossflow,lumped;
     the order of the two words does not matter). Raises ParameterError listing the choices."""

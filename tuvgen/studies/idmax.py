@@ -140,12 +140,12 @@ def depth_range(spec: dict, idm, kind="16") -> list[float]:
     cable at the n = 1 CEP angle, the dissertation's reading 11)."""
     from tuvgen.loop.setup import starting_state
     from tuvgen.model.equilibrium import find_equilibrium
-    from tuvgen.model.loader import load_model
+    from tuvgen.model.loader import DEFAULT_CABLE, derive_on_first_use, load_model
     from tuvgen.model.state import with_deviation
     nominal, plant = spec_params(spec)
     n = spec["n"]
-    cable = spec.get("cable", "dissertation,lumped")
-    eq = find_equilibrium(plant, n, spec["design_depth"], cable=cable, generate=cable != "dissertation,lumped")
+    cable = spec.get("cable", DEFAULT_CABLE)
+    eq = find_equilibrium(plant, n, spec["design_depth"], cable=cable, generate=derive_on_first_use(cable))
     eq1 = find_equilibrium(nominal, 1, spec["design_depth"])
     for e in (eq, eq1):
         if not e.success:

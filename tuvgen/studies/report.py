@@ -15,13 +15,9 @@ from tuvgen.model.params import case
 from tuvgen.studies.published import published as _published
 
 
-def _calibration():
-    return _published()
-
-
 def published() -> dict:
     """The published values in the shape the report tables use."""
-    cal = _calibration()
+    cal = _published()
     lq, lqi = cal["id_max_lq"], cal["id_max_lqi_n1"]
     rt = cal["ramp_tracking_lqi_n1_nominal"]
     return {
@@ -43,7 +39,7 @@ PUB = published()
 def matrices_section(lines):
     from tuvgen.control.design import design
     from tuvgen.model.equilibrium import find_equilibrium
-    cal = _calibration()
+    cal = _published()
     eq = find_equilibrium(case("C2"), 1)
     d = design(eq)
     ours = {"A": d.lin.A, "B": d.lin.B, "C": d.lin.C, "K_lq": d.K, "P_lyap": d.P, "K_lqi": d.K_I, "L_kalman": d.L}
@@ -68,7 +64,7 @@ def cases_section(cases, lines):
     """Table 3.1's content: each case's CEP, wing angles and slowest closed-loop LQ / LQI poles."""
     from tuvgen.control.design import design
     from tuvgen.model.equilibrium import find_equilibrium
-    cal = _calibration()
+    cal = _published()
     lines += ["## Cases and equilibria (Table 3.1)", "",
               "| case | depth [m] | u1* [deg] | u2* [deg] | slowest LQ pole [1/s] | slowest LQI pole [1/s] | horizon T [s] |",
               "|---|---|---|---|---|---|---|"]
@@ -88,7 +84,7 @@ def cases_section(cases, lines):
 def roa_section(cases, out_dir, lines, quick):
     """Table 4.2: region-of-attraction estimates per case, with the C2 row against the published one."""
     from tuvgen.studies.roa import analyse, case_defaults, plot
-    cal = _calibration()
+    cal = _published()
     lines += ["## Region-of-attraction estimates (Table 4.2)", "",
               "Omega_1' = {W <= 0.9 mu0} by its axis intercepts (deg, deg, deg/s, deg/s). 'printed D1': the "
               "dissertation's D1 (C2 only), which passes the vertex (coarse) check and fails a dense one; 'dense D1': "
@@ -176,7 +172,7 @@ def table71(ex, search, lines, ns=(1,)):
               "| n | controller | id_max (ours) | published | depth range (ours) | published | cable in tension: id_max | runs with a slack link |",
               "|---|---|---|---|---|---|---|---|"]
     out, notes = [], []
-    ho = _calibration().get("id_max_lqi_depth_ranges_higher_order", {})
+    ho = _published().get("id_max_lqi_depth_ranges_higher_order", {})
     for n in ns:
         initial = "equilibrium" if n == 1 else "cep"
         found = id_max_many(ex, [("C2", "lqi-hgo"), ("C2", "lqi-kalman")], n, search=search, initial=initial)
@@ -361,15 +357,16 @@ def cable_control_section(ex, search, lines, n=5, cable="crossflow,distributed")
               "| controller | id_max, dissertation's cable | id_max, improved cable | cable in tension: dissertation's | improved |",
               "|---|---|---|---|---|"]
     out = {"n": n, "cable": cable, "id_max": {}, "robustness": {}}
-    for cab in ("dissertation,lumped", cable):
+    from tuvgen.model.loader import DEFAULT_CABLE
+    for cab in (DEFAULT_CABLE, cable):
         out["id_max"][cab] = id_max_many(ex, [("C2", "lqi-hgo"), ("C2", "lqi-kalman")], n, search=search,
                                          initial="cep", cable=cab)
     for i, name in enumerate(("A (high-gain)", "B (Kalman)")):
-        a, b = (out["id_max"][c][i] for c in ("dissertation,lumped", cable))
+        a, b = (out["id_max"][c][i] for c in (DEFAULT_CABLE, cable))
         f = lambda v: f"({v[0]:.1f}, {v[1]:.1f})"
         lines.append(f"| {name} | {f(a['id_max_deg'])} | {f(b['id_max_deg'])} | {f(a['id_max_valid_deg'])} | "
                      f"{f(b['id_max_valid_deg'])} |")
-    for cab in ("dissertation,lumped", cable):
+    for cab in (DEFAULT_CABLE, cable):
         r = matrix(ex, "C2", ns=(n,), initial="cep", cable=cab)
         out["robustness"][cab] = r
         lines += ["", f"Robustness on the {cab} plant (n = {n}): failures {', '.join(r['failures']) or 'none'}; "
