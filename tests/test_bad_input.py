@@ -127,6 +127,9 @@ def write_inputs(tmp: Path, template: str) -> None:
         "malformed.toml": "label = \"oops\"\n[parameters\nL = { value = 100.0, unit = \"m\" \n",
         "notes.txt": "my notes about the towed vehicle; this is not a database\n" * 20,
         "notadir": "a regular file where a directory is expected\n",
+        "w0_three_columns.csv": "# x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s]\n1,1,1,1\n1,2,3\n",
+        "w0_nan.csv": "1,1,1,1\n0.5,0.5,inf,0.5\n",
+        "w0_empty.csv": "# nothing but a comment\n",
     }
     for name, text in files.items():
         (tmp / name).write_text(text)

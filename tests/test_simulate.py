@@ -148,7 +148,8 @@ def test_cli_json_and_errors(tmp_path):
 def test_default_two_rate_observer_run_agrees_with_solve_ivp(lq_hgo):
     """The default observer schedule (1 ms for 1 s, then 5 ms) against DOP853 at 1e-10 over 6 s,
     across the step change at 1 s."""
-    sim, ls = lq_hgo
+    _, ls = lq_hgo
+    sim = Simulator(1, "lq-hgo", method="rk4")
     assert sim.k_start == 1 and sim.h == 0.005
     w0 = W0 * 0.5
     res = simulate(sim, ls, w0, 6.0, on_slack="continue")
@@ -189,8 +190,10 @@ def test_lqi_reference_steps_and_ramp_are_tracked():
     r = simulate(sim, ls, np.zeros(4), 400.0, schedule=[Switch(10, ramp)])
     assert r.success, r.reason
     assert r.y[-1, 0] == pytest.approx(45.205, abs=1e-6)
+    # the adaptive engine lands on any event time; RK4 switches on its 1 s chunk grid only
+    assert simulate(sim, ls, np.zeros(4), 60.0, schedule=[Switch(10.5, ramp)]).inputs["schedule"][0]["t"] == 10.5
     with pytest.raises(Exception, match="multiple of"):
-        simulate(sim, ls, np.zeros(4), 50.0, schedule=[Switch(10.5, ramp)])
+        simulate(Simulator(1, "lqi-kalman", method="rk4"), ls, np.zeros(4), 50.0, schedule=[Switch(10.5, ramp)])
 
 
 def test_integrator_reset_at_a_controller_switch():

@@ -66,7 +66,15 @@ HGO_EPS = 0.01    # high-gain observer epsilon
 HGO_ALPHA1 = 1.4  # alpha1, alpha2: error poles -70 +- 71.414i (each twice) at eps = 0.01
 HGO_ALPHA2 = 1.0
 
-# ---- integration (RK4 engine)
+# ---- integration: the adaptive engine (tuvgen/loop/native/adaptive.c), the default
+METHOD = "rodas4"       # rodas4 | dp5 | tsit5 (error-controlled) | rk4 (the fixed-step engine below)
+RTOL = 1e-6             # relative and absolute error tolerances per step (rad, rad/s, states of the loop):
+ATOL = 1e-8             #   every published outcome holds at these (BENCHMARKS_SIM.md, tests/test_engine.py)
+HMIN = 1e-6             # a step this small is accepted whatever its error [s] (the observer model's atan jumps
+                        #   where the estimated flow reverses: stepping over beats chattering on it)
+MAX_STEPS = 10_000_000  # attempted steps of one run before it is an integrator failure
+
+# ---- integration (RK4 engine, --method rk4)
 STEP = 0.005            # RK4 step [s]
 STEP_OBSERVER_START = 0.001  # finer step of the observer loops for the first OBSERVER_START_S (peaking)
 OBSERVER_START_S = 1.0

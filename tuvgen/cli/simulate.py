@@ -6,6 +6,8 @@ Examples::
     python -m tuvgen.simulate --controller lqi-kalman --n 5 --v0-profile a --hydro-scale 0.8 --format json
     python -m tuvgen.simulate --controller lq-state --w0 0,0,0,0 --switch 10:85.205,200:50.205
     python -m tuvgen.simulate --controller lqi-hgo --w0 0,0,0,0 --reference 20:48.205,40:40.205:20
+    python -m tuvgen.simulate --controller lq-hgo --w0-file deviations.csv --format json > runs.json
+    python -m tuvgen.simulate --controller lq-hgo --method rk4 --h 0.001     # the fixed-step engine
 """
 from __future__ import annotations
 
@@ -72,13 +74,49 @@ def parse_schedule(a) -> tuple[list, list]:
     return lists["switch"], lists["reference"]
 
 
+W0_COLUMNS = "x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s]"
+
+
+def read_w0_file(path: str) -> np.ndarray:
+    """The deviations of a --w0-file: (B, 4) [deg, deg/s], one per line; blank lines and '#' comments skipped."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            lines = fh.read().splitlines()
+    except OSError as exc:
+        raise ParameterError(f"--w0-file {path}: cannot read it ({exc.strerror})") from None
+    except UnicodeDecodeError:
+        raise ParameterError(f"--w0-file {path}: not a text CSV file") from None
+    rows = []
+    for ln, line in enumerate(lines, 1):
+        text = line.split("#", 1)[0].strip()
+        if not text:
+            continue
+        cells = [c.strip() for c in text.split(",")]
+        if len(cells) != 4:
+            raise ParameterError(f"--w0-file {path} line {ln}: {len(cells)} columns, expected 4 ({W0_COLUMNS})")
+        row = []
+        for col, c in enumerate(cells, 1):
+            try:
+                v = float(c)
+            except ValueError:
+                v = math.nan
+            if not math.isfinite(v):
+                raise ParameterError(f"--w0-file {path} line {ln} column {col}: {c!r} is not a finite number")
+            row.append(v)
+        rows.append(row)
+    if not rows:
+        raise ParameterError(f"--w0-file {path}: no deviations in it (one line of 4 numbers per run: {W0_COLUMNS})")
+    return np.array(rows)
+
+
 def build_parser(prog: str = PROG):
     return parser(prog, (
         "Simulate the closed loop of a towed underwater vehicle: the nominal n = 1 design (LQ or LQI, state "
         "feedback or high-gain / Kalman observer, wings saturated) on a plant of order n, integrated to T. "
         "Exit code 0 when the run was done, whatever its outcome (SUCCESS or FAILURE is the result)."),
         ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controller", "w0", "T", "v0-profile",
-         "u-limit", "eps", "h", "initial", "cable", "on-slack", "stop-on-failure", "csv", "plot", "switch", "reference"],
+         "u-limit", "eps", "method", "rtol", "atol", "h", "initial", "cable", "on-slack", "stop-on-failure", "csv",
+         "plot", "switch", "reference", "w0-file"],
         epilog=__doc__.split("Examples::")[1], raw=True,
         plot={"help": "write the run's figure (depth, attitude, wings, errors, W, v0, tension) to this PNG"})
 
@@ -108,12 +146,30 @@ def body(a, prog: str = PROG) -> int:
     from tuvgen.loop.simulate import check_horizon, simulate
     n = parse_n(a.n)
     ctrl = controllers.get(a.controller)
-    w0 = numbers(a.w0, 4, "--w0 (x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s])")
+    w0 = numbers(a.w0, 4, f"--w0 ({W0_COLUMNS})")
     if a.T is not None:
         check_horizon(a.T)
     if a.h is not None and not (a.h > 0 and abs(defaults.SAMPLE / a.h - round(defaults.SAMPLE / a.h)) < 1e-9):
         raise ParameterError(f"--h {a.h:g} s: the RK4 step must be > 0 and divide the {defaults.SAMPLE:g} s sample "
                              f"spacing (e.g. 0.005, 0.002, 0.001)")
+    method = a.method or ("rk4" if a.h is not None else defaults.METHOD)
+    if a.h is not None and method != "rk4":
+        raise ParameterError(f"--h {a.h:g} s is the step of --method rk4; --method {method} chooses its own steps "
+                             f"(set --rtol / --atol)")
+    if method == "rk4" and (a.rtol is not None or a.atol is not None):
+        raise ParameterError("--rtol / --atol set the error control of --method rodas4, dp5 or tsit5; --method rk4 "
+                             "takes a fixed step --h")
+    if a.rtol is not None and not 0 < a.rtol < 1:
+        raise ParameterError(f"--rtol must be in (0, 1), got {a.rtol:g} (e.g. 1e-6)")
+    if a.atol is not None and not a.atol > 0:
+        raise ParameterError(f"--atol must be > 0 (rad, rad/s), got {a.atol:g} (e.g. 1e-8)")
+    W0 = None
+    if a.w0_file is not None:
+        if a.w0 != build_parser().get_default("w0"):
+            raise ParameterError("give either --w0 (one run) or --w0-file (many runs), not both")
+        if a.plot:
+            raise ParameterError("--plot draws one run; with --w0-file write --csv files (one per run) or --format json")
+        W0 = read_w0_file(a.w0_file)
     csv_path = check_output_path(a.csv, "--csv")
     plot_path = check_output_path(a.plot, "--plot")
     prof = parse_profile(a.v0_profile)
@@ -129,7 +185,9 @@ def body(a, prog: str = PROG) -> int:
         T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
     T = check_horizon(ls.T_default if T is None else T)
     print(f"{prog}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
-    sim = Simulator(n, ctrl, h=a.h, cable=ls.cable)
+    sim = Simulator(n, ctrl, h=a.h, method=method, rtol=a.rtol, atol=a.atol, cable=ls.cable)
+    if W0 is not None:
+        return _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl)
     cb = _progress(T)
     res = simulate(sim, ls, np.radians(w0), T, schedule=schedule, stop_on_failure=a.stop_on_failure, progress=cb,
                    on_slack=a.on_slack)
@@ -151,11 +209,40 @@ def body(a, prog: str = PROG) -> int:
               + (" (REVERSED FLOW: outside the model's validity)" if res.reversed_flow else ""))
         print(f"cable tension {res.tension_min:.0f} .. {res.tension_max:.0f} N (tow point up to {res.tow_tension_max:.0f} N)"
               + (f"; INVALID: {res.validity}" if res.validity else "; every link in tension"))
-        print(f"criterion: {res.criterion}")
+        print(f"criterion: {res.criterion}; {res.steps} steps")
         if csv_path:
             print(f"wrote {csv_path} ({res.t.size} samples, 0 .. {res.t[-1]:g} s)")
         if plot_path:
             print(f"wrote {plot_path}")
+    return 0
+
+
+def _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl) -> int:
+    """--w0-file: every deviation of the file as one batch on both cores; one JSON list or one line per run."""
+    from tuvgen.loop.simulate import simulate_batch
+    results = simulate_batch(sim, ls, np.radians(W0), T, schedule=schedule, stop_on_failure=a.stop_on_failure,
+                             on_slack=a.on_slack)
+    paths = []
+    if csv_path:
+        from pathlib import Path
+
+        from tuvgen.loop.output import write_csv
+        base = Path(csv_path)
+        for i, res in enumerate(results, 1):
+            paths.append(base.with_name(f"{base.stem}_{i:04d}{base.suffix or '.csv'}"))
+            write_csv(res, paths[-1])
+    if a.format == "json":
+        dump_json([{"w0_deg": w.tolist(), **r.to_dict(), **({"csv": str(p)} if paths else {})}
+                   for w, r, p in zip(W0, results, paths or [None] * len(results))])
+        return 0
+    ok = sum(r.success for r in results)
+    print(f"{nominal.label}, n = {n}, {ctrl.name}, {len(results)} runs from {a.w0_file}: {ok} SUCCESS, "
+          f"{len(results) - ok} FAILURE; T = {T:g} s; {results[0].criterion}")
+    for w, r in zip(W0, results):
+        print(f"  w0 = ({', '.join(f'{v:g}' for v in w)}) (deg, deg/s): {'SUCCESS' if r.success else 'FAILURE'} "
+              f"({r.reason}); peak |attitude| {r.peak_attitude_deg:.2f} deg; {r.steps} steps")
+    if paths:
+        print(f"wrote {len(paths)} CSV files: {paths[0]} .. {paths[-1]}")
     return 0
 
 

@@ -1,14 +1,20 @@
-"""The integration engine: the closed loop integrated by fixed-step RK4 in generated, compiled C.
+"""The integration engines of the closed loop: error-controlled (default) or fixed-step RK4, both compiled C.
 
-Why fixed step: the loop is non-smooth (saturation), mildly stiff (observer poles -70 +- 71i, plant
-poles down to -45/s for C6), and its cost must not depend on the input; |lambda h| <= 0.5 at
-h = 5 ms is well inside RK4's stability region. The observer's peaking needs 1 ms for accuracy, so
-observer runs take 1 ms for the first 1 s (default_steps). The test suite shows the 4th-order error
-decay and the agreement with SciPy's solve_ivp at tight tolerances. RK4 steps, samples (20 ms) and
-chunks (1 s) are one CasADi function generated as C, compiled once (cached by hash) and called
-through ctypes (tuvgen.loop.cfunc); Python only loops over chunks, which gives early exit, gain /
-reference schedules and progress. A batch of runs goes to a thread pool: the compiled call releases
-the GIL, so both cores work.
+Default: Rodas4 (tuvgen/loop/native/adaptive.c, tuvgen.loop.adaptive), an L-stable Rosenbrock method with the
+loop's exact generated Jacobian, error control (rtol, atol), events at the real discontinuities (gain
+switches, ramp ends) and 20 ms samples by dense output; a whole run is one C call. Why: the loop is mildly
+stiff (observer poles -70 +- 71i rad/s, plant poles to -45/s), so explicit methods are limited by stability,
+not accuracy; Rodas4 takes a few hundred to a few thousand steps for a 431 s run where RK4 takes 86 000
+(BENCHMARKS_SIM.md). DP5 and Tsit5 (explicit pairs, same driver) and RK4 (method "rk4", below) stay for
+comparison.
+
+RK4: the loop is non-smooth (saturation) and mildly stiff; |lambda h| <= 0.5 at h = 5 ms is well inside
+RK4's stability region. The observer's peaking needs 1 ms for accuracy, so observer runs take 1 ms for the
+first 1 s (default_steps). RK4 steps, samples (20 ms) and chunks (1 s) are one CasADi function generated as
+C, compiled once (cached by hash) and called through ctypes (tuvgen.loop.cfunc); Python only loops over
+chunks, which gives early exit, gain / reference schedules and progress.
+
+Either way a batch of runs goes to a thread pool: the compiled call releases the GIL, so both cores work.
 """
 from __future__ import annotations
 
@@ -23,11 +29,12 @@ import numpy as np
 from tuvgen import defaults
 from tuvgen.errors import ParameterError
 from tuvgen.loop import controllers as _controllers
+from tuvgen.loop.adaptive import METHODS, STATUS, NativeLoop
 from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
-from tuvgen.loop.vectors import CONTROLLER_DATA, Layout, accumulator, aux_layout, sample_layout
+from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, Layout, accumulator, aux_layout, sample_layout
 from tuvgen.model.loader import DEFAULT_CABLE, cache_dir, compile_library, parse_cable
-from tuvgen.model.state import state_size
+from tuvgen.model.state import attitude_index, state_size
 
 
 def default_steps(controller) -> tuple[float, float, float]:
@@ -83,31 +90,58 @@ def rk4_step(rhs: ca.Function, ns: int, h: float, aux_l: Layout) -> ca.Function:
 class Simulator:
     """Compiled closed loop for (plant order n, controller). Build once, run many.
 
-    n plant order; controller a registered name (tuvgen.loop.controllers); h RK4 step [s] (default
-    5 ms); h_start, t_start a finer step for the first t_start seconds (default: 1 ms for 1 s with
-    the high-gain observer, see default_steps; an explicit h alone means one step throughout);
-    sample the spacing of stored samples [s] (20 ms); samples_per_chunk per compiled chunk (a chunk,
-    1 s by default, is the grid on which a schedule may switch gains and on which Python sees the run).
+    n plant order; controller a registered name (tuvgen.loop.controllers); cable the plant's cable model.
+    method: "rodas4" (default), "dp5", "tsit5" (error-controlled, tuvgen.loop.adaptive; rtol, atol the
+    per-step tolerances, defaults.RTOL / ATOL) or "rk4" (fixed step, implied by h: h [s], default 5 ms; h_start,
+    t_start a finer step for the first t_start seconds, default 1 ms for 1 s with the high-gain observer,
+    see default_steps; an explicit h alone means one step throughout). sample the spacing of stored
+    samples [s] (20 ms); samples_per_chunk samples per chunk (1 s): the grid on which a schedule may switch
+    gains, the linear-tail prediction is tried, and RK4 runs hand back to Python.
     """
 
-    def __init__(self, n: int, controller, h: float | None = None, *, h_start: float | None = None,
+    def __init__(self, n: int, controller, h: float | None = None, *, method: str | None = None,
+                 rtol: float | None = None, atol: float | None = None, h_start: float | None = None,
                  t_start: float | None = None, sample: float = defaults.SAMPLE,
                  samples_per_chunk: int = defaults.CHUNK_SAMPLES, compiled: bool = True,
                  cable: str = DEFAULT_CABLE):
         self.controller = _controllers.get(controller)
         self.cable = parse_cable(cable)
-        d_hs, d_ts, d_h = default_steps(self.controller)
-        if h is None:
-            h = d_h
-            h_start = d_hs if h_start is None else h_start
-            t_start = d_ts if t_start is None else t_start
+        if method is None:  # a fixed step asked for is RK4's
+            method = "rk4" if (h is not None or h_start is not None) else defaults.METHOD
+        method = str(method)
+        if method not in (*METHODS, "rk4"):
+            raise ParameterError(f"--method must be one of {', '.join([*METHODS, 'rk4'])}, got {method!r}")
+        if method != "rk4":
+            if h is not None or h_start is not None or t_start is not None:
+                raise ParameterError(f"--h {h} s is the step of --method rk4; the {method} engine chooses its own "
+                                     f"steps (set its accuracy with --rtol / --atol)")
+            rtol = defaults.RTOL if rtol is None else float(rtol)
+            atol = defaults.ATOL if atol is None else float(atol)
+            if not (math.isfinite(rtol) and 0 < rtol < 1):
+                raise ParameterError(f"--rtol must be in (0, 1), got {rtol:g} (e.g. 1e-6)")
+            if not (math.isfinite(atol) and atol > 0):
+                raise ParameterError(f"--atol must be > 0 (rad, rad/s), got {atol:g} (e.g. 1e-8)")
+            if not compiled:
+                raise ParameterError(f"the {method} engine is compiled C; compiled=False needs method='rk4'")
+        elif rtol is not None or atol is not None:
+            raise ParameterError("--rtol / --atol set the error control of the adaptive methods; --method rk4 "
+                                 "takes a fixed step --h")
+        self.method, self.rtol, self.atol = method, rtol, atol
+        if method == "rk4":
+            d_hs, d_ts, d_h = default_steps(self.controller)
+            if h is None:
+                h = d_h
+                h_start = d_hs if h_start is None else h_start
+                t_start = d_ts if t_start is None else t_start
+            else:
+                h_start = h if h_start is None else h_start
+                t_start = 0.0 if t_start is None else t_start
+            for name, v in (("--h", h), ("h_start", h_start)):
+                if not (math.isfinite(v) and v > 0) or abs(sample / v - round(sample / v)) > 1e-9:
+                    raise ParameterError(f"step {name} = {v} s must be > 0 and divide the sample spacing {sample} s "
+                                         f"(e.g. 0.005, 0.002, 0.001)")
         else:
-            h_start = h if h_start is None else h_start
-            t_start = 0.0 if t_start is None else t_start
-        for name, v in (("--h", h), ("h_start", h_start)):
-            if not (math.isfinite(v) and v > 0) or abs(sample / v - round(sample / v)) > 1e-9:
-                raise ParameterError(f"step {name} = {v} s must be > 0 and divide the sample spacing {sample} s "
-                                     f"(e.g. 0.005, 0.002, 0.001)")
+            t_start = 0.0
         self.n, self.h, self.h_start, self.sample = n, h, h_start, sample
         self.samples_per_chunk = samples_per_chunk
         self.rhs = build(n, self.controller, self.cable)
@@ -117,7 +151,7 @@ class Simulator:
         k_start = t_start / self.chunk_seconds
         if abs(k_start - round(k_start)) > 1e-9:
             raise ParameterError(f"t_start = {t_start} s must be a multiple of the chunk {self.chunk_seconds} s")
-        self.k_start = int(round(k_start)) if h_start != h else 0
+        self.k_start = int(round(k_start)) if method == "rk4" and h_start != h else 0
         self.backend = "c" if compiled else "vm"
         # the loop's Jacobians (predict_tail) and outputs at a single state (the t = 0 sample), compiled
         # too: in the VM they cost ~0.4 ms a call and hold the GIL against the other threads
@@ -132,14 +166,31 @@ class Simulator:
             try:
                 self._jac, self._du, self._out = self._compiled(loop_fns[0], loop_fns[0].name(), loop_fns[1:])
             except (OSError, RuntimeError):
-                pass  # the VM versions stay (a missing compiler is reported once, by the chunk below)
-        self.chunk = self._chunk(h)
-        self.chunk_start = self._chunk(h_start) if self.k_start else self.chunk
+                pass  # the VM versions stay (a missing compiler is reported once, by the engine below)
+        self.native = None
+        if method == "rk4":
+            self.chunk = self._chunk(h)
+            self.chunk_start = self._chunk(h_start) if self.k_start else self.chunk
+        else:
+            try:
+                self.native = NativeLoop(self.rhs, self.ns, attitude_index(n), state_size(n), self.samples,
+                                         "-O2" if n <= 3 else "-O1")
+            except OSError as exc:
+                raise ParameterError(f"{exc}; the {method} engine needs a C compiler (or use --method rk4, which "
+                                     f"falls back to CasADi's virtual machine)") from None
 
     @property
     def steps(self) -> str:
-        """The step schedule in words, for criteria and reports."""
+        """The integration in words, for criteria and reports."""
+        if self.method != "rk4":
+            name = {"rodas4": "Rodas4", "dp5": "DP5", "tsit5": "Tsit5"}[self.method]
+            return f"{name} error-controlled, rtol {self.rtol:g}, atol {self.atol:g}"
         return steps_text(self.h_start, self.k_start * self.chunk_seconds, self.h)
+
+    @property
+    def t_tol(self) -> float:
+        """How close to T [s] a run's last sample must be to count as reaching T (RK4 accumulates t)."""
+        return 0.5 * self.h if self.method == "rk4" else 1e-9
 
     @property
     def chunk_seconds(self) -> float:
@@ -198,18 +249,40 @@ class Simulator:
                 stop_on_slack=True):
         """Integrate one run to T [s] from acc0 (layout self.acc).
 
-        segments: [(first chunk index, controller data c, reset integrator?), ...] sorted, the first
-        at chunk 0. At a segment start c is replaced and, if asked, the LQI integrator state is set to
-        0. e: the environment vector (vectors.ENVIRONMENT). finish: None, or (x_end (2n+2,), t_quiet [s])
-        to end the run by linear prediction once, after t_quiet (no more events), the plant is within
-        PREDICT_RADIUS of x_end (see predict_tail). progress: None or a callable(seconds done).
-        Returns (traj (acc.size, N), samples (samples.size, N), predicted): the accumulator and the
-        sample at the N stored samples (every `sample` s), and None or the predicted loop state at T.
-        A state that is no longer finite always ends the run (nothing can follow); stop_on_slack ends it
-        at a slack cable link (tension <= 0: outside the rigid-link model; without it the rigid-link
-        equations are integrated on, as the dissertation does, and the result flags the run invalid);
-        stop_on_failure also ends it once the attitude limit is passed (a failed run need not be
-        integrated to the end)."""
+        segments: [(start time [s], controller data c, reset integrator?), ...] sorted, the first at 0. At
+        a segment start c is replaced and, if asked, the LQI integrator state is set to 0 (RK4: starts
+        on the chunk grid). e: the environment vector (vectors.ENVIRONMENT). finish: None, or (x_end
+        (2n+2,), t_quiet [s]) to end the run by linear prediction once, after t_quiet (no more events),
+        the plant is within PREDICT_RADIUS of x_end at a chunk boundary (see predict_tail). progress:
+        None or a callable(seconds done). Returns (traj (acc.size, N), samples (samples.size, N),
+        predicted, info): the accumulator and the sample at the N stored samples (t = 0, every `sample` s,
+        T, and where the run stopped), None or the predicted loop state at T, and what the integrator did
+        (info: method, steps, rejected, status, ...). A state that is no longer finite always ends the
+        run; stop_on_slack ends it at a slack cable link (tension <= 0: outside the rigid-link model;
+        without it the rigid-link equations are integrated on, as the dissertation does, and the result
+        flags the run invalid); stop_on_failure also ends it once the attitude limit is passed."""
+        if self.method != "rk4":
+            return self._run_adaptive(acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack)
+        chunk_segments = []
+        for t_k, c, reset in segments:
+            k = t_k / self.chunk_seconds
+            if abs(k - round(k)) > 1e-9:
+                raise ParameterError(f"switch time {t_k:g} s must be a multiple of {self.chunk_seconds:g} s with "
+                                     f"--method rk4 (the compiled chunk)")
+            chunk_segments.append((int(round(k)), c, reset))
+        traj, samp, predicted = self._run_rk4(acc0, pp, pc, chunk_segments, T, e, stop_on_failure, finish, progress,
+                                              stop_on_slack)
+        # the t = 0 column (the adaptive engine writes its own): acc0, and the sample from the loop function
+        samp0 = self.outputs(np.asarray(acc0)[self.acc.slice("s")], 0.0, pp, pc, chunk_segments[0][1], e)
+        traj = np.concatenate([np.asarray(acc0, float)[:, None], traj], axis=1)
+        samp = np.concatenate([samp0[:, None], samp], axis=1)
+        t_end = float(traj[self.acc.slice("t").start, -1])
+        steps = int(round(min(t_end, self.k_start * self.chunk_seconds) / self.h_start
+                          + max(0.0, t_end - self.k_start * self.chunk_seconds) / self.h))
+        return traj, samp, predicted, {"method": "rk4", "steps": steps, "rejected": 0, "status": "fixed step"}
+
+    def _run_rk4(self, acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack):
+        """run_one for RK4: segments [(first chunk index, c, reset)]; returns (traj, samples, predicted)."""
         starts = {k: (c, reset) for k, c, reset in segments}
         n_chunks = max(1, int(math.ceil(T / self.chunk_seconds - 1e-9)))
         trajs, samps = [], []
@@ -247,6 +320,88 @@ class Simulator:
                     break
                 next_try = k + 10
         return np.concatenate(trajs, axis=1), np.concatenate(samps, axis=1), predicted
+
+    def events(self, segments, e, T):
+        """The segments and the kinks of the loop's time dependence, as the adaptive engine's events:
+        (times (k,), controller data (k, nc), reset (k,)). Kinks: the ends of the towing-speed ramp
+        (environment e) and of each segment's reference ramp (its c); a restart there keeps the error
+        control from stepping blindly across a jump in a derivative."""
+        E = ENVIRONMENT.unpack(np.asarray(e, float))
+        ramp = [float(E["t1"]), float(E["t2"])] if E["t2"] > E["t1"] else []
+        out = [(float(t), np.asarray(c, float), bool(r), 0) for t, c, r in segments]
+        for i, (t0, c, _) in enumerate(segments):
+            t_next = segments[i + 1][0] if i + 1 < len(segments) else T
+            C = CONTROLLER_DATA.unpack(np.asarray(c, float))
+            kinks = ramp + ([float(C["t_r0"]), float(C["t_r1"])] if C["t_r1"] > C["t_r0"] else [])
+            out += [(tk, np.asarray(c, float), False, 1) for tk in kinks if t0 + 1e-9 < tk < min(t_next, T) - 1e-9]
+        out.sort(key=lambda v: (v[0], v[3]))
+        return (np.array([v[0] for v in out]), np.array([v[1] for v in out]), np.array([v[2] for v in out]))
+
+    def _run_adaptive(self, acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack):
+        """run_one for the error-controlled methods: one C call per run (a few with progress, which hands
+        back to Python every PROGRESS_SECONDS of simulated time, or a failed tail prediction)."""
+        A, ns = self.acc, self.ns
+        seg_t, seg_c, seg_r = self.events(segments, e, T)
+        law = self.controller.law
+        reset_range = (ns - law.size, ns) if law.integral else (0, 0)
+        acc0 = np.asarray(acc0, float)
+        s, t = acc0[A.slice("s")].copy(), float(acc0[A.slice("t").start])
+        ext = None
+        quiet = None
+        if finish is not None:
+            quiet = [self.samples_per_chunk, float(finish[1]), 0.0, defaults.PREDICT_RADIUS,
+                     np.asarray(finish[0], float)]
+        piece = T if progress is None else max(self.chunk_seconds, self.chunk_seconds * round(T / 50 / self.chunk_seconds))
+        trajs, rows, predicted, h0 = [], [], None, 0.0
+        info = {"method": self.method, "steps": 0, "rejected": 0, "forced": 0, "f_evals": 0, "jacobians": 0,
+                "status": "reached T", "t_stop": None}
+        while True:
+            t_to = min(T, t + piece)
+            if t_to > T - 1e-9 * max(1.0, T) or T - t_to < 1e-6:
+                t_to = T
+            # a segment that starts exactly where this call starts (a piece boundary): its reset is due now
+            at = np.where((np.abs(seg_t - t) <= 1e-9 * max(1.0, t)) & seg_r)[0]
+            if t > 0 and at.size:
+                s[reset_range[0]:reset_range[1]] = 0.0
+            init = ext
+            if init is None:
+                init = type("E", (), {k: float(acc0[A.slice(a).start]) for k, a in (
+                    ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"),
+                    ("max_ten", "max_tension"), ("max_tow", "max_tow_tension"))})
+                init.t_peak = t
+            traj, row, st = self.native.integrate(
+                s, t, t_to, pp, pc, e, seg_t, seg_c, seg_r, reset_range, method=self.method, rtol=self.rtol,
+                atol=self.atol, dt=self.sample, hmin=defaults.HMIN, h0=h0, att_limit=defaults.ATTITUDE_LIMIT,
+                stop_attitude=stop_on_failure, stop_slack=stop_on_slack, max_steps=defaults.MAX_STEPS - info["steps"],
+                quiet=quiet, extremes=init, emit_start=not trajs)
+            trajs.append(traj)
+            rows.append(row)
+            info["steps"] += st.nsteps
+            info["rejected"] += st.nreject
+            info["forced"] += st.nforced
+            info["f_evals"] += st.nfev
+            info["jacobians"] += st.njev
+            info["status"], info["t_stop"] = STATUS[st.status], float(st.t_end)
+            ext, h0 = st, st.h_last
+            if traj.shape[0]:
+                s, t = traj[-1, :ns].copy(), float(traj[-1, ns])
+            if st.status == 7:  # quiet: try the linear tail
+                c_now = seg_c[np.searchsorted(seg_t, t, side="right") - 1]
+                predicted = self.predict_tail(s, t, pp, pc, c_now, e, T)
+                if predicted is not None:
+                    info["status"] = "predicted"
+                    break
+                quiet[2] = t + 10 * self.chunk_seconds  # simulate 10 more chunks before the next try
+                continue
+            if st.status != 0 or t >= T - 1e-9 * max(1.0, T):
+                break
+            if progress is not None:
+                progress(t)
+        if progress is not None:
+            progress(min(t, T))
+        traj = trajs[0] if len(trajs) == 1 else np.concatenate(trajs, axis=0)
+        row = rows[0] if len(rows) == 1 else np.concatenate(rows, axis=0)
+        return traj.T, row.T, predicted, info
 
     def predict_tail(self, s, t, pp, pc, c, e, T):
         """The loop state at T from s at t by the loop's exact linearisation about its equilibrium:
@@ -287,10 +442,10 @@ class Simulator:
                  stop_on_slack=True):
         """Several runs, jobs = [dict(acc0, pp, pc, segments, e, finish)], on `workers` threads
         (default: all cores). The compiled call releases the GIL, so the threads run in parallel.
-        post(i, traj, samples, predicted), if given, is applied in the worker (the result assembly
+        post(i, traj, samples, predicted, info), if given, is applied in the worker (the result assembly
         runs in parallel too)."""
         workers = workers or os.cpu_count() or 1
-        post = post or (lambda i, traj, samp, pred: (traj, samp, pred))
+        post = post or (lambda i, traj, samp, pred, info: (traj, samp, pred, info))
 
         def work(i):
             j = jobs[i]

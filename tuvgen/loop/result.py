@@ -59,6 +59,12 @@ class SimResult:
     tow_tension_max: float = float("nan")
     validity: str | None = None  # None, or how the run left the model's validity (a slack link: where, when)
     t_reversed_flow: float | None = None  # first sample with v_x <= 0 at a force point [s] (None: never)
+    integration: dict = field(default_factory=dict)  # what the engine did: method, steps, rejected, status
+
+    @property
+    def steps(self) -> int:
+        """Integration steps taken (attempted, rejected ones included)."""
+        return int(self.integration.get("steps", 0))
 
     @property
     def success(self) -> bool:
@@ -85,7 +91,8 @@ class SimResult:
                 "peak_attitude_deg": self.peak_attitude_deg, "final_error": self.final_error,
                 "min_vx": self.min_vx, "reversed_flow": self.reversed_flow, "t_reversed_flow": self.t_reversed_flow, "valid": self.valid, "validity": self.validity,
                 "tension_min_N": self.tension_min, "tension_max_N": self.tension_max,
-                "tow_tension_max_N": self.tow_tension_max,
+                "tow_tension_max_N": self.tow_tension_max, "steps": self.steps,
+                "integration": self.integration,
                 "final_depth": float(self.y[-1, 0]) if self.y.size else None,
                 "criterion": self.criterion, "inputs": self.inputs}
 

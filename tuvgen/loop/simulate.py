@@ -60,24 +60,26 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     pp, pc = ls.plant_params.vector(), ls.design_params.vector()
     fin = _finish(sim, segs) if finish == "predict" else None
     jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": pp, "pc": pc, "e": ls.e,
-             "segments": [(k, c, r) for k, c, r, _ in segs], "finish": fin} for w in W0]
-    post = lambda i, traj, samp, pred: _result(sim, ls, segs, jobs[i]["acc0"], traj, samp, T, tol, pred,
-                                               _inputs(ls, W0[i], T, schedule, finish, x_plant, on_slack))
+             "segments": [(t, c, r) for t, c, r, _ in segs], "finish": fin} for w in W0]
+    post = lambda i, traj, samp, pred, info: _result(sim, ls, segs, jobs[i]["acc0"], traj, samp, T, tol, pred,
+                                                     _inputs(ls, W0[i], T, schedule, finish, x_plant, on_slack), info)
     return sim.run_many(jobs, T, stop_on_failure=stop_on_failure, workers=workers, post=post, progress=progress,
                         stop_on_slack=on_slack == "stop")
 
 
 def segments(sim: Simulator, ls: LoopSetup, schedule) -> list:
-    """[(first chunk, controller data, reset?, LoopSetup)] from the schedule, the first at chunk 0."""
-    segs = [(0, ls.c, False, ls)]
+    """[(start time [s], controller data, reset?, LoopSetup)] from the schedule, the first at 0."""
+    segs = [(0.0, ls.c, False, ls)]
     for sw in sorted(schedule, key=lambda s: s.t):
         k = sw.t / sim.chunk_seconds
-        if not (sw.t > 0) or abs(k - round(k)) > 1e-9:
+        if not (math.isfinite(sw.t) and sw.t > 0):
+            raise ParameterError(f"switch time {sw.t:g} s must be > 0")
+        if sim.method == "rk4" and abs(k - round(k)) > 1e-9:
             raise ParameterError(f"switch time {sw.t:g} s must be a positive multiple of {sim.chunk_seconds:g} s "
-                                 f"(the compiled chunk)")
+                                 f"with --method rk4 (the compiled chunk)")
         if sw.ls.controller is not ls.controller or sw.ls.n != ls.n:
             raise ParameterError("a schedule switches gains of one controller type on one plant")
-        segs.append((int(round(k)), sw.ls.c, sw.reset_integrator, sw.ls))
+        segs.append((float(sw.t), sw.ls.c, sw.reset_integrator, sw.ls))
     return segs
 
 
@@ -91,7 +93,7 @@ def _finish(sim, segs):
     """(x_end, t_quiet) for predict_tail: the end equilibrium, and the time after which nothing changes
     (the last switch, the end of the towing-speed ramp and of a reference ramp)."""
     end_ls = segs[-1][3]
-    t_quiet = max([segs[-1][0] * sim.chunk_seconds] + [s[3].t_quiet for s in segs])
+    t_quiet = max([segs[-1][0]] + [s[3].t_quiet for s in segs])
     return end_ls.end_equilibrium, t_quiet
 
 
@@ -114,15 +116,10 @@ def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant, on_slack) -> dict:
             "cable": ls.cable}
 
 
-def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimResult:
+def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) -> SimResult:
     n, nx = ls.n, state_size(ls.n)
     A = sim.acc
-    pp, pc = ls.plant_params.vector(), ls.design_params.vector()
-    # the sample at t = 0 (u, y, estimate) from the loop function itself
-    s0 = acc0[A.slice("s")]
-    samp0 = sim.outputs(s0, 0.0, pp, pc, segs[0][1], ls.e)
-    full = np.concatenate([acc0[:, None], traj], axis=1)
-    samp = np.concatenate([samp0[:, None], samp], axis=1)
+    full = traj  # (acc.size, N), its first column at t = 0
     t = full[A.slice("t").start]
     finite = np.all(np.isfinite(full[A.slice("s")]), axis=0)
     # the compiled chunks end on the 1 s grid: keep the series up to the first sample at or after T
@@ -144,17 +141,17 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
     t_rev = float(t[rev[0]]) if rev.size else None  # first sample with reversed flow at a force point
     # W with the design active at each sample (a switch changes the target and its P)
     W = np.empty(t.size)
-    bounds = [k * sim.chunk_seconds for k, *_ in segs] + [np.inf]
+    bounds = [t0 for t0, *_ in segs] + [np.inf]
     for i, (_, _, _, seg_ls) in enumerate(segs):
         sel = (t >= bounds[i] - 1e-9) & (t < bounds[i + 1] - 1e-9)
         wh = xhat[sel] - seg_ls.target_state
-        W[sel] = np.einsum("ki,ij,kj->k", wh, seg_ls.P, wh)
+        W[sel] = np.sum((wh @ seg_ls.P) * wh, axis=1)
     final_ls = segs[-1][3]
     x_end = final_ls.end_equilibrium
     x_T = S[-1, :nx] if predicted is None else predicted["s_T"][:nx]
     final_err = float(np.max(np.abs(x_T - x_end))) if np.all(np.isfinite(x_T)) and not diverged else float("inf")
     t_end = float(T) if predicted is not None else float(t[-1])
-    reached_T = predicted is not None or t[-1] >= T - 0.5 * sim.h  # t is accumulated in floating point
+    reached_T = predicted is not None or t[-1] >= T - sim.t_tol  # RK4: t is accumulated in floating point
     rates_T = np.abs(x_T[rate_slice(n)])
     over = np.where(peak_col[: last + 1] > defaults.ATTITUDE_LIMIT)[0]
     t_over = float(t[over[0]]) if over.size else None
@@ -192,6 +189,10 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
         before.append(f"peak attitude {math.degrees(peak):.1f} deg")
         status, t_fail = Status.NON_FINITE, t_nf
         reason = f"non-finite state after t = {t_nf:.2f} s (the loop diverged; before it: {'; '.join(before)})"
+    elif info.get("status") in ("step size underflow", "too many steps"):
+        status, t_fail = Status.INTEGRATOR_FAILURE, info["t_stop"]
+        reason = (f"integrator failure: {info['status']} at t = {info['t_stop']:.3f} s after {info['steps']} steps "
+                  f"({sim.steps}; try --method rk4 or looser --rtol / --atol)")
     elif peak > defaults.ATTITUDE_LIMIT:
         status, t_fail = Status.ATTITUDE_LIMIT, t_over
         reason = f"attitude beyond +-{lim_deg:g} deg (peak {math.degrees(peak):.2f} deg, first at t = {t_over:.2f} s)"
@@ -219,7 +220,7 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs) -> SimRe
                  f"(within {defaults.PREDICT_RADIUS:g} of the equilibrium)")
     return SimResult(status, reason, float(T), t_end, t, S[:, :nx], xhat, U, Y, W, peak, final_err, min_vx, crit,
                      t_fail, inputs, ten, run_ext["min_tension"], run_ext["max_tension"], run_ext["max_tow_tension"],
-                     slack_text, t_rev)
+                     slack_text, t_rev, dict(info))
 
 
 def criterion_text(tol=defaults.CONVERGENCE_TOL, T=None, steps="", on_slack="continue") -> str:

@@ -1,0 +1,188 @@
+"""The adaptive engine's Python side: the loop's C functions for the native integrator, and one run per C call.
+
+The closed loop (tuvgen.loop.closedloop.build) is generated as three C functions of (s, t, pp, pc, c, e):
+its right-hand side f, its sample row (u, y, aux: vectors.sample_layout) and its exact Jacobian with
+df/dt (Rodas4 needs both). They are compiled once (cached by content) and handed by pointer to the
+integrator in tuvgen/loop/native/adaptive.c, which integrates a whole run in one call; ctypes releases the
+GIL for it, so a thread pool runs a batch on both cores. Methods, events and output are described there.
+"""
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import math
+import os
+from importlib import resources
+
+import casadi as ca
+import numpy as np
+
+from tuvgen.model.loader import cache_dir, compile_library
+
+METHODS = {"dp5": 0, "tsit5": 1, "rodas4": 2}
+STATUS = {0: "reached T", 1: "attitude limit", 2: "non-finite state", 3: "step size underflow",
+          4: "row buffer full", 5: "too many steps", 6: "slack cable link", 7: "quiet"}
+
+_cint = ctypes.c_longlong
+_dp = ctypes.POINTER(ctypes.c_double)
+
+
+class _Model(ctypes.Structure):
+    _fields_ = [("f", ctypes.c_void_p), ("out", ctypes.c_void_p), ("jac", ctypes.c_void_p),
+                ("sz_arg", _cint), ("sz_res", _cint), ("sz_iw", _cint), ("sz_w", _cint),
+                ("ns", ctypes.c_int), ("iatt", ctypes.c_int), ("nx", ctypes.c_int),
+                ("nout", ctypes.c_int), ("i_minvx", ctypes.c_int), ("i_ten", ctypes.c_int), ("nten", ctypes.c_int)]
+
+
+class _Opts(ctypes.Structure):
+    _fields_ = [("method", ctypes.c_int), ("rtol", ctypes.c_double), ("atol", _dp), ("h0", ctypes.c_double),
+                ("hmax", ctypes.c_double), ("hmin", ctypes.c_double), ("beta", ctypes.c_double),
+                ("dt", ctypes.c_double), ("att_limit", ctypes.c_double), ("stop_attitude", ctypes.c_int),
+                ("stop_slack", ctypes.c_int), ("peak_refine", ctypes.c_int), ("max_steps", ctypes.c_longlong),
+                ("quiet_every", ctypes.c_longlong), ("t_quiet", ctypes.c_double), ("t_try", ctypes.c_double),
+                ("radius", ctypes.c_double), ("x_end", _dp), ("emit_start", ctypes.c_int), ("outputs", ctypes.c_int)]
+
+
+class Stats(ctypes.Structure):
+    """What one call did (counts), the running extremes it carries, and how it ended (status, STATUS)."""
+    _fields_ = [("nsteps", ctypes.c_longlong), ("naccept", ctypes.c_longlong), ("nreject", ctypes.c_longlong),
+                ("nfev", ctypes.c_longlong), ("njev", ctypes.c_longlong), ("nlu", ctypes.c_longlong),
+                ("nout", ctypes.c_longlong), ("nrows", ctypes.c_longlong), ("nforced", ctypes.c_longlong),
+                ("peak", ctypes.c_double), ("t_peak", ctypes.c_double), ("min_vx", ctypes.c_double),
+                ("min_ten", ctypes.c_double), ("max_ten", ctypes.c_double), ("max_tow", ctypes.c_double),
+                ("t_end", ctypes.c_double), ("h_last", ctypes.c_double), ("status", ctypes.c_int),
+                ("seconds", ctypes.c_double)]
+
+
+_DRIVER = None
+
+
+def driver():
+    """The compiled integrator (one shared library per source content, in the cache)."""
+    global _DRIVER
+    if _DRIVER is None:
+        pkg = resources.files("tuvgen.loop.native")
+        tab, src = pkg.joinpath("tableau.h").read_text(), pkg.joinpath("adaptive.c").read_text()
+        text = src.replace('#include "tableau.h"', tab)  # one self-contained file: its hash is the key
+        path = cache_dir() / f"tuv_adaptive-{hashlib.sha256(text.encode()).hexdigest()[:16]}.c"
+        if not path.exists():
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(f".{os.getpid()}.tmp")
+            tmp.write_text(text)
+            os.replace(tmp, path)
+        lib = ctypes.CDLL(str(compile_library(path, "-O2")))
+        lib.tuv_integrate.restype = ctypes.c_int
+        lib.tuv_integrate.argtypes = [ctypes.POINTER(_Model), ctypes.POINTER(_Opts), _dp, ctypes.c_double,
+                                      ctypes.c_double, _dp, _dp, _dp, ctypes.c_int, _dp, _dp, ctypes.c_int,
+                                      ctypes.POINTER(ctypes.c_int), ctypes.c_int, ctypes.c_int, _dp, _dp,
+                                      ctypes.c_longlong, ctypes.POINTER(Stats)]
+        lib.tuv_call_ns.restype = ctypes.c_double
+        lib.tuv_call_ns.argtypes = [ctypes.POINTER(_Model), ctypes.c_int, _dp, ctypes.c_double, _dp, _dp, _dp, _dp,
+                                    ctypes.c_longlong]
+        _DRIVER = lib
+    return _DRIVER
+
+
+def loop_functions(rhs: ca.Function) -> tuple[ca.Function, ca.Function, ca.Function]:
+    """(f, out, jac) of the loop rhs(s, t, pp, pc, c, e) -> (sdot, u, y, aux): f -> sdot; out -> the sample row
+    vertcat(u, y, aux); jac -> (dense d sdot/ds (ns, ns), d sdot/dt (ns), sdot). Common subexpressions are
+    eliminated in each (the Jacobian shares most of its terms with sdot)."""
+    names = ["s", "t", "pp", "pc", "c", "e"]
+    sx = [ca.SX.sym(nm, rhs.size1_in(i)) for i, nm in enumerate(names)]
+    sdot, u, y, aux = rhs(*sx)
+    tag = rhs.name()
+    f = ca.Function(f"ad_f_{tag}", sx, [ca.cse(sdot)], names, ["sdot"])
+    out = ca.Function(f"ad_out_{tag}", sx, [ca.cse(ca.vertcat(u, y, aux))], names, ["row"])
+    J_dfdt_f = ca.cse([ca.densify(ca.jacobian(sdot, sx[0])), ca.densify(ca.jacobian(sdot, sx[1])), sdot])
+    jac = ca.Function(f"ad_jac_{tag}", sx, J_dfdt_f, names, ["J", "dfdt", "sdot"])
+    return f, out, jac
+
+
+class NativeLoop:
+    """The loop's f, out and jac compiled into one library and described for the C integrator.
+
+    rhs: the loop (closedloop.build); ns loop state size, iatt attitude index, nx plant state size;
+    sample: vectors.sample_layout(n)."""
+
+    def __init__(self, rhs: ca.Function, ns: int, iatt: int, nx: int, sample, opt: str = "-O2"):
+        fns = loop_functions(rhs)
+        name = f"ad_{rhs.name()}"
+        cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
+        for fn in fns:
+            cg.add(fn)
+        text = cg.dump()
+        src = cache_dir() / f"{name}-{hashlib.sha256(text.encode()).hexdigest()[:16]}.c"
+        if not src.exists():
+            src.parent.mkdir(parents=True, exist_ok=True)
+            tmp = src.with_suffix(f".{os.getpid()}.tmp")
+            tmp.write_text(text)
+            os.replace(tmp, src)
+        self.lib = ctypes.CDLL(str(compile_library(src, opt)))
+        sizes = np.zeros(4, dtype=np.int64)
+        for fn in fns:
+            work = getattr(self.lib, f"{fn.name()}_work")
+            work.restype = ctypes.c_int
+            sz = [_cint() for _ in range(4)]
+            work(*[ctypes.byref(s) for s in sz])
+            sizes = np.maximum(sizes, [s.value for s in sz])
+        ptr = lambda fn: ctypes.cast(getattr(self.lib, fn.name()), ctypes.c_void_p).value
+        self.ns, self.nout = ns, sample.size
+        ten = sample.slice("tension")
+        self.model = _Model(ptr(fns[0]), ptr(fns[1]), ptr(fns[2]), *map(int, sizes), ns, iatt, nx, sample.size,
+                            sample.slice("min_vx").start, ten.start, ten.stop - ten.start)
+        self.drv = driver()
+
+    def call_ns(self, which: str, s, t, pp, pc, c, e, reps: int = 100000) -> float:
+        """Cost of one call of 'f', 'out' or 'jac' [ns] at one point (benchmarks: the floor estimate)."""
+        a = [np.ascontiguousarray(v, float) for v in (s, pp, pc, c, e)]
+        return self.drv.tuv_call_ns(ctypes.byref(self.model), {"f": 0, "out": 1, "jac": 2}[which],
+                                    a[0].ctypes.data_as(_dp), float(t), *[v.ctypes.data_as(_dp) for v in a[1:]],
+                                    int(reps))
+
+    def integrate(self, s0, t0: float, T: float, pp, pc, e, seg_t, seg_c, seg_reset, reset_range, *, method: str,
+                  rtol: float, atol, dt: float, hmin: float, hmax: float = 0.0, h0: float = 0.0,
+                  att_limit: float = math.inf, stop_attitude: bool = False, stop_slack: bool = False,
+                  max_steps: int = 10_000_000, quiet=None, extremes=None, emit_start: bool = False,
+                  outputs: bool = True):
+        """One call of the integrator from s0 (ns,) at t0 [s] (a sample time) to T [s].
+
+        seg_t (k,) segment start times [s] (sorted; the first <= t0), seg_c (k, nc) their controller data,
+        seg_reset (k,) bool: zero the states reset_range = (lo, hi) when that segment starts. quiet: None or
+        (every [samples], t_quiet [s], t_try [s], radius, x_end (nx,)): stop at the first such sample within
+        radius of x_end (status 7). extremes: None or the running extremes to continue (a Stats).
+        emit_start: the first row is at t0. outputs False: no sample rows (rows is empty; the output function
+        still runs at every step end for the extremes and the slack check).
+        Returns (traj (K, ns + 6), rows (K, nout), Stats): one row per sample in (t0, T], T itself, and a
+        final one where the run stopped."""
+        ns = self.ns
+        s0 = np.ascontiguousarray(s0, float)
+        atol_v = np.ascontiguousarray(np.broadcast_to(np.asarray(atol, float), (ns,)))
+        K = int(math.ceil((T - t0) / dt - 1e-9)) + 3
+        traj, rows = np.empty((K, ns + 6)), np.empty((K if outputs else 1, self.nout))
+        seg_t = np.ascontiguousarray(seg_t, float)
+        seg_c = np.ascontiguousarray(seg_c, float)
+        reset = (ctypes.c_int * len(seg_t))(*[int(bool(r)) for r in seg_reset])
+        pp, pc, e = (np.ascontiguousarray(v, float) for v in (pp, pc, e))
+        x_end = np.ascontiguousarray(quiet[4], float) if quiet else None
+        o = _Opts(METHODS[method], rtol, atol_v.ctypes.data_as(_dp), h0, hmax, hmin, 0.04, dt, att_limit,
+                  int(bool(stop_attitude)), int(bool(stop_slack)), 1, int(max_steps),
+                  int(quiet[0]) if quiet else 0, float(quiet[1]) if quiet else 0.0,
+                  float(quiet[2]) if quiet else 0.0, float(quiet[3]) if quiet else 0.0,
+                  x_end.ctypes.data_as(_dp) if quiet else None, int(emit_start), int(outputs))
+        st = Stats()
+        if extremes is None:
+            st.peak, st.t_peak = abs(float(s0[self.model.iatt])), t0
+            st.min_vx, st.min_ten, st.max_ten, st.max_tow = math.inf, math.inf, -math.inf, -math.inf
+        else:
+            for k in ("peak", "t_peak", "min_vx", "min_ten", "max_ten", "max_tow"):
+                setattr(st, k, getattr(extremes, k))
+        self.drv.tuv_integrate(ctypes.byref(self.model), ctypes.byref(o), s0.ctypes.data_as(_dp), float(t0),
+                               float(T), pp.ctypes.data_as(_dp), pc.ctypes.data_as(_dp), e.ctypes.data_as(_dp),
+                               len(seg_t), seg_t.ctypes.data_as(_dp), seg_c.ctypes.data_as(_dp), seg_c.shape[1],
+                               reset, int(reset_range[0]), int(reset_range[1]), traj.ctypes.data_as(_dp),
+                               rows.ctypes.data_as(_dp), K, ctypes.byref(st))
+        k = st.nrows
+        return traj[:k], (rows[:k] if outputs else rows[:0]), st
+
+
+__all__ = ["NativeLoop", "Stats", "METHODS", "STATUS", "driver", "loop_functions"]

@@ -1,0 +1,519 @@
+/* The adaptive engine: error-controlled integration of the tuvgen closed loop in one C call per run.
+ *
+ * It calls the CasADi-generated C of the loop (tuvgen/loop/adaptive.py generates and compiles it) through
+ * function pointers, so no Python runs while a run is integrated and the calling thread has released the GIL.
+ *
+ * Methods (tableau.h): 2 = Rodas4 (L-stable Rosenbrock 4(3), the exact generated Jacobian and df/dt, Gustafsson's
+ * predictive step-size control as in Hairer's rodas, cubic Hermite dense output) - the default, chosen by
+ * measurement (BENCHMARKS_SIM.md): the observer poles (-70 +- 71i rad/s) make the loop stiff enough that the
+ * explicit pairs are limited by stability, not accuracy. 0 = Dormand-Prince 5(4), 1 = Tsitouras 5(4), both FSAL
+ * with Hairer's PI control and 4th-order dense output, kept for comparison.
+ *
+ * Events: the integration lands exactly on every event time tseg[k] (a switch of the controller data c, with an
+ * optional reset of a state range; the kinks of the towing-speed and reference ramps) and restarts there. The
+ * saturation of the wings is not an event: its kink is a discontinuity of the Jacobian only, which the error
+ * control sees as a locally larger error and steps across with a smaller step (the tests compare with a tight
+ * DOP853 reference on saturating runs). The atan angle of attack of the observer model is discontinuous where
+ * the estimated local flow reverses; a step at or below hmin is accepted (counted in nforced) instead of
+ * chattering on that discontinuity.
+ *
+ * Output: on the grid t0 + j dt (j >= 1, and T itself) a trajectory row (the loop's accumulator layout, see
+ * tuvgen.loop.vectors.accumulator: s, t, running max |attitude|, min v_x, min and max link tension, max tow
+ * tension) and a sample row (vectors.sample_layout: u, y, aux) from the dense output and the generated output
+ * function. The running extremes include every step end (and, for the attitude, the dense output within each
+ * step refined by golden section). A run that stops early (attitude limit, slack link, non-finite state,
+ * integrator failure) gets one more row at the time it stopped.
+ *
+ * CasADi calling convention: int f(const double** arg, double** res, long long* iw, double* w, int mem).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "tableau.h"
+
+typedef long long cint;
+typedef int (*cfun)(const double **arg, double **res, cint *iw, double *w, int mem);
+
+typedef struct {
+    cfun f;   /* (s, t, pp, pc, c, e) -> sdot (ns) */
+    cfun out; /* (s, t, pp, pc, c, e) -> sample row (nout) */
+    cfun jac; /* (s, t, pp, pc, c, e) -> J (ns x ns, column-major), df/dt (ns), sdot (ns) */
+    cint sz_arg, sz_res, sz_iw, sz_w; /* the largest work sizes of the three */
+    int ns, iatt, nx;                 /* loop state size, index of the attitude, plant state size */
+    int nout, i_minvx, i_ten, nten;   /* sample row size; where min v_x and the link tensions are in it */
+} Model;
+
+typedef struct {
+    int method;          /* 0 DP5, 1 Tsit5, 2 Rodas4 */
+    double rtol;
+    const double *atol;  /* (ns) */
+    double h0;           /* first step; <= 0: automatic */
+    double hmax;         /* <= 0: none */
+    double hmin;         /* > 0: a step at hmin is accepted whatever its error (counted as forced) */
+    double beta;         /* PI control of the explicit pairs: 0.04 (Hairer's dopri5) */
+    double dt;           /* sample spacing [s] */
+    double att_limit;    /* [rad] */
+    int stop_attitude;   /* end the run once the running max |attitude| exceeds att_limit */
+    int stop_slack;      /* end the run once a link tension is <= 0 */
+    int peak_refine;     /* 1: peak |attitude| from the dense output within each step */
+    long long max_steps; /* attempted steps; beyond: status 5 */
+    /* quiet check (linear tail prediction): stop with status 7 at a sample time t with t > t_quiet, t >= t_try,
+       round(t / dt) a multiple of quiet_every, and max |x - x_end| < radius over the nx plant states */
+    long long quiet_every; /* 0: off */
+    double t_quiet, t_try, radius;
+    const double *x_end;
+    int emit_start;      /* 1: the first row is at t0 itself */
+    int outputs;         /* 0: no sample rows (states and extremes only; the output function runs at step ends) */
+} Opts;
+
+typedef struct {
+    long long nsteps, naccept, nreject, nfev, njev, nlu, nout, nrows, nforced;
+    double peak, t_peak, min_vx, min_ten, max_ten, max_tow; /* running extremes: read at entry, updated */
+    double t_end, h_last;
+    int status; /* 0 reached T, 1 attitude limit, 2 non-finite, 3 step size underflow, 4 row buffer full,
+                   5 too many steps, 6 slack link, 7 quiet (ready for the linear tail) */
+    double seconds;
+} Stats;
+
+typedef struct {
+    const Model *m;
+    const double **arg;
+    double **res;
+    cint *iw;
+    double *w;
+    const double *pp, *pc, *c, *e;
+    double tt;
+    long long nfev, njev, nout;
+} Ctx;
+
+static void set_args(Ctx *x, double t, const double *s) {
+    x->tt = t;
+    x->arg[0] = s; x->arg[1] = &x->tt; x->arg[2] = x->pp; x->arg[3] = x->pc; x->arg[4] = x->c; x->arg[5] = x->e;
+}
+
+static int eval_f(Ctx *x, double t, const double *s, double *sdot) {
+    set_args(x, t, s);
+    x->res[0] = sdot;
+    x->nfev++;
+    return x->m->f(x->arg, x->res, x->iw, x->w, 0);
+}
+
+static int eval_jac(Ctx *x, double t, const double *s, double *J, double *dfdt, double *sdot) {
+    set_args(x, t, s);
+    x->res[0] = J; x->res[1] = dfdt; x->res[2] = sdot;
+    x->njev++;
+    return x->m->jac(x->arg, x->res, x->iw, x->w, 0);
+}
+
+static int eval_out(Ctx *x, double t, const double *s, double *o) {
+    set_args(x, t, s);
+    x->res[0] = o;
+    x->nout++;
+    return x->m->out(x->arg, x->res, x->iw, x->w, 0);
+}
+
+/* ---------------------------------------------------------------- linear algebra, norms, dense output */
+static double errnorm(int n, const double *e, const double *y0, const double *y1, double rtol, const double *atol) {
+    double s = 0;
+    for (int i = 0; i < n; i++) {
+        double q = e[i] / (atol[i] + rtol * fmax(fabs(y0[i]), fabs(y1[i])));
+        s += q * q;
+    }
+    s = sqrt(s / n);
+    return isfinite(s) ? s : 1e300;
+}
+
+static int lu(int n, double *a, int *piv) { /* column-major, in place, partial pivoting */
+    for (int k = 0; k < n; k++) {
+        int p = k;
+        double mx = fabs(a[k + k * n]);
+        for (int i = k + 1; i < n; i++) if (fabs(a[i + k * n]) > mx) { mx = fabs(a[i + k * n]); p = i; }
+        piv[k] = p;
+        if (!(mx > 0)) return 1;
+        if (p != k) for (int j = 0; j < n; j++) { double t = a[k + j * n]; a[k + j * n] = a[p + j * n]; a[p + j * n] = t; }
+        double inv = 1.0 / a[k + k * n];
+        for (int i = k + 1; i < n; i++) a[i + k * n] *= inv;
+        for (int j = k + 1; j < n; j++) {
+            double akj = a[k + j * n];
+            if (akj != 0) for (int i = k + 1; i < n; i++) a[i + j * n] -= a[i + k * n] * akj;
+        }
+    }
+    return 0;
+}
+
+static void lusolve(int n, const double *a, const int *piv, double *b) {
+    for (int k = 0; k < n; k++) { int p = piv[k]; if (p != k) { double t = b[k]; b[k] = b[p]; b[p] = t; } }
+    for (int k = 0; k < n; k++) for (int i = k + 1; i < n; i++) b[i] -= a[i + k * n] * b[k];
+    for (int k = n - 1; k >= 0; k--) {
+        b[k] /= a[k + k * n];
+        for (int i = 0; i < k; i++) b[i] -= a[i + k * n] * b[k];
+    }
+}
+
+typedef struct {
+    int kind; /* 0 explicit pair (its own interpolant), 1 cubic Hermite */
+    int n;
+    const double *P;
+    double *const *k;
+    const double *y0, *f0, *y1, *f1;
+    double h;
+} Dense;
+
+/* the dense output at t + th h: all components (comp < 0) or one */
+static void dense(const Dense *d, double th, double *out, int comp) {
+    int a = comp >= 0 ? comp : 0, b = comp >= 0 ? comp + 1 : d->n;
+    if (d->kind == 0) {
+        double w[7];
+        for (int i = 0; i < 7; i++) {
+            const double *p = d->P + 4 * i;
+            w[i] = th * (p[0] + th * (p[1] + th * (p[2] + th * p[3])));
+        }
+        for (int c = a; c < b; c++) {
+            double s = 0;
+            for (int i = 0; i < 7; i++) s += w[i] * d->k[i][c];
+            out[comp >= 0 ? 0 : c] = d->y0[c] + d->h * s;
+        }
+    } else {
+        double h00 = (1 + 2 * th) * (1 - th) * (1 - th), h10 = th * (1 - th) * (1 - th);
+        double h01 = th * th * (3 - 2 * th), h11 = th * th * (th - 1);
+        for (int c = a; c < b; c++)
+            out[comp >= 0 ? 0 : c] = h00 * d->y0[c] + h10 * d->h * d->f0[c] + h01 * d->y1[c] + h11 * d->h * d->f1[c];
+    }
+}
+
+static double dense_att(const Dense *d, double th, int iatt) {
+    double v;
+    dense(d, th, &v, iatt);
+    return fabs(v);
+}
+
+/* the peak of |attitude| on one accepted step [t, t + h] (its end value att1 given): 8 points of the dense
+   output, then golden section on an interior maximum (the high-gain observer's peaking lasts a few steps) */
+static void step_peak(const Dense *d, int iatt, double t, double h, double att1, int refine, double *peak, double *tpk) {
+    if (att1 > *peak) { *peak = att1; *tpk = t + h; }
+    if (!refine) return;
+    enum { M = 8 };
+    double v[M + 1];
+    v[0] = fabs(d->y0[iatt]);
+    v[M] = att1;
+    for (int j = 1; j < M; j++) v[j] = dense_att(d, (double)j / M, iatt);
+    for (int j = 1; j < M; j++) {
+        if (v[j] >= v[j - 1] && v[j] >= v[j + 1] && v[j] > *peak - 1e-3) {
+            double a = (double)(j - 1) / M, b = (double)(j + 1) / M, g = 0.6180339887498949;
+            double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = dense_att(d, x1, iatt), f2 = dense_att(d, x2, iatt);
+            for (int it = 0; it < 30; it++) {
+                if (f1 > f2) { b = x2; x2 = x1; f2 = f1; x1 = b - g * (b - a); f1 = dense_att(d, x1, iatt); }
+                else { a = x1; x1 = x2; f1 = f2; x2 = a + g * (b - a); f2 = dense_att(d, x2, iatt); }
+            }
+            double xm = 0.5 * (a + b), fm = dense_att(d, xm, iatt);
+            if (fm > *peak) { *peak = fm; *tpk = t + xm * h; }
+        }
+        if (v[j] > *peak) { *peak = v[j]; *tpk = t + (double)j / M * h; }
+    }
+}
+
+/* the running extremes from one sample row */
+static void take_extremes(const Model *m, const double *row, Stats *st) {
+    st->min_vx = fmin(st->min_vx, row[m->i_minvx]);
+    for (int i = 0; i < m->nten; i++) {
+        double T = row[m->i_ten + i];
+        st->min_ten = fmin(st->min_ten, T);
+        st->max_ten = fmax(st->max_ten, T);
+    }
+    if (m->nten > 0) st->max_tow = fmax(st->max_tow, row[m->i_ten]);
+}
+
+/* one trajectory row: s, t, peak, min_vx, min_ten, max_ten, max_tow (vectors.accumulator) */
+static void write_traj(const Model *m, double *dst, const double *s, double t, const Stats *st) {
+    memcpy(dst, s, (size_t)m->ns * sizeof(double));
+    double *q = dst + m->ns;
+    q[0] = t; q[1] = st->peak; q[2] = st->min_vx; q[3] = st->min_ten; q[4] = st->max_ten; q[5] = st->max_tow;
+}
+
+/* ---------------------------------------------------------------- the integrator
+ * s0 (ns) at t0 (a sample time); integrate to T. Segments: nseg start times tseg (sorted; those <= t0 are
+ * already active, the last of them is the current one), controller data cseg (nseg x nc); reset[k] != 0 zeroes
+ * states [reset_lo, reset_hi) when segment k starts during this call. traj (Kmax x (ns + 6)), rows
+ * (Kmax x nout): one row per sample time t0 + j dt in (t0, T], plus T itself, plus a final row where a run
+ * stops early. st: the running extremes are read from it at entry (the caller initialises them) and
+ * updated; the rest is set. Returns st->status. */
+int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, double T, const double *pp,
+                  const double *pc, const double *e, int nseg, const double *tseg, const double *cseg, int nc,
+                  const int *reset, int reset_lo, int reset_hi, double *traj, double *rows, long long Kmax, Stats *st) {
+    struct timespec ts0, ts1;
+    clock_gettime(CLOCK_MONOTONIC, &ts0);
+    const int n = m->ns, iatt = m->iatt, ntr = m->ns + 6;
+    st->nsteps = st->naccept = st->nreject = st->nfev = st->njev = st->nlu = st->nout = st->nrows = st->nforced = 0;
+    st->status = 0;
+    Ctx x;
+    memset(&x, 0, sizeof x);
+    x.m = m;
+    x.arg = calloc((size_t)(m->sz_arg > 6 ? m->sz_arg : 6), sizeof(double *));
+    x.res = calloc((size_t)(m->sz_res > 3 ? m->sz_res : 3), sizeof(double *));
+    x.iw = calloc((size_t)m->sz_iw + 1, sizeof(cint));
+    x.w = calloc((size_t)m->sz_w + 1, sizeof(double));
+    x.pp = pp; x.pc = pc; x.e = e;
+    double *buf = calloc((size_t)n * 24 + (size_t)n * n * 2 + (size_t)m->nout * 2 + 8, sizeof(double));
+    int *piv = calloc((size_t)n, sizeof(int));
+    double *y = buf, *ynew = y + n, *tmp = ynew + n, *err = tmp + n, *f1 = err + n, *dfdt = f1 + n, *y0k = dfdt + n;
+    double *f0k = y0k + n, *smp = f0k + n;
+    double *kk[7];
+    for (int i = 0; i < 7; i++) kk[i] = smp + n + i * n;
+    double *J = kk[6] + n, *G = J + (size_t)n * n, *obuf = G + (size_t)n * n, *obuf2 = obuf + m->nout;
+    const double *TA, *TC, *TE, *TP;
+    if (o->method == 1) { TA = TS5_A; TC = TS5_C; TE = TS5_E; TP = TS5_P; }
+    else { TA = DP5_A; TC = DP5_C; TE = DP5_E; TP = DP5_P; }
+    const int rodas = o->method == 2;
+    const double dt = o->dt, teps = 1e-12 * fmax(1.0, fabs(T));
+
+    memcpy(y, s0, (size_t)n * sizeof(double));
+    double t = t0;
+    int seg = 0;
+    while (seg + 1 < nseg && tseg[seg + 1] <= t0 + 1e-9 * fmax(1.0, fabs(t0))) seg++;
+    x.c = cseg + (size_t)seg * nc;
+    long long j_next = 1;                                   /* next sample: t0 + j_next dt */
+    long long j_base = (long long)llround(t0 / dt);         /* t0's index on the global grid (quiet checks) */
+    int status = 0, stop = 0;
+    double hmax = o->hmax > 0 ? o->hmax : (T - t0);
+    if (o->emit_start && Kmax > 0) {
+        double *row = o->outputs ? rows : obuf2;
+        eval_out(&x, t, y, row);
+        take_extremes(m, row, st);
+        write_traj(m, traj, y, t, st);
+        st->nrows = 1;
+    }
+    if (rodas) eval_jac(&x, t, y, J, dfdt, kk[0]);
+    else eval_f(&x, t, y, kk[0]);
+    double h = o->h0;
+    if (!(h > 0)) { /* Hairer's starting step, simplified */
+        double d0 = 0, d1 = 0;
+        for (int i = 0; i < n; i++) {
+            double sk = o->atol[i] + o->rtol * fabs(y[i]);
+            d0 += (y[i] / sk) * (y[i] / sk);
+            d1 += (kk[0][i] / sk) * (kk[0][i] / sk);
+        }
+        d0 = sqrt(d0 / n); d1 = sqrt(d1 / n);
+        h = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+        h = fmin(h, 0.1);
+    }
+    h = fmin(h, hmax);
+    if (o->hmin > 0 && h < o->hmin) h = o->hmin;
+    double facold = 1e-4, hacc = 0, erracc = 0;
+    int last_rejected = 0, first = 1, need_lu = 1;
+    double h_lu = -1;
+    const double safe = 0.9, expo1 = 0.2 - o->beta * 0.75;
+
+    while (t < T - teps && !stop) {
+        double tev = T; /* the next event: a segment start or T */
+        if (seg + 1 < nseg && tseg[seg + 1] < tev) tev = tseg[seg + 1];
+        int landing = 0;
+        if (t + 1.01 * h >= tev) { h = tev - t; landing = 1; }
+        if (h < 1e-14 * fmax(1.0, fabs(t))) { status = 3; break; }
+        if (st->nsteps >= o->max_steps) { status = 5; break; }
+        st->nsteps++;
+        double en;
+        if (!rodas) {
+            for (int s = 1; s < 7; s++) {
+                for (int i = 0; i < n; i++) {
+                    double acc = 0;
+                    for (int q = 0; q < s; q++) acc += TA[7 * s + q] * kk[q][i];
+                    tmp[i] = y[i] + h * acc;
+                }
+                if (s == 6) memcpy(ynew, tmp, (size_t)n * sizeof(double));
+                eval_f(&x, t + TC[s] * h, tmp, kk[s]);
+            }
+            for (int i = 0; i < n; i++) {
+                double acc = 0;
+                for (int q = 0; q < 7; q++) acc += TE[q] * kk[q][i];
+                err[i] = h * acc;
+            }
+            en = errnorm(n, err, y, ynew, o->rtol, o->atol);
+        } else {
+            if (need_lu || h != h_lu) {
+                double gi = 1.0 / (h * RO4_GAMMA[0]);
+                for (long q = 0; q < (long)n * n; q++) G[q] = -J[q];
+                for (int i = 0; i < n; i++) G[i + i * n] += gi;
+                st->nlu++;
+                if (lu(n, G, piv)) { h *= 0.5; last_rejected = 1; st->nreject++; continue; }
+                need_lu = 0; h_lu = h;
+            }
+            for (int s = 0; s < 6; s++) { /* stages K_1..K_6 in kk[1..6]; kk[0] = f(t, y) */
+                double *K = kk[1 + s];
+                if (s == 0) memcpy(K, kk[0], (size_t)n * sizeof(double));
+                else {
+                    for (int i = 0; i < n; i++) {
+                        double acc = y[i];
+                        for (int q = 0; q < s; q++) acc += RO4_A[s * (s - 1) / 2 + q] * kk[1 + q][i];
+                        tmp[i] = acc;
+                    }
+                    eval_f(&x, t + RO4_ALPHA[s] * h, tmp, K);
+                }
+                for (int q = 0; q < s; q++) {
+                    double hc = RO4_C[s * (s - 1) / 2 + q] / h;
+                    for (int i = 0; i < n; i++) K[i] += hc * kk[1 + q][i];
+                }
+                if (RO4_GAMMA[s] != 0) for (int i = 0; i < n; i++) K[i] += h * RO4_GAMMA[s] * dfdt[i];
+                lusolve(n, G, piv, K);
+            }
+            for (int i = 0; i < n; i++) {
+                double acc = y[i], ee = 0;
+                for (int q = 0; q < 6; q++) { acc += RO4_M[q] * kk[1 + q][i]; ee += RO4_E[q] * kk[1 + q][i]; }
+                ynew[i] = acc; err[i] = ee;
+            }
+            en = errnorm(n, err, y, ynew, o->rtol, o->atol);
+        }
+        int at_hmin = o->hmin > 0 && h <= o->hmin * 1.000001;
+        if (en >= 1e299 && at_hmin) { status = 2; break; } /* non-finite even at the smallest step: diverged */
+        int forced = en > 1.0 && at_hmin;
+        if (en > 1.0 && !forced) { /* ---- reject */
+            st->nreject++;
+            if (!rodas) h = h / fmin(5.0, pow(en, expo1) / safe);
+            else h = h / fmax(1.0 / 6.0, fmin(5.0, pow(en, 0.25) / safe));
+            if (en >= 1e299) h = fmin(h, 0.1 * (tev - t)); /* a non-finite trial: cut hard */
+            last_rejected = 1;
+            if (o->hmin > 0 && h < o->hmin) h = o->hmin;
+            continue;
+        }
+        /* ---- accept */
+        st->naccept++;
+        if (forced) st->nforced++;
+        Dense d;
+        d.n = n; d.h = h; d.y0 = y0k; d.y1 = ynew; d.f0 = f0k; d.f1 = f1; d.P = TP; d.k = kk;
+        memcpy(y0k, y, (size_t)n * sizeof(double));
+        memcpy(f0k, kk[0], (size_t)n * sizeof(double));
+        double hn;
+        if (!rodas) {
+            d.kind = 0;
+            double fac = pow(en, expo1) / pow(facold, o->beta);
+            fac = fmax(0.1, fmin(5.0, fac / safe));
+            facold = fmax(en, 1e-4);
+            hn = h / fac;
+            memcpy(f1, kk[6], (size_t)n * sizeof(double)); /* FSAL */
+        } else {
+            d.kind = 1;
+            eval_jac(&x, t + h, ynew, J, dfdt, f1); /* the next step's J and f, and the Hermite end slope */
+            need_lu = 1;
+            double fac0 = fmax(1.0 / 6.0, fmin(5.0, pow(en, 0.25) / safe));
+            if (!first) { /* Gustafsson */
+                double facgus = fmax(1.0 / 6.0, fmin(5.0, (hacc / h) * pow(en * en / erracc, 0.25) / safe));
+                fac0 = fmax(fac0, facgus);
+            }
+            hn = h / fac0;
+            hacc = h; erracc = fmax(1e-2, en); first = 0;
+        }
+        if (last_rejected) hn = fmin(hn, h);
+        last_rejected = 0;
+        double t1 = landing ? tev : t + h;
+        int finite = 1;
+        for (int i = 0; i < n; i++) if (!isfinite(ynew[i])) finite = 0;
+        if (!finite) { status = 2; break; }
+        /* samples in (t, t1] on the grid, and T itself */
+        int end_sampled = 0;
+        for (;;) {
+            double ts = t0 + (double)j_next * dt;
+            int is_T = 0;
+            if (ts > T - teps) { ts = T; is_T = 1; }
+            if (ts > t1 + 1e-12 * fmax(1.0, fabs(t1)) || st->nrows >= Kmax) break;
+            double th = (ts - t) / h;
+            if (th > 1) th = 1;
+            dense(&d, th, smp, -1);
+            if (o->outputs) {
+                double *row = rows + (size_t)st->nrows * m->nout;
+                eval_out(&x, ts, smp, row);
+                take_extremes(m, row, st);
+            }
+            double a = fabs(smp[iatt]);
+            if (a > st->peak) { st->peak = a; st->t_peak = ts; }
+            write_traj(m, traj + (size_t)st->nrows * ntr, smp, ts, st);
+            st->nrows++;
+            j_next++;
+            if (th >= 1 && o->outputs) end_sampled = 1;
+            if (o->quiet_every > 0 && !is_T && ts > o->t_quiet + 1e-6 && ts >= o->t_try - 1e-9
+                && (j_base + j_next - 1) % o->quiet_every == 0) {
+                double dev = 0;
+                for (int i = 0; i < m->nx; i++) dev = fmax(dev, fabs(smp[i] - o->x_end[i]));
+                if (dev < o->radius && th >= 1) { status = 7; stop = 1; break; } /* quiet at the step's end */
+                if (dev < o->radius) { /* quiet inside the step: end the run at this sample, state from the dense output */
+                    memcpy(ynew, smp, (size_t)n * sizeof(double));
+                    t1 = ts; status = 7; stop = 1; end_sampled = o->outputs;
+                    break;
+                }
+            }
+            if (is_T) break;
+        }
+        /* the step end's outputs for the running extremes (the last sample's, when it is the step end) */
+        if (!end_sampled) {
+            eval_out(&x, t1, ynew, obuf2);
+            take_extremes(m, obuf2, st);
+        }
+        if (!stop) step_peak(&d, iatt, t, h, fabs(ynew[iatt]), o->peak_refine, &st->peak, &st->t_peak);
+        t = t1;
+        memcpy(y, ynew, (size_t)n * sizeof(double));
+        memcpy(kk[0], f1, (size_t)n * sizeof(double));
+        h = fmin(hn, hmax);
+        if (o->hmin > 0 && h < o->hmin) h = o->hmin;
+        if (stop) break;
+        if (o->stop_attitude && st->peak > o->att_limit) { status = 1; break; }
+        if (o->stop_slack && st->min_ten <= 0) { status = 6; break; }
+        if (st->nrows >= Kmax && t < T - teps) { status = 4; break; }
+        if (landing && t < T - teps) { /* an event: apply the segments that start now, then restart */
+            while (seg + 1 < nseg && fabs(t - tseg[seg + 1]) <= 1e-9 * fmax(1.0, fabs(t))) {
+                seg++;
+                x.c = cseg + (size_t)seg * nc;
+                if (reset && reset[seg]) for (int i = reset_lo; i < reset_hi; i++) y[i] = 0.0;
+            }
+            if (rodas) { eval_jac(&x, t, y, J, dfdt, kk[0]); need_lu = 1; first = 1; }
+            else { eval_f(&x, t, y, kk[0]); facold = 1e-4; }
+        }
+    }
+    /* a run that stopped before T: one more row at the time it stopped (not-a-number state if it diverged) */
+    if (status != 0 && status != 7 && status != 4 && st->nrows < Kmax) {
+        double *row = o->outputs ? rows + (size_t)st->nrows * m->nout : obuf2;
+        if (status == 2) {
+            for (int i = 0; i < n; i++) smp[i] = NAN;
+            for (int i = 0; i < m->nout; i++) row[i] = NAN;
+        } else {
+            memcpy(smp, y, (size_t)n * sizeof(double));
+            eval_out(&x, t, y, row);
+        }
+        write_traj(m, traj + (size_t)st->nrows * ntr, smp, t, st);
+        st->nrows++;
+    }
+    st->t_end = t;
+    st->h_last = h;
+    st->status = status;
+    st->nfev = x.nfev; st->njev = x.njev; st->nout = x.nout;
+    free(x.arg); free(x.res); free(x.iw); free(x.w); free(buf); free(piv);
+    clock_gettime(CLOCK_MONOTONIC, &ts1);
+    st->seconds = (double)(ts1.tv_sec - ts0.tv_sec) + 1e-9 * (double)(ts1.tv_nsec - ts0.tv_nsec);
+    return status;
+}
+
+/* the cost of one call of f (which 0), out (1) or jac (2) [ns], averaged over reps calls at one point */
+double tuv_call_ns(const Model *m, int which, const double *s, double t, const double *pp, const double *pc,
+                   const double *c, const double *e, long long reps) {
+    Ctx x;
+    memset(&x, 0, sizeof x);
+    x.m = m;
+    x.arg = calloc((size_t)(m->sz_arg > 6 ? m->sz_arg : 6), sizeof(double *));
+    x.res = calloc((size_t)(m->sz_res > 3 ? m->sz_res : 3), sizeof(double *));
+    x.iw = calloc((size_t)m->sz_iw + 1, sizeof(cint));
+    x.w = calloc((size_t)m->sz_w + 1, sizeof(double));
+    x.pp = pp; x.pc = pc; x.c = c; x.e = e;
+    int n = m->ns;
+    double *o = calloc((size_t)n * n + 2 * (size_t)n + (size_t)m->nout + 8, sizeof(double));
+    double *ss = calloc((size_t)n, sizeof(double));
+    memcpy(ss, s, (size_t)n * sizeof(double));
+    struct timespec a, b;
+    clock_gettime(CLOCK_MONOTONIC, &a);
+    for (long long r = 0; r < reps; r++) {
+        ss[0] += 1e-15; /* a new point every call */
+        if (which == 0) eval_f(&x, t, ss, o);
+        else if (which == 1) eval_out(&x, t, ss, o);
+        else eval_jac(&x, t, ss, o, o + (size_t)n * n, o + (size_t)n * n + n);
+    }
+    clock_gettime(CLOCK_MONOTONIC, &b);
+    free(x.arg); free(x.res); free(x.iw); free(x.w); free(o); free(ss);
+    return ((double)(b.tv_sec - a.tv_sec) * 1e9 + (double)(b.tv_nsec - a.tv_nsec)) / (double)reps;
+}
