@@ -117,7 +117,9 @@ class NativeLoop:
             tmp = src.with_suffix(f".{os.getpid()}.tmp")
             tmp.write_text(text)
             os.replace(tmp, src)
-        self.lib = ctypes.CDLL(str(compile_library(src, opt)))
+        self.lib_path = compile_library(src, opt)
+        self.lib = ctypes.CDLL(str(self.lib_path))
+        self.functions = dict(zip(("f", "out", "jac"), fns))
         sizes = np.zeros(4, dtype=np.int64)
         for fn in fns:
             work = getattr(self.lib, f"{fn.name()}_work")
@@ -131,6 +133,11 @@ class NativeLoop:
         self.model = _Model(ptr(fns[0]), ptr(fns[1]), ptr(fns[2]), *map(int, sizes), ns, iatt, nx, sample.size,
                             sample.slice("min_vx").start, ten.start, ten.stop - ten.start)
         self.drv = driver()
+
+    def compiled(self, which: str = "f"):
+        """The compiled 'f', 'out' or 'jac' as a Python-callable CFunction (references, tests)."""
+        from tuvgen.loop.cfunc import CFunction
+        return CFunction(self.lib_path, self.functions[which].name(), self.functions[which])
 
     def call_ns(self, which: str, s, t, pp, pc, c, e, reps: int = 100000) -> float:
         """Cost of one call of 'f', 'out' or 'jac' [ns] at one point (benchmarks: the floor estimate)."""

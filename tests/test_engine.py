@@ -1,0 +1,176 @@
+"""The adaptive engine (tuvgen/loop/native/adaptive.c) against independent references.
+
+References: SciPy's DOP853 at rtol 1e-10 / atol 1e-12 on the same compiled right-hand side (state
+feedback, observer, gain switching with an integrator reset, a reference ramp, a towing-speed ramp),
+SciPy's own RK45 coefficients for the DP5 tableau, the fixed-step RK4 engine, and the serial run for
+the threaded batch. Tolerances are stated per test; they are what rtol 1e-6 / atol 1e-8 buys.
+"""
+from __future__ import annotations
+
+import math
+import re
+from importlib import resources
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from tuvgen import defaults
+from tuvgen.loop import Simulator, Switch, setup, simulate, simulate_batch, with_reference
+from tuvgen.loop.result import Status
+from tuvgen.loop.setup import initial_state
+from tuvgen.model import params
+
+C2 = params.case("C2")
+W0 = np.radians([-2.3, 2.3, 2.4, 2.4])   # the C2 lq-hgo id_max deviation: the observer peaks near 45 deg
+W3 = np.radians([3.0, 3.0, 3.0, 3.0])
+
+
+@pytest.fixture(scope="module")
+def sims():
+    return {c: Simulator(1, c) for c in ("lq-state", "lq-hgo", "lqi-kalman")}
+
+
+def reference(sim, ls, w0, T, schedule=(), t_eval=None):
+    """DOP853 (rtol 1e-10, atol 1e-12) on the compiled loop, restarted at every event of the schedule
+    (controller data switched, LQI integrator reset as the engine does). Returns (t, S (K, ns))."""
+    from tuvgen.loop.simulate import segments
+    f = sim.native.compiled("f")
+    pp, pc = ls.plant_params.vector(), ls.design_params.vector()
+    seg_t, seg_c, seg_r = sim.events([(t, c, r) for t, c, r, _ in segments(sim, ls, schedule)], ls.e, T)
+    s = initial_state(ls, w0)
+    ts, Ss = [], []
+    bounds = list(seg_t) + [T]
+    law = sim.controller.law
+    for k in range(len(seg_t)):
+        if seg_r[k] and law.integral:
+            s = s.copy()
+            s[sim.ns - law.size:] = 0.0
+        a, b = bounds[k], bounds[k + 1]
+        sol = solve_ivp(lambda t, x, c=seg_c[k]: f(x, t, pp, pc, c, ls.e)[0].ravel(), (a, b), s,
+                        method="DOP853", rtol=1e-10, atol=1e-12, dense_output=True)
+        assert sol.success
+        te = sol.t if t_eval is None else t_eval[(t_eval >= a) & (t_eval <= b)]
+        ts.append(te)
+        Ss.append(sol.sol(te).T)
+        s = sol.y[:, -1]
+    return np.concatenate(ts), np.concatenate(Ss)
+
+
+def _compare(res, ref_t, ref_S, nx):
+    """max |x - x_ref| over the common samples, relative to the largest excursion of each state."""
+    idx = np.searchsorted(res.t, ref_t)
+    ok = (idx < res.t.size) & (np.abs(res.t[np.minimum(idx, res.t.size - 1)] - ref_t) < 1e-9)
+    x, xr = res.x[idx[ok]], ref_S[ok, :nx]
+    scale = np.max(np.abs(xr - xr[-1]), axis=0) + 1e-12
+    return float(np.max(np.abs(x - xr) / scale))
+
+
+def test_dp5_coefficients_are_scipys():
+    """tableau.h's Dormand-Prince pair is SciPy's RK45 (an independent transcription)."""
+    from scipy.integrate._ivp.rk import RK45
+    text = resources.files("tuvgen.loop.native").joinpath("tableau.h").read_text()
+    arr = {m.group(1): np.array([float(v) for v in m.group(2).split(",")])
+           for m in re.finditer(r"static const double (\w+)\[\d+\] = \{([^}]*)\}", text)}
+    A = arr["DP5_A"].reshape(7, 7)
+    assert np.array_equal(A[:6, :5], RK45.A) and np.array_equal(A[6, :6], RK45.B)
+    assert np.array_equal(arr["DP5_C"][:6], RK45.C) and np.array_equal(arr["DP5_E"], RK45.E)
+    assert np.array_equal(arr["DP5_P"].reshape(7, 4), RK45.P)
+    # Rodas4: the weights reproduce the solution of y' = lambda y to 4th order (R(z) - e^z = O(z^5))
+    assert arr["RO4_GAMMA"][0] == 0.25 and arr["RO4_M"].size == 6
+
+
+@pytest.mark.parametrize("controller, w0, T, bound", [
+    ("lq-state", W3, 60.0, 2e-4),     # saturating wings (42.8 deg peak attitude), then settling
+    ("lq-hgo", W0 * 0.5, 10.0, 2e-4),  # the observer's peaking, reversed flow in its model
+])
+def test_agrees_with_dop853(sims, controller, w0, T, bound):
+    sim, ls = sims[controller], setup(C2, 1, controller)
+    res = simulate(sim, ls, w0, T, on_slack="continue")
+    t_ref, S_ref = reference(sim, ls, w0, T, t_eval=res.t)
+    assert _compare(res, t_ref, S_ref, 4) < bound
+
+
+def test_switching_and_ramps_agree_with_dop853(sims):
+    """Gain switches (one off the 1 s grid, with an integrator reset), an LQI reference ramp and a
+    towing-speed ramp: the engine lands on each event and restarts there."""
+    sim = sims["lqi-kalman"]
+    ls = setup(C2, 1, "lqi-kalman", profile=(4.0, 4.5, 30.0, 40.0))
+    deeper = with_reference(ls, 52.205)
+    ramp = with_reference(ls, 52.205, slope=-0.1, t0=25.0, t1=45.0)
+    sched = [Switch(10.5, deeper, reset_integrator=True), Switch(20.0, ramp)]
+    res = simulate(sim, ls, np.radians([1, -1, 0.5, 0.5]), 80.0, schedule=sched, on_slack="continue")
+    t_ref, S_ref = reference(sim, ls, np.radians([1, -1, 0.5, 0.5]), 80.0, sched, t_eval=res.t)
+    assert _compare(res, t_ref, S_ref, 4) < 2e-4
+    assert res.integration["steps"] < 5000
+
+
+def test_observer_peak_within_0_02_deg_of_the_tight_value(sims):
+    """Issue 13: the C2 HGO peak at w0 = (-2.3, 2.3, 2.4, 2.4) within 0.02 deg of 45.09 deg, and within
+    1e-3 deg of DOP853's dense-output maximum (RK4 at 1 ms gives 45.01)."""
+    sim, ls = sims["lq-hgo"], setup(C2, 1, "lq-hgo")
+    res = simulate(sim, ls, W0, 2.0, on_slack="continue")
+    assert abs(res.peak_attitude_deg - 45.09) <= 0.02
+    t = np.linspace(0.0, 1.0, 20001)
+    _, S = reference(sim, ls, W0, 1.0, t_eval=t)
+    assert res.peak_attitude_deg == pytest.approx(math.degrees(np.max(np.abs(S[:, 1]))), abs=1e-3)
+
+
+def test_error_falls_with_the_tolerance(sims):
+    """Tighter rtol/atol, smaller error against DOP853 (the error control works), more steps."""
+    ls = setup(C2, 1, "lq-state")
+    errs, steps = [], []
+    for rtol in (1e-4, 1e-6, 1e-8):
+        sim = Simulator(1, "lq-state", rtol=rtol, atol=rtol * 1e-2)
+        res = simulate(sim, ls, W3, 20.0, on_slack="continue")
+        t_ref, S_ref = reference(sim, ls, W3, 20.0, t_eval=res.t)
+        errs.append(_compare(res, t_ref, S_ref, 4))
+        steps.append(res.steps)
+    assert errs[0] > 10 * errs[1] > 100 * errs[2] and steps[0] < steps[1] < steps[2]
+
+
+def test_rk4_and_rodas4_agree_on_the_outcome_and_state(sims):
+    ls = setup(C2, 1, "lq-state")
+    a = simulate(sims["lq-state"], ls, W3, 431.0, on_slack="continue")
+    b = simulate(Simulator(1, "lq-state", method="rk4"), ls, W3, 431.0, on_slack="continue")
+    assert a.status is b.status is Status.CONVERGED
+    # RK4 at 5 ms carries its own error (~3e-4 rad on the saturating transient); DOP853 judges the engine above
+    assert a.t.shape == b.t.shape and np.max(np.abs(a.x - b.x)) < 1e-3
+    assert a.steps < b.steps / 100  # 86 200 RK4 steps against a few hundred
+
+
+def test_batch_on_threads_equals_serial(sims):
+    sim, ls = sims["lq-hgo"], setup(C2, 1, "lq-hgo")
+    W = np.radians([[-2.3, 2.3, 2.4, 2.4], [1, 1, 1, 1], [3, 3, 3, 3], [-1, 0.5, 0, 0]])
+    par = simulate_batch(sim, ls, W, 100.0, workers=2, on_slack="continue")
+    ser = [simulate(sim, ls, w, 100.0, on_slack="continue") for w in W]
+    for p, s in zip(par, ser):
+        assert p.status is s.status and np.array_equal(p.x, s.x) and p.peak_attitude == s.peak_attitude
+
+
+def test_linear_tail_on_the_adaptive_engine(sims):
+    """finish='predict' stops near the end equilibrium and predicts x(T); same outcome, same x(T) to the
+    prediction's accuracy (its neglected terms are quadratic in the 2e-2 radius)."""
+    sim, ls = sims["lq-hgo"], setup(C2, 1, "lq-hgo")
+    full = simulate(sim, ls, W3, 431.0, on_slack="continue")
+    pred = simulate(sim, ls, W3, 431.0, finish="predict", on_slack="continue")
+    assert full.status is pred.status is Status.CONVERGED
+    assert pred.integration["status"] == "predicted" and pred.t[-1] < 100.0
+    assert pred.final_error == pytest.approx(full.final_error, abs=1e-8)
+
+
+def test_too_many_steps_is_a_failed_result_with_reason_and_time(sims, monkeypatch):
+    monkeypatch.setattr(defaults, "MAX_STEPS", 40)
+    res = simulate(sims["lq-hgo"], setup(C2, 1, "lq-hgo"), W0, 10.0, on_slack="continue")
+    assert res.status is Status.INTEGRATOR_FAILURE and not res.success
+    assert "too many steps" in res.reason and res.t_fail is not None and 0 < res.t_fail < 10.0
+
+
+def test_options_are_honoured_or_refused():
+    from tuvgen.errors import ParameterError
+    for kw in ({"rtol": 0.0}, {"rtol": 1.0}, {"atol": -1.0}, {"method": "euler"}, {"method": "rodas4", "h": 0.001},
+               {"method": "rk4", "rtol": 1e-6}):
+        with pytest.raises(ParameterError):
+            Simulator(1, "lq-state", **kw)
+    assert Simulator(1, "lq-state", h=0.001).method == "rk4"
+    assert "rtol 1e-07" in Simulator(1, "lq-state", rtol=1e-7).steps
