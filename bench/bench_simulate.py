@@ -1,35 +1,49 @@
-"""Benchmark of the closed-loop simulation (make bench): a 400 s C2 run, side by side.
+"""Benchmark of the closed-loop simulation engine (make bench), side by side in one process.
 
-  compiled RK4 (tuvgen)  - the loop generated as C, fixed step (5 ms state feedback, 1 ms HGO)
-  solve_ivp + CasADi     - SciPy RK45 on the same generated closed-loop RHS called from Python
-  python-control         - nlsys / input_output_response on that RHS (RK45 underneath)
-  lambdify + solve_ivp   - what a user writes by hand: sympy.lambdify of E, rhs, numpy solve, RK45
-                           (n = 1, state feedback; measured on 20 s and scaled to 400 s)
-  batch                  - 16 sign patterns in one threaded call vs 16 single runs
+The 431 s C2 run (n = 1, w0 = (3, 3, 3, 3) deg, deg/s, integrated to T, 20 ms samples) for lq-state and
+lq-hgo along the paths a user could take:
 
-Usage: python bench/bench_simulate.py [--out BENCHMARKS_SIM.md]
+  tuvgen rodas4 (default)  simulate(): the engine and the SimResult (u, y, estimate, tensions every 20 ms)
+  tuvgen engine only       the same C call without the result assembly, with and without the 20 ms outputs
+  tuvgen dp5 / tsit5       the explicit pairs of the same driver (why Rodas4 is the default)
+  tuvgen --method rk4      the fixed-step engine
+  CVODES from Python       casadi.integrator('cvodes') on an SX expression of the same loop, one call with the
+                           20 ms grid (BDF, its own finite-difference-free Jacobian from CasADi's AD)
+  SciPy LSODA              solve_ivp(method='LSODA') on the compiled right-hand side (t_eval on the grid)
+  lambdify + solve_ivp     sympy.lambdify of the model, numpy solve, SciPy RK45: what a user writes by hand
+                           (lq-state only; 20 s measured and scaled to 431 s)
+
+plus the steps per run, the floor estimate (calls x measured cost of one call of f, jac and out), and a
+batch of 200 full runs on 1 and 2 threads. Timings are medians of repeated runs in this one process; read
+them as ratios (the machine is shared and noisy).
+
+Usage: python bench/bench_simulate.py [--out BENCHMARKS_SIM.md] [--quick]
 """
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import time
 from pathlib import Path
 
+import casadi as ca
 import numpy as np
 from scipy.integrate import solve_ivp
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from tuvgen import defaults  # noqa: E402
 from tuvgen.loop import Simulator, initial_state, setup, simulate, simulate_batch  # noqa: E402
 from tuvgen.model.params import case  # noqa: E402
 
-W0 = np.radians([-1.15, 1.15, 1.2, 1.2])  # half the published id_max: succeeds for both controllers (the
-# cable goes slack at once, so the runs integrate the rigid-link equations on, as the dissertation's do)
+T = 431.0
+W0 = np.radians([3.0, 3.0, 3.0, 3.0])
+DT = defaults.SAMPLE
 
 
-def timed(fn, repeat=3):
+def timed(fn, repeat=5):
     ts = []
     for _ in range(repeat):
         t = time.perf_counter()
@@ -38,34 +52,46 @@ def timed(fn, repeat=3):
     return float(np.median(ts))
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_SIM.md"))
-    a = ap.parse_args(argv)
-    p = case("C2")
-    rows = []
-    res = {}
-    for ctrl in ("lq-state", "lq-hgo"):
-        sim, ls = Simulator(1, ctrl), setup(p, 1, ctrl)
-        t = timed(lambda: simulate(sim, ls, W0, 400.0, on_slack="continue"))
-        res[ctrl] = t
-        rows.append((f"compiled RK4, {ctrl} ({sim.steps})", t))
-    # SciPy RK45 on the generated closed-loop RHS through CasADi calls from Python (20 s, scaled)
-    sim, ls = Simulator(1, "lq-state"), setup(p, 1, "lq-state")
+def engine_only(sim, ls, outputs):
+    """One C call of the engine for the run, without the SimResult (outputs: the 20 ms sample rows)."""
+    s0 = initial_state(ls, W0)
+    pp, pc = ls.plant_params.vector(), ls.design_params.vector()
+    seg_t, seg_c, seg_r = sim.events([(0.0, ls.c, False)], ls.e, T)
+    return lambda: sim.native.integrate(s0, 0.0, T, pp, pc, ls.e, seg_t, seg_c, seg_r, (0, 0), method=sim.method,
+                                        rtol=sim.rtol, atol=sim.atol, dt=DT, hmin=defaults.HMIN, emit_start=True,
+                                        outputs=outputs)
+
+
+def cvodes(sim, ls, rtol, atol):
+    """casadi.integrator('cvodes') on the SX loop, output on the 20 ms grid; returns (call, stats())."""
+    rhs = sim.rhs
+    sizes = [rhs.size1_in(i) for i in range(6)]
+    s, t = ca.SX.sym("s", sizes[0]), ca.SX.sym("t")
+    P = ca.SX.sym("P", sum(sizes[2:]))
+    parts = ca.vertsplit(P, list(np.cumsum([0] + sizes[2:])))
+    sdot = rhs(s, t, *parts)[0]
+    grid = list(DT * np.arange(1, int(round(T / DT)) + 1))
+    F = ca.integrator("F", "cvodes", {"x": s, "t": t, "p": P, "ode": sdot}, 0.0, grid,
+                      {"abstol": atol, "reltol": rtol, "max_num_steps": 10 ** 7, "disable_internal_warnings": True})
+    pv = np.concatenate([ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e])
+    s0 = initial_state(ls, W0)
+    return (lambda: F(x0=s0, p=pv)), F
+
+
+def lsoda(sim, ls, rtol, atol):
+    f = sim.native.compiled("f")
     pp, pc = ls.plant_params.vector(), ls.design_params.vector()
     s0 = initial_state(ls, W0)
-    f = lambda t, s: np.array(sim.rhs(s, t, pp, pc, ls.c, ls.e)[0]).ravel()
-    t_ivp = timed(lambda: solve_ivp(f, (0, 20), s0, rtol=1e-6, atol=1e-9), repeat=1) * 20
-    rows.append(("SciPy RK45 on the generated RHS (CasADi call per step), lq-state", t_ivp))
-    # python-control: nlsys + input_output_response on the same generated closed-loop RHS (20 s, scaled)
-    import control as ct
-    upd = lambda t, x, u, params: np.array(sim.rhs(x, t, pp, pc, ls.c, ls.e)[0]).ravel()
-    sys_nl = ct.nlsys(upd, None, inputs=0, states=len(s0), outputs=len(s0), name="tuv_cl")
-    t_eval = np.linspace(0, 20, 1001)
-    t_ct = timed(lambda: ct.input_output_response(sys_nl, t_eval, 0, s0, solve_ivp_kwargs={"rtol": 1e-6, "atol": 1e-9}),
-                 repeat=1) * 20
-    rows.append(("python-control nlsys + input_output_response (RK45, generated RHS), lq-state", t_ct))
-    # lambdify: the hand-written path
+    grid = DT * np.arange(0, int(round(T / DT)) + 1)
+    out = {}
+
+    def run():
+        out["sol"] = solve_ivp(lambda t, x: f(x, t, pp, pc, ls.c, ls.e)[0].ravel(), (0, T), s0, method="LSODA",
+                               rtol=rtol, atol=atol, t_eval=grid)
+    return run, out
+
+
+def lambdify_rhs(ls):
     import sympy as sp
 
     from derive.emit import param_names
@@ -74,31 +100,103 @@ def main(argv=None):
     args = m.q + m.qd + m.u + m.p
     fE = sp.lambdify(args, m.E, "numpy")
     fr = sp.lambdify(args, m.tau_bg - m.F + m.tau_h, "numpy")
-    K, xs, us = ls.data["K"], ls.x_star, ls.u_star
-    lim = np.radians(30)
+    K, xs, us, pp = ls.data["K"], ls.x_star, ls.u_star, ls.plant_params.vector()
+    lim = defaults.WING_LIMIT
 
-    def f_lam(t, x):
+    def f(t, x):
         u = np.clip(us - K @ (x - xs), -lim, lim)
         vals = list(x) + list(u) + list(pp)
         qdd = np.linalg.solve(np.asarray(fE(*vals), float), np.asarray(fr(*vals), float).ravel())
         return np.concatenate([x[2:], qdd])
-    t_lam = timed(lambda: solve_ivp(f_lam, (0, 20), s0, rtol=1e-6, atol=1e-9), repeat=1) * 20
-    rows.append(("sympy.lambdify + numpy solve + SciPy RK45, lq-state (what a user writes)", t_lam))
-    # batch
-    W = np.array([[s1 * 2.3, s2 * 2.3, s3 * 2.4, s4 * 2.4] for s1 in (1, -1) for s2 in (1, -1)
-                  for s3 in (1, -1) for s4 in (1, -1)])
-    W = np.radians(W)
-    sim_h, ls_h = Simulator(1, "lq-state"), setup(p, 1, "lq-state")
-    tb = timed(lambda: simulate_batch(sim_h, ls_h, W, 400.0, on_slack="continue"), repeat=1)
-    ts = timed(lambda: [simulate(sim_h, ls_h, w, 400.0, on_slack="continue") for w in W], repeat=1)
-    lines = ["# tuvgen simulation benchmarks", "", "Produced by `python bench/bench_simulate.py` (part of `make bench`). "
-             "C2, n = 1, 400 s from w(0) = (-1.15, 1.15, 1.2, 1.2) deg, deg/s (batch: the 16 sign patterns of (2.3, 2.4)).", "",
-             "| path | wall time [s] | vs compiled lq-state |", "|---|---|---|"]
-    for name, t in rows:
-        lines.append(f"| {name} | {t:.3f} | {t / res['lq-state']:.1f}x |")
-    lines += ["", f"HGO run / state-feedback run: {res['lq-hgo'] / res['lq-state']:.2f}x", "",
-              f"Batch of 16 (lq-state, 400 s): {tb:.2f} s in one threaded call vs {ts:.2f} s as 16 single runs "
-              f"({ts / tb:.2f}x per run); {16 / tb:.1f} simulations/s."]
+    return f
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_SIM.md"))
+    ap.add_argument("--quick", action="store_true", help="fewer repeats, no lambdify row")
+    a = ap.parse_args(argv)
+    rep = 3 if a.quick else 7
+    p = case("C2")
+    rows, info = [], {}
+    for ctrl in ("lq-state", "lq-hgo"):
+        ls = setup(p, 1, ctrl)
+        sims = {m: Simulator(1, ctrl, method=m) for m in ("rodas4", "dp5", "tsit5", "rk4")}
+        sim = sims["rodas4"]
+        run = lambda m: simulate(sims[m], ls, W0, T, on_slack="continue")
+        base = run("rodas4")
+        t_def = timed(lambda: run("rodas4"), rep)
+        t_eng = timed(engine_only(sim, ls, True), rep)
+        t_eng0 = timed(engine_only(sim, ls, False), rep)
+        s0 = initial_state(ls, W0)
+        pp, pc = ls.plant_params.vector(), ls.design_params.vector()
+        cost = {w: sim.native.call_ns(w, s0, 0.0, pp, pc, ls.c, ls.e, 200000) for w in ("f", "jac", "out")}
+        _, _, st = engine_only(sim, ls, True)()
+        floor = (st.nfev * cost["f"] + st.njev * cost["jac"] + st.nout * cost["out"]) * 1e-9
+        floor0 = (st.nfev * cost["f"] + st.njev * cost["jac"] + (st.naccept + 1) * cost["out"]) * 1e-9
+        info[ctrl] = {"default": t_def, "cost": cost, "floor": floor, "floor0": floor0, "st": st}
+        rows.append((ctrl, f"tuvgen rodas4 (default): simulate(), SimResult with 20 ms outputs", t_def, base.steps,
+                     base.peak_attitude_deg))
+        rows.append((ctrl, "tuvgen rodas4, engine call only, 20 ms outputs", t_eng, st.nsteps, None))
+        rows.append((ctrl, "tuvgen rodas4, engine call only, states only (as CVODES below)", t_eng0, st.nsteps, None))
+        for m in ("dp5", "tsit5", "rk4"):
+            r = run(m)
+            rows.append((ctrl, f"tuvgen --method {m} ({sims[m].steps}), simulate()", timed(lambda m=m: run(m), 3),
+                         r.steps, r.peak_attitude_deg))
+        call, F = cvodes(sim, ls, defaults.RTOL, defaults.ATOL)
+        xf = np.array(call()["xf"])
+        t_cv = timed(call, rep)
+        peak_cv = math.degrees(max(abs(s0[1]), np.max(np.abs(xf[1]))))
+        rows.append((ctrl, f"CVODES (BDF) via casadi.integrator from Python, SX loop, rtol {defaults.RTOL:g}, "
+                           f"atol {defaults.ATOL:g}", t_cv, F.stats().get("nsteps"), peak_cv))
+        info[ctrl]["cvodes"] = t_cv
+        run_ls, out = lsoda(sim, ls, defaults.RTOL, defaults.ATOL)
+        t_ls = timed(run_ls, 1 if a.quick else 3)
+        rows.append((ctrl, "SciPy solve_ivp LSODA on the compiled right-hand side", t_ls, out["sol"].nfev,
+                     math.degrees(np.max(np.abs(out["sol"].y[1])))))
+        if ctrl == "lq-state" and not a.quick:
+            f = lambdify_rhs(ls)
+            t_lam = timed(lambda: solve_ivp(f, (0, 20), s0, rtol=defaults.RTOL, atol=defaults.ATOL), 1) * T / 20
+            rows.append((ctrl, "sympy.lambdify + numpy solve + SciPy RK45 (20 s, scaled to 431 s)", t_lam, None, None))
+            info[ctrl]["lambdify"] = t_lam
+        print(f"{ctrl} done", file=sys.stderr, flush=True)
+    # batch of 200 full runs: 1 thread vs 2 threads
+    rng = np.random.default_rng(1)
+    W = np.radians(rng.uniform(-3, 3, size=(200, 4)))
+    sim, ls = Simulator(1, "lq-hgo"), setup(p, 1, "lq-hgo")
+    simulate_batch(sim, ls, W[:4], T, on_slack="continue", workers=2)
+    t1 = timed(lambda: simulate_batch(sim, ls, W, T, on_slack="continue", workers=1), 1 if a.quick else 3)
+    t2 = timed(lambda: simulate_batch(sim, ls, W, T, on_slack="continue", workers=2), 1 if a.quick else 3)
+
+    lines = ["# tuvgen simulation engine benchmark", "",
+             "Produced by `python bench/bench_simulate.py` (part of `make bench`), all rows in one process. C2, n = 1, "
+             f"w0 = (3, 3, 3, 3) deg, deg/s, integrated to T = {T:g} s with samples every {DT * 1e3:g} ms. Wall times "
+             "are medians; the machine is a shared 2-core VM, so read the ratios.", "",
+             "| controller | path | wall time [ms] | vs default | steps (or f calls) | peak attitude [deg] |",
+             "|---|---|---|---|---|---|"]
+    for ctrl, name, t, steps, peak in rows:
+        lines.append(f"| {ctrl} | {name} | {t * 1e3:.2f} | {t / info[ctrl]['default']:.2f}x | "
+                     f"{'' if steps is None else steps} | {'' if peak is None else f'{peak:.4f}'} |")
+    lines += ["", "Floor estimate (calls of the generated loop functions x their measured cost, one point, 200 000 "
+              "calls):", ""]
+    for ctrl in ("lq-state", "lq-hgo"):
+        d, st = info[ctrl], info[ctrl]["st"]
+        c = d["cost"]
+        lines.append(f"- {ctrl}: f {c['f']:.0f} ns, jac (J, df/dt, f) {c['jac']:.0f} ns, out (u, y, aux with tensions) "
+                     f"{c['out']:.0f} ns per call; {st.naccept} accepted + {st.nreject} rejected steps, {st.nfev} f, "
+                     f"{st.njev} jac, {st.nout} out calls: floor {d['floor'] * 1e3:.2f} ms with the 20 ms outputs, "
+                     f"{d['floor0'] * 1e3:.2f} ms states only")
+    s, h = info["lq-state"], info["lq-hgo"]
+    lines += ["", "Targets (issue 13):", "",
+              f"- lq-state, default vs CVODES from Python: {s['cvodes'] / s['default']:.2f}x faster (target >= 2x)"]
+    if "lambdify" in s:
+        lines.append(f"- lq-state, default vs lambdify + solve_ivp: {s['lambdify'] / s['default']:.0f}x faster "
+                     f"(target >= 1000x)")
+    lines += [f"- lq-hgo / lq-state cost: {h['default'] / s['default']:.2f} (target <= 2)",
+              f"- lq-hgo vs CVODES from Python: {h['cvodes'] / h['default']:.2f}x faster",
+              f"- batch of 200 full lq-hgo runs (w0 uniform in +-3 deg, deg/s, seed 1): {t1:.2f} s on 1 thread "
+              f"({200 / t1:.0f} runs/s), {t2:.2f} s on 2 threads ({200 / t2:.0f} runs/s): {t1 / t2:.2f}x "
+              f"(target >= 1.7x)"]
     text = "\n".join(lines) + "\n"
     print(text)
     Path(a.out).write_text(text)

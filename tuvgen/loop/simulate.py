@@ -121,7 +121,7 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
     A = sim.acc
     full = traj  # (acc.size, N), its first column at t = 0
     t = full[A.slice("t").start]
-    finite = np.all(np.isfinite(full[A.slice("s")]), axis=0)
+    finite = np.isfinite(np.add.reduce(full[A.slice("s")], axis=0))  # a non-finite entry makes its sum so
     # the compiled chunks end on the 1 s grid: keep the series up to the first sample at or after T
     # (T rounded up to the 20 ms sample grid), so that results, CSV and plots cover [0, T]
     at_T = np.where(t >= T - 1e-9)[0]
@@ -143,7 +143,7 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
     W = np.empty(t.size)
     bounds = [t0 for t0, *_ in segs] + [np.inf]
     for i, (_, _, _, seg_ls) in enumerate(segs):
-        sel = (t >= bounds[i] - 1e-9) & (t < bounds[i + 1] - 1e-9)
+        sel = slice(*np.searchsorted(t, [bounds[i] - 1e-9, bounds[i + 1] - 1e-9]))  # t is sorted
         wh = xhat[sel] - seg_ls.target_state
         W[sel] = np.sum((wh @ seg_ls.P) * wh, axis=1)
     final_ls = segs[-1][3]
