@@ -436,7 +436,13 @@ class Simulator:
         ds = (np.exp(np.outer(taus, lam)) * a) @ V.T
         if np.max(np.abs(u_eq.ravel()[None, :] + ds.real @ Du.T)) > lim:
             return None
-        return {"t": float(t), "s_T": se + expm(J * (T - t)) @ (s - se), "s_eq": se}
+        # x(T) on the same eigenbasis (scipy's expm of J (T - t) costs ~10 ms here: |J| (T - t) ~ 3e4 needs many
+        # squarings); an ill-conditioned basis (near-defective J) falls back to expm
+        if np.linalg.cond(V) < 1e8:
+            s_T = se + (V @ (np.exp(lam * (T - t)) * a)).real
+        else:
+            s_T = se + expm(J * (T - t)) @ (s - se)
+        return {"t": float(t), "s_T": s_T, "s_eq": se}
 
     def run_many(self, jobs, T, stop_on_failure=True, workers: int | None = None, post=None, progress=None,
                  stop_on_slack=True):
