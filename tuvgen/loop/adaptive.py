@@ -40,7 +40,9 @@ class _Opts(ctypes.Structure):
                 ("dt", ctypes.c_double), ("att_limit", ctypes.c_double), ("stop_attitude", ctypes.c_int),
                 ("stop_slack", ctypes.c_int), ("peak_refine", ctypes.c_int), ("max_steps", ctypes.c_longlong),
                 ("quiet_every", ctypes.c_longlong), ("t_quiet", ctypes.c_double), ("t_try", ctypes.c_double),
-                ("radius", ctypes.c_double), ("x_end", _dp), ("emit_start", ctypes.c_int), ("outputs", ctypes.c_int)]
+                ("radius", ctypes.c_double), ("x_end", _dp), ("sig", _dp), ("sig_n", ctypes.c_longlong),
+                ("sig_t0", ctypes.c_double), ("sig_dt", ctypes.c_double), ("sig_e", ctypes.c_int),
+                ("e_size", ctypes.c_int), ("emit_start", ctypes.c_int), ("outputs", ctypes.c_int)]
 
 
 class Stats(ctypes.Structure):
@@ -150,7 +152,7 @@ class NativeLoop:
                   rtol: float, atol, dt: float, hmin: float, hmax: float = 0.0, h0: float = 0.0,
                   att_limit: float = math.inf, stop_attitude: bool = False, stop_slack: bool = False,
                   max_steps: int = 10_000_000, quiet=None, extremes=None, emit_start: bool = False,
-                  outputs: bool = True):
+                  outputs: bool = True, signal=None):
         """One call of the integrator from s0 (ns,) at t0 [s] (a sample time) to T [s].
 
         seg_t (k,) segment start times [s] (sorted; the first <= t0), seg_c (k, nc) their controller data,
@@ -158,7 +160,9 @@ class NativeLoop:
         (every [samples], t_quiet [s], t_try [s], radius, x_end (nx,)): stop at the first such sample within
         radius of x_end (status 7). extremes: None or the running extremes to continue (a Stats).
         emit_start: the first row is at t0. outputs False: no sample rows (rows is empty; the output function
-        still runs at every step end for the extremes and the slack check).
+        still runs at every step end for the extremes and the slack check). signal: None or (t0 [s], dt [s],
+        nodes (K, 3): value and two time derivatives, index in e): a time signal the integrator interpolates
+        (quintic Hermite) and writes into e[index:index + 3] before every call of the loop functions.
         Returns (traj (K, ns + 6), rows (K, nout), Stats): one row per sample in (t0, T], T itself, and a
         final one where the run stopped."""
         ns = self.ns
@@ -171,11 +175,17 @@ class NativeLoop:
         reset = (ctypes.c_int * len(seg_t))(*[int(bool(r)) for r in seg_reset])
         pp, pc, e = (np.ascontiguousarray(v, float) for v in (pp, pc, e))
         x_end = np.ascontiguousarray(quiet[4], float) if quiet else None
+        sig = np.ascontiguousarray(signal[2], float) if signal is not None else None
+        if sig is not None and (sig.ndim != 2 or sig.shape[1] != 3 or sig.shape[0] < 2 or signal[3] + 3 > e.size):
+            raise ValueError(f"signal nodes must be (K >= 2, 3) and fit e at {signal[3]}, got {sig.shape}")
         o = _Opts(METHODS[method], rtol, atol_v.ctypes.data_as(_dp), h0, hmax, hmin, 0.04, dt, att_limit,
                   int(bool(stop_attitude)), int(bool(stop_slack)), 1, int(max_steps),
                   int(quiet[0]) if quiet else 0, float(quiet[1]) if quiet else 0.0,
                   float(quiet[2]) if quiet else 0.0, float(quiet[3]) if quiet else 0.0,
-                  x_end.ctypes.data_as(_dp) if quiet else None, int(emit_start), int(outputs))
+                  x_end.ctypes.data_as(_dp) if quiet else None,
+                  sig.ctypes.data_as(_dp) if sig is not None else None, sig.shape[0] if sig is not None else 0,
+                  float(signal[0]) if sig is not None else 0.0, float(signal[1]) if sig is not None else 1.0,
+                  int(signal[3]) if sig is not None else 0, e.size, int(emit_start), int(outputs))
         st = Stats()
         if extremes is None:
             st.peak, st.t_peak = abs(float(s0[self.model.iatt])), t0

@@ -121,7 +121,8 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
     A = sim.acc
     full = traj  # (acc.size, N), its first column at t = 0
     t = full[A.slice("t").start]
-    finite = np.isfinite(np.add.reduce(full[A.slice("s")], axis=0))  # a non-finite entry makes its sum so
+    with np.errstate(over="ignore", invalid="ignore"):  # a non-finite entry makes its column's sum non-finite
+        finite = np.isfinite(np.add.reduce(full[A.slice("s")], axis=0))
     # the compiled chunks end on the 1 s grid: keep the series up to the first sample at or after T
     # (T rounded up to the 20 ms sample grid), so that results, CSV and plots cover [0, T]
     at_T = np.where(t >= T - 1e-9)[0]
@@ -145,7 +146,8 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
     for i, (_, _, _, seg_ls) in enumerate(segs):
         sel = slice(*np.searchsorted(t, [bounds[i] - 1e-9, bounds[i + 1] - 1e-9]))  # t is sorted
         wh = xhat[sel] - seg_ls.target_state
-        W[sel] = np.sum((wh @ seg_ls.P) * wh, axis=1)
+        with np.errstate(over="ignore", invalid="ignore"):  # a diverging run's last samples overflow: W is inf there
+            W[sel] = np.sum((wh @ seg_ls.P) * wh, axis=1)
     final_ls = segs[-1][3]
     x_end = final_ls.end_equilibrium
     x_T = S[-1, :nx] if predicted is None else predicted["s_T"][:nx]

@@ -63,6 +63,13 @@ typedef struct {
     long long quiet_every; /* 0: off */
     double t_quiet, t_try, radius;
     const double *x_end;
+    /* a time signal of the environment (the tow point's heave): nodes sig_t0 + j sig_dt, j < sig_n, each
+       (value, d/dt, d2/dt2); quintic Hermite between nodes (C2), held beyond the last. Before every call of the
+       loop functions the value and its two derivatives at t go to e[sig_e], e[sig_e + 1], e[sig_e + 2] */
+    const double *sig;   /* (sig_n x 3) or NULL */
+    long long sig_n;
+    double sig_t0, sig_dt;
+    int sig_e, e_size;   /* where the signal goes in e, and the size of e */
     int emit_start;      /* 1: the first row is at t0 itself */
     int outputs;         /* 0: no sample rows (states and extremes only; the output function runs at step ends) */
 } Opts;
@@ -85,10 +92,33 @@ typedef struct {
     const double *pp, *pc, *c, *e;
     double tt;
     long long nfev, njev, nout;
+    const Opts *o;
+    double *ebuf; /* a writable copy of e when a signal fills part of it */
 } Ctx;
+
+/* the signal at t: value and derivatives from the quintic Hermite interpolant of its nodes */
+static void signal_at(const Opts *o, double t, double *v) {
+    double u = (t - o->sig_t0) / o->sig_dt;
+    long long j = (long long)floor(u);
+    if (j < 0) { j = 0; u = 0; }
+    if (j >= o->sig_n - 1) { j = o->sig_n - 2; u = (double)(o->sig_n - 1); }
+    double s = u - (double)j, h = o->sig_dt, s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
+    const double *a = o->sig + 3 * j, *b = a + 3;
+    double H[6] = {1 - 10 * s3 + 15 * s4 - 6 * s5, s - 6 * s3 + 8 * s4 - 3 * s5, 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5,
+                   10 * s3 - 15 * s4 + 6 * s5, -4 * s3 + 7 * s4 - 3 * s5, 0.5 * s3 - s4 + 0.5 * s5};
+    double D[6] = {-30 * s2 + 60 * s3 - 30 * s4, 1 - 18 * s2 + 32 * s3 - 15 * s4, s - 4.5 * s2 + 6 * s3 - 2.5 * s4,
+                   30 * s2 - 60 * s3 + 30 * s4, -12 * s2 + 28 * s3 - 15 * s4, 1.5 * s2 - 4 * s3 + 2.5 * s4};
+    double E[6] = {-60 * s + 180 * s2 - 120 * s3, -36 * s + 96 * s2 - 60 * s3, 1 - 9 * s + 18 * s2 - 10 * s3,
+                   60 * s - 180 * s2 + 120 * s3, -24 * s + 84 * s2 - 60 * s3, 3 * s - 12 * s2 + 10 * s3};
+    double y[6] = {a[0], h * a[1], h * h * a[2], b[0], h * b[1], h * h * b[2]};
+    double p = 0, dp = 0, ddp = 0;
+    for (int i = 0; i < 6; i++) { p += H[i] * y[i]; dp += D[i] * y[i]; ddp += E[i] * y[i]; }
+    v[0] = p; v[1] = dp / h; v[2] = ddp / (h * h);
+}
 
 static void set_args(Ctx *x, double t, const double *s) {
     x->tt = t;
+    if (x->ebuf) signal_at(x->o, t, x->ebuf + x->o->sig_e);
     x->arg[0] = s; x->arg[1] = &x->tt; x->arg[2] = x->pp; x->arg[3] = x->pc; x->arg[4] = x->c; x->arg[5] = x->e;
 }
 
@@ -253,7 +283,12 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     x.res = calloc((size_t)(m->sz_res > 3 ? m->sz_res : 3), sizeof(double *));
     x.iw = calloc((size_t)m->sz_iw + 1, sizeof(cint));
     x.w = calloc((size_t)m->sz_w + 1, sizeof(double));
-    x.pp = pp; x.pc = pc; x.e = e;
+    x.pp = pp; x.pc = pc; x.e = e; x.o = o;
+    if (o->sig && o->sig_n >= 2) {
+        x.ebuf = calloc((size_t)o->e_size, sizeof(double));
+        memcpy(x.ebuf, e, (size_t)o->e_size * sizeof(double));
+        x.e = x.ebuf;
+    }
     double *buf = calloc((size_t)n * 24 + (size_t)n * n * 2 + (size_t)m->nout * 2 + 8, sizeof(double));
     int *piv = calloc((size_t)n, sizeof(int));
     double *y = buf, *ynew = y + n, *tmp = ynew + n, *err = tmp + n, *f1 = err + n, *dfdt = f1 + n, *y0k = dfdt + n;
@@ -484,7 +519,7 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     st->h_last = h;
     st->status = status;
     st->nfev = x.nfev; st->njev = x.njev; st->nout = x.nout;
-    free(x.arg); free(x.res); free(x.iw); free(x.w); free(buf); free(piv);
+    free(x.arg); free(x.res); free(x.iw); free(x.w); free(buf); free(piv); free(x.ebuf);
     clock_gettime(CLOCK_MONOTONIC, &ts1);
     st->seconds = (double)(ts1.tv_sec - ts0.tv_sec) + 1e-9 * (double)(ts1.tv_nsec - ts0.tv_nsec);
     return status;
