@@ -108,6 +108,10 @@ def generated_dir() -> Path:
     env = os.environ.get("TUVGEN_GENERATED")
     if env:
         return Path(env)
+    if (REPO / "derive").is_dir() and (REPO / "generated" / "__init__.py").is_file():
+        # a source checkout uses its own generated/: an editable install of another checkout (a git worktree
+        # beside it) maps tuvgen.generated to that one's, whose code is stale against this model definition
+        return REPO / "generated"
     from importlib import resources
     return Path(str(resources.files("tuvgen.generated")))
 
