@@ -125,7 +125,7 @@ def build_functions(n: int, aoa: str = "atan", cable: str = DEFAULT_CABLE,
 
     t1 = time.perf_counter()
     if "statics" in groups:
-        # the static balance at the angles of x (rates and accelerations zero; v0dot as in p):
+        # the static balance at the angles of x (rates and accelerations zero; v0dot and the sea as in p):
         # r = tau_bg + tau_h - F = E qdd vanishes at an equilibrium; the constraint forces there
         zero = ca.SX(0)
         conv_s = SympyToCasadi({**symmap, **{s_: zero for s_ in m.qd}, **{s_: zero for s_ in m.qdd}})
@@ -148,15 +148,18 @@ def build_functions(n: int, aoa: str = "atan", cable: str = DEFAULT_CABLE,
     qdd_f, qdd_g = sol[:, 0], sol[:, 1]
     qdd = qdd_f + qdd_g
     xdot = ca.vertcat(qd, qdd)
-    # outputs and their Lie derivatives (y depends on q only: L_g y = 0, relative degree 2)
+    # outputs and their Lie derivatives (y depends on q and the heave z0(t) only: L_g y = 0, relative degree 2;
+    # y is linear in z0, so z0dot and z0ddot enter ydot and its derivative as known signals)
     qs = sp.Matrix(m.q)
+    P = dict(zip(names, m.p))
     Jy_sym = m.y.jacobian(qs)
-    ydot_sym = Jy_sym * sp.Matrix(m.qd)
+    y_z0 = m.y.diff(P["z0"])  # constant
+    ydot_sym = Jy_sym * sp.Matrix(m.qd) + y_z0 * P["z0dot"]
     y = conv.matrix(m.y)
     Jy = conv.matrix(Jy_sym)
     ydot = conv.matrix(ydot_sym)
     dydot_dq = conv.matrix(ydot_sym.jacobian(qs))  # = d/dq (J_y qd), SymPy-exact
-    H = ca.mtimes(dydot_dq, qd) + ca.mtimes(Jy, qdd_f)  # L_f^2 y
+    H = ca.mtimes(dydot_dq, qd) + ca.mtimes(Jy, qdd_f) + conv.matrix(y_z0 * P["z0ddot"])  # L_f^2 y
     G = ca.mtimes(Jy, qdd_g)  # L_g L_f y (not affine in u: u enters tau_h nonlinearly)
     phi = H + G
     Tz = ca.vertcat(y, ydot)
@@ -187,12 +190,13 @@ def build_functions(n: int, aoa: str = "atan", cable: str = DEFAULT_CABLE,
     F_("T_jac", [x, p], [ca.jacobian(Tz, x)], ["x", "p"], ["dz_dx"], jac)
     if n == 1 and (fun in out or jac in out):
         # inverse transform, arccos argument clipped to [-1, 1] (an observer estimate may
-        # leave the physical set)
+        # leave the physical set); the depth and its rate relative to the heaving tow point
         zs = sp.symbols("z1:5", real=True)
-        Ls, Lvs = m.p[names.index("L")], m.p[names.index("L_v")]
-        arg = sp.Max(-1, sp.Min(1, (zs[0] - Lvs * sp.cos(zs[1])) / Ls))
+        Ls, Lvs = P["L"], P["L_v"]
+        arg = sp.Max(-1, sp.Min(1, (zs[0] - P["z0"] - Lvs * sp.cos(zs[1])) / Ls))
         x1 = -sp.acos(arg)
-        Tinv_sym = sp.Matrix([x1, zs[1], -(zs[2] + Lvs * zs[3] * sp.sin(zs[1])) / (Ls * sp.sin(x1)), zs[3]])
+        Tinv_sym = sp.Matrix([x1, zs[1], -(zs[2] - P["z0dot"] + Lvs * zs[3] * sp.sin(zs[1])) / (Ls * sp.sin(x1)),
+                              zs[3]])
         conv2 = SympyToCasadi({**{s: p[i] for i, s in enumerate(m.p)}, **{zs[i]: z[i] for i in range(4)}})
         Tinv = conv2.matrix(Tinv_sym)
         F_("Tinv", [z, p], [Tinv], ["z", "p"], ["x"], fun)

@@ -15,21 +15,41 @@ Model (see README.md, Model notes)::
 
 Generalised coordinates q = (x_1..x_n, x_{n+1}) [rad], state x = (q, qd) [rad, rad/s],
 inputs u = (u1 main wing, u2 tail wing) [rad], parameters p (order of
-tuvgen/data/parameters.toml, last two entries v0 [m/s] and v0dot [m/s^2]).
+tuvgen/data/parameters.toml; its runtime entries, fed at run time without re-derivation: the towing
+speed v0 [m/s] and v0dot [m/s^2], then the sea: current c0 [m/s], shear c1 [1/s], tow-point heave
+z0 [m], z0dot [m/s], z0ddot [m/s^2]).
 
-The derivation is Lagrange's equations with the towing speed v0(t) a function of time
-(so its derivative appears through the chain rule as the symbol ``v0dot``), and the
+Sea (issue 15). Earth frame X0 Z0 (Z down, depth z = 0 the tow point's mean depth). The water flows along
+X0, the towing direction, at c(z) = c0 + c1 z (a current with the tow makes the flow past the cable slower);
+the tow point moves at v0 e_X + z0dot e_Z (v0 > 0 forward, z0 the heave, down positive), so a point P at
+r_P from the tow point is at depth z_P = z0 + r_P.e_Z and its velocity relative to the water is
+
+    v_P = (v0 - c(z_P)) e_X + z0dot e_Z + dr_P/dt.
+
+This is the velocity of every hydrodynamic force (cable load points, main wing, body lift, tail wing) under
+either drag law and placement; through z_P a sheared current makes the forces depend on q. The inertia
+(rigid body and added mass) is written in the frame W0 of the water at depth 0, moving at c0 e_X (inertial
+while c0 is steady: the current is taken steady, c0dot = 0), where the tow point moves at
+w0 = (v0 - c0) e_X + z0dot e_Z with acceleration (v0dot, z0ddot); the kinetic energy is relative to W0.
+So a uniform current c0 with towing speed v0 is still water at v0 - c0 exactly (Galilean invariance), and in
+a steady shear flow (whose fluid acceleration vanishes) the cable's added mass acts on its acceleration as
+Morison's form has it; the vehicle's added-mass (Munk) terms see the flow relative to W0, not the local
+(v0 - c(z_v)): a relative error c1 z_v / (v0 - c0) in their velocity. A time-varying current is taken
+quasi-steadily (no Froude-Krylov or added-mass force of an accelerating flow).
+
+The derivation is Lagrange's equations with the tow point's motion (v0(t), z0(t)) a function of time
+(so the derivatives appear through the chain rule as the symbols ``v0dot``, ``z0ddot``), and the
 hydrodynamic generalised forces by virtual work Q_k = sum_P (dr_P/dq_k) . F_P. It returns
 
-    E(q) qdd + F(q, qd, v0, v0dot) = tau_bg(q) + tau_h(q, qd, u, v0)
+    E(q) qdd + F(q, qd, v0 - c0, z0dot, v0dot, z0ddot) = tau_bg(q) + tau_h(q, qd, u, v0, c0, c1, z0, z0dot)
 
 with E kept separate from the right-hand side: E^-1 is never formed symbolically (the
 generated code solves E qdd = rhs numerically), which is what keeps n = 20 tractable.
 
 Forces at work (the one definition of each is below: ``_points``, ``_potential``,
-``_hydrodynamic_forces``), in X0 Z0 components, velocities v relative to the water
-(v0 e_X + dr/dt), each resolved in the local frame (X_f, Z_f) of its body (cable node i: link i,
-X_i = (cos x_i, -sin x_i), Z_i = (sin x_i, cos x_i); vehicle: X_b, Z_b of x_{n+1}), angle of attack
+``_hydrodynamic_forces``), in X0 Z0 components, velocities v relative to the water (v_P above; v0 e_X + dr/dt
+in still water with a steady tow point), each resolved in the local frame (X_f, Z_f) of its body (cable node i:
+link i, X_i = (cos x_i, -sin x_i), Z_i = (sin x_i, cos x_i); vehicle: X_b, Z_b of x_{n+1}), angle of attack
 alpha = atan(v_z / v_x) (or atan2), V^2 = v_x^2 + v_z^2, unit drag direction
 -(cos alpha X_f + sin alpha Z_f), unit lift direction sin alpha X_f - cos alpha Z_f:
 
@@ -83,9 +103,9 @@ class TUVModel:
     F: sp.Matrix  # (n+1) Coriolis / centripetal / towing-speed terms
     tau_bg: sp.Matrix  # (n+1) gravity and buoyancy
     tau_h: sp.Matrix  # (n+1) hydrodynamic generalised forces
-    y: sp.Matrix  # (2) outputs: depth of O_{n+1} [m], attitude [rad]
-    kinetic: sp.Expr  # kinetic energy relative to the water [J]
-    potential: sp.Expr  # potential energy [J]
+    y: sp.Matrix  # (2) outputs: depth of O_{n+1} below the mean tow point (z0 included) [m], attitude [rad]
+    kinetic: sp.Expr  # kinetic energy relative to W0, the water at depth 0 (the water in a uniform current) [J]
+    potential: sp.Expr  # potential energy, heights from the mean tow point (z0 included) [J]
     qdd: list = field(default_factory=list)  # acceleration symbols (the constraint forces are linear in them)
     tension: sp.Matrix = None  # (n) tension of each link [N], linear in qdd (> 0: the link pulls)
     F_tow: sp.Matrix = None  # (2) force of the cable on the ship at the towing point (X0, Z0) [N]
@@ -182,9 +202,9 @@ def _hydrodynamic_forces(q, v_cable, nu, v_t, u, P, n, aoa, drag="dissertation",
     cable's load points under the dissertation's drag law (none under cross-flow drag, which holds for
     any direction), then the vehicle and the tail.
 
-    v_cable : {load point name: velocity relative to water (X0 Z0)} of the cable's load points
-    (``_cable_loads``); nu : body-axis velocity of the vehicle (u, w, q); v_t : velocity relative to
-    water of the tail-wing centre (X0 Z0).
+    v_cable : {load point name: velocity relative to the local water (X0 Z0)} of the cable's load points
+    (``_cable_loads``); nu : body-axis velocity (u, w, q) of the vehicle, (u, w) of O_{n+1} relative to the
+    local water; v_t : velocity relative to the local water of the tail-wing centre (X0 Z0) [m/s].
     """
 
     def force_dirs(vloc_x, vloc_z, Xf, Zf):
@@ -238,13 +258,14 @@ def _sum_matrices(mats, rows, cols) -> sp.Matrix:
     return sp.Matrix(rows, cols, lambda i, j: sp.Add(*[m_[i, j] for m_ in mats]))
 
 
-def _distributed_E_F(q, qd, P, n, v0dot):
+def _distributed_E_F(q, qd, P, n, a_tow):
     """The cable's part of E and F for the distributed placement, sum_p m_p J_p^T J_p and sum_p m_p J_p^T a0_p,
     in closed form. With m_p = (m_c + a_c) L/n w_p and the columns c_pi X_i of J_p (c_pi = L/n f_pi: f = 1 for a
     link above the point's, its fraction xi_p for its own), the Gauss sums over the points of links k >= i, j
     are C_ij = sum_p w_p f_pi f_pj = (n - 1 - max(i, j)) + (1/3 if i = j else 1/2) and B_i = sum_p w_p f_pi =
     (n - 1 - i) + 1/2 (0-based; the rule integrates xi and xi^2 exactly), so
-        E_ij = mu l^3 C_ij X_i.X_j,  F_i = mu l^2 v0dot B_i X_i.e_X - mu l^3 sum_j C_ij qd_j^2 X_i.Z_j."""
+        E_ij = mu l^3 C_ij X_i.X_j,  F_i = mu l^2 B_i X_i.a_tow - mu l^3 sum_j C_ij qd_j^2 X_i.Z_j,
+    a_tow = (v0dot, z0ddot) the tow point's acceleration (2x1, X0 Z0) [m/s^2]."""
     mu, ell = P["m_c"] + P["a_c"], P["L"] / n
     N = n + 1
     X = [_Xv(a) for a in q[:n]]
@@ -255,16 +276,17 @@ def _distributed_E_F(q, qd, P, n, v0dot):
     for i in range(n):
         for j in range(i, n):
             E[i, j] = E[j, i] = mu * ell ** 3 * C(i, j) * (X[i].T * X[j])[0, 0]
-        F[i] = (mu * ell ** 2 * v0dot * (n - 1 - i + sp.Rational(1, 2)) * X[i][0]
+        F[i] = (mu * ell ** 2 * (n - 1 - i + sp.Rational(1, 2)) * (X[i].T * a_tow)[0, 0]
                 - mu * ell ** 3 * sp.Add(*[C(i, j) * qd[j] ** 2 * (X[i].T * Z[j])[0, 0] for j in range(n)]))
     return E, F
 
 
-def _gauss_kinematics(q, qd, P, n, e_X, v0dot):
-    """Jacobians J_p (2 x (n+1)), velocities relative to water v_p and accelerations at qdd = 0 a0_p of the
+def _gauss_kinematics(q, qd, P, n, w0, a_tow):
+    """Jacobians J_p (2 x (n+1)), velocities relative to W0 v_p and accelerations at qdd = 0 a0_p of the
     Gauss points of every link (``_cable_loads`` order), written down: a point at the fraction xi of link k
     is node_{k-1} + xi L/n Z_k, so column j < k of J_p is L/n X_j, column k is xi L/n X_k (dZ/dq = X,
-    dX/dq = -Z), v_p = v0 e_X + J_p qd and a0_p = v0dot e_X - sum_j J_p[:, j]-coefficient qd_j^2 Z_j."""
+    dX/dq = -Z), v_p = w0 + J_p qd and a0_p = a_tow - sum_j J_p[:, j]-coefficient qd_j^2 Z_j; w0 and a_tow
+    (2x1) the tow point's velocity relative to W0 [m/s] and its acceleration [m/s^2]."""
     ell = P["L"] / n
     N = n + 1
     Js, vs, a0s = [], [], []
@@ -272,8 +294,8 @@ def _gauss_kinematics(q, qd, P, n, e_X, v0dot):
         for xi, _ in GAUSS_2:
             coef = [ell] * k + [xi * ell]
             J = sp.zeros(2, N)
-            v = e_X
-            a0 = sp.Matrix([v0dot, 0])
+            v = w0
+            a0 = a_tow
             for j, cj in enumerate(coef):
                 Xj, Zj = _Xv(q[j]), _Zv(q[j])
                 J[:, j] = cj * Xj
@@ -322,6 +344,8 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
     L = P["L"]
     m_c, a_c = P["m_c"], P["a_c"]
     v0, v0dot = P["v0"], P["v0dot"]
+    c0, c1 = P["c0"], P["c1"]
+    z0, z0dot, z0ddot = P["z0"], P["z0dot"], P["z0ddot"]
     N = n + 1
     q = [sp.Symbol(f"x{i + 1}", real=True) for i in range(N)]
     qd = [sp.Symbol(f"xd{i + 1}", real=True) for i in range(N)]
@@ -329,7 +353,9 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
     u = [sp.Symbol("u1", real=True), sp.Symbol("u2", real=True)]
     ell = L / n
     m_node = (m_c + a_c) * ell
-    e_X = sp.Matrix([v0, 0])
+    # the tow point's velocity relative to W0 (the water at depth 0) and its acceleration (module docstring)
+    w0 = sp.Matrix([v0 - c0, z0dot])
+    a_tow = sp.Matrix([v0dot, z0ddot])
 
     # --- positions (inertial X0 Z0 coordinates, Z down): rigid links of length L/n, vehicle pinned ---
     pts = _points(q, [ell] * n, sp.zeros(2, 1), P, placement)
@@ -340,17 +366,17 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
     th = q[n]
     r_v = pts["O_v"]
 
-    # --- kinetic energy relative to water ---
-    # Velocities relative to water are linear in (qd, v0):  v_P = v0 e_X + J_P(q) qd.
+    # --- kinetic energy relative to W0 ---
+    # Velocities relative to W0 are linear in (qd, w0):  v_P = w0 + J_P(q) qd.
     if placement == "lumped":
         J_nodes = [rk.jacobian(q) for rk in cable_pts]
-        v_nodes = [e_X + Jk * sp.Matrix(qd) for Jk in J_nodes]
+        v_nodes = [w0 + Jk * sp.Matrix(qd) for Jk in J_nodes]
     else:
-        J_nodes, v_nodes, a0_gauss = _gauss_kinematics(q, qd, P, n, e_X, v0dot)
+        J_nodes, v_nodes, a0_gauss = _gauss_kinematics(q, qd, P, n, w0, a_tow)
     T_cable = sum((sp.Rational(1, 2) * mk * (vk.T * vk)[0, 0] for mk, vk in zip(m_pts, v_nodes)), sp.S.Zero)
     J_v = r_v.jacobian(q)
-    v_v = e_X + J_v * sp.Matrix(qd)
-    # body-axis velocities nu = (u, w, q) = A(q) qd + v0 d(q)
+    v_v = w0 + J_v * sp.Matrix(qd)
+    # body-axis velocities nu = (u, w, q) = A(q) qd + d(q, w0)
     nu = _body_velocity(v_v, th, qd[n])
     M = _mass_matrix(P)
     T_vehicle = sp.Rational(1, 2) * (nu.T * M * nu)[0, 0]
@@ -359,18 +385,19 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
     # --- potential energy (height = -Z) ---
     V = _potential(pts, n, P, placement)
 
-    # --- Lagrange's equations with v0 = v0(t) ---
-    # d/dt f(q, qd, v0) = sum_i df/dq_i qd_i + sum_i df/dqd_i qdd_i + df/dv0 v0dot. We split
+    # --- Lagrange's equations with v0 = v0(t), z0dot = z0dot(t) (c0 steady) ---
+    # d/dt f(q, qd, w0) = sum_i df/dq_i qd_i + sum_i df/dqd_i qdd_i + df/dv0 v0dot + df/dz0dot z0ddot. We split
     # d/dt(dT/dqd) - dT/dq = E qdd + F and build E and F directly, never expanding T (the
     # literal expansion is the expression swell that makes n = 20 intractable):
     #  * cable load points (point masses): d/dt(dT/dqd) - dT/dq = sum_k m J_k^T a_k exactly, because
     #    dJ_k[:, j]/dq_i = d2 r_k/dq_i dq_j is symmetric; a_k = J_k qdd + a0_k.
     #  * vehicle (body-axis M with added mass, so the Munk moment appears): literal Lagrange on
-    #    T_v = 1/2 nu^T M nu with nu = A qd + v0 d:
+    #    T_v = 1/2 nu^T M nu with nu = A qd + d(q, w0):
     #    dT_v/dqd = A^T M nu, d/dt(.) - dT_v/dq with nu_dot = A qdd + nu0_dot.
     def ddt0(expr):
         """Time derivative with qdd = 0 (the qdd part is collected in E)."""
-        return sum((sp.diff(expr, q[i]) * qd[i] for i in range(N)), sp.S.Zero) + sp.diff(expr, v0) * v0dot
+        return (sum((sp.diff(expr, q[i]) * qd[i] for i in range(N)), sp.S.Zero) + sp.diff(expr, v0) * v0dot
+                + sp.diff(expr, z0dot) * z0ddot)
 
     E = sp.zeros(N, N)
     F = sp.zeros(N, 1)
@@ -383,7 +410,7 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
             F += mk * (Jk.T * a0)
     else:
         a0_nodes = a0_gauss
-        E, F = _distributed_E_F(q, qd, P, n, v0dot)
+        E, F = _distributed_E_F(q, qd, P, n, a_tow)
     A_nu = nu.jacobian(qd)  # 3 x N, a function of q only
     E += A_nu.T * M * A_nu
     Mnu = M * nu
@@ -400,9 +427,14 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
                                + [sp.Matrix([-sp.diff(V_veh, q[k]) for k in range(N)])], N, 1)
 
     # --- hydrodynamic forces by virtual work ---
-    v_t = e_X + pts["O_t"].jacobian(q) * sp.Matrix(qd)
-    v_cable = {name: vk for (name, _, _), vk in zip(loads, v_nodes)}
-    forces, vx_list = _hydrodynamic_forces(q, v_cable, nu, v_t, u, P, n, aoa, drag, placement)
+    # relative to the local water: v_P - (c(z_P) - c0) e_X = v_P - c1 z_P e_X, z_P = z0 + r_P.e_Z the depth
+    def shear(name):
+        return sp.Matrix([c1 * (z0 + pts[name][1]), 0])
+
+    v_t = w0 + pts["O_t"].jacobian(q) * sp.Matrix(qd) - shear("O_t")
+    v_cable = {name: vk - shear(name) for (name, _, _), vk in zip(loads, v_nodes)}
+    nu_h = _body_velocity(v_v - shear("O_v"), th, qd[n])  # main wing and body lift: the flow at O_{n+1}
+    forces, vx_list = _hydrodynamic_forces(q, v_cable, nu_h, v_t, u, P, n, aoa, drag, placement)
     if placement == "lumped":
         tau_h = sp.zeros(N, 1)
         for name, Fvec in forces:
@@ -415,7 +447,7 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
     # --- constraint forces (link tensions, hinge force, force on the ship) ---
     lam = _constraint_forces(
         q, qd, qdd, P, n, forces=forces, J_nodes=J_nodes, a0_nodes=a0_nodes, nu=nu, A_nu=A_nu,
-        nu_dot0=nu_dot0, M=M, ddt0=ddt0, placement=placement, m_pts=m_pts)
+        nu_dot0=nu_dot0, M=M, ddt0=ddt0, placement=placement, m_pts=m_pts, w0=w0)
     tension = -lam[:n, 0]
     F_vehicle = lam[n:n + 2, 0]
     if placement == "lumped":
@@ -423,14 +455,18 @@ def derive(n: int, param_names: list[str], aoa: str = "atan", cable: str = DEFAU
     else:
         F_tow = -lam[n + 2:, 0]  # a loaded link also carries shear: the ship's own multiplier
 
-    y = sp.Matrix([r_v[1], q[n]])
+    # the depth a pressure gauge reads (the earth frame's, z0 included) and the potential of the heaved
+    # points: z0 moves everything by the same depth, so neither changes tau_bg
+    y = sp.Matrix([z0 + r_v[1], q[n]])
+    weight = (m_c * P["g"] - P["B_c"]) * L + P["m_v"] * P["g"] - P["B_v"]
+    V_earth = V - weight * z0
     return TUVModel(n=n, aoa=aoa, q=q, qd=qd, u=u, p=[P[k] for k in param_names],
-                    E=E, F=F, tau_bg=tau_bg, tau_h=tau_h, y=y, kinetic=T, potential=V,
+                    E=E, F=F, tau_bg=tau_bg, tau_h=tau_h, y=y, kinetic=T, potential=V_earth,
                     qdd=qdd, tension=tension, F_tow=F_tow, F_vehicle=F_vehicle, vx=vx_list, cable=cable)
 
 
 def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, nu, A_nu, nu_dot0, M, ddt0,
-                       placement="lumped", m_pts=None):
+                       placement="lumped", m_pts=None, w0=None):
     """Constraint forces of the rigid links and of the vehicle's hinge, by Lagrange multipliers.
 
     Method. The generalised coordinates are augmented by c = (l_1..l_n, s_X, s_Z): the length
@@ -451,7 +487,8 @@ def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, nu, A_nu,
 
     Kinetic terms: cable nodes (point masses) give sum_i m (dr_i/dc)^T a_i, a_i = J_i qdd + a0_i
     (as in E, F); the vehicle, literal Lagrange on T_v = 1/2 nu^T M nu with nu(q, qd, c, cd, v0):
-    A_c^T M nu_dot + (d/dt A_c)^T M nu - (dnu/dc)^T M nu, A_c = dnu/dcd, which carries the added
+    A_c^T M nu_dot + (d/dt A_c)^T M nu - (dnu/dc)^T M nu, A_c = dnu/dcd, w0 the tow point's velocity relative
+    to W0 (2x1, derive's; None: still water, v0 e_X), which carries the added
     mass consistently (a Newton-Euler balance would need the vehicle's impulse, not m a).
     Distributed loads (``placement="distributed"``): the loads of link k sit at its Gauss points,
     which move with l_k (the extra length enters at the link's upper end), so lambda_{l_k} = -T_k is
@@ -499,7 +536,8 @@ def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, nu, A_nu,
                              for i, (name, _, _) in enumerate(loads)], len(c), 1)
     # vehicle: literal Lagrange on T_v = 1/2 nu^T M nu in the augmented coordinates
     r_v = pts_c["O_v"]
-    v_v = sp.Matrix([P["v0"], 0]) + r_v.jacobian(q) * sp.Matrix(qd) + r_v.jacobian(c) * sp.Matrix(cd)
+    w0 = sp.Matrix([P["v0"], 0]) if w0 is None else w0
+    v_v = w0 + r_v.jacobian(q) * sp.Matrix(qd) + r_v.jacobian(c) * sp.Matrix(cd)
     nu_c = _body_velocity(v_v, q[n], qd[n])
     A_c = nu_c.jacobian(cd).xreplace(on_model)  # 3 x (n+2), a function of q only
     dnu_dc = nu_c.jacobian(c).xreplace(on_model)

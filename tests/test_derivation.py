@@ -15,6 +15,8 @@ from tuvgen.model import generated_dir
 from tuvgen.model.params import case
 
 NAMES = param_names()
+# a sea state of the random tests: current [m/s], shear [1/s], heave [m], its rate [m/s] and acceleration [m/s^2]
+SEA_RANGES = {"c0": (-0.8, 0.8), "c1": (-0.01, 0.01), "z0": (-2.0, 2.0), "z0dot": (-1.0, 1.0), "z0ddot": (-1.0, 1.0)}
 
 
 def _reduces_to_zero(e, q) -> bool:
@@ -31,7 +33,7 @@ def _reduces_to_zero(e, q) -> bool:
 
 @pytest.mark.parametrize("n", [1, 2])
 def test_lagrange_equals_closed_forms_identically(n):
-    """E, F (with the v0 and dv0/dt terms), tau_bg and y: exact symbolic identity."""
+    """E, F (with the v0 and dv0/dt terms, the current and the heave), tau_bg and y: exact symbolic identity."""
     m = derive(n, NAMES)
     cf = closed_forms(m, NAMES)
     for key in ("E", "F", "tau_bg", "y"):
@@ -50,7 +52,8 @@ def _random_state(m, rng):
 
 @pytest.mark.parametrize("n", [1, 2, 3, 5])
 def test_lagrange_equals_closed_forms_numerically(n):
-    """All four terms incl. the hydrodynamics, at random states, v0dot != 0: 1e-12 relative."""
+    """All four terms incl. the hydrodynamics, at random states, v0dot != 0, in a random sheared current with a
+    heaving tow point: 1e-12 relative."""
     m = derive(n, NAMES)
     cf = closed_forms(m, NAMES)
     args = m.q + m.qd + m.u + m.p
@@ -63,6 +66,8 @@ def test_lagrange_equals_closed_forms_numerically(n):
             st = _random_state(m, rng)
             pvals = list(pv)
             pvals[NAMES.index("v0dot")] = rng.uniform(-0.5, 0.5)
+            for k, (lo, hi) in SEA_RANGES.items():
+                pvals[NAMES.index(k)] = rng.uniform(lo, hi)
             vals = [st[s] for s in m.q + m.qd + m.u] + pvals
             a = np.array(f_der(*vals).tolist(), dtype=float)
             b = np.array(f_cf(*vals).tolist(), dtype=float)

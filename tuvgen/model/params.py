@@ -10,7 +10,9 @@ parameters.toml's entries, as a flat table of ``name = {value = ..., unit = "...
     m_v = { value = 200.0, unit = "kg" }
     ...
 
-Every parameter must be present (no silent defaults); ``python -m tuvgen.params --case C2`` (or
+Every parameter must be present (no silent defaults), but for the sea's entries (``SEA``: current and
+tow-point heave, conditions of a run rather than properties of the vehicle), which a file may leave out
+for still water and a steady tow point; ``python -m tuvgen.params --case C2`` (or
 ``params_file_text``) writes a complete file for a case, with each entry's description and unit, to
 start from. A parameter set is identified by its values (``Params.digest``), never by a path.
 """
@@ -44,8 +46,10 @@ _CASES = _data("cases.toml")
 CASES: list[str] = sorted(_CASES)
 # the cross-flow cable's coefficients and the water density (cable option crossflow)
 CROSSFLOW = ["Cd_n", "Cd_t", "d_c", "rho"]
+# the sea at run time: current c0 [m/s], shear c1 [1/s], tow-point heave z0 [m], z0dot [m/s], z0ddot [m/s^2]
+SEA = [e["name"] for e in SPEC if e["kind"] == "sea"]
 # environment signals fed at run time (not vehicle properties): excluded from the vehicle's identity
-RUNTIME = [e["name"] for e in SPEC if e["kind"] == "towing"]
+RUNTIME = [e["name"] for e in SPEC if e["kind"] in ("towing", "sea")]
 
 
 def _nominal(e: dict) -> float:
@@ -215,6 +219,8 @@ def load_params_file(path) -> Params:
         if entry["unit"].replace(" ", "") != UNITS[k].replace(" ", ""):
             raise ParameterError(f"{path}: parameter {k} has unit {entry['unit']!r}, expected {UNITS[k]!r} (SI)")
         values[k] = entry["value"]
+    for k in SEA:  # the sea is the run's, not the vehicle's: absent means still water, a steady tow point
+        values.setdefault(k, NOMINAL[k])
     try:
         validate(values)
     except ParameterError as exc:
