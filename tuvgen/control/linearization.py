@@ -8,7 +8,7 @@ import numpy as np
 
 from tuvgen.errors import DesignError
 from tuvgen.model.equilibrium import Equilibrium
-from tuvgen.model.loader import load_model
+from tuvgen.model.loader import derive_on_first_use, load_model
 
 
 @dataclass
@@ -34,10 +34,11 @@ class Linearization:
 
 
 def linearize(eq: Equilibrium) -> Linearization:
-    """Exact Jacobians of the generated code at the equilibrium, with the parameters it was found for."""
+    """Exact Jacobians of the generated code at the equilibrium, with the parameters it was found for, of the
+    model it is an equilibrium of (its order and cable option)."""
     if eq.params is None:
         raise DesignError("the equilibrium carries no parameters: find it with tuvgen.find_equilibrium(params, n)")
-    m = load_model(eq.n)
+    m = load_model(eq.n, cable=eq.cable, generate=derive_on_first_use(eq.cable))
     p = eq.params.vector()
     A, B = m.ode_jac(eq.x, eq.u, p)
     C = m.output_jac(eq.x, p)

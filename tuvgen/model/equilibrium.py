@@ -11,6 +11,12 @@ the generated static balance (``statics``: r = tau_bg + tau_h - F = E qdd at res
 default for the other cable options, which needs neither the dynamics nor their Jacobians compiled:
 qdd = E^-1 r is the same residual, and E^-1 dr/dw its exact Jacobian at the solution, where r = 0.
 ``equilibrium_at_inputs`` finds the rest state of given wing angles (on the static balance).
+
+In a steady current (params c0, c1: derive/lagrange.py) the equilibria are found as in still water: the
+current is in the generated functions. Depths are the model's output y1, below the tow point's mean depth, so
+a steady tow-point offset z0 shifts the reachable depths and the design depth by z0; the tow point's rates
+(v0dot, z0dot, z0ddot) are used as given (zero for a rest state). A current that reaches the towing speed at
+the tow point or at the vehicle's depth is refused: the wings would have no flow from ahead.
 """
 from __future__ import annotations
 
@@ -59,19 +65,37 @@ class Equilibrium:
 
 
 def design_depth(params: Params) -> float:
-    """Depth of the dissertation's design point (n = 1, x1 = -60 deg): L cos 60 deg + L_v [m]."""
-    return params["L"] * math.cos(defaults.CEP_CABLE_ANGLE) + params["L_v"]
+    """Depth of the dissertation's design point (n = 1, x1 = -60 deg): L cos 60 deg + L_v [m] below the tow
+    point (+ its offset z0 [m], the depth being measured from the tow point's mean)."""
+    return params["L"] * math.cos(defaults.CEP_CABLE_ANGLE) + params["L_v"] + params["z0"]
 
 
 def cable_angle_for_depth(params: Params, depth: float) -> float:
-    """x1 [rad] of the n = 1 model at depth d (x2 = 0); raises for an unreachable depth."""
-    L, Lv = params["L"], params["L_v"]
-    c = (depth - Lv) / L
+    """x1 [rad] of the n = 1 model at depth d [m] (x2 = 0; d - z0 below the tow point); raises for an
+    unreachable depth."""
+    L, Lv, z0 = params["L"], params["L_v"], params["z0"]
+    c = (depth - z0 - Lv) / L
     if not (0.0 < c < 1.0) or not math.isfinite(depth):
+        shift = f" with the tow point at z0 = {z0:g} m" if z0 else ""
         raise EquilibriumError(
-            f"no equilibrium exists at depth {depth:g} m: unreachable with cable length L = {L:g} m; the "
-            f"reachable range is {Lv:g} m to {L + Lv:g} m (exclusive; the wing limit narrows it further)")
+            f"no equilibrium exists at depth {depth:g} m: unreachable with cable length L = {L:g} m{shift}; the "
+            f"reachable range is {z0 + Lv:g} m to {z0 + L + Lv:g} m (exclusive; the wing limit narrows it further)")
     return -math.acos(c)
+
+
+def _check_flow(params: Params, depth: float) -> None:
+    """Refuse a current c(z) = c0 + c1 z that reaches the towing speed v0 at the tow point (z0) or at the
+    vehicle's depth (c is linear: its largest value on the cable is at one of them)."""
+    v0, c0, c1 = params["v0"], params["c0"], params["c1"]
+    if c0 == 0 and c1 == 0:
+        return  # still water: as before (a tow at v0 = 0 is left to the solver)
+    for what, z in (("the tow point", params["z0"]), ("the vehicle", depth)):
+        c = c0 + c1 * z
+        if c >= v0:
+            raise EquilibriumError(
+                f"no equilibrium with the current {c:.4g} m/s at {what} (depth {z:g} m; c0 = {c0:g} m/s, "
+                f"c1 = {c1:g} 1/s) reaching the towing speed v0 = {v0:g} m/s: the flow past the vehicle would "
+                f"not come from ahead; use a current below v0")
 
 
 class _Statics:
@@ -116,6 +140,7 @@ def find_equilibrium(params: Params, n: int = 1, depth: float | None = None, *,
     p = params.vector()
     d = design_depth(params) if depth is None else float(depth)
     x1 = cable_angle_for_depth(params, d)
+    _check_flow(params, d)
     N = n + 1
     # unknowns w = (x_1..x_n, u1, u2) for n > 1, (u1, u2) for n = 1
     x = np.zeros(2 * N)
@@ -186,6 +211,7 @@ def _find_equilibrium_statics(params, n, depth, *, tol, max_iter, wing_limit, ca
     p = params.vector()
     d = design_depth(params) if depth is None else float(depth)
     x1 = cable_angle_for_depth(params, d)
+    _check_flow(params, d)
     N = n + 1
     st = _Statics(m, p)
     x0 = np.zeros(2 * N)
