@@ -292,3 +292,33 @@ def test_current_with_the_tow_lowers_the_tow_tension(cable):
     still = tow_tension()
     assert tow_tension(c0=0.5) < still
     assert tow_tension(c1=0.005) < still < tow_tension(c1=-0.005)
+
+
+# ------------------------------------------------------------------- the output and its derivatives under heave
+def test_output_transform_and_lie_derivatives_follow_the_heave():
+    """y1 is the depth below the tow point's mean (z0 included): z = T(x) = (y, ydot) carries z0dot, Tinv undoes
+    it, and phi = L_f^2 y + L_g L_f y is d/dt ydot along the motion, z0ddot included (central difference in t)."""
+    m = model(1)
+    P = C2.replace(c0=0.3, c1=0.004, z0=1.2, z0dot=-0.7, z0ddot=0.9)
+    p = P.vector()
+    rng = np.random.default_rng(8)
+    iz, izd = params.INDEX["z0"], params.INDEX["z0dot"]
+    for _ in range(5):
+        x = np.array([rng.uniform(-1.3, -0.4), rng.uniform(-0.3, 0.3), rng.uniform(-0.2, 0.2), rng.uniform(-0.5, 0.5)])
+        u = rng.uniform(-0.2, 0.2, 2)
+        z = call(m, "T", x, p)[0]
+        still = call(m, "T", x, C2.replace(c0=0.3, c1=0.004).vector())[0]
+        assert z[0] - still[0] == pytest.approx(P["z0"], abs=1e-12)
+        assert z[2] - still[2] == pytest.approx(P["z0dot"], abs=1e-12)
+        assert np.allclose(call(m, "Tinv", z, p)[0], x, rtol=1e-10, atol=1e-10)
+        h = 1e-5
+        xdot = call(m, "ode", x, u, p)[0]
+        ends = []
+        for s in (1, -1):
+            ps = p.copy()
+            ps[iz] += s * h * P["z0dot"] + 0.5 * h * h * P["z0ddot"]
+            ps[izd] += s * h * P["z0ddot"]
+            ends.append(call(m, "T", x + s * h * xdot, ps)[0][2:])
+        yddot = (ends[0] - ends[1]) / (2 * h)
+        phi = call(m, "lie", x, u, p)[2]
+        assert np.max(np.abs(phi - yddot)) <= 1e-5 * max(1.0, np.max(np.abs(phi))), (phi, yddot)
