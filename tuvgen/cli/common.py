@@ -71,6 +71,56 @@ def finite(text: str) -> float:
     return v
 
 
+def integer(text: str) -> int:
+    """argparse type: an integer."""
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+
+
+def sea_state(a):
+    """The sea conditions of a tool's options (--conditions FILE, or --current / --heave / --sea with --seed
+    and --build-up): a tuvgen.sea.SeaState (calm when none is given)."""
+    from tuvgen.sea import Current, SeaState, load_sea_state
+    given = [o for o, v in (("--current", a.current), ("--heave", getattr(a, "heave", None)),
+                            ("--sea", getattr(a, "sea", None))) if v is not None]
+    build_up = getattr(a, "build_up", None)
+    if getattr(a, "conditions", None):
+        if given:
+            raise ParameterError(f"--conditions FILE replaces {', '.join(given)}: give one or the other")
+        st = load_sea_state(a.conditions)
+        return SeaState(st.current, st.regular, st.irregular, st.seed, build_up, st.source)
+    current = Current()
+    if a.current is not None:
+        c = numbers(a.current, None, "--current C0[,C1] ([m/s], [1/s])")
+        if len(c) not in (1, 2):
+            raise ParameterError(f"--current takes C0 [m/s] or C0,C1 ([m/s], [1/s]), got {a.current!r}")
+        current = Current(c[0], c[1] if len(c) > 1 else 0.0)
+    regular = irregular = None
+    if getattr(a, "heave", None) is not None:
+        f = a.heave.split(":")
+        try:
+            regular = tuple(float(v) for v in f)
+        except ValueError:
+            regular = ()
+        if len(regular) != 2 or not all(math.isfinite(v) for v in regular):
+            raise ParameterError(f"--heave takes A:T, amplitude [m] and period [s], e.g. --heave 1.5:8, got {a.heave!r}")
+    if getattr(a, "sea", None) is not None:
+        f = a.sea.split(":")
+        try:
+            irregular = tuple(float(v) for v in f)
+        except ValueError:
+            irregular = ()
+        if len(irregular) not in (2, 3) or not all(math.isfinite(v) for v in irregular):
+            raise ParameterError(f"--sea takes HS:TP[:GAMMA] ([m], [s], [-]), e.g. --sea 2.0:8, got {a.sea!r}")
+        if len(irregular) == 2:
+            irregular = (*irregular, 3.3)
+    source = " ".join(f"{o} {v}" for o, v in (("--current", a.current), ("--heave", getattr(a, "heave", None)),
+                                              ("--sea", getattr(a, "sea", None))) if v is not None) or "calm"
+    return SeaState(current, regular, irregular, int(getattr(a, "seed", 0) or 0), build_up, source)
+
+
 def numbers(text: str, count: int | None = None, what: str = "values") -> list[float]:
     """Comma-separated finite numbers (exactly `count` when given), or ParameterError naming them."""
     try:
@@ -105,16 +155,21 @@ def nominal_params(a):
     return load_params_file(a.params) if a.params else case(a.case)
 
 
-def plant_params(a, nominal):
-    """The plant: the nominal vehicle with the perturbation options applied."""
-    if a.hydro_scale != 1.0 or a.payload_scale != 1.0 or a.v0 is not None:
-        return nominal.perturbed(hydro_scale=a.hydro_scale, payload_scale=a.payload_scale, v0=a.v0)
+def plant_params(a, nominal, current=None):
+    """The plant: the nominal vehicle with the perturbation options applied, and a steady current
+    (tuvgen.sea.Current) in its water."""
+    if a.hydro_scale != 1.0 or a.payload_scale != 1.0 or a.v0 is not None or current is not None:
+        return nominal.perturbed(hydro_scale=a.hydro_scale, payload_scale=a.payload_scale, v0=a.v0, current=current)
     return nominal
 
 
 def resolve_params(a):
-    """Nominal parameters with the perturbations applied (tools that design and analyse one parameter set)."""
-    return plant_params(a, nominal_params(a))
+    """Nominal parameters with the perturbations applied (tools that design and analyse one parameter set),
+    a steady --current among them when the tool takes it."""
+    current = None
+    if getattr(a, "current", None) is not None:
+        current = sea_state(a).current
+    return plant_params(a, nominal_params(a), current)
 
 
 def vehicles(a) -> list:

@@ -44,8 +44,8 @@ def build_parser(prog: str = PROG) -> argparse.ArgumentParser:
         "Equilibrium, exact linearisation (A, B, C from the generated Jacobians) and the LQ, Lyapunov, LQI, Kalman "
         "and high-gain-observer design of a towed underwater vehicle.\nMatrices are in SI / rad units (states rad, "
         "rad/s; inputs rad; y1 m, y2 rad)."),
-        ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "depth", "Q", "R", "QI", "RI",
-         "eps", "a1", "a2"], epilog=__doc__.split("Examples::")[1], raw=True)
+        ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "current", "format", "depth", "Q", "R", "QI",
+         "RI", "eps", "a1", "a2"], epilog=__doc__.split("Examples::")[1], raw=True)
 
 
 def compute(a) -> dict:
@@ -54,7 +54,7 @@ def compute(a) -> dict:
     try:
         eq = find_equilibrium(p, n, a.depth)
     except EquilibriumError as exc:
-        raise EquilibriumError(f"--depth {a.depth:g} m: {exc}") from None
+        raise EquilibriumError(str(exc) if a.depth is None else f"--depth {a.depth:g} m: {exc}") from None
     if not eq.success:
         raise EquilibriumError(eq.message if a.depth is None else f"--depth {a.depth:g} m: {eq.message}")
     nx = 2 * (n + 1)
@@ -62,6 +62,7 @@ def compute(a) -> dict:
                Q_I=_matrix(a.QI, "--QI", nx + 2, False), R_I=_matrix(a.RI, "--RI", 2, True), eps=a.eps, a1=a.a1, a2=a.a2)
     return {
         "inputs": {"params": p.label, "params_digest": p.digest(), "case": p.case, "n": n, "notes": list(p.notes),
+                   "current": {"c0": float(p.values.get("c0", 0.0)), "c1": float(p.values.get("c1", 0.0))},
                    "depth": a.depth, "weights": {k: (np.diag(v) if np.ndim(v) == 2 else v) for k, v in d.weights.items()}},
         "depth": eq.depth,
         "x_eq": eq.x, "x_eq_deg": np.degrees(eq.x), "u_eq": eq.u, "u_eq_deg": np.degrees(eq.u),

@@ -48,7 +48,7 @@ def _fill(value, ctx):
 
 def add(ap: argparse.ArgumentParser, name: str, ctx: dict | None = None, **override) -> None:
     """Add the option `name` of the table to ap (override: default, help, ... for this tool)."""
-    from tuvgen.cli.common import finite
+    from tuvgen.cli.common import finite, integer
     ctx = ctx if ctx is not None else _context()
     spec = {**table()[name], **override}
     kind = spec.pop("type", "str")
@@ -60,6 +60,10 @@ def add(ap: argparse.ArgumentParser, name: str, ctx: dict | None = None, **overr
         kw["type"] = finite
         if "default" in kw:
             kw["default"] = float(kw["default"])
+    elif kind == "int":
+        kw["type"] = integer
+        if "default" in kw:
+            kw["default"] = int(kw["default"])
     elif kind == "flag":
         kw["action"] = "store_true"
     elif kind != "choice" and kind != "str":

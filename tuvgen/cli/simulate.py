@@ -8,6 +8,7 @@ Examples::
     python -m tuvgen.simulate --controller lqi-hgo --w0 0,0,0,0 --reference 20:48.205,40:40.205:20
     python -m tuvgen.simulate --controller lq-hgo --w0-file deviations.csv --format json > runs.json
     python -m tuvgen.simulate --controller lq-hgo --method rk4 --h 0.001     # the fixed-step engine
+    python -m tuvgen.simulate --controller lqi-hgo --w0 0,0,0,0 --current 0.3 --sea 2.0:8 --seed 1 --plot sea.png
 """
 from __future__ import annotations
 
@@ -26,6 +27,7 @@ from tuvgen.cli.common import (
     parse_n,
     plant_params,
     save_figure,
+    sea_state,
     tool,
 )
 from tuvgen.cli.options import parser
@@ -116,7 +118,7 @@ def build_parser(prog: str = PROG):
         "Exit code 0 when the run was done, whatever its outcome (SUCCESS or FAILURE is the result)."),
         ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controller", "w0", "T", "v0-profile",
          "u-limit", "eps", "method", "rtol", "atol", "h", "initial", "cable", "on-slack", "stop-on-failure", "csv",
-         "plot", "switch", "reference", "w0-file"],
+         "plot", "switch", "reference", "w0-file", "current", "heave", "sea", "seed", "build-up", "conditions"],
         epilog=__doc__.split("Examples::")[1], raw=True,
         plot={"help": "write the run's figure (depth, attitude, wings, errors, W, v0, tension) to this PNG"})
 
@@ -163,6 +165,10 @@ def body(a, prog: str = PROG) -> int:
         raise ParameterError(f"--rtol must be in (0, 1), got {a.rtol:g} (e.g. 1e-6)")
     if a.atol is not None and not a.atol > 0:
         raise ParameterError(f"--atol must be > 0 (rad, rad/s), got {a.atol:g} (e.g. 1e-8)")
+    sea = sea_state(a)
+    if sea.moving and method == "rk4":
+        raise ParameterError("--heave / --sea move the tow point along the run: that needs an error-controlled "
+                             "--method (rodas4, dp5, tsit5); the RK4 engine takes a constant environment")
     W0 = None
     if a.w0_file is not None:
         if a.w0 != build_parser().get_default("w0"):
@@ -176,7 +182,7 @@ def body(a, prog: str = PROG) -> int:
     switches, references = parse_schedule(a)
     # the controller is the nominal design; the plant carries the perturbations (and a v0 from the start)
     nominal = nominal_params(a)
-    plant = plant_params(a, nominal)
+    plant = plant_params(a, nominal, sea.current if (sea.current.c0 or sea.current.c1) else None)
     kw = dict(profile=prof, u_limit=math.radians(a.u_limit), eps=a.eps)
     ls = setup(nominal, n, ctrl, plant=plant, initial=a.initial, cable=a.cable, **kw)
     schedule = build_schedule(ls, switches, references, **kw)
@@ -186,11 +192,12 @@ def body(a, prog: str = PROG) -> int:
     T = check_horizon(ls.T_default if T is None else T)
     print(f"{prog}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
     sim = Simulator(n, ctrl, h=a.h, method=method, rtol=a.rtol, atol=a.atol, cable=ls.cable)
+    heave = sea.heave()
     if W0 is not None:
-        return _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl)
+        return _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl, heave)
     cb = _progress(T)
     res = simulate(sim, ls, np.radians(w0), T, schedule=schedule, stop_on_failure=a.stop_on_failure, progress=cb,
-                   on_slack=a.on_slack)
+                   on_slack=a.on_slack, heave=heave)
     if cb:
         print(file=sys.stderr)
     if csv_path:
@@ -198,12 +205,12 @@ def body(a, prog: str = PROG) -> int:
         write_csv(res, csv_path)
     if plot_path:
         from tuvgen.loop.output import plot_run
-        save_figure(lambda: plot_run(res, ls, schedule), plot_path)
+        save_figure(lambda: plot_run(res, ls, schedule, heave=heave), plot_path)
     if a.format == "json":
-        dump_json(res.to_dict())
+        dump_json({**res.to_dict(), "sea": sea.describe()})
     else:
         print(f"{nominal.label}, n = {n}, {ctrl.name}, w0 = ({', '.join(f'{v:g}' for v in w0)}) (deg, deg, deg/s, "
-              f"deg/s): {'SUCCESS' if res.success else 'FAILURE'} ({res.reason})")
+              f"deg/s), {sea.text()}: {'SUCCESS' if res.success else 'FAILURE'} ({res.reason})")
         print(f"peak |attitude| {res.peak_attitude_deg:.2f} deg; final error {res.final_error:.2e} (rad, rad/s); "
               f"integrated to t = {res.t_end:g} s of T = {res.T:g} s; min local flow v_x {res.min_vx:.3f} m/s"
               + (" (REVERSED FLOW: outside the model's validity)" if res.reversed_flow else ""))
@@ -217,11 +224,11 @@ def body(a, prog: str = PROG) -> int:
     return 0
 
 
-def _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl) -> int:
+def _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl, heave=None) -> int:
     """--w0-file: every deviation of the file as one batch on both cores; one JSON list or one line per run."""
     from tuvgen.loop.simulate import simulate_batch
     results = simulate_batch(sim, ls, np.radians(W0), T, schedule=schedule, stop_on_failure=a.stop_on_failure,
-                             on_slack=a.on_slack)
+                             on_slack=a.on_slack, heave=None if heave is None else [heave] * len(W0))
     paths = []
     if csv_path:
         from pathlib import Path

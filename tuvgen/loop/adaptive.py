@@ -78,6 +78,9 @@ def driver():
                                       ctypes.c_double, _dp, _dp, _dp, ctypes.c_int, _dp, _dp, ctypes.c_int,
                                       ctypes.POINTER(ctypes.c_int), ctypes.c_int, ctypes.c_int, _dp, _dp,
                                       ctypes.c_longlong, ctypes.POINTER(Stats)]
+        lib.tuv_harmonic_nodes.restype = None
+        lib.tuv_harmonic_nodes.argtypes = [ctypes.c_int, _dp, _dp, _dp, ctypes.c_double, ctypes.c_double,
+                                           ctypes.c_longlong, _dp]
         lib.tuv_call_ns.restype = ctypes.c_double
         lib.tuv_call_ns.argtypes = [ctypes.POINTER(_Model), ctypes.c_int, _dp, ctypes.c_double, _dp, _dp, _dp, _dp,
                                     ctypes.c_longlong]
@@ -85,9 +88,35 @@ def driver():
     return _DRIVER
 
 
+def heave_nodes(heave, T: float, dt: float | None = None):
+    """(t0, dt, nodes (K, 3)) of a tuvgen.sea.Heave (z0 and its two derivatives, build-up ramp included) on
+    [0, T] [s], for the integrator's signal: dt (default min(0.2 s, 0.6 / max w)) keeps the quintic Hermite
+    interpolation error below ~1e-6 of the amplitude; the integrator's steps end on the nodes."""
+    t0, dt, nodes = harmonic_nodes(heave.a, heave.w, heave.phi, T, dt)
+    if heave.build_up > 0:
+        r, r1, r2 = heave.ramp(t0 + dt * np.arange(nodes.shape[0]))
+        z, z1, z2 = nodes.T.copy()
+        nodes = np.column_stack([r * z, r1 * z + r * z1, r2 * z + 2 * r1 * z1 + r * z2])
+    return t0, dt, np.ascontiguousarray(nodes)
+
+
+def harmonic_nodes(a, w, phi, T: float, dt: float | None = None):
+    """(t0, dt, nodes (K, 3)) of z(t) = sum a cos(w t + phi) and its two derivatives on [0, T] [s] (computed
+    in C by rotation, tuv_harmonic_nodes)."""
+    a, w, phi = (np.ascontiguousarray(np.ravel(v), float) for v in (a, w, phi))
+    if dt is None:  # (w dt)^6 / 46080 <= 1e-6: the quintic's relative error
+        dt = min(0.2, 0.6 / max(float(np.max(np.abs(w))), 1e-9))
+    K = int(math.ceil(T / dt)) + 2
+    out = np.empty((K, 3))
+    driver().tuv_harmonic_nodes(a.size, a.ctypes.data_as(_dp), w.ctypes.data_as(_dp), phi.ctypes.data_as(_dp), 0.0,
+                                float(dt), K, out.ctypes.data_as(_dp))
+    return 0.0, float(dt), out
+
+
 def loop_functions(rhs: ca.Function) -> tuple[ca.Function, ca.Function, ca.Function]:
     """(f, out, jac) of the loop rhs(s, t, pp, pc, c, e) -> (sdot, u, y, aux): f -> sdot; out -> the sample row
-    vertcat(u, y, aux); jac -> (dense d sdot/ds (ns, ns), d sdot/dt (ns), sdot). Common subexpressions are
+    vertcat(u, y, aux); jac -> (dense d sdot/ds (ns, ns), d sdot/dt (ns), sdot, d sdot/d(z0, z0dot, z0ddot) (ns, 3):
+    the integrator adds the heave signal's share to df/dt). Common subexpressions are
     eliminated in each (the Jacobian shares most of its terms with sdot)."""
     names = ["s", "t", "pp", "pc", "c", "e"]
     sx = [ca.SX.sym(nm, rhs.size1_in(i)) for i, nm in enumerate(names)]
@@ -95,8 +124,12 @@ def loop_functions(rhs: ca.Function) -> tuple[ca.Function, ca.Function, ca.Funct
     tag = rhs.name()
     f = ca.Function(f"ad_f_{tag}", sx, [ca.cse(sdot)], names, ["sdot"])
     out = ca.Function(f"ad_out_{tag}", sx, [ca.cse(ca.vertcat(u, y, aux))], names, ["row"])
-    J_dfdt_f = ca.cse([ca.densify(ca.jacobian(sdot, sx[0])), ca.densify(ca.jacobian(sdot, sx[1])), sdot])
-    jac = ca.Function(f"ad_jac_{tag}", sx, J_dfdt_f, names, ["J", "dfdt", "sdot"])
+    from tuvgen.loop.vectors import ENVIRONMENT
+    assert ENVIRONMENT.slice("z0ddot").start == ENVIRONMENT.slice("z0").start + 2
+    e_sig = ca.vertcat(*[sx[5][ENVIRONMENT.slice("z0").start + k] for k in range(3)])  # the signal's slots
+    J_dfdt_f = ca.cse([ca.densify(ca.jacobian(sdot, sx[0])), ca.densify(ca.jacobian(sdot, sx[1])), sdot,
+                       ca.densify(ca.jacobian(sdot, e_sig))])
+    jac = ca.Function(f"ad_jac_{tag}", sx, J_dfdt_f, names, ["J", "dfdt", "sdot", "dfde"])
     return f, out, jac
 
 
@@ -202,4 +235,4 @@ class NativeLoop:
         return traj[:k], (rows[:k] if outputs else rows[:0]), st
 
 
-__all__ = ["NativeLoop", "Stats", "METHODS", "STATUS", "driver", "loop_functions"]
+__all__ = ["NativeLoop", "Stats", "METHODS", "STATUS", "driver", "harmonic_nodes", "heave_nodes", "loop_functions"]

@@ -7,8 +7,9 @@ generated C with no Python per step.
 Loop state s = (x_plant (2n+2), observer states, law states) in that order (the controller's
 declaration, tuvgen.loop.controllers). The controller runs the nominal n = 1 design (its x*, u*,
 gains: the controller data c, tuvgen.loop.vectors.CONTROLLER_DATA) with its own parameter vector
-pc; the plant has its own parameters pp, whose v0 and dv0/dt follow the environment e (the
-towing-speed profile, tuvgen.loop.vectors.ENVIRONMENT). u = sat(u* + v) clips the total wing angle
+pc; the plant has its own parameters pp (a steady current among them), whose v0 and dv0/dt and the
+tow point's heave z0, z0dot, z0ddot follow the environment e (tuvgen.loop.vectors.ENVIRONMENT); the
+controller's model sees still water and a steady tow point. u = sat(u* + v) clips the total wing angle
 to +-u_limit; the observer is fed the input actually applied.
 """
 from __future__ import annotations
@@ -57,7 +58,7 @@ def build(n: int, controller, cable: str = DEFAULT_CABLE) -> ca.Function:
     xo = s[nx:nx + ctrl_def.observer.size]
     xl = s[nx + ctrl_def.observer.size:]
     v0, dv0 = v0_profile(t, E["v0a"], E["v0b"], E["t1"], E["t2"])
-    pp_t = with_parameters(pp, v0=v0, v0dot=dv0)
+    pp_t = with_parameters(pp, v0=v0, v0dot=dv0, z0=E["z0"], z0dot=E["z0dot"], z0ddot=E["z0ddot"])
     y = plant["output"](x, pp_t)
     ctx = LoopContext(n, x, y, t, pp_t, pc, C, plant, ctrl)
     x_hat = ctrl_def.observer.estimate(xo, ctx)

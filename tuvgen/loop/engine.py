@@ -246,7 +246,7 @@ class Simulator:
         return np.concatenate([np.array(v).ravel() for v in self._out(s, t, pp, pc, c, e)])
 
     def run_one(self, acc0, pp, pc, segments, T, e, stop_on_failure=True, finish=None, progress=None,
-                stop_on_slack=True):
+                stop_on_slack=True, signal=None):
         """Integrate one run to T [s] from acc0 (layout self.acc).
 
         segments: [(start time [s], controller data c, reset integrator?), ...] sorted, the first at 0. At
@@ -260,9 +260,15 @@ class Simulator:
         (info: method, steps, rejected, status, ...). A state that is no longer finite always ends the
         run; stop_on_slack ends it at a slack cable link (tension <= 0: outside the rigid-link model;
         without it the rigid-link equations are integrated on, as the dissertation does, and the result
-        flags the run invalid); stop_on_failure also ends it once the attitude limit is passed."""
+        flags the run invalid); stop_on_failure also ends it once the attitude limit is passed. signal: None
+        or the tow point's heave as (t0, dt, nodes (K, 3)) (tuvgen.loop.adaptive.harmonic_nodes), written
+        into e's z0, z0dot, z0ddot along the run (adaptive methods only)."""
         if self.method != "rk4":
-            return self._run_adaptive(acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack)
+            return self._run_adaptive(acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack,
+                                      signal)
+        if signal is not None:
+            raise ParameterError("a heaving tow point (--heave, --sea) needs an error-controlled --method (rodas4, dp5, "
+                                 "tsit5): the RK4 engine's compiled chunks take a constant environment")
         chunk_segments = []
         for t_k, c, reset in segments:
             k = t_k / self.chunk_seconds
@@ -337,7 +343,7 @@ class Simulator:
         out.sort(key=lambda v: (v[0], v[3]))
         return (np.array([v[0] for v in out]), np.array([v[1] for v in out]), np.array([v[2] for v in out]))
 
-    def _run_adaptive(self, acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack):
+    def _run_adaptive(self, acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack, signal):
         """run_one for the error-controlled methods: one C call per run (a few with progress, which hands
         back to Python every PROGRESS_SECONDS of simulated time, or a failed tail prediction)."""
         A, ns = self.acc, self.ns
@@ -373,7 +379,8 @@ class Simulator:
                 s, t, t_to, pp, pc, e, seg_t, seg_c, seg_r, reset_range, method=self.method, rtol=self.rtol,
                 atol=self.atol, dt=self.sample, hmin=defaults.HMIN, h0=h0, att_limit=defaults.ATTITUDE_LIMIT,
                 stop_attitude=stop_on_failure, stop_slack=stop_on_slack, max_steps=defaults.MAX_STEPS - info["steps"],
-                quiet=quiet, extremes=init, emit_start=not trajs)
+                quiet=quiet, extremes=init, emit_start=not trajs,
+                signal=None if signal is None else (*signal, ENVIRONMENT.slice("z0").start))
             trajs.append(traj)
             rows.append(row)
             info["steps"] += st.nsteps
@@ -457,7 +464,7 @@ class Simulator:
             j = jobs[i]
             return post(i, *self.run_one(j["acc0"], j["pp"], j["pc"], j["segments"], T, j["e"],
                                          stop_on_failure, j.get("finish"), progress if len(jobs) == 1 else None,
-                                         stop_on_slack))
+                                         stop_on_slack, j.get("signal")))
 
         if self.backend != "c" or workers == 1 or len(jobs) == 1:
             return [work(i) for i in range(len(jobs))]

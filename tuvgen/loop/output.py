@@ -36,11 +36,12 @@ def write_csv(res: SimResult, path) -> None:
                         *[f"{v:.3f}" for v in res.tension[k]]])
 
 
-def plot_run(res: SimResult, ls, schedule=(), fig=None):
+def plot_run(res: SimResult, ls, schedule=(), fig=None, heave=None):
     """The dissertation's figure set for one run, on a new (or the given) matplotlib Figure:
     depth with the reference depth, attitude with the +-45 deg limit, wing inputs with the +-30 deg
-    limit (full run and first second), estimation errors (n = 1), W(w) and the towing speed; schedule
-    events as vertical lines. Returns the Figure."""
+    limit (full run and first second), estimation errors (n = 1), W(w), the towing speed and, with a
+    heave (tuvgen.sea.Heave), the tow point's motion beside them; schedule events as vertical lines.
+    Returns the Figure."""
     if fig is None:
         import matplotlib.pyplot as plt
         fig = plt.figure(figsize=(12, 15))
@@ -101,7 +102,13 @@ def plot_run(res: SimResult, ls, schedule=(), fig=None):
     ax[7].axhline(0, color="C3", ls="--", lw=1)
     ax[7].set(xlabel="t [s]", ylabel="tension [kN]", title="cable tension (<= 0: slack, outside the model)")
     ax[7].legend(fontsize=7)
-    ax[9].set_axis_off()
+    if heave is not None:
+        ax[9].plot(t, heave.z0(t), color="C0")
+        ax[9].invert_yaxis()
+        ax[9].set(xlabel="t [s]", ylabel="z0 [m] (down)", title="tow-point heave (the ship's motion)")
+        mark(ax[9])
+    else:
+        ax[9].set_axis_off()
     ax[8].set_axis_off()
     ax[8].text(0.0, 0.9, f"status: {res.status.value}\n{res.reason}\n"
                + (f"INVALID: {res.validity}\n" if res.validity and res.validity != res.reason else "")

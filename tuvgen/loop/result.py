@@ -9,9 +9,11 @@ import numpy as np
 
 
 class Status(str, Enum):
-    """How a run ended. Only CONVERGED is a success; every other status carries a human reason."""
+    """How a run ended. CONVERGED (and HELD, at sea, where no equilibrium is reached) are successes;
+    every other status carries a human reason."""
 
     CONVERGED = "converged"
+    HELD = "held at sea"                             # under a heaving tow point: no failure over the horizon
     SETTLED_WITH_OFFSET = "settled with offset"      # a steady state that is not the plant's equilibrium
     NOT_CONVERGED = "not converged"                  # still moving at T
     ATTITUDE_LIMIT = "attitude limit"                # |attitude| beyond the limit at some time
@@ -60,6 +62,7 @@ class SimResult:
     validity: str | None = None  # None, or how the run left the model's validity (a slack link: where, when)
     t_reversed_flow: float | None = None  # first sample with v_x <= 0 at a force point [s] (None: never)
     integration: dict = field(default_factory=dict)  # what the engine did: method, steps, rejected, status
+    metrics: dict = field(default_factory=dict)  # simulate.run_metrics: depth / attitude errors, wings, tensions
 
     @property
     def steps(self) -> int:
@@ -68,7 +71,7 @@ class SimResult:
 
     @property
     def success(self) -> bool:
-        return self.status is Status.CONVERGED
+        return self.status in (Status.CONVERGED, Status.HELD)
 
     @property
     def valid(self) -> bool:
@@ -92,7 +95,7 @@ class SimResult:
                 "min_vx": self.min_vx, "reversed_flow": self.reversed_flow, "t_reversed_flow": self.t_reversed_flow, "valid": self.valid, "validity": self.validity,
                 "tension_min_N": self.tension_min, "tension_max_N": self.tension_max,
                 "tow_tension_max_N": self.tow_tension_max, "steps": self.steps,
-                "integration": self.integration,
+                "integration": self.integration, "metrics": self.metrics,
                 "final_depth": float(self.y[-1, 0]) if self.y.size else None,
                 "criterion": self.criterion, "inputs": self.inputs}
 

@@ -7,6 +7,7 @@ import numpy as np
 
 from tuvgen import defaults
 from tuvgen.errors import ParameterError
+from tuvgen.loop.adaptive import heave_nodes
 from tuvgen.loop.engine import Simulator
 from tuvgen.loop.result import SimResult, Status
 from tuvgen.loop.setup import LoopSetup, initial_state
@@ -28,7 +29,7 @@ def check_horizon(T: float) -> float:
 
 def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
              schedule=(), finish: str = "simulate", stop_on_failure: bool = False, x_plant=None,
-             progress=None, on_slack: str = "stop") -> SimResult:
+             progress=None, on_slack: str = "stop", heave=None) -> SimResult:
     """Run one closed loop from w0 (4,) [rad, rad/s] to T [s] (default ls.T_default); schedule: Switch
     events. Never raises for a diverging run (it is a failed result with its reason).
     finish: "simulate" integrates to T; "predict" ends the integration near the end equilibrium and
@@ -37,16 +38,20 @@ def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: 
     before w0 (default the setup's). progress: callable(seconds integrated). on_slack: "stop" ends the
     run at the first slack cable link (status "invalid physics": a rigid-link cable cannot represent
     it); "continue" integrates the rigid-link equations on (the dissertation's model, which ignores
-    tension) and flags the result invalid (valid False, the slack in `validity`)."""
+    tension) and flags the result invalid (valid False, the slack in `validity`). heave: None (a steady
+    tow point) or a tuvgen.sea.Heave, the tow point's vertical motion (a steady current is the plant's:
+    its parameters c0, c1, e.g. Params.perturbed(current=...))."""
     return simulate_batch(sim, ls, [w0], T, tol=tol, schedule=schedule, finish=finish,
-                          stop_on_failure=stop_on_failure, x_plant=x_plant, progress=progress, on_slack=on_slack)[0]
+                          stop_on_failure=stop_on_failure, x_plant=x_plant, progress=progress, on_slack=on_slack,
+                          heave=None if heave is None else [heave])[0]
 
 
 def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
                    schedule=(), workers: int | None = None, finish: str = "simulate",
                    stop_on_failure: bool = False, x_plant=None, progress=None,
-                   on_slack: str = "stop") -> list[SimResult]:
-    """Many runs of one loop on both cores: initial deviations W0 (B, 4) [rad, rad/s]."""
+                   on_slack: str = "stop", heave=None) -> list[SimResult]:
+    """Many runs of one loop on both cores: initial deviations W0 (B, 4) [rad, rad/s]; heave: None or one
+    tuvgen.sea.Heave per run (a list of B; None entries: a steady tow point)."""
     if finish not in ("simulate", "predict"):
         raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
     if on_slack not in ON_SLACK:
@@ -58,11 +63,18 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     W0 = np.atleast_2d(np.asarray(W0, float))
     segs = segments(sim, ls, schedule)
     pp, pc = ls.plant_params.vector(), ls.design_params.vector()
+    heaves = [None] * len(W0) if heave is None else list(heave)
+    if len(heaves) != len(W0):
+        raise ParameterError(f"heave: one per run, got {len(heaves)} for {len(W0)} runs")
+    if finish == "predict" and any(h is not None for h in heaves):
+        raise ParameterError("a heaving tow point never lets the loop settle: integrate to T (finish='simulate')")
     fin = _finish(sim, segs) if finish == "predict" else None
     jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": pp, "pc": pc, "e": ls.e,
-             "segments": [(t, c, r) for t, c, r, _ in segs], "finish": fin} for w in W0]
-    post = lambda i, traj, samp, pred, info: _result(sim, ls, segs, jobs[i]["acc0"], traj, samp, T, tol, pred,
-                                                     _inputs(ls, W0[i], T, schedule, finish, x_plant, on_slack), info)
+             "segments": [(t, c, r) for t, c, r, _ in segs], "finish": fin,
+             "signal": None if h is None or not np.any(h.a) else heave_nodes(h, T)} for w, h in zip(W0, heaves)]
+    post = lambda i, traj, samp, pred, info: _result(
+        sim, ls, segs, jobs[i]["acc0"], traj, samp, T, tol, pred,
+        _inputs(ls, W0[i], T, schedule, finish, x_plant, on_slack, heaves[i]), info)
     return sim.run_many(jobs, T, stop_on_failure=stop_on_failure, workers=workers, post=post, progress=progress,
                         stop_on_slack=on_slack == "stop")
 
@@ -97,9 +109,10 @@ def _finish(sim, segs):
     return end_ls.end_equilibrium, t_quiet
 
 
-def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant, on_slack) -> dict:
+def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant, on_slack, heave=None) -> dict:
     """What the run was asked: echoed in its JSON (README, "JSON output")."""
     p = ls.design_params
+    pl = ls.plant_params.values
     E = ENVIRONMENT.unpack(ls.e)
     d = ls.design.weights if ls.design else {}
     return {"params": p.label, "params_digest": p.digest(), "case": p.case,
@@ -113,7 +126,8 @@ def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant, on_slack) -> dict:
                          for sw in sorted(schedule, key=lambda s: s.t)],
             "design": {k: (np.asarray(v).tolist() if not np.isscalar(v) else v) for k, v in d.items()},
             "initial": ls.initial if x_plant is None else "given", "finish": finish, "on_slack": on_slack,
-            "cable": ls.cable}
+            "cable": ls.cable, "current": {"c0": float(pl.get("c0", 0.0)), "c1": float(pl.get("c1", 0.0))},
+            "heave": None if heave is None else heave.describe()}
 
 
 def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) -> SimResult:
@@ -148,6 +162,7 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
         wh = xhat[sel] - seg_ls.target_state
         with np.errstate(over="ignore", invalid="ignore"):  # a diverging run's last samples overflow: W is inf there
             W[sel] = np.sum((wh @ seg_ls.P) * wh, axis=1)
+    metrics = run_metrics(t, Y, U, ten, segs, float(CONTROLLER_DATA.get(ls.c, "u_limit")))
     final_ls = segs[-1][3]
     x_end = final_ls.end_equilibrium
     x_T = S[-1, :nx] if predicted is None else predicted["s_T"][:nx]
@@ -201,6 +216,13 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
     elif not reached_T:
         status, t_fail = Status.STOPPED_EARLY, float(t[-1])
         reason = f"integration stopped early at t = {t[-1]:.2f} s"
+    elif inputs.get("heave") is not None:
+        # a moving tow point never lets the loop settle: success is holding on over the horizon
+        m = metrics
+        status, t_fail = Status.HELD, None
+        reason = (f"held at sea to T = {T:g} s: depth error RMS {m['depth_error_rms_m']:.3f} m (max "
+                  f"{m['depth_error_max_m']:.3f} m), attitude RMS {m['attitude_rms_deg']:.2f} deg (max "
+                  f"{m['attitude_max_deg']:.2f} deg)" + ("; REVERSED FLOW at a force point" if t_rev is not None else ""))
     elif final_err >= tol and np.max(rates_T) < 1e-3 * final_err:
         # a steady state, but not the plant's equilibrium: LQ without integral action on a plant that
         # differs from the design (n > 1, perturbed coefficients) keeps an offset
@@ -214,22 +236,51 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
     else:
         status, t_fail = Status.CONVERGED, None
         reason = "converged"
-    if status is not Status.CONVERGED and t_over is not None and status is not Status.ATTITUDE_LIMIT:
+    if status not in (Status.CONVERGED, Status.HELD) and t_over is not None and status is not Status.ATTITUDE_LIMIT:
         reason += f"; attitude beyond +-{lim_deg:g} deg from t = {t_over:.2f} s"
-    crit = criterion_text(tol, T, sim.steps, inputs.get("on_slack", "stop"))
+    crit = criterion_text(tol, T, sim.steps, inputs.get("on_slack", "stop"), inputs.get("heave") is not None)
     if predicted is not None:
         crit += (f"; simulated to t = {predicted['t']:g} s, then x(T) from the loop's linearisation "
                  f"(within {defaults.PREDICT_RADIUS:g} of the equilibrium)")
     return SimResult(status, reason, float(T), t_end, t, S[:, :nx], xhat, U, Y, W, peak, final_err, min_vx, crit,
                      t_fail, inputs, ten, run_ext["min_tension"], run_ext["max_tension"], run_ext["max_tow_tension"],
-                     slack_text, t_rev, dict(info))
+                     slack_text, t_rev, dict(info), metrics)
 
 
-def criterion_text(tol=defaults.CONVERGENCE_TOL, T=None, steps="", on_slack="continue") -> str:
-    """The success criterion in words (every result and study table states it)."""
+def run_metrics(t, Y, U, ten, segs, u_limit: float) -> dict:
+    """What an engineer reads off a run (SI, degrees where _deg): RMS and max depth error [m] against the
+    target active at each sample, RMS and max |attitude| [deg], wing activity (RMS wing rate [deg/s] from
+    the 20 ms samples, fraction of samples at the wing limit), min and max tension at the tow point (link 1)
+    and at the vehicle end (link n) [N] over the samples."""
+    if t.size == 0:
+        return {}
+    target = np.empty(t.size)
+    bounds = [t0 for t0, *_ in segs] + [np.inf]
+    for i, seg in enumerate(segs):
+        target[slice(*np.searchsorted(t, [bounds[i] - 1e-9, bounds[i + 1] - 1e-9]))] = seg[3].depth
+    with np.errstate(over="ignore", invalid="ignore"):
+        dz = Y[:, 0] - target
+        att = np.degrees(np.abs(Y[:, 1]))
+        rate = np.degrees(np.diff(U, axis=0) / np.diff(t)[:, None]) if t.size > 1 else np.zeros((0, 2))
+        sat = np.abs(U) >= u_limit * (1 - 1e-9)
+        rms = lambda v: float(np.sqrt(np.mean(np.square(v)))) if np.size(v) else float("nan")
+        return {"depth_error_rms_m": rms(dz), "depth_error_max_m": float(np.max(np.abs(dz))),
+                "attitude_rms_deg": rms(att), "attitude_max_deg": float(np.max(att)),
+                "wing_rate_rms_deg_s": [rms(rate[:, 0]), rms(rate[:, 1])],
+                "wing_saturated_fraction": [float(np.mean(sat[:, 0])), float(np.mean(sat[:, 1]))],
+                "tow_tension_min_N": float(np.min(ten[:, 0])), "tow_tension_max_N": float(np.max(ten[:, 0])),
+                "vehicle_tension_min_N": float(np.min(ten[:, -1])), "vehicle_tension_max_N": float(np.max(ten[:, -1]))}
+
+
+def criterion_text(tol=defaults.CONVERGENCE_TOL, T=None, steps="", on_slack="continue", at_sea=False) -> str:
+    """The success criterion in words (every result and study table states it); at_sea: under a heaving
+    tow point, where the loop never settles, success is holding on to T."""
     horizon = (f"T = {T:g} s" if T is not None else
                f"T = max({defaults.HORIZON_MIN:g} s, {defaults.HORIZON_TIME_CONSTANTS:g}/|slowest closed-loop pole|)")
     cable = ("every cable link in tension, " if on_slack == "stop" else "")
     tail = "" if on_slack == "stop" else "; cable tension reported (a slack link flags the run invalid)"
+    if at_sea:
+        return (f"at sea: |attitude| <= {defaults.ATTITUDE_LIMIT_DEG:g} deg and a finite state throughout, {cable}"
+                f"to {horizon}{tail}" + (f"; {steps}" if steps else ""))
     return (f"|attitude| <= {defaults.ATTITUDE_LIMIT_DEG:g} deg throughout, finite state, {cable}max|x(T) - x_eq| "
             f"< {tol:g} (rad, rad/s), {horizon}{tail}" + (f"; {steps}" if steps else ""))

@@ -99,9 +99,12 @@ CONTROLLER_DATA = Layout("controller data", [
     defaults={"r_slope": 0.0, "t_r0": 0.0, "t_r1": 0.0})
 """c: the LQI reference is r(t) = r + (r_slope clip(t - t_r0, 0, t_r1 - t_r0), 0) [m, rad]."""
 
-ENVIRONMENT = Layout("environment", [("v0a", ()), ("v0b", ()), ("t1", ()), ("t2", ())])
+ENVIRONMENT = Layout("environment", [("v0a", ()), ("v0b", ()), ("t1", ()), ("t2", ()), ("z0", ()), ("z0dot", ()),
+                                     ("z0ddot", ())], defaults={"z0": 0.0, "z0dot": 0.0, "z0ddot": 0.0})
 """e: towing speed v0a [m/s] before t1 [s], a smooth (C1 cubic) ramp to v0b between t1 and t2 (a
-constant speed is v0a = v0b, t1 = t2 = 0)."""
+constant speed is v0a = v0b, t1 = t2 = 0); the tow point's heave z0 [m] (down), z0dot [m/s], z0ddot
+[m/s^2] at the current time, which the adaptive engine writes from its signal (tuvgen.sea.Heave) before
+every evaluation. The steady current (c0, c1) is the plant's: its parameters."""
 
 def _aux_fields(n: int) -> list:
     return [("attitude", ()), ("min_vx", ()), ("x_hat", (4,)), ("tension", (n,))]

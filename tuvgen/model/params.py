@@ -117,11 +117,13 @@ class Params:
         validate(out.values)
         return out
 
-    def perturbed(self, *, hydro_scale: float = 1.0, payload_scale: float = 1.0, v0: float | None = None) -> "Params":
+    def perturbed(self, *, hydro_scale: float = 1.0, payload_scale: float = 1.0, v0: float | None = None,
+                  current=None) -> "Params":
         """Sweep overrides without editing files.
 
         hydro_scale multiplies every hydrodynamic force coefficient (CD_*, CL_*1, CL_v1);
-        payload_scale multiplies the vehicle mass m_v; v0 sets the towing speed [m/s].
+        payload_scale multiplies the vehicle mass m_v; v0 sets the towing speed [m/s]; current (a
+        tuvgen.sea.Current, or None) sets the steady current c0 [m/s], c1 [1/s] of the water.
         """
         for name, val in (("--hydro-scale", hydro_scale), ("--payload-scale", payload_scale)):
             if not (math.isfinite(val) and val > 0):
@@ -141,6 +143,9 @@ class Params:
             notes.append(f"payload m_v x{payload_scale:g}")
         if v0 is not None:
             notes.append(f"v0 = {v0:g} m/s")
+        if current is not None and (current.c0 or current.c1):
+            v["c0"], v["c1"] = float(current.c0), float(current.c1)
+            notes.append(f"current c0 = {current.c0:g} m/s, c1 = {current.c1:g} 1/s")
         validate(v)
         return Params(v, self.label, tuple(notes), self.case)
 

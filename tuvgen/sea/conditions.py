@@ -11,6 +11,7 @@
 """
 from __future__ import annotations
 
+import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,7 +33,73 @@ class Conditions:
     source: str = "calm"
 
 
+@dataclass(frozen=True)
+class SeaState:
+    """Sea conditions as asked (not yet realised): a current, and a regular swell (amplitude [m], period [s])
+    or an irregular JONSWAP sea (Hs [m], Tp [s], gamma [-]) with its seed; build_up [s] over which the ship's
+    motion grows from rest (None: two periods). heave(seed) realises one run's tow-point motion."""
+
+    current: Current = field(default_factory=Current)
+    regular: tuple | None = None
+    irregular: tuple | None = None
+    seed: int = 0
+    build_up: float | None = None
+    source: str = "calm"
+
+    def __post_init__(self):
+        if self.regular is not None and self.irregular is not None:
+            raise ParameterError("give either a regular swell (--heave) or an irregular sea (--sea), not both")
+        if self.regular is not None:
+            regular_heave(*self.regular)  # validates
+        if self.irregular is not None:
+            realise_sea(*self.irregular, n=8)
+        if self.build_up is not None and not (math.isfinite(self.build_up) and self.build_up >= 0):
+            raise ParameterError(f"--build-up must be >= 0 s, got {self.build_up!r}")
+
+    @property
+    def period(self) -> float | None:
+        return self.regular[1] if self.regular else (self.irregular[1] if self.irregular else None)
+
+    @property
+    def moving(self) -> bool:
+        return self.regular is not None or self.irregular is not None
+
+    def heave(self, seed: int | None = None) -> Heave | None:
+        """The tow-point heave of one run (seed: the run's, default the state's), with its build-up."""
+        if not self.moving:
+            return None
+        B = 2 * self.period if self.build_up is None else self.build_up
+        if self.regular is not None:
+            return regular_heave(*self.regular).with_build_up(B)
+        return realise_sea(*self.irregular, seed=self.seed if seed is None else seed).with_build_up(B)
+
+    def describe(self) -> dict:
+        return {"current": {"c0": self.current.c0, "c1": self.current.c1},
+                "heave": None if self.regular is None else {"amplitude_m": self.regular[0], "period_s": self.regular[1]},
+                "sea": None if self.irregular is None else {"Hs_m": self.irregular[0], "Tp_s": self.irregular[1],
+                                                             "gamma": self.irregular[2]},
+                "seed": self.seed, "build_up_s": (2 * self.period if self.build_up is None and self.moving
+                                                  else self.build_up), "source": self.source}
+
+    def text(self) -> str:
+        parts = []
+        if self.current.c0 or self.current.c1:
+            parts.append(f"current {self.current.c0:g} m/s" + (f" + {self.current.c1:g} 1/s z" if self.current.c1 else ""))
+        if self.regular:
+            parts.append(f"regular heave {self.regular[0]:g} m at {self.regular[1]:g} s")
+        if self.irregular:
+            parts.append(f"JONSWAP sea Hs {self.irregular[0]:g} m, Tp {self.irregular[1]:g} s, gamma "
+                         f"{self.irregular[2]:g} (seed {self.seed})")
+        return ", ".join(parts) or "calm (still water, steady tow point)"
+
+
 def load_conditions_file(path) -> Conditions:
+    """Read and validate a conditions file and realise its sea (its seed); see load_sea_state."""
+    st = load_sea_state(path)
+    return Conditions(st.current, st.heave(), st.source)
+
+
+def load_sea_state(path) -> SeaState:
     """Read and validate a conditions file; every unknown key, missing unit or bad value is a one-line error."""
     path = Path(path)
     if not path.is_file():
@@ -64,16 +131,15 @@ def load_conditions_file(path) -> Conditions:
                 raise ParameterError(f"{path}: [{sec}] {k} must be a number, got {entry['value']!r}")
             vals[(sec, k)] = float(entry["value"])
     current = Current(vals.get(("current", "c0"), 0.0), vals.get(("current", "c1"), 0.0))
-    heave = None
+    regular = irregular = None
     if "sea" in data:
         for k in ("Hs", "Tp"):
             if ("sea", k) not in vals:
                 raise ParameterError(f"{path}: [sea] needs {k} [{_UNITS['sea'][k]}]")
-        heave = realise_sea(vals[("sea", "Hs")], vals[("sea", "Tp")], vals.get(("sea", "gamma"), 3.3),
-                            seed=vals.get(("sea", "seed"), 0))
+        irregular = (vals[("sea", "Hs")], vals[("sea", "Tp")], vals.get(("sea", "gamma"), 3.3))
     elif "heave" in data:
         for k in ("amplitude", "period"):
             if ("heave", k) not in vals:
                 raise ParameterError(f"{path}: [heave] needs {k} [{_UNITS['heave'][k]}]")
-        heave = regular_heave(vals[("heave", "amplitude")], vals[("heave", "period")])
-    return Conditions(current, heave, path.name)
+        regular = (vals[("heave", "amplitude")], vals[("heave", "period")])
+    return SeaState(current, regular, irregular, int(vals.get(("sea", "seed"), 0)), None, path.name)

@@ -53,18 +53,46 @@ class Heave:
     a: np.ndarray    # amplitudes [m]
     w: np.ndarray    # angular frequencies [rad/s]
     phi: np.ndarray  # phases [rad]
+    build_up: float = 0.0  # [s]: the motion grows from rest over this time (a C2 ramp r(t)), 0: none
+
+    def _sum(self, t, d):
+        t = np.asarray(t, float)[..., None]
+        th = self.w * t + self.phi
+        return np.sum(self.a * self.w ** d * [np.cos, lambda x: -np.sin(x), lambda x: -np.cos(x)][d](th), axis=-1)
+
+    def ramp(self, t):
+        """(r, r', r'') of the build-up at t: the quintic smoothstep from 0 to 1 on [0, build_up]."""
+        t = np.asarray(t, float)
+        if self.build_up <= 0:
+            return np.ones_like(t), np.zeros_like(t), np.zeros_like(t)
+        s = np.clip(t / self.build_up, 0.0, 1.0)
+        B = self.build_up
+        return (10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5, 30 * s ** 2 * (1 - s) ** 2 / B,
+                (60 * s - 180 * s ** 2 + 120 * s ** 3) / B ** 2)
 
     def z0(self, t):
-        t = np.asarray(t, float)[..., None]
-        return np.sum(self.a * np.cos(self.w * t + self.phi), axis=-1)
+        """Heave [m] at t [s] (the harmonics times the build-up ramp)."""
+        return self.ramp(t)[0] * self._sum(t, 0)
 
     def z0dot(self, t):
-        t = np.asarray(t, float)[..., None]
-        return np.sum(-self.a * self.w * np.sin(self.w * t + self.phi), axis=-1)
+        r, r1, _ = self.ramp(t)
+        return r1 * self._sum(t, 0) + r * self._sum(t, 1)
 
     def z0ddot(self, t):
-        t = np.asarray(t, float)[..., None]
-        return np.sum(-self.a * self.w ** 2 * np.cos(self.w * t + self.phi), axis=-1)
+        r, r1, r2 = self.ramp(t)
+        return r2 * self._sum(t, 0) + 2 * r1 * self._sum(t, 1) + r * self._sum(t, 2)
+
+    def with_build_up(self, seconds: float) -> "Heave":
+        if not (math.isfinite(seconds) and seconds >= 0):
+            raise ParameterError(f"a heave build-up must be >= 0 s, got {seconds!r}")
+        return Heave(self.a, self.w, self.phi, float(seconds))
+
+    def describe(self) -> dict:
+        """The realisation in a few numbers (what a result's JSON echoes)."""
+        i = int(np.argmax(np.abs(self.a)))
+        return {"harmonics": int(self.a.size), "significant_height_m": self.significant_height,
+                "peak_period_s": float(2 * math.pi / self.w[i]), "max_amplitude_m": float(np.max(np.abs(self.a))),
+                "build_up_s": self.build_up}
 
     @property
     def significant_height(self) -> float:

@@ -38,7 +38,7 @@ typedef int (*cfun)(const double **arg, double **res, cint *iw, double *w, int m
 typedef struct {
     cfun f;   /* (s, t, pp, pc, c, e) -> sdot (ns) */
     cfun out; /* (s, t, pp, pc, c, e) -> sample row (nout) */
-    cfun jac; /* (s, t, pp, pc, c, e) -> J (ns x ns, column-major), df/dt (ns), sdot (ns) */
+    cfun jac; /* (s, t, pp, pc, c, e) -> J (ns x ns, column-major), df/dt (ns), sdot (ns), df/de_sig (ns x 3) */
     cint sz_arg, sz_res, sz_iw, sz_w; /* the largest work sizes of the three */
     int ns, iatt, nx;                 /* loop state size, index of the attitude, plant state size */
     int nout, i_minvx, i_ten, nten;   /* sample row size; where min v_x and the link tensions are in it */
@@ -94,6 +94,7 @@ typedef struct {
     long long nfev, njev, nout;
     const Opts *o;
     double *ebuf; /* a writable copy of e when a signal fills part of it */
+    double *dfde; /* (ns x 3) d f / d e at the signal's slots, column-major */
 } Ctx;
 
 /* the signal at t: value and derivatives from the quintic Hermite interpolant of its nodes */
@@ -110,15 +111,21 @@ static void signal_at(const Opts *o, double t, double *v) {
                    30 * s2 - 60 * s3 + 30 * s4, -12 * s2 + 28 * s3 - 15 * s4, 1.5 * s2 - 4 * s3 + 2.5 * s4};
     double E[6] = {-60 * s + 180 * s2 - 120 * s3, -36 * s + 96 * s2 - 60 * s3, 1 - 9 * s + 18 * s2 - 10 * s3,
                    60 * s - 180 * s2 + 120 * s3, -24 * s + 84 * s2 - 60 * s3, 3 * s - 12 * s2 + 10 * s3};
+    double F[6] = {-60 + 360 * s - 360 * s2, -36 + 192 * s - 180 * s2, -9 + 36 * s - 30 * s2,
+                   60 - 360 * s + 360 * s2, -24 + 168 * s - 180 * s2, 3 - 24 * s + 30 * s2};
     double y[6] = {a[0], h * a[1], h * h * a[2], b[0], h * b[1], h * h * b[2]};
-    double p = 0, dp = 0, ddp = 0;
-    for (int i = 0; i < 6; i++) { p += H[i] * y[i]; dp += D[i] * y[i]; ddp += E[i] * y[i]; }
-    v[0] = p; v[1] = dp / h; v[2] = ddp / (h * h);
+    double p = 0, dp = 0, ddp = 0, dddp = 0;
+    for (int i = 0; i < 6; i++) { p += H[i] * y[i]; dp += D[i] * y[i]; ddp += E[i] * y[i]; dddp += F[i] * y[i]; }
+    v[0] = p; v[1] = dp / h; v[2] = ddp / (h * h); v[3] = dddp / (h * h * h);
 }
 
 static void set_args(Ctx *x, double t, const double *s) {
     x->tt = t;
-    if (x->ebuf) signal_at(x->o, t, x->ebuf + x->o->sig_e);
+    if (x->ebuf) {
+        double v[4];
+        signal_at(x->o, t, v);
+        x->ebuf[x->o->sig_e] = v[0]; x->ebuf[x->o->sig_e + 1] = v[1]; x->ebuf[x->o->sig_e + 2] = v[2];
+    }
     x->arg[0] = s; x->arg[1] = &x->tt; x->arg[2] = x->pp; x->arg[3] = x->pc; x->arg[4] = x->c; x->arg[5] = x->e;
 }
 
@@ -129,11 +136,23 @@ static int eval_f(Ctx *x, double t, const double *s, double *sdot) {
     return x->m->f(x->arg, x->res, x->iw, x->w, 0);
 }
 
+static void signal_at(const Opts *o, double t, double *v);
+
+/* J, the total df/dt (through the signal too: d f/d e_sig . d e_sig/dt, the signal's value, first and second
+   derivative advancing with its first, second and third) and f */
 static int eval_jac(Ctx *x, double t, const double *s, double *J, double *dfdt, double *sdot) {
     set_args(x, t, s);
-    x->res[0] = J; x->res[1] = dfdt; x->res[2] = sdot;
+    x->res[0] = J; x->res[1] = dfdt; x->res[2] = sdot; x->res[3] = x->dfde;
     x->njev++;
-    return x->m->jac(x->arg, x->res, x->iw, x->w, 0);
+    int r = x->m->jac(x->arg, x->res, x->iw, x->w, 0);
+    if (x->ebuf) {
+        double v[4];
+        signal_at(x->o, t, v);
+        const int n = x->m->ns;
+        for (int k = 0; k < 3; k++)
+            for (int i = 0; i < n; i++) dfdt[i] += x->dfde[i + (size_t)k * n] * v[k + 1];
+    }
+    return r;
 }
 
 static int eval_out(Ctx *x, double t, const double *s, double *o) {
@@ -280,7 +299,7 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     memset(&x, 0, sizeof x);
     x.m = m;
     x.arg = calloc((size_t)(m->sz_arg > 6 ? m->sz_arg : 6), sizeof(double *));
-    x.res = calloc((size_t)(m->sz_res > 3 ? m->sz_res : 3), sizeof(double *));
+    x.res = calloc((size_t)(m->sz_res > 4 ? m->sz_res : 4), sizeof(double *));
     x.iw = calloc((size_t)m->sz_iw + 1, sizeof(cint));
     x.w = calloc((size_t)m->sz_w + 1, sizeof(double));
     x.pp = pp; x.pc = pc; x.e = e; x.o = o;
@@ -289,6 +308,7 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
         memcpy(x.ebuf, e, (size_t)o->e_size * sizeof(double));
         x.e = x.ebuf;
     }
+    x.dfde = calloc((size_t)m->ns * 3, sizeof(double));
     double *buf = calloc((size_t)n * 24 + (size_t)n * n * 2 + (size_t)m->nout * 2 + 8, sizeof(double));
     int *piv = calloc((size_t)n, sizeof(int));
     double *y = buf, *ynew = y + n, *tmp = ynew + n, *err = tmp + n, *f1 = err + n, *dfdt = f1 + n, *y0k = dfdt + n;
@@ -342,8 +362,12 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     while (t < T - teps && !stop) {
         double tev = T; /* the next event: a segment start or T */
         if (seg + 1 < nseg && tseg[seg + 1] < tev) tev = tseg[seg + 1];
-        int landing = 0;
-        if (t + 1.01 * h >= tev) { h = tev - t; landing = 1; }
+        int landing = 0, at_node = 0;
+        if (x.ebuf) { /* steps end on the signal's nodes: within a step the signal is one polynomial (smooth) */
+            double tn = o->sig_t0 + o->sig_dt * (floor((t - o->sig_t0) / o->sig_dt + 1e-9) + 1);
+            if (tn < tev - 1e-12 * fmax(1.0, fabs(tev)) && t + 1.01 * h >= tn) { h = tn - t; at_node = 1; }
+        }
+        if (!at_node && t + 1.01 * h >= tev) { h = tev - t; landing = 1; }
         if (h < 1e-14 * fmax(1.0, fabs(t))) { status = 3; break; }
         if (st->nsteps >= o->max_steps) { status = 5; break; }
         st->nsteps++;
@@ -439,7 +463,7 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
         }
         if (last_rejected) hn = fmin(hn, h);
         last_rejected = 0;
-        double t1 = landing ? tev : t + h;
+        double t1 = landing ? tev : (at_node ? o->sig_t0 + o->sig_dt * llround((t + h - o->sig_t0) / o->sig_dt) : t + h);
         int finite = 1;
         for (int i = 0; i < n; i++) if (!isfinite(ynew[i])) finite = 0;
         if (!finite) { status = 2; break; }
@@ -519,7 +543,7 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     st->h_last = h;
     st->status = status;
     st->nfev = x.nfev; st->njev = x.njev; st->nout = x.nout;
-    free(x.arg); free(x.res); free(x.iw); free(x.w); free(buf); free(piv); free(x.ebuf);
+    free(x.arg); free(x.res); free(x.iw); free(x.w); free(buf); free(piv); free(x.ebuf); free(x.dfde);
     clock_gettime(CLOCK_MONOTONIC, &ts1);
     st->seconds = (double)(ts1.tv_sec - ts0.tv_sec) + 1e-9 * (double)(ts1.tv_nsec - ts0.tv_nsec);
     return status;
@@ -532,10 +556,11 @@ double tuv_call_ns(const Model *m, int which, const double *s, double t, const d
     memset(&x, 0, sizeof x);
     x.m = m;
     x.arg = calloc((size_t)(m->sz_arg > 6 ? m->sz_arg : 6), sizeof(double *));
-    x.res = calloc((size_t)(m->sz_res > 3 ? m->sz_res : 3), sizeof(double *));
+    x.res = calloc((size_t)(m->sz_res > 4 ? m->sz_res : 4), sizeof(double *));
     x.iw = calloc((size_t)m->sz_iw + 1, sizeof(cint));
     x.w = calloc((size_t)m->sz_w + 1, sizeof(double));
     x.pp = pp; x.pc = pc; x.c = c; x.e = e;
+    x.dfde = calloc((size_t)m->ns * 3, sizeof(double));
     int n = m->ns;
     double *o = calloc((size_t)n * n + 2 * (size_t)n + (size_t)m->nout + 8, sizeof(double));
     double *ss = calloc((size_t)n, sizeof(double));
@@ -549,6 +574,26 @@ double tuv_call_ns(const Model *m, int which, const double *s, double t, const d
         else eval_jac(&x, t, ss, o, o + (size_t)n * n, o + (size_t)n * n + n);
     }
     clock_gettime(CLOCK_MONOTONIC, &b);
-    free(x.arg); free(x.res); free(x.iw); free(x.w); free(o); free(ss);
+    free(x.arg); free(x.res); free(x.iw); free(x.w); free(o); free(ss); free(x.dfde);
     return ((double)(b.tv_sec - a.tv_sec) * 1e9 + (double)(b.tv_nsec - a.tv_nsec)) / (double)reps;
+}
+
+/* the nodes of a sum of harmonics z(t) = sum_k a_k cos(w_k t + phi_k) at t0 + j dt, j < K: out (K x 3) =
+   (z, dz/dt, d2z/dt2), each harmonic advanced by a rotation from node to node (one complex product per
+   harmonic and node instead of a cos and a sin: 200 harmonics on 5000 nodes in ~2 ms; the rotation's
+   rounding error grows like j eps, ~1e-12 after 10^4 nodes) */
+void tuv_harmonic_nodes(int nh, const double *a, const double *w, const double *phi, double t0, double dt, long long K,
+                        double *out) {
+    memset(out, 0, (size_t)K * 3 * sizeof(double));
+    for (int k = 0; k < nh; k++) {
+        double c = cos(w[k] * t0 + phi[k]), s = sin(w[k] * t0 + phi[k]);
+        double rc = cos(w[k] * dt), rs = sin(w[k] * dt), ak = a[k], aw = a[k] * w[k], aww = a[k] * w[k] * w[k];
+        for (long long j = 0; j < K; j++) {
+            double *o = out + 3 * j;
+            o[0] += ak * c; o[1] -= aw * s; o[2] -= aww * c;
+            double cn = c * rc - s * rs;
+            s = s * rc + c * rs;
+            c = cn;
+        }
+    }
 }
