@@ -190,22 +190,27 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
         slack_text += ": outside the rigid-link model"
     t_fail_slack = float(t[min(slack[0], t.size - 1)]) if slack.size else None
     stopped_at_slack = slack.size and inputs.get("on_slack", "stop") == "stop"
-    if stopped_at_slack:
-        status, t_fail = Status.INVALID_PHYSICS, float(t[min(slack[0], t.size - 1)])
-        reason = slack_text
-    elif diverged:
-        t_nf = float(full[A.slice("t").start, last])
-        # what preceded the divergence, first things first: a slack link (the rigid-link model's end),
-        # reversed flow (the angle of attack's), the attitude
-        events = []  # (time, text): what preceded the divergence, in the order it happened
-        if slack_text:
+    # the adaptive engine's step size collapses where the solution blows up (beyond the attitude limit): a divergence
+    blew_up = info.get("status") == "step size underflow" and peak > defaults.ATTITUDE_LIMIT
+    if diverged or blew_up:
+        events = []  # (time, text): what preceded the divergence, in the order it happened: a slack link (the
+        if slack_text:  # rigid-link model's end), reversed flow (the angle of attack's), the attitude
             events.append((t_fail_slack, slack_text.split(": outside")[0]))
         if t_rev is not None:
             events.append((t_rev, f"reversed flow at a force point from t = {t_rev:.2f} s"))
         before = [txt for _, txt in sorted(events, key=lambda e: e[0])]
         before.append(f"peak attitude {math.degrees(peak):.1f} deg")
+    if stopped_at_slack:
+        status, t_fail = Status.INVALID_PHYSICS, float(t[min(slack[0], t.size - 1)])
+        reason = slack_text
+    elif diverged:
+        t_nf = float(full[A.slice("t").start, last])
         status, t_fail = Status.NON_FINITE, t_nf
         reason = f"non-finite state after t = {t_nf:.2f} s (the loop diverged; before it: {'; '.join(before)})"
+    elif blew_up:
+        status, t_fail = Status.NON_FINITE, info["t_stop"]
+        reason = (f"the loop diverged at t = {info['t_stop']:.2f} s (the integrator's step size underflowed as the "
+                  f"state blew up; before it: {'; '.join(before)})")
     elif info.get("status") in ("step size underflow", "too many steps"):
         status, t_fail = Status.INTEGRATOR_FAILURE, info["t_stop"]
         reason = (f"integrator failure: {info['status']} at t = {info['t_stop']:.3f} s after {info['steps']} steps "
