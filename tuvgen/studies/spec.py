@@ -101,7 +101,7 @@ def code_signature() -> str:
     if key not in _SIGNATURE:
         root = Path(__file__).resolve().parents[1]
         h = hashlib.sha256(f"tuvgen {__version__}".encode())
-        for path in sorted(p for p in root.rglob("*") if p.suffix in (".py", ".toml", ".json") and p.is_file()
+        for path in sorted(p for p in root.rglob("*") if p.suffix in (".py", ".toml", ".json", ".c", ".h") and p.is_file()
                            and "__pycache__" not in p.parts and "generated" not in p.relative_to(root).parts):
             h.update(path.relative_to(root).as_posix().encode())
             h.update(path.read_bytes())
