@@ -48,15 +48,20 @@ def body(a, prog: str = PROG) -> int:
             from tuvgen.studies.cable import cable_section
             steps.append(("cable", lambda: cable_section(ex, out, lines)))
             steps.append(("cable_control", lambda: R.cable_control_section(ex, search, lines)))
+        seconds = {}
         for name, fn in steps:
             print(f"{prog}: {name} ...", file=sys.stderr, flush=True)
+            ts = time.perf_counter()
             res[name] = fn()
+            seconds[name] = time.perf_counter() - ts
+            print(f"{prog}: {name} done in {seconds[name]:.1f} s", file=sys.stderr, flush=True)
             # the report so far is written after every section: an interruption keeps it
             (out / "report.md").write_text("\n".join(lines) + "\n")
         R.figure(res, out / "table51.png")
         lines += ["![Table 5.1](table51.png)", "",
                   f"Wall time {time.perf_counter() - t0:.1f} s; {ex.computed} runs computed, {ex.reused} reused "
-                  f"from the store {ex.store.path}."]
+                  f"from the store {ex.store.path}; per section: "
+                  + ", ".join(f"{k} {v:.1f} s" for k, v in seconds.items()) + "."]
     (out / "report.md").write_text("\n".join(lines) + "\n")
     (out / "report.json").write_text(json.dumps(to_jsonable(res), indent=1, default=str))
     print(f"wrote {out / 'report.md'} ({time.perf_counter() - t0:.1f} s)")
