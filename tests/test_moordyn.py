@@ -78,7 +78,9 @@ def test_within_the_ci_budget(peer):
     assert t["total"] <= 60.0, t
 
 
-@pytest.mark.skip(reason="needs the sea-conditions issue's tow-point heave")
+@pytest.mark.skip(reason="the heave exists now (tuvgen.simulate(..., heave=)), but MoorDyn's cable ends in a constant "
+                         "force while tuvgen's ends in the vehicle, whose dynamics answer the heave: a like-for-like "
+                         "comparison needs a cable-only tuvgen plant with a prescribed end force, which is not derived")
 def test_tension_response_to_tow_point_heave():
     """A 1 m, 8 s tow-point heave: the tow-point tension of tuvgen's cross-flow, distributed n = 20 plant
     (its tow point driven by the heave of the sea-conditions issue, the vehicle held at its C2 equilibrium
