@@ -36,7 +36,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-TOOLS = ["linearize", "simulate", "idmax", "track", "robustness", "roa", "reproduce", "params"]
+TOOLS = ["linearize", "simulate", "idmax", "track", "robustness", "roa", "reproduce", "params", "export"]
 DEFAULT_LIMIT = 10.0  # [s] a bad input is refused within seconds, never after a study
 
 
@@ -127,6 +127,10 @@ def write_inputs(tmp: Path, template: str) -> None:
         "malformed.toml": "label = \"oops\"\n[parameters\nL = { value = 100.0, unit = \"m\" \n",
         "notes.txt": "my notes about the towed vehicle; this is not a database\n" * 20,
         "notadir": "a regular file where a directory is expected\n",
+        # hardware files (tuvgen.hardware.spec): an unknown key, a value without its unit, a servo that cannot lag
+        "hw_unknown_key.toml": '[sensors]\nsigma_depth = { value = 0.05, unit = "m" }\nbogus = 1\n',
+        "hw_no_unit.toml": '[sensors]\nsigma_attitude = { value = 0.2 }\n',
+        "hw_tau_zero.toml": '[servo]\ntau = { value = 0.0, unit = "s" }\nrate_limit = { value = 60.0, unit = "deg/s" }\n',
     }
     for name, text in files.items():
         (tmp / name).write_text(text)

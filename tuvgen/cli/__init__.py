@@ -13,6 +13,7 @@ TOOLS = {
     "cable": "the cable model beyond the dissertation: convergence in n, against MoorDyn",
     "reproduce": "every study beside the dissertation's published values: a Markdown report",
     "params": "write a parameter file (TOML, SI) for your own vehicle",
+    "export": "the sampled controller as deployable C99 (one .c, one .h), verified against the simulation",
 }
 
 

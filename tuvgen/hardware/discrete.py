@@ -320,9 +320,13 @@ def check_rate(ls, hw: Hardware) -> float:
     disc = hw.discretisation.text
     used = resolve(hw, ls.controller).discretisation.text
     disc = disc if disc == used else f"{disc} ({used} at this rate)"
-    raise ParameterError(f"--rate {hw.rate:g} Hz: the sampled {ls.controller.name} loop with the {disc} observer "
-                         f"discretisation is unstable there (spectral radius {rho:.3f} of its linearisation at the "
-                         f"design point); {where}")
+    parts = [f"the {disc} observer discretisation"]
+    if hw.servo is not None:
+        parts.append(f"servos of {hw.servo.tau:g} s")
+    if hw.delay:
+        parts.append(f"a {hw.delay}-sample delay")
+    raise ParameterError(f"--rate {hw.rate:g} Hz: the sampled {ls.controller.name} loop with {', '.join(parts)} is "
+                         f"unstable there (spectral radius {rho:.3f} of its linearisation at the design point); {where}")
 
 
 __all__ = [

@@ -169,8 +169,7 @@ def validate(hw: Hardware) -> Hardware:
         if len(vals) != 2 or not all(isinstance(v, (int, float)) and math.isfinite(v) for v in vals):
             raise ParameterError(f"sensor {name} needs two finite numbers ({unit}), got {vals!r}")
     if min(hw.sigma) < 0:
-        raise ParameterError(f"--noise: a noise sigma must be >= 0, got {hw.sigma[0]:g} m, "
-                             f"{math.degrees(hw.sigma[1]):g} deg")
+        raise ParameterError(f"sensor noise sigma must be >= 0, got {hw.sigma[0]:g} m, {math.degrees(hw.sigma[1]):g} deg")
     if min(hw.quantum) < 0:
         raise ParameterError(f"sensor quantum must be >= 0 (0: none), got {hw.quantum[0]:g} m, "
                              f"{math.degrees(hw.quantum[1]):g} deg")
@@ -181,10 +180,9 @@ def validate(hw: Hardware) -> Hardware:
     s = hw.servo
     if s is not None:
         if not (math.isfinite(s.tau) and s.tau > 0):
-            raise ParameterError(f"--servo: the servo time constant must be > 0 s, got {s.tau:g} s")
+            raise ParameterError(f"servo time constant tau must be > 0 s, got {s.tau:g} s")
         if not (s.rate_limit > 0):
-            raise ParameterError(f"--servo: the servo rate limit must be > 0 deg/s, got "
-                                 f"{math.degrees(s.rate_limit):g} deg/s")
+            raise ParameterError(f"servo rate limit must be > 0 deg/s, got {math.degrees(s.rate_limit):g} deg/s")
         if s.limit is not None and not (math.isfinite(s.limit) and 0 < s.limit < math.pi / 2):
             raise ParameterError(f"servo limit must be a wing angle in (0, 90) deg, got {math.degrees(s.limit):g} deg")
     return hw
