@@ -1,0 +1,163 @@
+"""The controller on its hardware (issue 16): the sampled-data loop, the observer discretisations, sensors, servos.
+
+Measured figures these tests hold (C2; python -m tuvgen.hardware.measure prints them all):
+  * smallest stable rate of the sampled lqi-hgo loop: zoh 29.4 Hz, rk4:1 40.3 Hz, euler:1 90.9 Hz; lqi-kalman
+    zoh 16.8 Hz (the linearised loop at the design point; tuvgen.hardware.discrete.smallest_stable_rate);
+  * the sampled loop converges to the continuous one at first order in 1/f_c (lqi-kalman: orders 1.08, 1.04,
+    1.02 from 50 to 400 Hz on a 0.5 m reference step; lqi-hgo 1.8 falling to 1.2 by 800 Hz: pre-asymptotic);
+  * the plant's 1 ms RK4 step between samples against 0.25 ms: 1.2e-6 rad (servos with a rate limit, noise).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from tuvgen.errors import ParameterError
+from tuvgen.hardware import discrete as D
+from tuvgen.hardware.measure import loop_convergence, observer_error
+from tuvgen.hardware.sampled import simulate_sampled
+from tuvgen.hardware.spec import Hardware, Servo, hardware, load_hardware_file, parse_discretisation
+from tuvgen.loop.setup import setup
+from tuvgen.model.params import case
+
+C2 = case("C2")
+W0 = np.radians([-0.2, 0.2, 0.2, 0.2])
+
+
+@pytest.fixture(scope="module")
+def ls_a():
+    return setup(C2, 1, "lqi-hgo")
+
+
+@pytest.fixture(scope="module")
+def ls_b():
+    return setup(C2, 1, "lqi-kalman")
+
+
+# ------------------------------------------------------------------------------------------ convergence
+@pytest.mark.parametrize("controller, rates, lo, hi", [
+    ("lqi-kalman", (100, 200, 400), 0.9, 1.2),   # measured 1.04, 1.02
+    ("lqi-hgo", (200, 400, 800), 0.9, 2.2),      # measured 1.70, 1.21 (towards 1 from above)
+])
+def test_sampled_loop_converges_to_the_continuous_loop(controller, rates, lo, hi):
+    rows = loop_convergence(C2, controller, rates=rates)
+    errs = [r["error"] for r in rows]
+    orders = [r["order"] for r in rows[1:]]
+    print(controller, [f"{r['rate_hz']:g} Hz: {r['error']:.3e}" for r in rows], "orders", [f"{o:.2f}" for o in orders])
+    assert all(b < a for a, b in zip(errs, errs[1:])), errs
+    assert all(lo <= o <= hi for o in orders), orders
+    assert errs[-1] < 1e-3  # [rad, rad/s] at the fastest rate
+
+
+def test_plant_step_checked_against_a_finer_one():
+    """The plant's RK4 step of at most 1 ms between samples against 0.25 ms, with servos (the rate limit makes
+    the right-hand side non-smooth) and noise."""
+    hw = hardware(rate=50, servo="0.05:60", noise="0.01,0.05", seed=2)
+    a = simulate_sampled(C2, 1, "lqi-kalman", W0, hardware=hw, T=30)
+    b = simulate_sampled(C2, 1, "lqi-kalman", W0, hardware=hw, T=30, plant_step=2.5e-4)
+    err = np.max(np.abs(a.x - b.x))
+    print(f"1 ms vs 0.25 ms plant step: max |dx| = {err:.2e} (rad, rad/s)")  # measured 1.2e-6
+    assert err < 1e-5
+
+
+# ------------------------------------------------------------------------------------------ discretisations
+@pytest.mark.parametrize("controller, disc, lo, hi", [
+    ("lqi-hgo", "zoh", 25, 34), ("lqi-hgo", "rk4:1", 36, 45), ("lqi-hgo", "euler:1", 80, 100),
+    ("lqi-kalman", "zoh", 14, 20)])
+def test_smallest_stable_rate(controller, disc, lo, hi, request):
+    ls = request.getfixturevalue("ls_a" if controller == "lqi-hgo" else "ls_b")
+    hw = Hardware(discretisation=parse_discretisation(disc))
+    f_min = D.smallest_stable_rate(ls, hw)
+    print(f"{controller} {disc}: smallest stable rate {f_min:.1f} Hz")
+    assert lo < f_min < hi
+    assert D.spectral_radius(ls, hw.replace(rate=f_min * 1.01)) < 1 < D.spectral_radius(ls, hw.replace(rate=f_min * 0.97))
+
+
+def test_unstable_rate_is_refused_naming_the_smallest_stable_rate(ls_a):
+    with pytest.raises(ParameterError, match=r"--rate 35 Hz: .*rk4:1.* unstable .*smallest stable rate is 40\.\d Hz"):
+        D.check_rate(ls_a, Hardware(rate=35.0, discretisation=parse_discretisation("rk4:1")))
+    with pytest.raises(ParameterError, match="smallest stable rate"):
+        simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hardware(rate=20), T=1)
+
+
+def test_zoh_is_the_kalman_filters_exact_discretisation_and_rk4_is_fourth_order(ls_a, ls_b):
+    """Against the exact solution of the observer's ODE with y and u held over the sample: zoh is exact for
+    the (linear) Kalman filter; RK4 sub-steps converge at fourth order for the high-gain observer."""
+    kal = observer_error(ls_b, ("zoh",), rates=(50,), T=2.0)[0]
+    assert kal["method_error"] < 1e-11, kal
+    rk = observer_error(ls_a, ("rk4:4",), rates=(100, 200), T=2.0)
+    ratio = rk[0]["method_error"] / rk[1]["method_error"]
+    print("rk4:4 method error 100 -> 200 Hz ratio", ratio)  # measured 17.5
+    assert 10 < ratio < 25
+
+
+def test_default_discretisation_substeps(ls_a, ls_b):
+    """A peaking observer takes zoh sub-steps of at most 5 ms, the Kalman filter one."""
+    assert D.resolve(Hardware(rate=50.0), ls_a.controller).discretisation.text == "zoh:4"
+    assert D.resolve(Hardware(rate=200.0), ls_a.controller).discretisation.text == "zoh:1"
+    assert D.resolve(Hardware(rate=50.0), ls_b.controller).discretisation.text == "zoh:1"
+    assert D.resolve(Hardware(rate=50.0, discretisation=parse_discretisation("rk4:3")),
+                     ls_a.controller).discretisation.text == "rk4:3"
+
+
+# ------------------------------------------------------------------------------------------ sensors, servos
+def test_zero_noise_reproduces_the_noiseless_run_exactly_and_a_seed_reproduces_a_noisy_one():
+    quiet = simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hardware(rate=50), T=20)
+    zero = simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hardware(rate=50, noise="0,0", seed=7), T=20)
+    assert np.array_equal(quiet.x, zero.x) and np.array_equal(quiet.u_cmd, zero.u_cmd)
+    hw = hardware(rate=50, noise="0.01,0.05", seed=7)
+    a = simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hw, T=20)
+    b = simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hw, T=20)
+    c = simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hw, T=20, seed=8)
+    assert np.array_equal(a.x, b.x)
+    assert not np.array_equal(a.x, c.x)
+    # the readings carry the noise: their deviation from the true depth has the given sigma [m]
+    dev = a.y_read[:-1, 0] - a.y[:-1, 0]
+    assert 0.008 < np.std(dev) < 0.012
+
+
+def test_delay_bias_and_quantisation_of_the_readings():
+    hw = Hardware(rate=50.0, bias=(0.1, 0.0), quantum=(0.01, math.radians(0.05)), delay=3)
+    r = simulate_sampled(C2, 1, "lqi-kalman", W0, hardware=hw, T=10)
+    q = np.array(hw.quantum)
+    read = r.y_read[:-1]
+    assert np.all(np.abs(read / q - np.round(read / q)) < 1e-6)  # multiples of the quantum
+    # the reading used at t_k is the quantised, biased output of t_{k-3}
+    expect = q * np.floor((r.y[:-1] + np.array(hw.bias)) / q + 0.5)
+    assert np.array_equal(read[3:], expect[:-3])
+    assert np.array_equal(read[:3], np.repeat(expect[:1], 3, axis=0))  # the delay line starts full of y(0)
+    # the integrator drives the *reading* to the reference: the true depth settles a bias above it
+    long = simulate_sampled(C2, 1, "lqi-kalman", W0, hardware=hw, T=300)
+    assert abs(long.y[-1, 0] - (long.inputs["design_depth"] - 0.1)) < 0.01
+
+
+def test_servo_lag_and_rate_limit():
+    hw = Hardware(rate=100.0, servo=Servo(0.05, math.radians(40.0)))
+    r = simulate_sampled(C2, 1, "lqi-kalman", W0, hardware=hw, T=10)
+    rate = np.abs(np.diff(r.u, axis=0)) * hw.rate
+    assert np.max(rate) <= math.radians(40.0) * (1 + 1e-9)
+    assert np.max(np.abs(r.u - r.u_cmd)) > math.radians(1.0)  # the wings lag the command
+    assert np.max(np.abs(r.u)) <= math.radians(30.0) + 1e-12
+    assert r.to_dict()["hardware"]["servo"]["tau"] == 0.05
+
+
+def test_hardware_file(tmp_path):
+    f = tmp_path / "hw.toml"
+    f.write_text('[computer]\nrate = { value = 80, unit = "Hz" }\nobserver = "rk4:2"\n'
+                 '[sensors]\nsigma_depth = { value = 0.05, unit = "m" }\nsigma_attitude = { value = 0.2, unit = "deg" }\n'
+                 'delay = { value = 1, unit = "samples" }\nseed = 4\n'
+                 '[servo]\ntau = { value = 0.1, unit = "s" }\nrate_limit = { value = 60, unit = "deg/s" }\n')
+    hw = load_hardware_file(f)
+    assert hw.rate == 80 and hw.discretisation.text == "rk4:2" and hw.delay == 1 and hw.seed == 4
+    assert hw.sigma == (0.05, math.radians(0.2)) and hw.servo.rate_limit == math.radians(60)
+    assert hardware(f, noise="0,0.1", servo="none").sigma == (0.0, math.radians(0.1))
+    for bad, what in (('[sensors]\nsigma_depth = { value = 0.05, unit = "ft" }\n', "unit"),
+                      ('[sensors]\nsigma_depth = 0.05\n', "sigma_depth"),
+                      ('[servo]\nrate_limit = { value = 60, unit = "deg/s" }\n', "tau"),
+                      ('[wings]\ntau = 1\n', "unknown section"),
+                      ('[sensors]\nsigma_depth = { value = -1, unit = "m" }\n', ">= 0")):
+        f.write_text(bad)
+        with pytest.raises(ParameterError, match=what):
+            load_hardware_file(f)

@@ -1,0 +1,189 @@
+"""How good is each observer discretisation, and down to which rate: the measurements behind the defaults.
+
+    python -m tuvgen.hardware.measure [--case C2]      # prints the three tables below (units in the headers)
+
+observer_error   the discrete observer against the continuous one, both fed the same measured y(t) and applied
+                 u(t) of one continuous closed-loop run (tuvgen.loop.simulate at RK4 h = 0.25 ms): the
+                 largest |x_hat - x_hat_cont| after the observer's transient, per rate and discretisation; and
+                 the method's own error against the exact solution of the observer's ODE with y and u held
+                 (RK4 with 256 sub-steps), which separates the discretisation from the sampling.
+stable_rates     the smallest rate at which the sampled loop is stable (its linearisation at the design point,
+                 tuvgen.hardware.discrete.smallest_stable_rate), and at which the observer's own error map is.
+loop_convergence the sampled-data loop against the continuous loop on the same case as f_c grows: the largest
+                 plant-state difference over a run, and the observed order log2(e(f) / e(2 f)).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tuvgen.hardware.discrete import (
+    RATE_SCAN,
+    discrete_data,
+    observer_spectral_radius,
+    observer_update,
+    resolve,
+    smallest_stable_rate,
+)
+from tuvgen.hardware.spec import Discretisation, Hardware, parse_discretisation
+from tuvgen.model.loader import load_model
+
+REFERENCE_STEP = 2.5e-4  # [s] the continuous references' RK4 step
+
+
+def _continuous_run(ls, w0, T: float, sample: float):
+    """A continuous closed-loop run of setup `ls` stored every `sample` s (RK4 h = REFERENCE_STEP)."""
+    from tuvgen.loop.engine import Simulator
+    from tuvgen.loop.simulate import simulate
+    per_chunk = int(round(1.0 / sample))
+    sim = Simulator(ls.n, ls.controller, h=REFERENCE_STEP, sample=sample, samples_per_chunk=per_chunk, cable=ls.cable)
+    return simulate(sim, ls, np.asarray(w0, float), T, on_slack="continue")
+
+
+def _estimates(ls, xo_series: np.ndarray) -> np.ndarray:
+    """x_hat (K, 4) of observer states xo (no, K) of the setup's controller."""
+    import casadi as ca
+    from tuvgen.hardware.discrete import _context
+    model = load_model(1, backend="vm").f
+    ctrl = ls.controller
+    xo = ca.SX.sym("xo", ctrl.observer.size)
+    from tuvgen.loop.vectors import CONTROLLER_DATA
+    C = CONTROLLER_DATA.unpack(ca.DM(ls.c))
+    pc = ca.DM(ls.design_params.vector())
+    est = ca.Function("est", [xo], [ctrl.observer.estimate(xo, _context(ca.SX.zeros(2), pc, C, model))])
+    return np.array(est.map(xo_series.shape[1])(xo_series)).T
+
+
+def _run_observer(ls, disc: Discretisation, rate: float, Y: np.ndarray, U: np.ndarray) -> np.ndarray:
+    """The discrete observer over the samples Y, U (2, K) [m, rad; rad]: its estimates x_hat (K, 4) at t_0..t_{K-1}."""
+    upd = observer_update(ls.controller, disc)
+    d = discrete_data(ls, rate, disc)
+    xo0 = ls.controller.observer.initial(ls.data)
+    Z = np.array(upd.mapaccum("acc", Y.shape[1])(xo0, Y, U, ls.c, ls.design_params.vector(), d))
+    Z = np.hstack([xo0[:, None], Z[:, :-1]])
+    return _estimates(ls, Z)
+
+
+def observer_error(ls, discretisations=("zoh", "zoh:1", "rk4:1", "rk4:4", "euler:1"),
+                   rates=(25, 40, 50, 100, 200, 500, 1000), w0=(-0.0087, 0.0087, 0.0087, 0.0087), T: float = 5.0,
+                   t_skip: float = 0.5) -> list[dict]:
+    """[{discretisation, rate_hz, error (vs the continuous observer), method_error (vs the exact ODE with y, u
+    held)}]: max |x_hat - x_ref| over t in [t_skip, T] [rad and rad/s mixed: the largest component]. Rates must
+    divide 1000 Hz (the reference's 1 ms grid). The driving run starts from w0 (4,) [rad, rad/s]."""
+    run = _continuous_run(ls, w0, T, 1e-3)
+    out = []
+    for text in discretisations:
+        for f in rates:
+            step = int(round(1000 / f))
+            if abs(1000 / f - step) > 1e-9:
+                raise ValueError(f"rate {f} Hz does not divide the 1 ms reference grid")
+            K = int(round(T * f))
+            idx = np.arange(K) * step
+            Y, U = run.y[idx].T, run.u[idx].T
+            hw = resolve(Hardware(rate=float(f), discretisation=parse_discretisation(text)), ls.controller)
+            xh = _run_observer(ls, hw.discretisation, f, Y, U)
+            exact = _run_observer(ls, Discretisation("rk4", 256), f, Y, U)
+            late = run.t[idx] >= t_skip - 1e-12
+            err = float(np.max(np.abs(xh[late] - run.x_hat[idx][late])))
+            m_err = float(np.max(np.abs(xh[late] - exact[late])))
+            out.append({"discretisation": text, "used": hw.discretisation.text, "rate_hz": float(f),
+                        "error": err if math.isfinite(err) else math.inf,
+                        "method_error": m_err if math.isfinite(m_err) else math.inf})
+    return out
+
+
+def stable_rates(ls, discretisations=("zoh", "zoh:1", "zoh:4", "rk4:1", "rk4:2", "rk4:4", "euler:1", "euler:4"),
+                 hardware: Hardware | None = None) -> list[dict]:
+    """[{discretisation, loop_hz, observer_hz}]: the smallest stable rate [Hz] of the sampled loop and of the
+    observer's own error map (each: stable at every rate from it up to RATE_SCAN[1])."""
+    base = hardware or Hardware()
+    out = []
+    for text in discretisations:
+        hw = base.replace(discretisation=parse_discretisation(text))
+        loop = smallest_stable_rate(ls, hw)
+        obs = _smallest(lambda f: observer_spectral_radius(ls, hw.replace(rate=f)) < 1.0)
+        out.append({"discretisation": text, "loop_hz": loop, "observer_hz": obs})
+    return out
+
+
+def _smallest(stable, lo=RATE_SCAN[0], hi=RATE_SCAN[1]) -> float:
+    if not stable(hi):
+        return math.inf
+    prev = hi
+    for f in np.geomspace(hi, lo, 60)[1:]:
+        if not stable(f):
+            a, b = f, prev
+            while b / a > 1.001:
+                m = math.sqrt(a * b)
+                a, b = (a, m) if stable(m) else (m, b)
+            return b
+        prev = f
+    return lo
+
+
+def loop_convergence(params, controller, rates=(50, 100, 200, 400), w0=(0.0, 0.0, 0.0, 0.0), step: float = 0.5,
+                     T: float = 20.0, discretisation: str = "zoh") -> list[dict]:
+    """[{rate_hz, error, order}]: max |x_sampled - x_cont| over the run on the 20 ms grid [rad, rad/s] of the
+    sampled-data loop (noiseless, ideal wings) against tuvgen.loop.simulate at RK4 h = 0.25 ms, and the
+    observed order log(e(f_prev) / e(f)) / log(f / f_prev) for successive rates (rates multiples of 50 Hz).
+
+    The run: from w0 (4,) [rad, rad/s] and, for an LQI controller, a reference step of `step` [m] (deeper) at
+    t = 0. From w0 = 0 the observer starts at the plant's state (n = 1: the CEP), so the comparison is free of
+    the observer's peaking, which is pre-asymptotic below ~1 kHz (its time constant eps = 10 ms)."""
+    from tuvgen.hardware.sampled import simulate_sampled
+    from tuvgen.loop.setup import setup, with_reference
+    ls = setup(params, 1, controller)
+    target = ls.depth + step if ls.controller.law.integral and step else None
+    if target is not None:
+        ls = with_reference(ls, target)
+    ref = _continuous_run(ls, w0, T, 0.02)
+    out, prev = [], None
+    for f in rates:
+        res = simulate_sampled(params, 1, controller, w0, hardware=Hardware(rate=float(f),
+                               discretisation=parse_discretisation(discretisation)), T=T, on_slack="continue",
+                               reference_depth=target)
+        k = int(round(f * 0.02))
+        xs = res.x[::k]
+        m = min(xs.shape[0], ref.x.shape[0])
+        err = float(np.max(np.abs(xs[:m] - ref.x[:m])))
+        order = None if prev is None else math.log(prev[1] / err) / math.log(f / prev[0])
+        out.append({"rate_hz": float(f), "error": err, "order": order, "status": res.status.value})
+        prev = (f, err)
+    return out
+
+
+def main(argv=None) -> int:
+    import argparse
+
+    from tuvgen.loop.setup import setup
+    from tuvgen.model.params import case
+    ap = argparse.ArgumentParser(prog="python -m tuvgen.hardware.measure", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--case", default="C2", help="built-in case (default C2)")
+    a = ap.parse_args(argv)
+    p = case(a.case)
+    for ctrl in ("lqi-hgo", "lqi-kalman"):
+        ls = setup(p, 1, ctrl)
+        discs = ("zoh", "zoh:1", "rk4:1", "rk4:4", "euler:1") if ctrl == "lqi-hgo" else ("zoh", "euler:1")
+        print(f"\n{a.case} {ctrl}: discrete observer vs the continuous one, max |x_hat - x_hat_cont| for t >= 0.5 s "
+              f"[rad, rad/s] (method error: vs the exact ODE with y, u held)")
+        rows = observer_error(ls, discs)
+        rates = sorted({r["rate_hz"] for r in rows})
+        print("  discretisation  " + "".join(f"{f:>10.0f} Hz" for f in rates))
+        for d in discs:
+            sel = [r for r in rows if r["discretisation"] == d]
+            print(f"  {d:14s}  " + "".join(f"{r['error']:13.2e}" for r in sel))
+            print(f"  {'  (method)':14s}  " + "".join(f"{r['method_error']:13.2e}" for r in sel))
+        print(f"{a.case} {ctrl}: smallest stable rate [Hz] of the sampled loop / of the observer alone")
+        for r in stable_rates(ls, discs + (("rk4:2", "zoh:4", "euler:4") if ctrl == "lqi-hgo" else ())):
+            print(f"  {r['discretisation']:14s}  loop {r['loop_hz']:7.1f} Hz   observer {r['observer_hz']:7.1f} Hz")
+        print(f"{a.case} {ctrl}: sampled-data loop vs the continuous loop, a 0.5 m reference step from the CEP, "
+              f"max |x - x_cont| over 20 s [rad, rad/s], order")
+        for r in loop_convergence(p, ctrl):
+            order = "" if r["order"] is None else f"   order {r['order']:.2f}"
+            print(f"  {r['rate_hz']:6.0f} Hz  {r['error']:.3e}{order}   ({r['status']})")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
