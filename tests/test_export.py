@@ -13,13 +13,7 @@ import numpy as np
 import pytest
 
 from tuvgen import __version__
-from tuvgen.hardware.export import (
-    MAX_REL_DIFF,
-    CController,
-    export_controller,
-    strict_compile,
-    verify,
-)
+from tuvgen.hardware.export import MAX_REL_DIFF, CController, export_controller, strict_compile, verify
 from tuvgen.hardware.spec import hardware
 from tuvgen.loop.setup import setup
 from tuvgen.model.params import case
@@ -45,7 +39,7 @@ def exported(tmp_path_factory):
 
 
 def test_files_api_and_provenance(exported):
-    ls, hw, out, info = exported
+    _, _, out, info = exported
     assert sorted(Path(f).name for f in info["files"]) == ["tuv_ctrl.c", "tuv_ctrl.h"]
     assert sorted(p.name for p in out.iterdir()) == ["tuv_ctrl.c", "tuv_ctrl.h"]
     h = (out / "tuv_ctrl.h").read_text()

@@ -9,6 +9,7 @@ Measured figures these tests hold (C2; python -m tuvgen.hardware.measure prints 
 """
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -46,7 +47,7 @@ def test_sampled_loop_converges_to_the_continuous_loop(controller, rates, lo, hi
     errs = [r["error"] for r in rows]
     orders = [r["order"] for r in rows[1:]]
     print(controller, [f"{r['rate_hz']:g} Hz: {r['error']:.3e}" for r in rows], "orders", [f"{o:.2f}" for o in orders])
-    assert all(b < a for a, b in zip(errs, errs[1:])), errs
+    assert all(b < a for a, b in itertools.pairwise(errs)), errs
     assert all(lo <= o <= hi for o in orders), orders
     assert errs[-1] < 1e-3  # [rad, rad/s] at the fastest rate
 

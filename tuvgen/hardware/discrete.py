@@ -201,7 +201,7 @@ def observer_linearisation(ls) -> tuple[np.ndarray, np.ndarray]:
     return np.array(J), xo_star
 
 
-def discrete_data(ls, rate: float, discretisation: Discretisation | str = "zoh") -> np.ndarray:
+def discrete_data(ls, rate: float, discretisation: Discretisation | str) -> np.ndarray:
     """d (discrete_layout) for the setup `ls` at the sample rate f_c = rate [Hz]: h = 1/f_c, and Phi, Gam of
     the zoh method's sub-step h / M."""
     disc = _concrete(discretisation)
@@ -276,8 +276,9 @@ def observer_spectral_radius(ls, hw: Hardware) -> float:
     hw = resolve(hw, ls.controller)
     data = ls.data
     xo0 = ls.controller.observer.initial(data)
+    d = discrete_data(ls, hw.rate, hw.discretisation)
     J = np.array(_observer_map_jacobian_fn(ls.controller.name, hw.discretisation)(
-        xo0, data["y_star"], data["u_star"], ls.c, ls.design_params.vector(), discrete_data(ls, hw.rate, hw.discretisation)))
+        xo0, data["y_star"], data["u_star"], ls.c, ls.design_params.vector(), d))
     return float(np.max(np.abs(np.linalg.eigvals(J))))
 
 
@@ -288,11 +289,16 @@ def _observer_map_jacobian_fn(name: str, disc: Discretisation):
     return ca.Function("obs_map_jac", args, [ca.jacobian(upd(*args), args[0])])
 
 
-def smallest_stable_rate(ls, hw: Hardware, lo: float = RATE_SCAN[0], hi: float = RATE_SCAN[1]) -> float:
-    """The smallest rate f_min [Hz] such that the sampled loop (loop_matrix) is stable at every rate
-    from f_min to `hi`: scanned down from hi on a logarithmic grid, the crossing refined by bisection
-    to 0.1 %. inf when unstable at hi; lo when stable down to lo."""
-    stable = lambda f: spectral_radius(ls, hw.replace(rate=f)) < 1.0
+def smallest_stable_rate(ls, hw: Hardware, lo: float = RATE_SCAN[0], hi: float = RATE_SCAN[1], *,
+                         radius=None) -> float:
+    """The smallest rate f_min [Hz] such that the sampled loop (loop_matrix; radius=observer_spectral_radius:
+    the observer alone) is stable at every rate from f_min to `hi`: scanned down from hi on a logarithmic
+    grid, the crossing refined by bisection to 0.1 %. inf when unstable at hi; lo when stable down to lo."""
+    radius = radius or spectral_radius
+
+    def stable(f):
+        return radius(ls, hw.replace(rate=f)) < 1.0
+
     if not stable(hi):
         return math.inf
     grid = np.geomspace(hi, lo, 60)

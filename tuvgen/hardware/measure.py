@@ -16,10 +16,11 @@ from __future__ import annotations
 
 import math
 
+import casadi as ca
 import numpy as np
 
 from tuvgen.hardware.discrete import (
-    RATE_SCAN,
+    _context,
     discrete_data,
     observer_spectral_radius,
     observer_update,
@@ -27,6 +28,7 @@ from tuvgen.hardware.discrete import (
     smallest_stable_rate,
 )
 from tuvgen.hardware.spec import Discretisation, Hardware, parse_discretisation
+from tuvgen.loop.vectors import CONTROLLER_DATA
 from tuvgen.model.loader import load_model
 
 REFERENCE_STEP = 2.5e-4  # [s] the continuous references' RK4 step
@@ -36,19 +38,16 @@ def _continuous_run(ls, w0, T: float, sample: float):
     """A continuous closed-loop run of setup `ls` stored every `sample` s (RK4 h = REFERENCE_STEP)."""
     from tuvgen.loop.engine import Simulator
     from tuvgen.loop.simulate import simulate
-    per_chunk = int(round(1.0 / sample))
+    per_chunk = round(1.0 / sample)
     sim = Simulator(ls.n, ls.controller, h=REFERENCE_STEP, sample=sample, samples_per_chunk=per_chunk, cable=ls.cable)
     return simulate(sim, ls, np.asarray(w0, float), T, on_slack="continue")
 
 
 def _estimates(ls, xo_series: np.ndarray) -> np.ndarray:
     """x_hat (K, 4) of observer states xo (no, K) of the setup's controller."""
-    import casadi as ca
-    from tuvgen.hardware.discrete import _context
     model = load_model(1, backend="vm").f
     ctrl = ls.controller
     xo = ca.SX.sym("xo", ctrl.observer.size)
-    from tuvgen.loop.vectors import CONTROLLER_DATA
     C = CONTROLLER_DATA.unpack(ca.DM(ls.c))
     pc = ca.DM(ls.design_params.vector())
     est = ca.Function("est", [xo], [ctrl.observer.estimate(xo, _context(ca.SX.zeros(2), pc, C, model))])
@@ -75,7 +74,7 @@ def observer_error(ls, discretisations=("zoh", "zoh:1", "rk4:1", "rk4:4", "euler
     out = []
     for text in discretisations:
         for f in rates:
-            step = int(round(1000 / f))
+            step = round(1000 / f)
             if abs(1000 / f - step) > 1e-9:
                 raise ValueError(f"rate {f} Hz does not divide the 1 ms reference grid")
             K = int(round(T * f))
@@ -102,24 +101,9 @@ def stable_rates(ls, discretisations=("zoh", "zoh:1", "zoh:4", "rk4:1", "rk4:2",
     for text in discretisations:
         hw = base.replace(discretisation=parse_discretisation(text))
         loop = smallest_stable_rate(ls, hw)
-        obs = _smallest(lambda f: observer_spectral_radius(ls, hw.replace(rate=f)) < 1.0)
+        obs = smallest_stable_rate(ls, hw, radius=observer_spectral_radius)
         out.append({"discretisation": text, "loop_hz": loop, "observer_hz": obs})
     return out
-
-
-def _smallest(stable, lo=RATE_SCAN[0], hi=RATE_SCAN[1]) -> float:
-    if not stable(hi):
-        return math.inf
-    prev = hi
-    for f in np.geomspace(hi, lo, 60)[1:]:
-        if not stable(f):
-            a, b = f, prev
-            while b / a > 1.001:
-                m = math.sqrt(a * b)
-                a, b = (a, m) if stable(m) else (m, b)
-            return b
-        prev = f
-    return lo
 
 
 def loop_convergence(params, controller, rates=(50, 100, 200, 400), w0=(0.0, 0.0, 0.0, 0.0), step: float = 0.5,
