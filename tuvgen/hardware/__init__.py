@@ -7,4 +7,26 @@ actuator models, and the deployable C export.
   servo.py     the wing servos: first-order lag, rate limit, position limit
   sampled.py   the sampled-data closed loop, compiled (simulate_sampled)
   export.py    the controller as one C99 file and header, and its verification against the simulation
+  measure.py   the observer discretisations measured (python -m tuvgen.hardware.measure)
+
+    from tuvgen.hardware import hardware, simulate_sampled
+    res = simulate_sampled(tuvgen.case("C2"), 1, "lqi-hgo", w0, hardware=hardware(rate=50, noise="0.05,0.2"), T=60)
 """
+from __future__ import annotations
+
+from importlib import import_module
+
+_API = {"Hardware": "spec", "Servo": "spec", "hardware": "spec", "load_hardware_file": "spec",
+        "simulate_sampled": "sampled", "run_sampled": "sampled", "SampledResult": "sampled",
+        "SampledSimulator": "sampled", "export_controller": "export", "verify": "export"}
+
+__all__ = list(_API)
+
+
+def __getattr__(name):
+    # loaded on first use, as tuvgen's own API: importing the package compiles nothing
+    if name in _API:
+        value = getattr(import_module(f"tuvgen.hardware.{_API[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'tuvgen.hardware' has no attribute {name!r}")
