@@ -162,3 +162,16 @@ def test_hardware_file(tmp_path):
         f.write_text(bad)
         with pytest.raises(ParameterError, match=what):
             load_hardware_file(f)
+
+
+def test_schedule_reference_step_and_gain_switch():
+    """A schedule on the sampled loop (times on its 1 s chunk grid): an LQI reference step, then a switch to the
+    design at the new depth with the integrator reset; the run ends at the new depth."""
+    r = simulate_sampled(C2, 1, "lqi-kalman", np.zeros(4), hardware=hardware(rate=50), T=300,
+                         references=[(10.0, 51.205, 0.0)], switches=[(150.0, 51.205, True)])
+    assert r.success, r.reason
+    assert abs(r.y[-1, 0] - 51.205) < 1e-3
+    assert [s["t"] for s in r.inputs["schedule"]] == [10.0, 150.0]
+    with pytest.raises(ParameterError, match="multiple of 1 s"):
+        simulate_sampled(C2, 1, "lqi-kalman", np.zeros(4), hardware=hardware(rate=50), T=30,
+                         references=[(10.5, 51.205, 0.0)])

@@ -38,24 +38,12 @@ def build_parser(prog: str = PROG):
             "help": "initial deviation of the --verify run (x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s])"})
 
 
-def _int(text, option: str) -> int | None:
-    if text is None:
-        return None
-    try:
-        v = int(text)
-    except ValueError:
-        raise ParameterError(f"{option} must be an integer >= 0, got {text!r}") from None
-    if v < 0:
-        raise ParameterError(f"{option} must be an integer >= 0, got {v}")
-    return v
-
-
 def hardware_from_args(a):
     """The Hardware of --hardware FILE with --rate, --discretisation, --noise, --servo, --delay, --seed applied
-    (every value validated here, before any design or compile)."""
+    (every value validated here, before any design or compile). The options of any tool that lists them."""
     from tuvgen.hardware.spec import hardware
     return hardware(a.hardware, rate=a.rate, noise=a.noise, servo="keep" if a.servo is None else a.servo,
-                    discretisation=a.discretisation, delay=_int(a.delay, "--delay"), seed=_int(a.seed, "--seed"))
+                    discretisation=a.discretisation, delay=a.delay, seed=a.seed)
 
 
 def body(a, prog: str = PROG) -> int:

@@ -259,17 +259,22 @@ class SampledSimulator:
 
 @lru_cache(maxsize=16)
 def sampled_simulator(n: int, controller: str, discretisation: str, servo: bool, delay: int, substeps: int,
-                      cable: str = DEFAULT_CABLE) -> SampledSimulator:
+                      cable: str = DEFAULT_CABLE, samples_per_chunk: int = 50) -> SampledSimulator:
     """A cached SampledSimulator (compiled once per process and per structure)."""
     return SampledSimulator(n, controller, discretisation=discretisation, servo=servo, delay=delay,
-                            substeps=substeps, cable=cable)
+                            substeps=substeps, cable=cable, samples_per_chunk=samples_per_chunk)
+
+
+def chunk_samples(rate: float) -> int:
+    """Samples per compiled chunk: 1 s at an integer rate [Hz] (the engine's grid for schedules), else 50."""
+    return round(rate) if abs(rate - round(rate)) < 1e-9 and 1 <= rate <= 10_000 else 50
 
 
 def simulator_for(ls, hw: Hardware, plant_step: float = PLANT_STEP_MAX) -> SampledSimulator:
     """The (cached) SampledSimulator a run of setup `ls` on hardware `hw` needs."""
     hw = resolve(hw, ls.controller)
     return sampled_simulator(ls.n, ls.controller.name, hw.discretisation.text, hw.servo is not None, hw.delay,
-                             plant_substeps(hw.rate, plant_step), ls.cable)
+                             plant_substeps(hw.rate, plant_step), ls.cable, chunk_samples(hw.rate))
 
 
 @dataclass
@@ -320,12 +325,14 @@ def initial_loop_state(ssim: SampledSimulator, ls, hw: Hardware, w0, x_plant=Non
 def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = None, *,
                 tol: float = defaults.CONVERGENCE_TOL, seed: int | None = None, x_plant=None,
                 on_slack: str = "stop", stop_on_failure: bool = False, check: bool = True,
-                noise: np.ndarray | None = None) -> SampledResult:
+                noise: np.ndarray | None = None, schedule=()) -> SampledResult:
     """One sampled-data run of setup `ls` on hardware `hw` from w0 (4,) [rad, rad/s] to T [s] (default
     ls.T_default), on the SampledSimulator `ssim` (simulator_for(ls, hw)). seed: of the noise (default
     hw.seed); noise: the per-sample noise (2, K) [m, rad] itself instead (tests). check: refuse a rate at
-    which the sampled loop is unstable (tuvgen.hardware.discrete.check_rate). Never raises for a diverging
-    run (a failed result with its reason)."""
+    which the sampled loop is unstable (tuvgen.hardware.discrete.check_rate), for every design of the
+    schedule. schedule: tuvgen.loop.setup.Switch events (gain switching, LQI reference changes; times on the
+    compiled chunk's grid, 1 s at an integer rate). on_slack, stop_on_failure as tuvgen.loop.simulate.
+    Never raises for a diverging run (a failed result with its reason)."""
     from tuvgen.loop.simulate import ON_SLACK, _inputs, _result, check_horizon
     if on_slack not in ON_SLACK:
         raise ParameterError(f"--on-slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}")
@@ -339,12 +346,14 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
     if hw.h / ssim.M > PLANT_STEP_MAX * (1 + 1e-9):
         raise ParameterError(f"the plant step {hw.h / ssim.M * 1e3:g} ms exceeds {PLANT_STEP_MAX * 1e3:g} ms: "
                              f"build the simulator with simulator_for(ls, hw)")
+    segs = _segments(ssim, ls, hw, schedule)
     if check:
-        check_rate(ls, hw)
+        for seg in segs:
+            check_rate(seg[3], hw)
     T = check_horizon(ls.T_default if T is None else T)
     pp, pc, c, e = ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e
     hwv = hardware_vector(hw, float(CONTROLLER_DATA.get(c, "u_limit")))
-    d = discrete_data(ls, hw.rate, hw.discretisation)
+    d = segs[0][4]
     s0 = initial_loop_state(ssim, ls, hw, w0, x_plant)
     A = ssim.acc
     acc = A.pack(s=s0, t=0.0, peak_attitude=abs(s0[attitude_index(ls.n)]), min_vx=np.inf, min_tension=np.inf,
@@ -356,7 +365,14 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
     stream = NoiseStream(hw.sigma, hw.seed if seed is None else seed)
     trajs, samps, reads = [], [], []
     i_peak, i_slack = A.slice("peak_attitude").start, A.slice("min_tension").start
+    starts = {seg[0]: seg for seg in segs}
+    law = A.slice("s").start + ssim.ctrl_slice.stop - ls.controller.law.size  # the LQI integrator in acc
     for k in range(n_chunks):
+        if k in starts:
+            _, c, reset, _, d = starts[k]
+            if reset and ls.controller.law.integral:
+                acc = acc.copy()
+                acc[law:law + ls.controller.law.size] = 0.0
         nz = stream.take(K) if noise is None else _slab(noise, k * K, K)
         traj, samp, rd = ssim.chunk(acc, nz, pp, pc, c, e, hwv, d)
         trajs.append(traj)
@@ -368,20 +384,36 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
         if stop_on_failure and acc[i_peak] > defaults.ATTITUDE_LIMIT:
             break
     traj, samp, rd = (np.concatenate(v, axis=1) for v in (trajs, samps, reads))
-    adapter = _Adapter(ssim, hw, hwv, d)
-    segs = [(0, c, False, ls)]
-    inputs = _inputs(ls, w0, T, (), "simulate", x_plant, on_slack)
+    c0, d0 = segs[0][1], segs[0][4]
+    adapter = _Adapter(ssim, hw, hwv, d0)
+    inputs = _inputs(ls, w0, T, schedule, "simulate", x_plant, on_slack)
     inputs["hardware"] = hw.to_dict()
-    res = _result(adapter, ls, segs, acc0, traj, samp, T, tol, None, inputs)
+    res = _result(adapter, ls, [seg[:4] for seg in segs], acc0, traj, samp, T, tol, None, inputs)
     K_out = res.t.size
     full = np.concatenate([acc0[:, None], traj], axis=1)[:, :K_out]
-    smp = np.concatenate([ssim.outputs(s0, 0.0, pp, pc, c, e, hwv, d)[:, None], samp], axis=1)[:, :K_out]
+    smp = np.concatenate([ssim.outputs(s0, 0.0, pp, pc, c0, e, hwv, d0)[:, None], samp], axis=1)[:, :K_out]
     y_read = np.full((K_out, 2), np.nan)
     m = min(K_out, rd.shape[1])
     y_read[:m] = rd[:2, :m].T
     return SampledResult(**{f: getattr(res, f) for f in res.__dataclass_fields__},
                          u_cmd=smp[ssim.samples.slice("u_cmd")].T, y_read=y_read,
                          xc=full[A.slice("s")][ssim.ctrl_slice].T, hardware=hw.to_dict())
+
+
+def _segments(ssim: SampledSimulator, ls, hw: Hardware, schedule) -> list:
+    """[(first chunk, controller data c, reset?, LoopSetup, discrete data d)] of the schedule, the first at chunk 0
+    (a switch to another design changes the observer's linearisation, so d too)."""
+    chunk = ssim.samples_per_chunk * hw.h
+    segs = [(0, ls.c, False, ls, discrete_data(ls, hw.rate, hw.discretisation))]
+    for sw in sorted(schedule, key=lambda s: s.t):
+        k = sw.t / chunk
+        if not (sw.t > 0) or abs(k - round(k)) > 1e-9:
+            raise ParameterError(f"switch time {sw.t:g} s must be a positive multiple of {chunk:g} s (the sampled "
+                                 f"loop's compiled chunk of {ssim.samples_per_chunk} samples)")
+        if sw.ls.controller is not ls.controller or sw.ls.n != ls.n:
+            raise ParameterError("a schedule switches gains of one controller type on one plant")
+        segs.append((round(k), sw.ls.c, sw.reset_integrator, sw.ls, discrete_data(sw.ls, hw.rate, hw.discretisation)))
+    return segs
 
 
 def _slab(noise, start, k):
@@ -397,7 +429,7 @@ def simulate_sampled(params, n: int = 1, controller="lqi-hgo", w0=(0.0, 0.0, 0.0
                      u_limit: float = defaults.WING_LIMIT, eps: float = defaults.HGO_EPS, initial: str = "equilibrium",
                      cable: str | None = None, on_slack: str = "stop", stop_on_failure: bool = False,
                      plant_step: float = PLANT_STEP_MAX, reference_depth: float | None = None,
-                     **weights) -> SampledResult:
+                     switches=(), references=(), **weights) -> SampledResult:
     """One sampled-data closed-loop run: the nominal n = 1 design of `params` (tuvgen.loop.setup.setup
     with plant, depth, profile, u_limit [rad], eps, initial, cable and the weights) as a controller at
     the hardware's rate on an order-n plant, from w0 (4,) [rad, rad/s] to T [s].
@@ -405,19 +437,25 @@ def simulate_sampled(params, n: int = 1, controller="lqi-hgo", w0=(0.0, 0.0, 0.0
     hardware: a Hardware (tuvgen.hardware.spec.hardware(...) builds one from a file and options), a
     hardware file's path, or None (50 Hz, ideal sensors and wings); seed overrides its noise seed;
     plant_step [s] the plant's largest RK4 step between samples; reference_depth [m]: an LQI reference step
-    at t = 0. Raises ParameterError for a rate at which the sampled loop is unstable (naming the smallest
-    stable one); returns a SampledResult (a SimResult: .status, .to_dict(), plot_run, write_csv work)."""
-    from tuvgen.loop.setup import setup, with_reference
+    at t = 0; switches [(t [s], depth [m], reset)] and references [(t [s], depth [m], ramp [s])] as
+    tuvgen.loop.setup.build_schedule. Raises ParameterError for a rate at which the sampled loop is unstable
+    (naming the smallest stable one); returns a SampledResult (a SimResult: .status, .to_dict(), plot_run,
+    write_csv work)."""
+    from tuvgen.loop.setup import build_schedule, setup, with_reference
     hw = make_hardware(hardware) if not isinstance(hardware, Hardware) else hardware
     check_output_feedback(controller)
     ls = setup(params, n, controller, plant=plant, depth=depth, profile=profile, u_limit=u_limit, eps=eps,
                initial=initial, cable=cable, **weights)
     if reference_depth is not None:
         ls = with_reference(ls, reference_depth)
-    check_rate(ls, hw)  # before the compile
+    schedule = build_schedule(ls, switches, references, profile=profile, u_limit=u_limit, eps=eps, **weights)
+    for seg_ls in [ls] + [sw.ls for sw in schedule]:
+        check_rate(seg_ls, hw)  # before the compile
+    if T is None and schedule:
+        T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
     ssim = simulator_for(ls, hw, plant_step)
     return run_sampled(ssim, ls, hw, np.asarray(w0, float), T, seed=seed, on_slack=on_slack,
-                       stop_on_failure=stop_on_failure, check=False)
+                       stop_on_failure=stop_on_failure, check=False, schedule=schedule)
 
 
 __all__ = [

@@ -291,13 +291,25 @@ def parse_servo(text: str) -> Servo | None:
     return Servo(vals[0], math.radians(rate))
 
 
+def _count(v, option: str) -> int:
+    """An integer >= 0 from an int or an option's text."""
+    try:
+        n = int(v) if not isinstance(v, float) or v == int(v) else None
+    except (TypeError, ValueError):
+        n = None
+    if n is None or n < 0 or isinstance(v, bool):
+        raise ParameterError(f"{option} must be an integer >= 0, got {v!r}")
+    return n
+
+
 def hardware(base: Hardware | str | Path | None = None, *, rate=None, noise=None, servo="keep",
              discretisation=None, delay=None, seed=None) -> Hardware:
     """The hardware of a run: a file (or a Hardware, or None: ideal) with the options' overrides.
 
     rate [Hz]; noise: (sigma_depth [m], sigma_attitude [rad]) or the --noise text; servo: a Servo, None
     (ideal) or the --servo text ("keep": the file's); discretisation: text or Discretisation; delay
-    [samples]; seed."""
+    [samples] and seed: integers >= 0 (or their option text). Every value is validated (ParameterError,
+    naming the option)."""
     hw = (load_hardware_file(base) if isinstance(base, (str, Path)) else base) or Hardware()
     kw: dict = {}
     if rate is not None:
@@ -309,9 +321,9 @@ def hardware(base: Hardware | str | Path | None = None, *, rate=None, noise=None
     if discretisation is not None:
         kw["discretisation"] = parse_discretisation(discretisation)
     if delay is not None:
-        kw["delay"] = delay
+        kw["delay"] = _count(delay, "--delay")
     if seed is not None:
-        kw["seed"] = seed
+        kw["seed"] = _count(seed, "--seed")
     return validate(dataclasses.replace(hw, **kw))
 
 
