@@ -17,7 +17,7 @@ import pytest
 
 from tuvgen.errors import ParameterError
 from tuvgen.hardware import discrete as D
-from tuvgen.hardware.measure import loop_convergence, observer_error
+from tuvgen.hardware.measure import loop_convergence, observer_error, region_counts
 from tuvgen.hardware.sampled import simulate_sampled
 from tuvgen.hardware.spec import Hardware, Servo, hardware, load_hardware_file, parse_discretisation
 from tuvgen.loop.setup import setup
@@ -92,6 +92,16 @@ def test_zoh_is_the_kalman_filters_exact_discretisation_and_rk4_is_fourth_order(
     ratio = rk[0]["method_error"] / rk[1]["method_error"]
     print("rk4:4 method error 100 -> 200 Hz ratio", ratio)  # measured 17.5
     assert 10 < ratio < 25
+
+
+def test_default_zoh_substeps_keep_the_continuous_loops_region_at_50_hz():
+    """Under the high-gain observer's peaking, one zoh step per 20 ms sample holds a huge nonlinear remainder and
+    loses runs the continuous loop brings back (w0 = 0.75 deg, deg/s in the four sign patterns); sub-steps of
+    5 ms (the default, zoh:4) keep all of them."""
+    rows = {r["discretisation"]: r["ok"][0] for r in region_counts(C2, "lqi-hgo", 50.0, ("zoh:1", "zoh"),
+                                                                   levels_deg=(0.75,))}
+    print(rows)  # measured {'continuous': 4, 'zoh:1': 0, 'zoh': 4}
+    assert rows["continuous"] == 4 and rows["zoh"] == 4 and rows["zoh:1"] < 4
 
 
 def test_default_discretisation_substeps(ls_a, ls_b):

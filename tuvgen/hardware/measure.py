@@ -20,6 +20,7 @@ import casadi as ca
 import numpy as np
 
 from tuvgen.hardware.discrete import (
+    RATE_SCAN,
     _context,
     discrete_data,
     observer_spectral_radius,
@@ -137,6 +138,41 @@ def loop_convergence(params, controller, rates=(50, 100, 200, 400), w0=(0.0, 0.0
     return out
 
 
+PATTERNS = ((-1, 1, 1, 1), (1, -1, -1, -1), (1, 1, 1, 1), (-1, -1, 1, -1))
+
+
+def region_counts(params, controller, rate: float, discretisations=("zoh:1", "zoh"), levels_deg=(0.25, 0.5, 0.75),
+                  T: float = 30.0) -> list[dict]:
+    """How far from the design point each discretisation still brings the loop back: for each level [deg, deg/s]
+    the runs (of the four sign patterns of w0) whose attitude stays within the limit and state finite over T [s],
+    for the sampled loop at `rate` [Hz] and (discretisation 'continuous') tuvgen.loop.simulate."""
+    from tuvgen.hardware.sampled import run_sampled, simulator_for
+    from tuvgen.loop.engine import Simulator
+    from tuvgen.loop.setup import setup
+    from tuvgen.loop.simulate import simulate
+    ls = setup(params, 1, controller)
+    ok = lambda r: r.peak_attitude_deg < 45 and math.isfinite(r.final_error)
+    out = []
+    for text in ("continuous", *discretisations):
+        if text == "continuous":
+            sim = Simulator(1, ls.controller)
+            run = lambda w: simulate(sim, ls, w, T, on_slack="continue", stop_on_failure=True)
+        else:
+            hw = Hardware(rate=float(rate), discretisation=parse_discretisation(text))
+            ssim = simulator_for(ls, hw)
+            run = lambda w, hw=hw, ssim=ssim: run_sampled(ssim, ls, hw, w, T, on_slack="continue",
+                                                          stop_on_failure=True)
+        counts = [sum(ok(run(np.radians(lv * np.array(p, float)))) for p in PATTERNS) for lv in levels_deg]
+        out.append({"discretisation": text, "levels_deg": list(levels_deg), "ok": counts, "of": len(PATTERNS)})
+    return out
+
+
+def _rate_text(f: float) -> str:
+    if f == RATE_SCAN[0]:
+        return f"<= {f:g} Hz"
+    return "none" if math.isinf(f) else f"{f:.1f} Hz"
+
+
 def main(argv=None) -> int:
     import argparse
 
@@ -160,7 +196,14 @@ def main(argv=None) -> int:
             print(f"  {'  (method)':14s}  " + "".join(f"{r['method_error']:13.2e}" for r in sel))
         print(f"{a.case} {ctrl}: smallest stable rate [Hz] of the sampled loop / of the observer alone")
         for r in stable_rates(ls, discs + (("rk4:2", "zoh:4", "euler:4") if ctrl == "lqi-hgo" else ())):
-            print(f"  {r['discretisation']:14s}  loop {r['loop_hz']:7.1f} Hz   observer {r['observer_hz']:7.1f} Hz")
+            print(f"  {r['discretisation']:14s}  loop {_rate_text(r['loop_hz']):>9s}   observer "
+                  f"{_rate_text(r['observer_hz']):>9s}")
+        if ctrl == "lqi-hgo":
+            print(f"{a.case} {ctrl} at 50 Hz: runs of 4 (the sign patterns of w0) that stay within the attitude "
+                  f"limit over 30 s, per level of w0 [deg, deg/s]")
+            for r in region_counts(p, ctrl, 50.0, ("zoh:1", "zoh", "rk4:1", "rk4:2")):
+                cells = "  ".join(f"{lv:g}: {k}/{r['of']}" for lv, k in zip(r["levels_deg"], r["ok"]))
+                print(f"  {r['discretisation']:14s}  {cells}")
         print(f"{a.case} {ctrl}: sampled-data loop vs the continuous loop, a 0.5 m reference step from the CEP, "
               f"max |x - x_cont| over 20 s [rad, rad/s], order")
         for r in loop_convergence(p, ctrl):
