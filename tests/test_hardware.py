@@ -185,3 +185,18 @@ def test_schedule_reference_step_and_gain_switch():
     with pytest.raises(ParameterError, match="multiple of 1 s"):
         simulate_sampled(C2, 1, "lqi-kalman", np.zeros(4), hardware=hardware(rate=50), T=30,
                          references=[(10.5, 51.205, 0.0)])
+
+
+def test_rate_noise_map():
+    """The (rate x noise) map (python -m tuvgen.hardware): controller A's sampled loop is unstable at 20 Hz
+    (it needs 29.4 Hz), B's is not; without noise both hold; at sigma = 0.05 m, 0.2 deg and 50 Hz A loses the
+    vehicle (its observer's 1/eps^2 gain amplifies the noise) while B holds it within centimetres."""
+    from tuvgen.hardware.sweep import a_beats_b, parse_noise_levels, sweep
+    cells = sweep(C2, ["lqi-hgo", "lqi-kalman"], [20, 50], parse_noise_levels("0,0.05"), T=40.0)
+    cell = {(c["controller"], c["rate_hz"], c["sigma"][0]): c for c in cells}
+    assert not cell["lqi-hgo", 20, 0.0]["stable"] and 29 < cell["lqi-hgo", 20, 0.0]["f_min_hz"] < 30
+    assert cell["lqi-kalman", 20, 0.0]["success"] == 1.0
+    assert cell["lqi-hgo", 50, 0.0]["success"] == 1.0 and cell["lqi-kalman", 50, 0.0]["success"] == 1.0
+    assert cell["lqi-hgo", 50, 0.05]["success"] == 0.0
+    assert cell["lqi-kalman", 50, 0.05]["success"] == 1.0 and cell["lqi-kalman", 50, 0.05]["rms_depth"] < 0.05
+    assert not any(b["beats"] for b in a_beats_b(cells, "lqi-hgo", "lqi-kalman") if b["sigma"][0] > 0)

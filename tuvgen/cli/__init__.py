@@ -14,6 +14,7 @@ TOOLS = {
     "reproduce": "every study beside the dissertation's published values: a Markdown report",
     "params": "write a parameter file (TOML, SI) for your own vehicle",
     "export": "the sampled controller as deployable C99 (one .c, one .h), verified against the simulation",
+    "hardware": "the (sample rate x sensor noise) map of controllers on their hardware",
 }
 
 

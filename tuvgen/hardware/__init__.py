@@ -8,6 +8,7 @@ actuator models, and the deployable C export.
   sampled.py   the sampled-data closed loop, compiled (simulate_sampled)
   export.py    the controller as one C99 file and header, and its verification against the simulation
   measure.py   the observer discretisations measured (python -m tuvgen.hardware.measure)
+  sweep.py     the (rate x noise) map (python -m tuvgen.hardware)
 
     from tuvgen.hardware import hardware, simulate_sampled
     res = simulate_sampled(tuvgen.case("C2"), 1, "lqi-hgo", w0, hardware=hardware(rate=50, noise="0.05,0.2"), T=60)
@@ -25,6 +26,9 @@ __all__ = list(_API)
 
 def __getattr__(name):
     # loaded on first use, as tuvgen's own API: importing the package compiles nothing
+    if name == "main":  # the tool python -m tuvgen.hardware (tuvgen/cli/hardware.py), as every tuvgen.<tool> has
+        from tuvgen.cli.hardware import main
+        return main
     if name in _API:
         value = getattr(import_module(f"tuvgen.hardware.{_API[name]}"), name)
         globals()[name] = value

@@ -1,0 +1,182 @@
+"""The (sample rate x sensor noise) map: which computer and which sensors a controller needs.
+
+sweep(params, controllers, rates, noises) runs, for every controller, rate f_c [Hz] and noise level (sigma_depth
+[m], sigma_attitude [rad]), the sampled-data loop from the four sign patterns of a small initial deviation and a
+few noise seeds, on the hardware given (servos, bias, quantisation, delay), and records per cell:
+
+  stable       the sampled loop's linearisation is stable at that rate (else no runs: f_min names the rate
+               it needs, tuvgen.hardware.discrete.smallest_stable_rate);
+  success      the fraction of runs that hold: attitude within +-45 deg and a finite state throughout, and an
+               RMS depth error below rms_tol over the second half of the run (noise never lets the state
+               settle, so the continuous loop's max|x(T) - x_eq| < 1e-4 cannot be the criterion here);
+  rms_depth    [m] and rms_attitude [rad]: the RMS of the true depth error and attitude over the second half,
+               averaged over the runs that held (NaN when none did).
+"""
+from __future__ import annotations
+
+import math
+import os
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from tuvgen import defaults
+from tuvgen.errors import ParameterError
+from tuvgen.hardware.discrete import check_output_feedback, smallest_stable_rate, spectral_radius
+from tuvgen.hardware.measure import PATTERNS
+from tuvgen.hardware.spec import Hardware
+
+ATTITUDE_NOISE_PER_DEPTH = math.radians(4.0)  # [rad/m] sigma_attitude for a noise level given as sigma_depth alone
+RMS_TOL = 0.5  # [m] a run holds the depth if its RMS depth error over the second half is below this
+
+
+def parse_noise_levels(text: str) -> list[tuple[float, float]]:
+    """'0,0.02,0.05:0.2' -> [(sigma_depth [m], sigma_attitude [rad])]: each level SIGMA_DEPTH[:SIGMA_ATTITUDE]
+    ([m], [deg]); without the attitude, 4 deg per m of depth noise (the ratio of 0.05 m to 0.2 deg)."""
+    out = []
+    for item in filter(None, (s.strip() for s in str(text).split(","))):
+        parts = item.split(":")
+        try:
+            vals = [float(v) for v in parts]
+        except ValueError:
+            vals = []
+        if len(vals) not in (1, 2) or not all(math.isfinite(v) for v in vals):
+            raise ParameterError(f"--noise levels are SIGMA_DEPTH[:SIGMA_ATTITUDE] ([m], [deg]) separated by commas, "
+                                 f"got {item!r}")
+        if min(vals) < 0:
+            raise ParameterError(f"--noise: a noise sigma must be >= 0, got {item!r} (m, deg)")
+        out.append((vals[0], math.radians(vals[1]) if len(vals) == 2 else vals[0] * ATTITUDE_NOISE_PER_DEPTH))
+    if not out:
+        raise ParameterError(f"--noise needs at least one level, got {text!r}")
+    return out
+
+
+def parse_rates(text: str) -> list[float]:
+    """'20,50,100' -> sample rates [Hz], each > 0."""
+    try:
+        rates = [float(v) for v in str(text).split(",") if v.strip()]
+    except ValueError:
+        raise ParameterError(f"--rates must be comma-separated sample rates [Hz], got {text!r}") from None
+    bad = [r for r in rates if not (math.isfinite(r) and 0 < r <= 1e4)]
+    if bad or not rates:
+        raise ParameterError(f"--rates must be sample rates in (0, 1e4] Hz, got {text!r}")
+    return rates
+
+
+def _rms_tail(res, target: float) -> tuple[float, float]:
+    half = res.t >= 0.5 * res.T - 1e-9
+    if not np.any(half):
+        return math.inf, math.inf
+    return (float(np.sqrt(np.mean((res.y[half, 0] - target) ** 2))),
+            float(np.sqrt(np.mean(res.y[half, 1] ** 2))))
+
+
+def sweep(params, controllers, rates, noises, *, hardware: Hardware | None = None, n: int = 1,
+          w0_level: float = math.radians(0.25), seeds=(0,), T: float = 120.0, rms_tol: float = RMS_TOL,
+          workers: int | None = None, progress=None) -> list[dict]:
+    """The map: one entry per (controller, rate [Hz], noise (sigma_depth [m], sigma_attitude [rad])) with
+    stable, f_min [Hz], success (fraction), runs, rms_depth [m], rms_attitude [rad] (module docstring).
+    hardware: the rest of the hardware (servos, bias, quantisation, delay, discretisation; default ideal);
+    w0_level [rad, rad/s] of the four sign patterns; seeds of the noise; T [s] per run."""
+    from tuvgen.hardware.sampled import run_sampled, simulator_for
+    from tuvgen.loop.setup import setup
+    base = hardware or Hardware()
+    jobs, cells = [], []
+    for name in controllers:
+        ctrl = check_output_feedback(name)
+        ls = setup(params, n, ctrl)
+        for f in rates:
+            hw_rate = base.replace(rate=float(f))
+            stable = spectral_radius(ls, hw_rate) < 1.0
+            f_min = smallest_stable_rate(ls, hw_rate)
+            ssim = simulator_for(ls, hw_rate) if stable else None
+            for sd, sa in noises:
+                cell = {"controller": ctrl.name, "rate_hz": float(f), "sigma": [sd, sa],
+                        "sigma_attitude_deg": math.degrees(sa), "stable": stable, "f_min_hz": f_min,
+                        "runs": 0, "held": 0, "success": 0.0 if not stable else None,
+                        "rms_depth": math.nan, "rms_attitude": math.nan, "_rms": []}
+                cells.append(cell)
+                if not stable:
+                    continue
+                hw = hw_rate.replace(sigma=(sd, sa))
+                for seed in seeds:
+                    for p in PATTERNS:
+                        jobs.append((cell, ssim, ls, hw, w0_level * np.array(p, float), seed))
+
+    def work(job):
+        cell, ssim, ls, hw, w0, seed = job
+        res = run_sampled(ssim, ls, hw, w0, T, seed=seed, on_slack="continue", stop_on_failure=True, check=False)
+        held = res.peak_attitude <= defaults.ATTITUDE_LIMIT and math.isfinite(res.final_error) and res.t_end >= T - 1e-6
+        rd, ra = _rms_tail(res, ls.depth) if held else (math.inf, math.inf)
+        return cell, held and rd < rms_tol, rd, ra
+
+    workers = workers or os.cpu_count() or 1
+    done = 0
+    with ThreadPoolExecutor(workers) as ex:  # the compiled chunks release the GIL
+        for cell, ok, rd, ra in ex.map(work, jobs):
+            cell["runs"] += 1
+            cell["held"] += int(ok)
+            if ok:
+                cell["_rms"].append((rd, ra))
+            done += 1
+            if progress:
+                progress(done, len(jobs))
+    for cell in cells:
+        rms = cell.pop("_rms")
+        if cell["runs"]:
+            cell["success"] = cell["held"] / cell["runs"]
+        if rms:
+            cell["rms_depth"], cell["rms_attitude"] = (float(v) for v in np.mean(np.array(rms), axis=0))
+        cell["rms_attitude_deg"] = math.degrees(cell["rms_attitude"]) if math.isfinite(cell["rms_attitude"]) else math.nan
+    return cells
+
+
+def a_beats_b(cells, a: str, b: str) -> list[dict]:
+    """Per (rate, noise): whether controller a does at least as well as b (success fraction) and, where both
+    hold the depth, with the smaller RMS depth error."""
+    key = lambda c: (c["rate_hz"], tuple(c["sigma"]))
+    A = {key(c): c for c in cells if c["controller"] == a}
+    B = {key(c): c for c in cells if c["controller"] == b}
+    out = []
+    for k in A.keys() & B.keys():
+        ca_, cb = A[k], B[k]
+        sa, sb = ca_["success"] or 0.0, cb["success"] or 0.0
+        better = sa > sb or (sa == sb and sa > 0 and ca_["rms_depth"] < cb["rms_depth"])
+        out.append({"rate_hz": k[0], "sigma": list(k[1]), "beats": bool(better)})
+    return sorted(out, key=lambda r: (r["rate_hz"], r["sigma"][0]))
+
+
+def plot_map(cells, fig=None):
+    """One panel per controller: the success fraction over (rate, noise), each cell annotated with the RMS depth
+    error [cm] of the runs that held ('unstable' where the sampled loop is)."""
+    import matplotlib.pyplot as plt
+    ctrls = list(dict.fromkeys(c["controller"] for c in cells))
+    rates = sorted({c["rate_hz"] for c in cells})
+    noises = sorted({tuple(c["sigma"]) for c in cells})
+    fig = fig or plt.figure(figsize=(4.2 * len(ctrls) + 1.5, 4.2), layout="constrained")
+    axes = fig.subplots(1, len(ctrls), squeeze=False)[0]
+    for ax, name in zip(axes, ctrls):
+        M = np.full((len(noises), len(rates)), np.nan)
+        for c in cells:
+            if c["controller"] == name:
+                M[noises.index(tuple(c["sigma"])), rates.index(c["rate_hz"])] = c["success"] if c["stable"] else np.nan
+        im = ax.imshow(M, origin="lower", vmin=0, vmax=1, cmap="RdYlGn", aspect="auto")
+        for c in cells:
+            if c["controller"] != name:
+                continue
+            i, j = noises.index(tuple(c["sigma"])), rates.index(c["rate_hz"])
+            text = ("unstable" if not c["stable"] else
+                    f"{c['success']:.0%}\n" + (f"{100 * c['rms_depth']:.1f} cm" if math.isfinite(c["rms_depth"]) else "-"))
+            ax.text(j, i, text, ha="center", va="center", fontsize=7)
+        ax.set_xticks(range(len(rates)), [f"{r:g}" for r in rates])
+        ax.set_yticks(range(len(noises)), [f"{s[0]:g} m\n{math.degrees(s[1]):.2g} deg" for s in noises], fontsize=7)
+        ax.set_xlabel("sample rate f_c [Hz]")
+        if ax is axes[0]:
+            ax.set_ylabel("sensor noise sigma (depth, attitude)")
+        from tuvgen.loop.controllers import get
+        ax.set_title(get(name).label, fontsize=9)
+    fig.colorbar(im, ax=list(axes), label="runs that hold [-]")
+    return fig
+
+
+__all__ = ["RMS_TOL", "a_beats_b", "parse_noise_levels", "parse_rates", "plot_map", "sweep"]
