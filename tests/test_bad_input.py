@@ -36,7 +36,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-TOOLS = ["linearize", "simulate", "idmax", "track", "robustness", "roa", "reproduce", "params"]
+TOOLS = ["linearize", "simulate", "idmax", "track", "robustness", "roa", "reproduce", "params", "export",
+         "hardware"]
 DEFAULT_LIMIT = 10.0  # [s] a bad input is refused within seconds, never after a study
 
 
@@ -130,6 +131,10 @@ def write_inputs(tmp: Path, template: str) -> None:
         "w0_three_columns.csv": "# x_n, x_n+1 [deg], xd_n, xd_n+1 [deg/s]\n1,1,1,1\n1,2,3\n",
         "w0_nan.csv": "1,1,1,1\n0.5,0.5,inf,0.5\n",
         "w0_empty.csv": "# nothing but a comment\n",
+        # hardware files (tuvgen.hardware.spec): an unknown key, a value without its unit, a servo that cannot lag
+        "hw_unknown_key.toml": '[sensors]\nsigma_depth = { value = 0.05, unit = "m" }\nbogus = 1\n',
+        "hw_no_unit.toml": '[sensors]\nsigma_attitude = { value = 0.2 }\n',
+        "hw_tau_zero.toml": '[servo]\ntau = { value = 0.0, unit = "s" }\nrate_limit = { value = 60.0, unit = "deg/s" }\n',
     }
     for name, text in files.items():
         (tmp / name).write_text(text)
