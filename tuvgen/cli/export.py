@@ -43,7 +43,7 @@ def hardware_from_args(a):
     (every value validated here, before any design or compile). The options of any tool that lists them."""
     from tuvgen.hardware.spec import hardware
     return hardware(a.hardware, rate=a.rate, noise=a.noise, servo="keep" if a.servo is None else a.servo,
-                    discretisation=a.discretisation, delay=a.delay, seed=a.seed)
+                    discretisation=a.discretisation, delay=a.delay, seed=getattr(a, "noise_seed", None))
 
 
 def body(a, prog: str = PROG) -> int:

@@ -9,6 +9,7 @@ Examples::
     python -m tuvgen.simulate --controller lq-hgo --w0-file deviations.csv --format json > runs.json
     python -m tuvgen.simulate --controller lq-hgo --method rk4 --h 0.001     # the fixed-step engine
     python -m tuvgen.simulate --controller lqi-hgo --w0 0,0,0,0 --current 0.3 --sea 2.0:8 --seed 1 --plot sea.png
+    python -m tuvgen.simulate --controller lqi-hgo --rate 50 --noise 0.02,0.1 --servo 0.1:60   # on the vehicle's computer
 """
 from __future__ import annotations
 
@@ -118,9 +119,11 @@ def build_parser(prog: str = PROG):
         "Exit code 0 when the run was done, whatever its outcome (SUCCESS or FAILURE is the result)."),
         ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controller", "w0", "T", "v0-profile",
          "u-limit", "eps", "method", "rtol", "atol", "h", "initial", "cable", "on-slack", "stop-on-failure", "csv",
-         "plot", "switch", "reference", "w0-file", "current", "heave", "sea", "seed", "build-up", "conditions"],
+         "plot", "switch", "reference", "w0-file", "current", "heave", "sea", "seed", "build-up", "conditions",
+         "hardware", "rate", "discretisation", "noise", "servo", "delay", "noise-seed"],
         epilog=__doc__.split("Examples::")[1], raw=True,
-        plot={"help": "write the run's figure (depth, attitude, wings, errors, W, v0, tension) to this PNG"})
+        plot={"help": "write the run's figure (depth, attitude, wings, errors, W, v0, tension) to this PNG"},
+        noise_seed={"flags": ["--noise-seed"]})
 
 
 class _Formatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
@@ -169,6 +172,15 @@ def body(a, prog: str = PROG) -> int:
     if sea.moving and method == "rk4":
         raise ParameterError("--heave / --sea move the tow point along the run: that needs an error-controlled "
                              "--method (rodas4, dp5, tsit5); the RK4 engine takes a constant environment")
+    hw = None
+    if any(v is not None for v in (a.hardware, a.rate, a.discretisation, a.noise, a.servo, a.delay, a.noise_seed)):
+        from tuvgen.cli.export import hardware_from_args
+        hw = hardware_from_args(a)
+        for opt, given in (("--heave / --sea", sea.moving), ("--w0-file", a.w0_file is not None),
+                           ("--method", a.method is not None), ("--h", a.h is not None)):
+            if given:
+                raise ParameterError(f"{opt} is not available with the sampled controller (--hardware, --rate, "
+                                     f"--noise, --servo, ...): its plant runs a fixed 1 ms step between samples")
     W0 = None
     if a.w0_file is not None:
         if a.w0 != build_parser().get_default("w0"):
@@ -191,6 +203,8 @@ def body(a, prog: str = PROG) -> int:
         T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
     T = check_horizon(ls.T_default if T is None else T)
     print(f"{prog}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
+    if hw is not None:
+        return _sampled(a, ls, hw, w0, T, schedule, csv_path, plot_path, nominal, n, ctrl, sea)
     sim = Simulator(n, ctrl, h=a.h, method=method, rtol=a.rtol, atol=a.atol, cable=ls.cable)
     heave = sea.heave()
     if W0 is not None:
@@ -200,6 +214,22 @@ def body(a, prog: str = PROG) -> int:
                    on_slack=a.on_slack, heave=heave)
     if cb:
         print(file=sys.stderr)
+    return _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave)
+
+
+def _sampled(a, ls, hw, w0, T, schedule, csv_path, plot_path, nominal, n, ctrl, sea) -> int:
+    """The run with the controller as a sampled program on the vehicle's computer (tuvgen.hardware)."""
+    from tuvgen.hardware.discrete import check_output_feedback, check_rate
+    from tuvgen.hardware.sampled import run_sampled, simulator_for
+    check_output_feedback(ctrl)
+    for one in [ls] + [sw.ls for sw in schedule]:
+        check_rate(one, hw)  # a one-line refusal naming the smallest stable rate, before compiling
+    res = run_sampled(simulator_for(ls, hw), ls, hw, np.radians(w0), T, schedule=schedule, on_slack=a.on_slack,
+                      stop_on_failure=a.stop_on_failure, check=False)
+    return _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, None)
+
+
+def _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave) -> int:
     if csv_path:
         from tuvgen.loop.output import write_csv
         write_csv(res, csv_path)
