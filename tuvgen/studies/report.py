@@ -376,6 +376,45 @@ def cable_control_section(ex, search, lines, n=5, cable="crossflow,distributed")
     return out
 
 
+def hardware_section(out_dir, lines, quick=False) -> dict:
+    """Beyond the dissertation: controllers A and B as sampled programs on the vehicle's computer (issue 16),
+    the (rate x noise) map on C2 from the four sign patterns of w0 = 0.25 (deg, deg/s), with its figure."""
+    import math
+
+    from tuvgen.hardware.spec import hardware
+    from tuvgen.hardware.sweep import a_beats_b, plot_map, sweep
+    rates = [20.0, 50.0, 100.0, 200.0]
+    noises = [(s, math.radians(4 * s)) for s in ((0.0, 0.05) if quick else (0.0, 0.02, 0.05, 0.1))]
+    cells = sweep(case("C2"), ["lqi-hgo", "lqi-kalman"], rates, noises, hardware=hardware(None), n=1,
+                  w0_level=math.radians(0.25), seeds=(0,), T=120.0)
+    beats = a_beats_b(cells, "lqi-hgo", "lqi-kalman")
+    lines += ["## Beyond the dissertation: the controllers on the vehicle's computer", "",
+              "Controllers A (lqi-hgo) and B (lqi-kalman) as sampled programs (observer discretised, zero-order hold "
+              "on the wings, ideal servos), the plant continuous; white sensor noise sigma_depth with sigma_attitude = "
+              "4 deg per m; runs from the four sign patterns of w0 = 0.25 (deg, deg/s), 120 s each; 'held': |attitude| "
+              "within 45 deg and the RMS depth error of the second half below 0.5 m (`python -m tuvgen.hardware`).", "",
+              "| controller | rate [Hz] | sigma depth [m] | held | RMS depth error [m] | RMS attitude [deg] |",
+              "|---|---|---|---|---|---|"]
+    for c in cells:
+        if not c["stable"]:
+            lines.append(f"| {c['controller']} | {c['rate_hz']:g} | {c['sigma'][0]:g} | unstable (needs >= "
+                         f"{c['f_min_hz']:.1f} Hz) | - | - |")
+        else:
+            fin = math.isfinite(c["rms_depth"])  # the RMS errors are over the runs that held
+            rd = f"{c['rms_depth']:.4f}" if fin else "-"
+            ra = f"{c['rms_attitude_deg']:.3f}" if fin else "-"
+            lines.append(f"| {c['controller']} | {c['rate_hz']:g} | {c['sigma'][0]:g} | {c['held']} of {c['runs']} | "
+                         f"{rd} | {ra} |")
+    won = [b for b in beats if b["beats"]]
+    lines += ["", (f"A does better than B in {len(won)} of {len(beats)} cells; the slowest such rate is "
+                   f"{min(b['rate_hz'] for b in won):g} Hz, the largest such noise {max(b['sigma'][0] for b in won):g} m."
+                   if won else f"A does better than B in none of the {len(beats)} cells (B holds wherever A does, with "
+                   f"a smaller or equal RMS depth error)."), ""]
+    _save(plot_map(cells), out_dir / "hardware_map.png")
+    lines += ["![rate x noise map](hardware_map.png)", ""]
+    return {"cells": cells, "a_beats_b": beats}
+
+
 def _save(fig, path):
     import matplotlib.pyplot as plt
     fig.savefig(path, dpi=90)
