@@ -404,3 +404,13 @@ def test_tool_refuses_a_nonpositive_tangential_drag(tmp_path):
     path.write_text(params_file_text(C2).replace(f"Cd_t = {{ value = {C2['Cd_t']!r}", "Cd_t = { value = 0.0"))
     r = tool(["--params", str(path), "--n", "1"], tmp_path)
     assert r.returncode == 2 and "Cd_t = 0.0 must be positive" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_depth_range_uses_the_plants_cable_model():
+    """id_max's depth range reads the output of the plant's own cable model: an order generated only for the
+    improved cable (n = 4 here) is derived on demand, never looked up among the dissertation's orders."""
+    from tuvgen.studies.idmax import depth_range
+    from tuvgen.studies.spec import run_spec
+    spec = run_spec("C2", 4, "lqi-kalman", (0, 0, 0, 0), cable="crossflow,distributed", initial="cep")
+    lo, hi = depth_range(spec, (0.5, 0.5))
+    assert lo < 0 < hi

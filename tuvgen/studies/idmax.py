@@ -151,7 +151,7 @@ def depth_range(spec: dict, idm, kind="16") -> list[float]:
         if not e.success:
             raise TuvgenError(e.message)
     x0 = starting_state(spec.get("initial", "equilibrium"), n, eq.x, eq1.x)
-    m = load_model(n)
+    m = load_model(n, cable=cable, generate=derive_on_first_use(cable))  # the plant's own cable model
     pv = plant.vector()
     y0 = m.output(x0, pv)[0]
     d = [m.output(with_deviation(x0, n, np.radians(w)), pv)[0] - y0 for w in patterns(idm[0], idm[1], kind)]
