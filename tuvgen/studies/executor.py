@@ -34,6 +34,9 @@ _SETUPS: dict = {}
 _BUILD_LOCK = threading.RLock()
 
 
+SETUP_CACHE = 256  # LoopSetups kept per process: a study with a random current per run has one per run
+
+
 def _setup_for(spec):
     """LoopSetup and schedule for a spec (cached per process by the spec's content: one design serves
     many w0)."""
@@ -41,6 +44,8 @@ def _setup_for(spec):
     key = loop_key(spec)
     with _BUILD_LOCK:  # CasADi's symbolic layer is not thread-safe; designs and compiles once
         if key not in _SETUPS:
+            while len(_SETUPS) >= SETUP_CACHE:  # the oldest first (dicts keep insertion order)
+                _SETUPS.pop(next(iter(_SETUPS)))
             nominal, plant = spec_params(spec)
             prof = spec["profile"]
             prof = defaults.V0_PROFILES[prof] if isinstance(prof, str) else (tuple(prof) if prof else None)
@@ -52,13 +57,15 @@ def _setup_for(spec):
         return _SETUPS[key]
 
 
-def _simulator(n, controller, cable=None):
+def _simulator(n, controller, cable=None, method=None, rtol=None, atol=None):
+    """The compiled loop for (n, controller, cable) with an engine's accuracy (None: the engine's defaults),
+    one per process."""
     from tuvgen.loop.engine import Simulator
     from tuvgen.model.loader import parse_cable
-    key = (n, controller, parse_cable(cable))
+    key = (n, controller, parse_cable(cable), method, rtol, atol)
     with _BUILD_LOCK:
         if key not in _SIMS:
-            _SIMS[key] = Simulator(n, controller, cable=key[2])
+            _SIMS[key] = Simulator(n, controller, cable=key[2], method=method, rtol=rtol, atol=atol)
         return _SIMS[key]
 
 
@@ -72,23 +79,28 @@ def _summarise(res, ls) -> dict:
 
 
 def run_batch(specs: list[dict], workers: int | None = None) -> list[dict]:
-    """Execute runs that share one loop (same everything but w0) in one threaded batch. Never raises
-    for a run that fails physically; a run that cannot be set up (e.g. an unreachable depth) is a
-    result with status "setup failed" and the reason."""
+    """Execute runs that share one loop (same everything but w0 and the sea's seed: loop_key) in one
+    threaded batch, each at sea with the heave realised from its own spec. Never raises for a run that
+    fails physically; a run that cannot be set up (e.g. an unreachable depth) is a result with status
+    "setup failed" and the reason."""
     from tuvgen.loop.simulate import simulate_batch
+    from tuvgen.studies.spec import sea_state
     spec0 = specs[0]
     try:
         ls, events = _setup_for(spec0)
     except TuvgenError as exc:
         return [{"status": Status.SETUP_FAILED.value, "success": False, "reason": f"setup failed: {exc}"}
                 for _ in specs]
-    sim = _simulator(spec0["n"], spec0["controller"], spec0.get("cable"))
+    sim = _simulator(spec0["n"], spec0["controller"], spec0.get("cable"), spec0.get("method"), spec0.get("rtol"),
+                     spec0.get("atol"))
     W0 = np.radians([s["w0_deg"] for s in specs])
     T = spec0["T"]
     if T is None and events:
         T = max(e.t for e in events) + events[-1].ls.T_default  # the final design's settling horizon
+    # a still-water spec has no "sea": heave None, exactly the call it always was
+    heave = [sea_state(s).heave() for s in specs] if any(s.get("sea") for s in specs) else None
     res = simulate_batch(sim, ls, W0, T, schedule=events, workers=workers, finish=spec0["finish"],
-                         stop_on_failure=True, on_slack=spec0.get("on_slack", "continue"))
+                         stop_on_failure=True, on_slack=spec0.get("on_slack", "continue"), heave=heave)
     return [_summarise(r, ls) for r in res]
 
 
@@ -162,17 +174,18 @@ class Executor:
         """Results for specs (in order), computing only what the store lacks."""
         keys = [run_key(s) for s in specs]
         have = self.store.get_many(set(keys))
-        todo, seen = [], set()
+        todo, seen, key_of = [], set(), {}
         for k, s in zip(keys, specs):
             if k not in have and k not in seen:
                 todo.append(s)
                 seen.add(k)
+                key_of[id(s)] = k  # hashing a spec costs ~0.3 ms: once per spec, not again at storing
         with self._count_lock:  # run() may be called from several threads (searches side by side)
             self.reused += len(set(keys) & set(have))
         if todo:
             bar = _progress(len(todo), desc) if self.progress else None
             for batch, results in self._execute(list(_batches(todo, self.batch_size))):
-                items = [(run_key(s), s, r) for s, r in zip(batch, results)]
+                items = [(key_of[id(s)], s, r) for s, r in zip(batch, results)]
                 self.store.put_many(items)
                 have.update({k: r for k, _, r in items})
                 with self._count_lock:

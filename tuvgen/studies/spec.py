@@ -13,6 +13,8 @@ import math
 import os
 from pathlib import Path
 
+import numpy as np
+
 from tuvgen import defaults
 from tuvgen.errors import ParameterError
 from tuvgen.loop import controllers as _controllers
@@ -28,7 +30,8 @@ def as_params(params) -> Params:
 def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None, hydro_scale=1.0,
              payload_scale=1.0, v0=None, profile=None, switches=(), references=(),
              u_limit_deg=defaults.WING_LIMIT_DEG, eps=defaults.HGO_EPS, design_depth=None,
-             finish="predict", initial="equilibrium", on_slack="continue", cable=None) -> dict:
+             finish="predict", initial="equilibrium", on_slack="continue", cable=None, current=None, sea=None,
+             method=None, rtol=None, atol=None) -> dict:
     """One closed-loop run, declaratively. params: the nominal vehicle (Params or case name); the
     plant is params perturbed by hydro_scale, payload_scale and v0 [m/s]. Units at the edge: w0 in
     (deg, deg, deg/s, deg/s), depths in m, times in s. switches: [(t, depth, reset)], gain switching to
@@ -40,15 +43,30 @@ def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None,
     w0, "equilibrium" or "cep" (tuvgen.loop.setup.INITIAL_STATES); on_slack: "continue" (studies'
     default: the dissertation's rigid-link criterion decides success, and every result says whether
     the cable stayed in tension) or "stop" (a slack link ends the run as invalid); cable: the plant's cable
-    model (default the dissertation's; tuvgen.model.loader.parse_cable)."""
+    model (default the dissertation's; tuvgen.model.loader.parse_cable).
+
+    At sea (issue 15; every one None by default, and then absent from the spec, so that a still-water spec
+    is exactly what it was before): current (c0 [m/s], c1 [1/s]), the plant's steady current
+    (Params.perturbed(current=...)); sea, the tow point's heave as data: {"regular": [A [m], T [s]]} or
+    {"irregular": [Hs [m], Tp [s], gamma [-]]}, with "seed" (the realisation's, an int) and "build_up" [s]
+    (None: two periods), realised per run by sea_state(spec).heave(); a moving sea needs finish
+    "simulate"; method, rtol, atol: the engine of this run (tuvgen.loop.engine.Simulator; None: its
+    defaults), e.g. a study's own accuracy."""
     from tuvgen.loop.setup import INITIAL_STATES
     from tuvgen.loop.simulate import ON_SLACK
     from tuvgen.model.loader import parse_cable
     nominal = as_params(params)
     _controllers.get(controller)
     plant = nominal
-    if hydro_scale != 1.0 or payload_scale != 1.0 or v0 is not None:
-        plant = nominal.perturbed(hydro_scale=hydro_scale, payload_scale=payload_scale, v0=v0)
+    cur = None
+    if current is not None:
+        from tuvgen.sea import Current
+        c = [float(v) for v in current]
+        if len(c) != 2:
+            raise ParameterError(f"current needs (c0 [m/s], c1 [1/s]), got {list(current)}")
+        cur = Current(*c)
+    if hydro_scale != 1.0 or payload_scale != 1.0 or v0 is not None or cur is not None:
+        plant = nominal.perturbed(hydro_scale=hydro_scale, payload_scale=payload_scale, v0=v0, current=cur)
     w0 = [float(v) for v in w0_deg]
     if len(w0) != 4 or not all(math.isfinite(v) for v in w0):
         raise ParameterError(f"w0 needs 4 finite values (deg, deg, deg/s, deg/s), got {list(w0_deg)}")
@@ -58,6 +76,19 @@ def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None,
         raise ParameterError(f"--on-slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}")
     if isinstance(profile, str) and profile not in defaults.V0_PROFILES:
         raise ParameterError(f"unknown towing profile {profile!r}; known: {', '.join(defaults.V0_PROFILES)}")
+    extra = {}  # the sea's fields only where given: a still-water spec keeps its content (and key) exactly
+    if cur is not None:
+        extra["current"] = [cur.c0, cur.c1]
+    if sea is not None:
+        extra["sea"] = _sea_field(sea)
+        if sea_state(extra).moving and finish != "simulate":
+            raise ParameterError("a heaving tow point never lets the loop settle: a run at sea needs finish='simulate'")
+    if method is not None or rtol is not None or atol is not None:
+        _engine_check(method, rtol, atol)
+        if sea is not None and sea_state(extra).moving and method == "rk4":
+            raise ParameterError("a heaving tow point needs an error-controlled method (rodas4, dp5, tsit5), not rk4")
+        extra.update({k: v for k, v in (("method", method), ("rtol", None if rtol is None else float(rtol)),
+                                         ("atol", None if atol is None else float(atol))) if v is not None})
     return {"params": nominal.to_spec(), "plant": plant.to_spec(), "n": int(n), "controller": controller,
             "w0_deg": w0, "T": None if T is None else float(T),
             "profile": None if profile in (None, "none") else (profile if isinstance(profile, str) else list(profile)),
@@ -65,7 +96,56 @@ def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None,
             "references": [[float(t), float(d), float(rp)] for t, d, rp in references],
             "u_limit_deg": float(u_limit_deg), "eps": float(eps),
             "design_depth": None if design_depth is None else float(design_depth), "finish": finish,
-            "initial": initial, "on_slack": on_slack, "cable": parse_cable(cable)}
+            "initial": initial, "on_slack": on_slack, "cable": parse_cable(cable), **extra}
+
+
+_SEA_KEYS = {"regular": 2, "irregular": 3}
+
+
+def _sea_field(sea: dict) -> dict:
+    """The spec's "sea" entry, validated: {"regular" | "irregular": [...], "seed": int, "build_up": s | None}."""
+    if not isinstance(sea, dict):
+        raise ParameterError(f"sea must be a dict like {{'irregular': [Hs, Tp, gamma], 'seed': 1}}, got {sea!r}")
+    unknown = set(sea) - {*_SEA_KEYS, "seed", "build_up"}
+    if unknown:
+        raise ParameterError(f"sea: unknown key(s) {sorted(unknown)}; known: regular, irregular, seed, build_up")
+    out = {}
+    for k, size in _SEA_KEYS.items():
+        if sea.get(k) is not None:
+            v = [float(x) for x in sea[k]]
+            if len(v) != size:
+                raise ParameterError(f"sea {k} needs {size} numbers, got {list(sea[k])}")
+            out[k] = v
+    seed = sea.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+        raise ParameterError(f"sea seed must be an integer, got {seed!r}")
+    out["seed"] = int(seed)
+    out["build_up"] = None if sea.get("build_up") is None else float(sea["build_up"])
+    sea_state({"sea": out})  # validates the values (Hs > 0, Tp in 2-30 s, ...)
+    return out
+
+
+def sea_state(spec: dict):
+    """The tuvgen.sea.SeaState of a spec's "sea" and "current" entries (calm and still without them); its
+    heave() is the run's tow-point motion, realised from the spec's seed."""
+    from tuvgen.sea import Current, SeaState
+    sea = spec.get("sea") or {}
+    cur = spec.get("current")
+    return SeaState(Current(*cur) if cur else Current(), tuple(sea["regular"]) if sea.get("regular") else None,
+                    tuple(sea["irregular"]) if sea.get("irregular") else None, int(sea.get("seed", 0)),
+                    sea.get("build_up"), "spec")
+
+
+def _engine_check(method, rtol, atol) -> None:
+    from tuvgen.loop.adaptive import METHODS
+    if method is not None and method not in (*METHODS, "rk4"):
+        raise ParameterError(f"method must be one of {', '.join([*METHODS, 'rk4'])}, got {method!r}")
+    if method == "rk4" and (rtol is not None or atol is not None):
+        raise ParameterError("rtol / atol set the error control of rodas4, dp5 or tsit5; rk4 takes a fixed step")
+    if rtol is not None and not (math.isfinite(rtol) and 0 < rtol < 1):
+        raise ParameterError(f"rtol must be in (0, 1), got {rtol!r}")
+    if atol is not None and not (math.isfinite(atol) and atol > 0):
+        raise ParameterError(f"atol must be > 0 (rad, rad/s), got {atol!r}")
 
 
 def spec_params(spec) -> tuple[Params, Params]:
@@ -74,8 +154,12 @@ def spec_params(spec) -> tuple[Params, Params]:
 
 
 def loop_key(spec: dict) -> str:
-    """Identity of the loop a spec runs (everything but w0): runs that share it share one design."""
-    return _canonical({k: v for k, v in spec.items() if k != "w0_deg"})
+    """Identity of the loop a spec runs (everything but w0 and the sea's per-run seed): runs that share it
+    share one design and go to the engine as one batch (at sea: one realisation of the heave each)."""
+    d = {k: v for k, v in spec.items() if k != "w0_deg"}
+    if isinstance(d.get("sea"), dict):
+        d["sea"] = {k: v for k, v in d["sea"].items() if k != "seed"}
+    return _canonical(d)
 
 
 def _canonical(spec: dict) -> str:
