@@ -86,6 +86,16 @@ HORIZON_MAX = 1e6       # refuse longer horizons [s] (50 million RK4 steps)
 # ---- towing-speed profiles of the robustness study (chapter 7.2): (v0a, v0b [m/s], t1, t2 [s])
 V0_PROFILES = {"none": None, "a": (4.0, 2.0, 20.0, 30.0), "b": (4.0, 6.0, 20.0, 30.0)}
 
+# ---- the Monte-Carlo study at sea (python -m tuvgen.montecarlo): its own engine accuracy. At sea the runs'
+# steps are accuracy-limited (they fall as atol^-1/4): at RTOL / ATOL above controller A takes ~140k Rodas4
+# steps a 300 s run (n = 1), ~12k at these. Measured against a tight run (rtol 1e-7, atol 1e-9) on C2, n = 1
+# and 5, Hs 1 / 2 / 4 m, current 0.3 m/s: every metric of a run agrees within 0.6 % (the wing rate RMS of
+# controller A, the most sensitive: its high-gain observer amplifies the integration error; 2 % at 5e-3 /
+# 5e-5 on n = 5), every other metric within 1e-4 (tests/test_montecarlo.py; BENCHMARKS_SIM.md)
+MC_METHOD = "rodas4"
+MC_RTOL = 3e-3
+MC_ATOL = 3e-5
+
 
 def weights_text(weights: dict) -> str:
     """'Q = I, R = I' style description of the weights a design was made with (diagonals shown)."""

@@ -11,6 +11,7 @@ TOOLS = {
     "robustness": "the LQI robustness matrix (chapter 7.2), resumable",
     "roa": "region-of-attraction estimates (chapter 4, Table 4.2)",
     "cable": "the cable model beyond the dissertation: convergence in n, against MoorDyn",
+    "montecarlo": "controllers at sea: success probability and metrics over sea realisations, resumable",
     "reproduce": "every study beside the dissertation's published values: a Markdown report",
     "params": "write a parameter file (TOML, SI) for your own vehicle",
 }

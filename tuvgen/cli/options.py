@@ -36,7 +36,8 @@ def _context() -> dict:
         "on_slack_choices": list(ON_SLACK), "on_slack_help": "; ".join(f"{k}: {v}" for k, v in ON_SLACK.items()),
         "perturbations": "; ".join(PERTURBATIONS), "default_store": str(default_store()),
         "cable_choices": cable_choices(default=False),
-        **{k: getattr(defaults, k) for k in ("HGO_EPS", "HGO_ALPHA1", "HGO_ALPHA2", "WING_LIMIT_DEG", "RTOL", "ATOL")},
+        **{k: getattr(defaults, k) for k in ("HGO_EPS", "HGO_ALPHA1", "HGO_ALPHA2", "WING_LIMIT_DEG", "RTOL", "ATOL",
+                                             "MC_METHOD", "MC_RTOL", "MC_ATOL")},
     }
 
 
