@@ -36,7 +36,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-TOOLS = ["linearize", "simulate", "idmax", "track", "robustness", "roa", "reproduce", "params"]
+TOOLS = ["linearize", "simulate", "idmax", "track", "robustness", "roa", "reproduce", "params", "montecarlo"]
 DEFAULT_LIMIT = 10.0  # [s] a bad input is refused within seconds, never after a study
 
 
