@@ -213,3 +213,14 @@ def test_cli_json_and_table(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "95 % Wilson interval" in text and " kN" in text and " deg/s" in text and "0 runs computed, 3 reused" in text
     assert math.isfinite(e["metrics"]["depth_error_rms_m"]["median"])
+
+
+def test_cli_on_a_local_dask_cluster(tmp_path):
+    """python -m tuvgen.montecarlo --scheduler local: the cluster's spawned workers re-import the entry-point
+    module as __mp_main__ (this failed for every tool before tuvgen.cli.entry knew it)."""
+    pytest.importorskip("dask.distributed")
+    r = subprocess.run([sys.executable, "-m", "tuvgen.montecarlo", "--controller", "lqi-kalman", "--sea", "1:6", "--runs",
+                        "4", "--T", "20", "--scheduler", "local", "--store", str(tmp_path / "l.sqlite"), "--no-progress",
+                        "--format", "json"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr[-3000:]
+    assert json.loads(r.stdout)[0]["runs"] == 4

@@ -15,6 +15,10 @@ import types
 def entry_point(module_name: str, api: str | None = None) -> None:
     """For the entry-point module `module_name` (its __name__): run the tool when it is __main__, else
     give it the tool's main and, with api = "package.module:function", make it callable as that."""
+    if module_name == "__mp_main__":
+        # a process that multiprocessing spawns (a Dask LocalCluster's worker, --scheduler local) re-imports the
+        # main module under this name: it must neither run the tool nor look for a tool called __mp_main__
+        return
     tool = module_name.rsplit(".", 1)[-1] if module_name != "__main__" else None
     if module_name == "__main__":
         from tuvgen.cli.common import limit_blas_threads
