@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -24,17 +25,25 @@ def jonswap(w, Hs: float, Tp: float, gamma: float = 3.3) -> np.ndarray:
     zeroth moment is Hs^2 / 16 (the definition of the significant height)."""
     _check_sea(Hs, Tp, gamma)
     w = np.asarray(w, float)
+    return (Hs ** 2 / 16) / _shape_m0(float(Tp), float(gamma)) * np.where(w > 0, _shape(w, Tp, gamma), 0.0)
+
+
+def _shape(x, Tp: float, gamma: float):
+    """The JONSWAP shape (unscaled) at x [rad/s]."""
+    wp = 2 * math.pi / Tp
+    x = np.maximum(x, 1e-12)
+    sigma = np.where(x <= wp, 0.07, 0.09)
+    r = np.exp(-((x - wp) ** 2) / (2 * sigma ** 2 * wp ** 2))
+    return G ** 2 * x ** -5.0 * np.exp(-1.25 * (wp / x) ** 4) * gamma ** r
+
+
+@lru_cache(maxsize=64)
+def _shape_m0(Tp: float, gamma: float) -> float:
+    """The zeroth moment of the shape (20000-point trapezoid, ~0.6 ms): kept per (Tp, gamma), since a
+    Monte-Carlo study realises the same spectrum for every run."""
     wp = 2 * math.pi / Tp
     ww = np.linspace(0.2 * wp, 8 * wp, 20000)
-
-    def shape(x):
-        x = np.maximum(x, 1e-12)
-        sigma = np.where(x <= wp, 0.07, 0.09)
-        r = np.exp(-((x - wp) ** 2) / (2 * sigma ** 2 * wp ** 2))
-        return G ** 2 * x ** -5.0 * np.exp(-1.25 * (wp / x) ** 4) * gamma ** r
-
-    m0 = np.trapezoid(shape(ww), ww)
-    return (Hs ** 2 / 16) / m0 * np.where(w > 0, shape(w), 0.0)
+    return float(np.trapezoid(_shape(ww, Tp, gamma), ww))
 
 
 def _check_sea(Hs, Tp, gamma):
