@@ -224,3 +224,16 @@ def test_cli_on_a_local_dask_cluster(tmp_path):
                         "--format", "json"], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr[-3000:]
     assert json.loads(r.stdout)[0]["runs"] == 4
+
+
+def test_report_section_at_sea(tmp_path):
+    """tuvgen.reproduce's "beyond the dissertation" section: both controllers in the three seas, a figure."""
+    from tuvgen.studies.report import SEA_STATES, sea_section
+    lines = []
+    with Executor(tmp_path / "rep.sqlite", progress=False) as ex:
+        out = sea_section(ex, tmp_path, lines, True, ns=(1,), runs=2)
+    text = "\n".join(lines)
+    assert "## Beyond the dissertation: controllers A and B at sea" in text
+    rows = [ln for ln in lines if ln.startswith("| 1 |")]
+    assert len(rows) == len(out) == 2 * len(SEA_STATES) and all("Wilson interval" in r for r in rows)
+    assert (tmp_path / "sea.png").stat().st_size > 10_000 and "per_run" not in out[0]

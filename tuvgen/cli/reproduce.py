@@ -43,7 +43,9 @@ def body(a, prog: str = PROG) -> int:
                  ("table71", lambda: R.table71(ex, search, lines, ns)),
                  ("switching", lambda: R.switching_section(ex, lines)),
                  ("ramp", lambda: R.ramp_section(ex, ns, perts, lines)),
-                 ("robustness", lambda: R.robustness_section(ex, ns, lines))]
+                 ("robustness", lambda: R.robustness_section(ex, ns, lines)),
+                 # beyond the dissertation: controllers A and B at sea (n = 1 and 5 even under --quick, few runs)
+                 ("sea", lambda: R.sea_section(ex, out, lines, a.quick))]
         if not a.quick:  # beyond the dissertation: the cable model (derives n = 10, 20, 40 on first use)
             from tuvgen.studies.cable import cable_section
             steps.append(("cable", lambda: cable_section(ex, out, lines)))

@@ -376,6 +376,55 @@ def cable_control_section(ex, search, lines, n=5, cable="crossflow,distributed")
     return out
 
 
+SEA_STATES = [("calm", 1.0, 6.0), ("moderate", 2.0, 8.0), ("rough", 4.0, 10.0)]  # name, Hs [m], Tp [s]
+SEA_CURRENT = 0.3  # [m/s] at the surface, along the towing direction
+
+
+def sea_section(ex, out_dir, lines, quick, ns=(1, 5), runs=None) -> list[dict]:
+    """Beyond the dissertation: controllers A and B at sea (issue 15). C2 on n = 1 and 5 in a calm, a moderate
+    and a rough irregular sea (JONSWAP, gamma 3.3) with a 0.3 m/s current: a Monte-Carlo study of `runs`
+    realisations each (default 8 with quick, else 100; seeds 1 ..), through the results store."""
+    from tuvgen.sea import Current, SeaState
+    from tuvgen.studies.montecarlo import figure, montecarlo, percent_text
+    runs = runs or (8 if quick else 100)
+    rows, out = [], []
+    for n in ns:
+        for name, Hs, Tp in SEA_STATES:
+            sea = SeaState(Current(SEA_CURRENT), None, (Hs, Tp, 3.3), 1, None, f"--sea {Hs:g}:{Tp:g}")
+            entries = montecarlo(ex, "C2", n, ["lqi-hgo", "lqi-kalman"], sea=sea, runs=runs, seed=1,
+                                 desc=f"C2 n={n} {name} sea")
+            if n == ns[0] and name == "moderate":
+                _save(figure(entries), out_dir / "sea.png")
+            for e in entries:
+                m = e["metrics"]
+                rows.append(
+                    f"| {n} | {name}: Hs {Hs:g} m, Tp {Tp:g} s | {e['label']} | "
+                    f"{percent_text(e['success_probability'], e['ci95'])} | {100 * e['success_valid_probability']:.3g} % | "
+                    f"{m['depth_error_rms_m']['median']:.3g} / {m['depth_error_rms_m']['p95']:.3g} | "
+                    f"{m['attitude_max_deg']['median']:.3g} / {m['attitude_max_deg']['p95']:.3g} | "
+                    f"{m['wing2_rate_rms_deg_s']['median']:.3g} | {m['tow_tension_max_N']['p95'] / 1e3:.2f} | "
+                    f"{m['vehicle_tension_min_N']['p5'] / 1e3:.2f} |")
+                out.append({k: v for k, v in e.items() if k != "per_run"} | {"sea_name": name})
+    fails = [f"{e['controller']} n = {e['n']} {e['sea_name']}: {f['reason']} (sea seed {f['seed']})"
+             for e in out for f in e["failures"][:1]]
+    e0 = out[0]
+    lines += ["## Beyond the dissertation: controllers A and B at sea", "",
+              f"C2 holding its design depth while the tow point follows an irregular sea (JONSWAP, gamma 3.3; "
+              f"the ship's heave = the surface) in a {SEA_CURRENT:g} m/s current; {runs} sea realisations per row "
+              f"(run k: seed 1 + k), each integrated to T = {e0['T']:g} s ({e0['method']}, rtol {e0['rtol']:g}, atol "
+              f"{e0['atol']:g}: every metric within 1 % of a tight run). Success: the run holds on (|attitude| <= "
+              f"45 deg and a finite state to T), with its 95 % Wilson interval; 'cable in tension': success with "
+              f"every link in tension too. Depth error against the design depth; tensions at the tow point and the "
+              f"vehicle end of the cable. One row: `python -m tuvgen.montecarlo --n 1 --sea 2:8 --current "
+              f"{SEA_CURRENT:g} --runs {runs} --seed 1`.", "",
+              "| n | sea | controller | success | cable in tension | depth error RMS, median / p95 [m] | "
+              "attitude max, median / p95 [deg] | wing 2 rate RMS, median [deg/s] | tow tension max, p95 [kN] | "
+              "vehicle-end tension min, p5 [kN] |", "|---|---|---|---|---|---|---|---|---|---|", *rows,
+              "", *(f"First failure: {t}." for t in fails),
+              "", "![C2 n = 1 in the moderate sea: histograms and box plots per controller](sea.png)", ""]
+    return out
+
+
 def _save(fig, path):
     import matplotlib.pyplot as plt
     fig.savefig(path, dpi=90)
