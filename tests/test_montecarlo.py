@@ -219,9 +219,9 @@ def test_cli_on_a_local_dask_cluster(tmp_path):
     """python -m tuvgen.montecarlo --scheduler local: the cluster's spawned workers re-import the entry-point
     module as __mp_main__ (this failed for every tool before tuvgen.cli.entry knew it)."""
     pytest.importorskip("dask.distributed")
-    r = subprocess.run([sys.executable, "-m", "tuvgen.montecarlo", "--controller", "lqi-kalman", "--sea", "1:6", "--runs",
-                        "4", "--T", "20", "--scheduler", "local", "--store", str(tmp_path / "l.sqlite"), "--no-progress",
-                        "--format", "json"], capture_output=True, text=True, timeout=300)
+    args = ["--controller", "lqi-kalman", "--sea", "1:6", "--runs", "4", "--T", "20", "--scheduler", "local",
+            "--store", str(tmp_path / "l.sqlite"), "--no-progress", "--format", "json"]
+    r = subprocess.run([sys.executable, "-m", "tuvgen.montecarlo", *args], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr[-3000:]
     assert json.loads(r.stdout)[0]["runs"] == 4
 

@@ -399,7 +399,8 @@ def sea_section(ex, out_dir, lines, quick, ns=(1, 5), runs=None) -> list[dict]:
                 m = e["metrics"]
                 rows.append(
                     f"| {n} | {name}: Hs {Hs:g} m, Tp {Tp:g} s | {e['label']} | "
-                    f"{percent_text(e['success_probability'], e['ci95'])} | {100 * e['success_valid_probability']:.3g} % | "
+                    f"{percent_text(e['success_probability'], e['ci95'])} | "
+                    f"{100 * e['success_valid_probability']:.3g} % | "
                     f"{m['depth_error_rms_m']['median']:.3g} / {m['depth_error_rms_m']['p95']:.3g} | "
                     f"{m['attitude_max_deg']['median']:.3g} / {m['attitude_max_deg']['p95']:.3g} | "
                     f"{m['wing2_rate_rms_deg_s']['median']:.3g} | {m['tow_tension_max_N']['p95'] / 1e3:.2f} | "
