@@ -146,12 +146,12 @@ def test_serial_and_dask_are_bit_identical(tmp_path, serial_study):
 def test_a_killed_study_resumes_without_recomputing(tmp_path):
     store = tmp_path / "k.sqlite"
     args = ["--controller", "lqi-kalman", "--sea", "2:8", "--current", "0.3", "--runs", "300", "--seed", "1",
-            "--T", "100", "--store", str(store), "--no-progress", "--format", "json"]
+            "--store", str(store), "--no-progress", "--format", "json"]
     p = subprocess.Popen([sys.executable, "-m", "tuvgen.montecarlo", *args], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE)
     done_before, t0 = 0, time.time()
     while time.time() - t0 < 120 and p.poll() is None:
-        time.sleep(0.2)
+        time.sleep(0.05)  # 300 runs of 300 s take ~3 s on 2 cores: poll often enough to catch the study midway
         if store.exists():
             try:
                 done_before = Store(store).count()
@@ -164,7 +164,7 @@ def test_a_killed_study_resumes_without_recomputing(tmp_path):
     done_before = Store(store).count()
     assert 0 < done_before < 300, f"{done_before} of 300 runs stored when the study was killed: the test proves nothing"
     with Executor(store, progress=False) as ex:
-        e = montecarlo(ex, "C2", 1, ["lqi-kalman"], sea=MODERATE, runs=300, seed=1, T=100.0)[0]
+        e = montecarlo(ex, "C2", 1, ["lqi-kalman"], sea=MODERATE, runs=300, seed=1)[0]
         assert ex.computed == 300 - done_before and ex.reused == done_before
     assert e["runs"] == 300 and Store(store).count() == 300
 
@@ -237,3 +237,13 @@ def test_report_section_at_sea(tmp_path):
     rows = [ln for ln in lines if ln.startswith("| 1 |")]
     assert len(rows) == len(out) == 2 * len(SEA_STATES) and all("Wilson interval" in r for r in rows)
     assert (tmp_path / "sea.png").stat().st_size > 10_000 and "per_run" not in out[0]
+
+
+def test_a_random_current_gives_each_run_its_plant(tmp_path):
+    with Executor(tmp_path / "c.sqlite", progress=False) as ex:
+        e = montecarlo(ex, "C2", 1, ["lqi-kalman"], sea=MODERATE, runs=3, seed=4, T=20.0, current_range=(0.1, 0.5))[0]
+    specs = specs_for("C2", 1, "lqi-kalman", MODERATE, 3, 4, current_range=(0.1, 0.5), T=20.0)
+    c0 = [s["current"][0] for s in specs]
+    assert c0 == [draws(4, k, 0.0, (0.1, 0.5))[1] for k in range(3)] and all(0.1 <= c <= 0.5 for c in c0)
+    assert [s["plant"]["values"]["c0"] for s in specs] == c0 and len({loop_key(s) for s in specs}) == 3
+    assert e["current_range"] == [0.1, 0.5] and e["runs"] == 3 and e["successes"] == 3
