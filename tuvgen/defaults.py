@@ -91,7 +91,7 @@ V0_PROFILES = {"none": None, "a": (4.0, 2.0, 20.0, 30.0), "b": (4.0, 6.0, 20.0, 
 # steps a 300 s run (n = 1), ~12k at these. Measured against a tight run (rtol 1e-7, atol 1e-9) on C2, n = 1
 # and 5, Hs 1 / 2 / 4 m, current 0.3 m/s: every metric of a run agrees within 0.6 % (the wing rate RMS of
 # controller A, the most sensitive: its high-gain observer amplifies the integration error; 2 % at 5e-3 /
-# 5e-5 on n = 5), every other metric within 1e-4 (tests/test_montecarlo.py; README, 'Monte-Carlo at sea')
+# 5e-5 on n = 5), every other metric within 2e-4 (tests/test_montecarlo.py; README, 'Monte-Carlo at sea')
 MC_METHOD = "rodas4"
 MC_RTOL = 3e-3
 MC_ATOL = 3e-5
