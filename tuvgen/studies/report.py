@@ -383,10 +383,11 @@ SEA_CURRENT = 0.3  # [m/s] at the surface, along the towing direction
 def sea_section(ex, out_dir, lines, quick, ns=(1, 5), runs=None) -> list[dict]:
     """Beyond the dissertation: controllers A and B at sea (issue 15). C2 on n = 1 and 5 in a calm, a moderate
     and a rough irregular sea (JONSWAP, gamma 3.3) with a 0.3 m/s current: a Monte-Carlo study of `runs`
-    realisations each (default 8 with quick, else 100; seeds 1 ..), through the results store."""
+    realisations each (seeds 1 ..), through the results store. runs: default 4 with quick (the section adds ~5 s
+    to a ~25 s quick report), else 100 (~80 s)."""
     from tuvgen.sea import Current, SeaState
     from tuvgen.studies.montecarlo import figure, montecarlo, percent_text
-    runs = runs or (8 if quick else 100)
+    runs = runs or (4 if quick else 100)
     rows, out = [], []
     for n in ns:
         for name, Hs, Tp in SEA_STATES:
