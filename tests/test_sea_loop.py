@@ -46,10 +46,12 @@ def test_heave_run_agrees_with_dop853_on_the_exact_signal(kalman):
     scale = np.max(np.abs(ref.y[:4].T - ref.y[:4, :1].T), axis=0)
     assert res.status is Status.HELD
     assert np.max(np.abs(res.x - ref.y[:4].T) / scale) < 1e-4
-    # the depth the loop measured follows the heave (y1 includes z0): its RMS error is the metric's
-    dz = res.y[:, 0] - ls.depth
+    # the metrics are those of the sea at full strength (after the 16 s build-up), from the samples
+    late = res.t >= 16.0 - 1e-9
+    dz = res.y[late, 0] - ls.depth
+    assert res.metrics["metrics_from_s"] == 16.0
     assert res.metrics["depth_error_rms_m"] == pytest.approx(float(np.sqrt(np.mean(dz ** 2))), rel=1e-12)
-    assert res.metrics["tow_tension_max_N"] == pytest.approx(float(np.max(res.tension[:, 0])), rel=1e-12)
+    assert res.metrics["tow_tension_max_N"] == pytest.approx(float(np.max(res.tension[late, 0])), rel=1e-12)
 
 
 def test_zero_heave_and_zero_current_reproduce_still_water_exactly(kalman):

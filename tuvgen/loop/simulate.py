@@ -162,7 +162,9 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
         wh = xhat[sel] - seg_ls.target_state
         with np.errstate(over="ignore", invalid="ignore"):  # a diverging run's last samples overflow: W is inf there
             W[sel] = np.sum((wh @ seg_ls.P) * wh, axis=1)
-    metrics = run_metrics(t, Y, U, ten, segs, float(CONTROLLER_DATA.get(ls.c, "u_limit")))
+    # at sea the metrics are those of the sea at full strength: after the ship's motion has built up
+    t_from = float(inputs["heave"].get("build_up_s", 0.0)) if inputs.get("heave") else 0.0
+    metrics = run_metrics(t, Y, U, ten, segs, float(CONTROLLER_DATA.get(ls.c, "u_limit")), t_from)
     final_ls = segs[-1][3]
     x_end = final_ls.end_equilibrium
     x_T = S[-1, :nx] if predicted is None else predicted["s_T"][:nx]
@@ -252,17 +254,22 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
                      slack_text, t_rev, dict(info), metrics)
 
 
-def run_metrics(t, Y, U, ten, segs, u_limit: float) -> dict:
+def run_metrics(t, Y, U, ten, segs, u_limit: float, t_from: float = 0.0) -> dict:
     """What an engineer reads off a run (SI, degrees where _deg): RMS and max depth error [m] against the
     target active at each sample, RMS and max |attitude| [deg], wing activity (RMS wing rate [deg/s] from
     the 20 ms samples, fraction of samples at the wing limit), min and max tension at the tow point (link 1)
-    and at the vehicle end (link n) [N] over the samples."""
+    and at the vehicle end (link n) [N] over the samples from t_from [s] on (a sea's build-up excluded;
+    "metrics_from_s" says from when)."""
     if t.size == 0:
         return {}
     target = np.empty(t.size)
     bounds = [t0 for t0, *_ in segs] + [np.inf]
     for i, seg in enumerate(segs):
         target[slice(*np.searchsorted(t, [bounds[i] - 1e-9, bounds[i + 1] - 1e-9]))] = seg[3].depth
+    k0 = int(np.searchsorted(t, t_from - 1e-9))
+    if k0 >= t.size - 1:  # a run that ended before the sea built up: its whole record
+        k0, t_from = 0, 0.0
+    t, Y, U, ten, target = t[k0:], Y[k0:], U[k0:], ten[k0:], target[k0:]
     with np.errstate(over="ignore", invalid="ignore"):
         dz = Y[:, 0] - target
         att = np.degrees(np.abs(Y[:, 1]))
@@ -274,7 +281,8 @@ def run_metrics(t, Y, U, ten, segs, u_limit: float) -> dict:
                 "wing_rate_rms_deg_s": [rms(rate[:, 0]), rms(rate[:, 1])],
                 "wing_saturated_fraction": [float(np.mean(sat[:, 0])), float(np.mean(sat[:, 1]))],
                 "tow_tension_min_N": float(np.min(ten[:, 0])), "tow_tension_max_N": float(np.max(ten[:, 0])),
-                "vehicle_tension_min_N": float(np.min(ten[:, -1])), "vehicle_tension_max_N": float(np.max(ten[:, -1]))}
+                "vehicle_tension_min_N": float(np.min(ten[:, -1])), "vehicle_tension_max_N": float(np.max(ten[:, -1])),
+                "metrics_from_s": float(t_from)}
 
 
 def criterion_text(tol=defaults.CONVERGENCE_TOL, T=None, steps="", on_slack="continue", at_sea=False) -> str:
