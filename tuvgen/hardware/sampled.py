@@ -21,9 +21,7 @@ The plant's sub-step of at most 1 ms is checked against 0.25 ms in tests/test_ha
 """
 from __future__ import annotations
 
-import hashlib
 import math
-import os
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -42,7 +40,7 @@ from tuvgen.loop.closedloop import v0_profile
 from tuvgen.loop.controllers.registry import reference
 from tuvgen.loop.result import SimResult
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, Layout, accumulator, with_parameters
-from tuvgen.model.loader import DEFAULT_CABLE, cache_dir, compile_library, derive_on_first_use, load_model, parse_cable
+from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, derive_on_first_use, load_model, parse_cable
 from tuvgen.model.state import attitude_index, state_size
 
 HARDWARE_DATA = Layout("hardware data", SENSOR.fields + SERVO.fields)
@@ -230,19 +228,7 @@ class SampledSimulator:
 
     def _compile(self):
         fns = [self.chunk_fn, self.outputs_fn, self.sensor, self.plant_sample]
-        name = self.chunk_fn.name()
-        cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
-        for f in fns:
-            cg.add(f)
-        text = cg.dump()
-        key = hashlib.sha256(text.encode()).hexdigest()[:16]
-        src = cache_dir() / f"{name}-{key}.c"
-        src.parent.mkdir(parents=True, exist_ok=True)
-        if not src.exists():
-            tmp = src.with_suffix(f".{os.getpid()}.tmp")
-            tmp.write_text(text)
-            os.replace(tmp, src)
-        lib = compile_library(src, "-O2" if self.n <= 3 else "-O1")
+        lib = compile_functions(self.chunk_fn.name(), fns, "-O2" if self.n <= 3 else "-O1")
         chunk, out, sensor, plant = (CFunction(lib, f.name(), f) for f in fns)
         self.chunk = chunk
         self._out = out

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -207,18 +206,8 @@ def _number(path, sec, key, entry):
 def load_hardware_file(path) -> Hardware:
     """Read and validate a hardware file (the module docstring's form); every unknown key, missing unit
     or bad value is a ParameterError naming the file, the section and the key."""
-    path = Path(path)
-    if path.is_dir():
-        raise ParameterError(f"hardware file {path} is a directory; give a TOML file")
-    if not path.is_file():
-        raise ParameterError(f"hardware file {path} not found")
-    try:
-        data = tomllib.loads(path.read_text())
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise ParameterError(f"hardware file {path} is malformed: {str(exc).splitlines()[0]}") from None
-    unknown = set(data) - set(_UNITS)
-    if unknown:
-        raise ParameterError(f"{path}: unknown section(s) {sorted(unknown)}; known: {', '.join(_UNITS)}")
+    from tuvgen.datafile import read_sections
+    path, data = read_sections(path, "hardware", _UNITS)
     v: dict = {}
     for sec, table in data.items():
         if not isinstance(table, dict):

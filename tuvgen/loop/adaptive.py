@@ -9,15 +9,13 @@ GIL for it, so a thread pool runs a batch on both cores. Methods, events and out
 from __future__ import annotations
 
 import ctypes
-import hashlib
 import math
-import os
 from importlib import resources
 
 import casadi as ca
 import numpy as np
 
-from tuvgen.model.loader import cache_dir, compile_library
+from tuvgen.model.loader import cache_source, compile_functions, compile_library
 
 METHODS = {"dp5": 0, "tsit5": 1, "rodas4": 2}
 STATUS = {0: "reached T", 1: "attitude limit", 2: "non-finite state", 3: "step size underflow",
@@ -66,13 +64,7 @@ def driver():
         pkg = resources.files("tuvgen.loop.native")
         tab, src = pkg.joinpath("tableau.h").read_text(), pkg.joinpath("adaptive.c").read_text()
         text = src.replace('#include "tableau.h"', tab)  # one self-contained file: its hash is the key
-        path = cache_dir() / f"tuv_adaptive-{hashlib.sha256(text.encode()).hexdigest()[:16]}.c"
-        if not path.exists():
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(f".{os.getpid()}.tmp")
-            tmp.write_text(text)
-            os.replace(tmp, path)
-        lib = ctypes.CDLL(str(compile_library(path, "-O2")))
+        lib = ctypes.CDLL(str(compile_library(cache_source("tuv_adaptive", text), "-O2")))
         lib.tuv_integrate.restype = ctypes.c_int
         lib.tuv_integrate.argtypes = [ctypes.POINTER(_Model), ctypes.POINTER(_Opts), _dp, ctypes.c_double,
                                       ctypes.c_double, _dp, _dp, _dp, ctypes.c_int, _dp, _dp, ctypes.c_int,
@@ -141,18 +133,7 @@ class NativeLoop:
 
     def __init__(self, rhs: ca.Function, ns: int, iatt: int, nx: int, sample, opt: str = "-O2"):
         fns = loop_functions(rhs)
-        name = f"ad_{rhs.name()}"
-        cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
-        for fn in fns:
-            cg.add(fn)
-        text = cg.dump()
-        src = cache_dir() / f"{name}-{hashlib.sha256(text.encode()).hexdigest()[:16]}.c"
-        if not src.exists():
-            src.parent.mkdir(parents=True, exist_ok=True)
-            tmp = src.with_suffix(f".{os.getpid()}.tmp")
-            tmp.write_text(text)
-            os.replace(tmp, src)
-        self.lib_path = compile_library(src, opt)
+        self.lib_path = compile_functions(f"ad_{rhs.name()}", fns, opt)
         self.lib = ctypes.CDLL(str(self.lib_path))
         self.functions = dict(zip(("f", "out", "jac"), fns))
         sizes = np.zeros(4, dtype=np.int64)

@@ -18,7 +18,6 @@ Either way a batch of runs goes to a thread pool: the compiled call releases the
 """
 from __future__ import annotations
 
-import hashlib
 import math
 import os
 from concurrent.futures import ThreadPoolExecutor
@@ -33,7 +32,7 @@ from tuvgen.loop.adaptive import METHODS, STATUS, NativeLoop
 from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, Layout, accumulator, aux_layout, sample_layout
-from tuvgen.model.loader import DEFAULT_CABLE, cache_dir, compile_library, parse_cable
+from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
 from tuvgen.model.state import attitude_index, state_size
 
 
@@ -225,18 +224,7 @@ class Simulator:
     def _compiled(self, fn, name, extra=()):
         """Generate C for fn (and the functions in extra), compile once into the cache (keyed by the
         source hash), return CFunctions: one, or a tuple when extra is given."""
-        cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
-        for f in (fn, *extra):
-            cg.add(f)
-        src_text = cg.dump()
-        key = hashlib.sha256(src_text.encode()).hexdigest()[:16]
-        src = cache_dir() / f"{name}-{key}.c"
-        src.parent.mkdir(parents=True, exist_ok=True)
-        if not src.exists():
-            tmp = src.with_suffix(f".{os.getpid()}.tmp")
-            tmp.write_text(src_text)
-            os.replace(tmp, src)
-        lib = compile_library(src, "-O2" if self.n <= 3 else "-O1")
+        lib = compile_functions(name, (fn, *extra), "-O2" if self.n <= 3 else "-O1")
         if not extra:
             return CFunction(lib, name, fn)
         return tuple(CFunction(lib, f.name(), f) for f in (fn, *extra))

@@ -282,6 +282,26 @@ def _compiler() -> str | None:
     return shutil.which(cc)
 
 
+def cache_source(name: str, text: str) -> Path:
+    """Write C source text into the cache as {name}-{content hash}.c (atomically, once) and return its path."""
+    src = cache_dir() / f"{name}-{hashlib.sha256(text.encode()).hexdigest()[:16]}.c"
+    if not src.exists():
+        src.parent.mkdir(parents=True, exist_ok=True)
+        tmp = src.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(text)
+        os.replace(tmp, src)
+    return src
+
+
+def compile_functions(name: str, fns, opt: str) -> Path:
+    """Generate C for the CasADi functions fns in one file, compile it once into the cache (keyed by the
+    source's content) and return the shared library's path."""
+    cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
+    for f in fns:
+        cg.add(f)
+    return compile_library(cache_source(name, cg.dump()), opt)
+
+
 def compile_library(src: Path, opt: str) -> Path:
     """Compile one generated C file to a shared library in the cache, keyed by its content hash."""
     cc = _compiler()

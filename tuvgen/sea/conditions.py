@@ -12,9 +12,7 @@
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass, field
-from pathlib import Path
 
 from tuvgen.errors import ParameterError
 from tuvgen.sea.current import Current
@@ -101,16 +99,8 @@ def load_conditions_file(path) -> Conditions:
 
 def load_sea_state(path) -> SeaState:
     """Read and validate a conditions file; every unknown key, missing unit or bad value is a one-line error."""
-    path = Path(path)
-    if not path.is_file():
-        raise ParameterError(f"conditions file {path} not found")
-    try:
-        data = tomllib.loads(path.read_text())
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise ParameterError(f"conditions file {path} is malformed: {exc}") from None
-    unknown = set(data) - set(_UNITS)
-    if unknown:
-        raise ParameterError(f"{path}: unknown section(s) {sorted(unknown)}; known: {', '.join(_UNITS)}")
+    from tuvgen.datafile import read_sections
+    path, data = read_sections(path, "conditions", _UNITS)
     if "sea" in data and "heave" in data:
         raise ParameterError(f"{path}: give either [sea] (irregular) or [heave] (regular), not both")
     vals = {}

@@ -26,6 +26,7 @@
  *
  * CasADi calling convention: int f(const double** arg, double** res, long long* iw, double* w, int mem).
  */
+#define _POSIX_C_SOURCE 199309L /* clock_gettime under a strict -std=c99 */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -280,6 +281,22 @@ static void write_traj(const Model *m, double *dst, const double *s, double t, c
     q[0] = t; q[1] = st->peak; q[2] = st->min_vx; q[3] = st->min_ten; q[4] = st->max_ten; q[5] = st->max_tow;
 }
 
+/* the work arrays of the generated functions (sized by their _work() maxima), the parameter vectors, and no signal */
+static void ctx_open(Ctx *x, const Model *m, const double *pp, const double *pc, const double *c, const double *e) {
+    memset(x, 0, sizeof *x);
+    x->m = m;
+    x->arg = calloc((size_t)(m->sz_arg > 6 ? m->sz_arg : 6), sizeof(double *));
+    x->res = calloc((size_t)(m->sz_res > 4 ? m->sz_res : 4), sizeof(double *));
+    x->iw = calloc((size_t)m->sz_iw + 1, sizeof(cint));
+    x->w = calloc((size_t)m->sz_w + 1, sizeof(double));
+    x->dfde = calloc((size_t)m->ns * 3, sizeof(double));
+    x->pp = pp; x->pc = pc; x->c = c; x->e = e;
+}
+
+static void ctx_close(Ctx *x) {
+    free(x->arg); free(x->res); free(x->iw); free(x->w); free(x->ebuf); free(x->dfde);
+}
+
 /* ---------------------------------------------------------------- the integrator
  * s0 (ns) at t0 (a sample time); integrate to T. Segments: nseg start times tseg (sorted; those <= t0 are
  * already active, the last of them is the current one), controller data cseg (nseg x nc); reset[k] != 0 zeroes
@@ -296,19 +313,13 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     st->nsteps = st->naccept = st->nreject = st->nfev = st->njev = st->nlu = st->nout = st->nrows = st->nforced = 0;
     st->status = 0;
     Ctx x;
-    memset(&x, 0, sizeof x);
-    x.m = m;
-    x.arg = calloc((size_t)(m->sz_arg > 6 ? m->sz_arg : 6), sizeof(double *));
-    x.res = calloc((size_t)(m->sz_res > 4 ? m->sz_res : 4), sizeof(double *));
-    x.iw = calloc((size_t)m->sz_iw + 1, sizeof(cint));
-    x.w = calloc((size_t)m->sz_w + 1, sizeof(double));
-    x.pp = pp; x.pc = pc; x.e = e; x.o = o;
+    ctx_open(&x, m, pp, pc, NULL, e);
+    x.o = o;
     if (o->sig && o->sig_n >= 2) {
         x.ebuf = calloc((size_t)o->e_size, sizeof(double));
         memcpy(x.ebuf, e, (size_t)o->e_size * sizeof(double));
         x.e = x.ebuf;
     }
-    x.dfde = calloc((size_t)m->ns * 3, sizeof(double));
     double *buf = calloc((size_t)n * 24 + (size_t)n * n * 2 + (size_t)m->nout * 2 + 8, sizeof(double));
     int *piv = calloc((size_t)n, sizeof(int));
     double *y = buf, *ynew = y + n, *tmp = ynew + n, *err = tmp + n, *f1 = err + n, *dfdt = f1 + n, *y0k = dfdt + n;
@@ -543,7 +554,8 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     st->h_last = h;
     st->status = status;
     st->nfev = x.nfev; st->njev = x.njev; st->nout = x.nout;
-    free(x.arg); free(x.res); free(x.iw); free(x.w); free(buf); free(piv); free(x.ebuf); free(x.dfde);
+    ctx_close(&x);
+    free(buf); free(piv);
     clock_gettime(CLOCK_MONOTONIC, &ts1);
     st->seconds = (double)(ts1.tv_sec - ts0.tv_sec) + 1e-9 * (double)(ts1.tv_nsec - ts0.tv_nsec);
     return status;
@@ -553,14 +565,7 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
 double tuv_call_ns(const Model *m, int which, const double *s, double t, const double *pp, const double *pc,
                    const double *c, const double *e, long long reps) {
     Ctx x;
-    memset(&x, 0, sizeof x);
-    x.m = m;
-    x.arg = calloc((size_t)(m->sz_arg > 6 ? m->sz_arg : 6), sizeof(double *));
-    x.res = calloc((size_t)(m->sz_res > 4 ? m->sz_res : 4), sizeof(double *));
-    x.iw = calloc((size_t)m->sz_iw + 1, sizeof(cint));
-    x.w = calloc((size_t)m->sz_w + 1, sizeof(double));
-    x.pp = pp; x.pc = pc; x.c = c; x.e = e;
-    x.dfde = calloc((size_t)m->ns * 3, sizeof(double));
+    ctx_open(&x, m, pp, pc, c, e);
     int n = m->ns;
     double *o = calloc((size_t)n * n + 2 * (size_t)n + (size_t)m->nout + 8, sizeof(double));
     double *ss = calloc((size_t)n, sizeof(double));
@@ -574,7 +579,8 @@ double tuv_call_ns(const Model *m, int which, const double *s, double t, const d
         else eval_jac(&x, t, ss, o, o + (size_t)n * n, o + (size_t)n * n + n);
     }
     clock_gettime(CLOCK_MONOTONIC, &b);
-    free(x.arg); free(x.res); free(x.iw); free(x.w); free(o); free(ss); free(x.dfde);
+    ctx_close(&x);
+    free(o); free(ss);
     return ((double)(b.tv_sec - a.tv_sec) * 1e9 + (double)(b.tv_nsec - a.tv_nsec)) / (double)reps;
 }
 
