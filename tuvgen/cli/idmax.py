@@ -6,7 +6,7 @@ it finishes.
 """
 from __future__ import annotations
 
-from tuvgen.cli.common import dump_json, executor_from_args, parse_n, tool, vehicles
+from tuvgen.cli.common import dump_json, executor_from_args, parse_n, sea_state, tool, vehicles
 from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
@@ -15,8 +15,9 @@ PROG = "python -m tuvgen.idmax"
 
 
 def build_parser(prog: str = PROG):
-    return parser(prog, DESCRIPTION, ["cases", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controllers", "search", "patterns",
-                   "step", "initial", "cable", "store", "scheduler", "no-progress"])
+    return parser(prog, DESCRIPTION, ["cases", "params", "n", "hydro-scale", "payload-scale", "v0", "current", "format",
+                                      "controllers", "search", "patterns", "step", "initial", "cable", "store",
+                                      "scheduler", "no-progress"])
 
 
 def body(a, prog: str = PROG) -> int:
@@ -30,8 +31,14 @@ def body(a, prog: str = PROG) -> int:
         raise ParameterError(f"--step must be in (0, 5] deg, got {a.step}")
     vs = vehicles(a)
     kw = dict(hydro_scale=a.hydro_scale, payload_scale=a.payload_scale, v0=a.v0)
-    for p in vs:  # validate the perturbations before any run
-        p.perturbed(**kw)
+    current = sea_state(a).current if a.current is not None else None
+    for p in vs:  # validate the perturbations (and that the current leaves an equilibrium) before any run
+        p.perturbed(**kw, current=current)
+    if current is not None and (current.c0 or current.c1):
+        from tuvgen.model.equilibrium import find_equilibrium
+        for p in vs:
+            find_equilibrium(p.perturbed(**kw, current=current), 1)  # a current reaching v0: a one-line refusal
+        kw["current"] = (current.c0, current.c1)
     kw["initial"] = a.initial
     kw["cable"] = a.cable
     with executor_from_args(a) as ex:

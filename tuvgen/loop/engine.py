@@ -57,6 +57,17 @@ def steps_text(h_start: float, t_start: float, h: float) -> str:
     return f"RK4 h = {h * 1e3:g} ms"
 
 
+def engine_text(method: str | None = None, rtol: float | None = None, atol: float | None = None,
+                controller=None) -> str:
+    """The integration of a Simulator built with these options (defaults: defaults.METHOD, RTOL, ATOL), in words."""
+    method = defaults.METHOD if method is None else method
+    if method == "rk4":
+        return steps_text(*default_steps(_controllers.get(controller or "lq-state")))
+    name = {"rodas4": "Rodas4", "dp5": "DP5", "tsit5": "Tsit5"}[method]
+    return (f"{name} error-controlled, rtol {defaults.RTOL if rtol is None else rtol:g}, "
+            f"atol {defaults.ATOL if atol is None else atol:g}")
+
+
 def rk4_step(rhs: ca.Function, ns: int, h: float, aux_l: Layout) -> ca.Function:
     """One RK4 step of the loop, carrying t and the running extremes (attitude and flow at the step's
     end, link tensions at its start, where they share the first stage's accelerations):
@@ -182,8 +193,7 @@ class Simulator:
     def steps(self) -> str:
         """The integration in words, for criteria and reports."""
         if self.method != "rk4":
-            name = {"rodas4": "Rodas4", "dp5": "DP5", "tsit5": "Tsit5"}[self.method]
-            return f"{name} error-controlled, rtol {self.rtol:g}, atol {self.atol:g}"
+            return engine_text(self.method, self.rtol, self.atol)
         return steps_text(self.h_start, self.k_start * self.chunk_seconds, self.h)
 
     @property
@@ -460,4 +470,4 @@ class Simulator:
             return list(ex.map(work, range(len(jobs))))
 
 
-__all__ = ["Simulator", "default_steps", "steps_text", "rk4_step"]
+__all__ = ["Simulator", "default_steps", "engine_text", "steps_text", "rk4_step"]

@@ -125,9 +125,9 @@ def id_max_many(ex, jobs, n=1, **kw) -> list[dict]:
 
 def criterion_text(controller):
     from tuvgen import defaults
-    from tuvgen.loop.engine import default_steps, steps_text
+    from tuvgen.loop.engine import engine_text
     from tuvgen.loop.simulate import criterion_text as run_criterion
-    step = (steps_text(*default_steps(controller)) + f"; once within {defaults.PREDICT_RADIUS:g} (rad, rad/s) of the "
+    step = (engine_text(controller=controller) + f"; once within {defaults.PREDICT_RADIUS:g} (rad, rad/s) of the "
             "equilibrium the state at T is predicted by the loop's linearisation")
     return (f"all sign patterns succeed: {run_criterion(steps=step)}; id_max_deg by the dissertation's "
             "criterion (the rigid-link equations integrated on through a slack link), id_max_valid_deg counting "
