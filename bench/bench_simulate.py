@@ -135,7 +135,7 @@ def main(argv=None):
         floor = (st.nfev * cost["f"] + st.njev * cost["jac"] + st.nout * cost["out"]) * 1e-9
         floor0 = (st.nfev * cost["f"] + st.njev * cost["jac"] + (st.naccept + 1) * cost["out"]) * 1e-9
         info[ctrl] = {"default": t_def, "cost": cost, "floor": floor, "floor0": floor0, "st": st}
-        rows.append((ctrl, f"tuvgen rodas4 (default): simulate(), SimResult with 20 ms outputs", t_def, base.steps,
+        rows.append((ctrl, "tuvgen rodas4 (default): simulate(), SimResult with 20 ms outputs", t_def, base.steps,
                      base.peak_attitude_deg))
         rows.append((ctrl, "tuvgen rodas4, engine call only, 20 ms outputs", t_eng, st.nsteps, None))
         rows.append((ctrl, "tuvgen rodas4, engine call only, states only (as CVODES below)", t_eng0, st.nsteps, None))

@@ -76,8 +76,21 @@ def test_dp5_coefficients_are_scipys():
     assert np.array_equal(A[:6, :5], RK45.A) and np.array_equal(A[6, :6], RK45.B)
     assert np.array_equal(arr["DP5_C"][:6], RK45.C) and np.array_equal(arr["DP5_E"], RK45.E)
     assert np.array_equal(arr["DP5_P"].reshape(7, 4), RK45.P)
-    # Rodas4: the weights reproduce the solution of y' = lambda y to 4th order (R(z) - e^z = O(z^5))
-    assert arr["RO4_GAMMA"][0] == 0.25 and arr["RO4_M"].size == 6
+    # Rodas4, applied exactly as adaptive.c does to y' = lambda y (one step h = 1, z = lambda): its stability
+    # function R(z) matches e^z to 4th order (error ~ z^5), its error estimate is ~ z^4 (the embedded 3rd
+    # order), and R(-inf) = 0 (L-stable)
+    def rodas_step(z):
+        A, C, M, E, g = arr["RO4_A"], arr["RO4_C"], arr["RO4_M"], arr["RO4_E"], arr["RO4_GAMMA"][0]
+        K = []
+        for st in range(6):
+            y = 1.0 + sum(A[st * (st - 1) // 2 + j] * K[j] for j in range(st))
+            rhs = z * y + sum(C[st * (st - 1) // 2 + j] * K[j] for j in range(st))
+            K.append(rhs / (1.0 / g - z))
+        return 1.0 + float(np.dot(M, K)), float(np.dot(E, K))
+    (r1, e1), (r2, e2) = rodas_step(-0.1), rodas_step(-0.05)
+    assert abs(r1 - math.exp(-0.1)) / abs(r2 - math.exp(-0.05)) == pytest.approx(32, rel=0.1)
+    assert abs(e1) / abs(e2) == pytest.approx(16, rel=0.15)
+    assert abs(rodas_step(-1e8)[0]) < 1e-6
 
 
 @pytest.mark.parametrize("controller, w0, T, bound", [

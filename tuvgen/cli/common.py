@@ -15,6 +15,7 @@ import os
 import sys
 from pathlib import Path
 
+from tuvgen.datafile import check_output_dir  # noqa: F401  (the tools' import place)
 from tuvgen.errors import ParameterError, TuvgenError
 
 
@@ -79,6 +80,17 @@ def integer(text: str) -> int:
         raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
 
 
+def _colon_numbers(text: str, counts, usage: str) -> tuple:
+    """Finite numbers separated by ':' (as many as one of counts), or a ParameterError: usage, got text."""
+    try:
+        vals = tuple(float(v) for v in text.split(":"))
+    except ValueError:
+        vals = ()
+    if len(vals) not in counts or not all(math.isfinite(v) for v in vals):
+        raise ParameterError(f"{usage}, got {text!r}")
+    return vals
+
+
 def sea_state(a):
     """The sea conditions of a tool's options (--conditions FILE, or --current / --heave / --sea with --seed
     and --build-up): a tuvgen.sea.SeaState (calm when none is given)."""
@@ -99,23 +111,11 @@ def sea_state(a):
         current = Current(c[0], c[1] if len(c) > 1 else 0.0)
     regular = irregular = None
     if getattr(a, "heave", None) is not None:
-        f = a.heave.split(":")
-        try:
-            regular = tuple(float(v) for v in f)
-        except ValueError:
-            regular = ()
-        if len(regular) != 2 or not all(math.isfinite(v) for v in regular):
-            raise ParameterError(f"--heave takes A:T, amplitude [m] and period [s], e.g. --heave 1.5:8, got {a.heave!r}")
+        regular = _colon_numbers(a.heave, (2,), "--heave takes A:T, amplitude [m] and period [s], e.g. --heave 1.5:8")
     if getattr(a, "sea", None) is not None:
-        f = a.sea.split(":")
-        try:
-            irregular = tuple(float(v) for v in f)
-        except ValueError:
-            irregular = ()
-        if len(irregular) not in (2, 3) or not all(math.isfinite(v) for v in irregular):
-            raise ParameterError(f"--sea takes HS:TP[:GAMMA] ([m], [s], [-]), e.g. --sea 2.0:8, got {a.sea!r}")
+        irregular = _colon_numbers(a.sea, (2, 3), "--sea takes HS:TP[:GAMMA] ([m], [s], [-]), e.g. --sea 2.0:8")
         if len(irregular) == 2:
-            irregular = (*irregular, 3.3)
+            irregular = (*irregular, 3.3)  # JONSWAP's standard peak enhancement
     source = " ".join(f"{o} {v}" for o, v in (("--current", a.current), ("--heave", getattr(a, "heave", None)),
                                               ("--sea", getattr(a, "sea", None))) if v is not None) or "calm"
     return SeaState(current, regular, irregular, int(getattr(a, "seed", 0) or 0), build_up, source)
@@ -193,19 +193,6 @@ def check_output_path(path, option: str) -> Path | None:
         raise ParameterError(f"{option} {p}: the directory {parent} does not exist; create it or choose another path")
     if not os.access(parent, os.W_OK):
         raise ParameterError(f"{option} {p}: cannot write in {parent}; choose another path")
-    return p
-
-
-def check_output_dir(path, option: str) -> Path:
-    """An output folder: created if its parent exists, refused otherwise."""
-    p = Path(path)
-    if p.exists() and not p.is_dir():
-        raise ParameterError(f"{option} {p} exists and is not a directory")
-    parent = p.parent if str(p.parent) else Path(".")
-    if not p.exists() and not parent.is_dir():
-        raise ParameterError(f"{option} {p}: the directory {parent} does not exist; create it or choose another path")
-    if not os.access(p if p.exists() else parent, os.W_OK):
-        raise ParameterError(f"{option} {p}: cannot write there; choose another path")
     return p
 
 

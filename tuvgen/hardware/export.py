@@ -54,19 +54,12 @@ def _compiler() -> str:
 
 
 def check_out_dir(out, force: bool = False) -> Path:
-    """The export's folder: created if missing (its parent must exist); an existing, non-empty one is
-    refused unless force."""
-    p = Path(out)
-    if p.exists() and not p.is_dir():
-        raise ParameterError(f"--out {p} exists and is not a directory")
+    """The export's folder (tuvgen.datafile.check_output_dir); an existing, non-empty one is refused unless force."""
+    from tuvgen.datafile import check_output_dir
+    p = check_output_dir(out, "--out")
     if p.is_dir() and any(p.iterdir()) and not force:
         raise ParameterError(f"--out {p} exists and is not empty; choose another folder or add --force "
                              f"(which overwrites {BASENAME}.c and {BASENAME}.h there)")
-    parent = p.parent if str(p.parent) else Path(".")
-    if not p.exists() and not parent.is_dir():
-        raise ParameterError(f"--out {p}: the directory {parent} does not exist; create it or choose another path")
-    if not os.access(p if p.exists() else parent, os.W_OK):
-        raise ParameterError(f"--out {p}: cannot write there; choose another path")
     return p
 
 

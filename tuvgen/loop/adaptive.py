@@ -21,6 +21,7 @@ METHODS = {"dp5": 0, "tsit5": 1, "rodas4": 2}
 STATUS = {0: "reached T", 1: "attitude limit", 2: "non-finite state", 3: "step size underflow",
           4: "row buffer full", 5: "too many steps", 6: "slack cable link", 7: "quiet"}
 
+EXTREMES = ("peak", "t_peak", "min_vx", "min_ten", "max_ten", "max_tow")  # [rad, s, m/s, N, N, N]
 _cint = ctypes.c_longlong
 _dp = ctypes.POINTER(ctypes.c_double)
 
@@ -52,6 +53,10 @@ class Stats(ctypes.Structure):
                 ("min_ten", ctypes.c_double), ("max_ten", ctypes.c_double), ("max_tow", ctypes.c_double),
                 ("t_end", ctypes.c_double), ("h_last", ctypes.c_double), ("status", ctypes.c_int),
                 ("seconds", ctypes.c_double)]
+
+    def extremes(self) -> dict:
+        """The running extremes this call ended with (to continue them in the next)."""
+        return {k: getattr(self, k) for k in EXTREMES}
 
 
 _DRIVER = None
@@ -172,7 +177,8 @@ class NativeLoop:
         seg_t (k,) segment start times [s] (sorted; the first <= t0), seg_c (k, nc) their controller data,
         seg_reset (k,) bool: zero the states reset_range = (lo, hi) when that segment starts. quiet: None or
         (every [samples], t_quiet [s], t_try [s], radius, x_end (nx,)): stop at the first such sample within
-        radius of x_end (status 7). extremes: None or the running extremes to continue (a Stats).
+        radius of x_end (status 7). extremes: None or the running extremes to continue ({EXTREMES: value},
+        e.g. Stats.extremes() of the previous call).
         emit_start: the first row is at t0. outputs False: no sample rows (rows is empty; the output function
         still runs at every step end for the extremes and the slack check). signal: None or (t0 [s], dt [s],
         nodes (K, 3): value and two time derivatives, index in e): a time signal the integrator interpolates
@@ -205,8 +211,8 @@ class NativeLoop:
             st.peak, st.t_peak = abs(float(s0[self.model.iatt])), t0
             st.min_vx, st.min_ten, st.max_ten, st.max_tow = math.inf, math.inf, -math.inf, -math.inf
         else:
-            for k in ("peak", "t_peak", "min_vx", "min_ten", "max_ten", "max_tow"):
-                setattr(st, k, getattr(extremes, k))
+            for k in EXTREMES:
+                setattr(st, k, float(extremes[k]))
         self.drv.tuv_integrate(ctypes.byref(self.model), ctypes.byref(o), s0.ctypes.data_as(_dp), float(t0),
                                float(T), pp.ctypes.data_as(_dp), pc.ctypes.data_as(_dp), e.ctypes.data_as(_dp),
                                len(seg_t), seg_t.ctypes.data_as(_dp), seg_c.ctypes.data_as(_dp), seg_c.shape[1],

@@ -163,31 +163,37 @@ class Simulator:
             raise ParameterError(f"t_start = {t_start} s must be a multiple of the chunk {self.chunk_seconds} s")
         self.k_start = int(round(k_start)) if method == "rk4" and h_start != h else 0
         self.backend = "c" if compiled else "vm"
-        # the loop's Jacobians (predict_tail) and outputs at a single state (the t = 0 sample), compiled
-        # too: in the VM they cost ~0.4 ms a call and hold the GIL against the other threads
-        sx = [ca.SX.sym(nm, self.rhs.size1_in(i)) for i, nm in enumerate(["s", "t", "pp", "pc", "c", "e"])]
-        sdot, u_app, y_, aux_ = self.rhs(*sx)
-        tag = self.rhs.name()
-        loop_fns = (ca.Function(f"loop_jac_{tag}", sx, [ca.densify(ca.jacobian(sdot, sx[0])), sdot]),
-                    ca.Function(f"loop_du_{tag}", sx, [ca.densify(ca.jacobian(u_app, sx[0])), u_app]),
-                    ca.Function(f"loop_out_{tag}", sx, [u_app, y_, aux_]))
-        self._jac, self._du, self._out = loop_fns
-        if compiled:
-            try:
-                self._jac, self._du, self._out = self._compiled(loop_fns[0], loop_fns[0].name(), loop_fns[1:])
-            except (OSError, RuntimeError):
-                pass  # the VM versions stay (a missing compiler is reported once, by the engine below)
         self.native = None
-        if method == "rk4":
-            self.chunk = self._chunk(h)
-            self.chunk_start = self._chunk(h_start) if self.k_start else self.chunk
-        else:
+        if method != "rk4":
             try:
                 self.native = NativeLoop(self.rhs, self.ns, attitude_index(n), state_size(n), self.samples,
                                          "-O2" if n <= 3 else "-O1")
             except OSError as exc:
                 raise ParameterError(f"{exc}; the {method} engine needs a C compiler (or use --method rk4, which "
                                      f"falls back to CasADi's virtual machine)") from None
+        # the loop's Jacobians (predict_tail) and outputs at a single state (the t = 0 sample), compiled
+        # too: in the VM they cost ~0.4 ms a call and hold the GIL against the other threads. The adaptive
+        # engine's library already has the Jacobian and the sample row; only du/ds is compiled beside it.
+        sx = [ca.SX.sym(nm, self.rhs.size1_in(i)) for i, nm in enumerate(["s", "t", "pp", "pc", "c", "e"])]
+        sdot, u_app, y_, aux_ = self.rhs(*sx)
+        tag = self.rhs.name()
+        du = ca.Function(f"loop_du_{tag}", sx, [ca.densify(ca.jacobian(u_app, sx[0])), u_app])
+        if self.native is not None:
+            jac, out = self.native.compiled("jac"), self.native.compiled("out")
+            self._jac = lambda *a: (lambda r: (r[0], r[2]))(jac(*a))  # (J, df/dt, sdot, df/de) -> (J, sdot)
+            self._out = out
+            self._du = self._compiled(du, du.name())
+        else:
+            loop_fns = (ca.Function(f"loop_jac_{tag}", sx, [ca.densify(ca.jacobian(sdot, sx[0])), sdot]), du,
+                        ca.Function(f"loop_out_{tag}", sx, [u_app, y_, aux_]))
+            self._jac, self._du, self._out = loop_fns
+            if compiled:
+                try:
+                    self._jac, self._du, self._out = self._compiled(loop_fns[0], loop_fns[0].name(), loop_fns[1:])
+                except (OSError, RuntimeError):
+                    pass  # the VM versions stay (a missing compiler is reported once, by the chunks below)
+            self.chunk = self._chunk(h)
+            self.chunk_start = self._chunk(h_start) if self.k_start else self.chunk
 
     @property
     def steps(self) -> str:
@@ -350,7 +356,11 @@ class Simulator:
         reset_range = (ns - law.size, ns) if law.integral else (0, 0)
         acc0 = np.asarray(acc0, float)
         s, t = acc0[A.slice("s")].copy(), float(acc0[A.slice("t").start])
-        ext = None
+        # the running extremes start from acc0's (the accumulator layout's names for them)
+        ext = {k: float(acc0[A.slice(a).start]) for k, a in (
+            ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"), ("max_ten", "max_tension"),
+            ("max_tow", "max_tow_tension"))}
+        ext["t_peak"] = t
         quiet = None
         if finish is not None:
             quiet = [self.samples_per_chunk, float(finish[1]), 0.0, defaults.PREDICT_RADIUS,
@@ -367,17 +377,11 @@ class Simulator:
             at = np.where((np.abs(seg_t - t) <= 1e-9 * max(1.0, t)) & seg_r)[0]
             if t > 0 and at.size:
                 s[reset_range[0]:reset_range[1]] = 0.0
-            init = ext
-            if init is None:
-                init = type("E", (), {k: float(acc0[A.slice(a).start]) for k, a in (
-                    ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"),
-                    ("max_ten", "max_tension"), ("max_tow", "max_tow_tension"))})
-                init.t_peak = t
             traj, row, st = self.native.integrate(
                 s, t, t_to, pp, pc, e, seg_t, seg_c, seg_r, reset_range, method=self.method, rtol=self.rtol,
                 atol=self.atol, dt=self.sample, hmin=defaults.HMIN, h0=h0, att_limit=defaults.ATTITUDE_LIMIT,
                 stop_attitude=stop_on_failure, stop_slack=stop_on_slack, max_steps=defaults.MAX_STEPS - info["steps"],
-                quiet=quiet, extremes=init, emit_start=not trajs,
+                quiet=quiet, extremes=ext, emit_start=not trajs,
                 signal=None if signal is None else (*signal, ENVIRONMENT.slice("z0").start))
             trajs.append(traj)
             rows.append(row)
@@ -387,7 +391,7 @@ class Simulator:
             info["f_evals"] += st.nfev
             info["jacobians"] += st.njev
             info["status"], info["t_stop"] = STATUS[st.status], float(st.t_end)
-            ext, h0 = st, st.h_last
+            ext, h0 = st.extremes(), st.h_last
             if traj.shape[0]:
                 s, t = traj[-1, :ns].copy(), float(traj[-1, ns])
             if st.status == 7:  # quiet: try the linear tail

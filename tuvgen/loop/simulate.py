@@ -83,12 +83,8 @@ def segments(sim: Simulator, ls: LoopSetup, schedule) -> list:
     """[(start time [s], controller data, reset?, LoopSetup)] from the schedule, the first at 0."""
     segs = [(0.0, ls.c, False, ls)]
     for sw in sorted(schedule, key=lambda s: s.t):
-        k = sw.t / sim.chunk_seconds
-        if not (math.isfinite(sw.t) and sw.t > 0):
+        if not (math.isfinite(sw.t) and sw.t > 0):  # (RK4's chunk grid is checked by its engine, run_one)
             raise ParameterError(f"switch time {sw.t:g} s must be > 0")
-        if sim.method == "rk4" and abs(k - round(k)) > 1e-9:
-            raise ParameterError(f"switch time {sw.t:g} s must be a positive multiple of {sim.chunk_seconds:g} s "
-                                 f"with --method rk4 (the compiled chunk)")
         if sw.ls.controller is not ls.controller or sw.ls.n != ls.n:
             raise ParameterError("a schedule switches gains of one controller type on one plant")
         segs.append((float(sw.t), sw.ls.c, sw.reset_integrator, sw.ls))
