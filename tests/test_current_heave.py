@@ -15,7 +15,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from tests.test_cable import GAUSS, cable_force, cross
-from tests.test_tension import Xv, Zv, hydro
+from tests.test_tension import Xv, Zv, hydro, vehicle_momentum_rate
 from tuvgen.control.linearization import linearize
 from tuvgen.model import load_model, params
 from tuvgen.model.equilibrium import find_equilibrium
@@ -204,14 +204,7 @@ def vehicle_net_force(n, x, u, qdd, P, end):
     at = al_t + u[1]
     tail = (P["CD_t1"] * at ** 2 + P["CD_t2"]) * V2t * drag_t + P["CL_t1"] * at * V2t * lift_t
     weight = np.array([0.0, P["m_v"] * P["g"] - P["B_v"]])
-    nu = np.array([v_v @ Xb, v_v @ Zb, thd])
-    nu_dot = np.array([a_v @ Xb - thd * (v_v @ Zb), a_v @ Zb + thd * (v_v @ Xb), thdd])
-    mv, xg, zg = P["m_v"], P["x_g"], P["z_g"]
-    M = np.array([[mv + P["a_v11"], 0.0, mv * zg + P["a_v13"]],
-                  [0.0, mv + P["a_v22"], -mv * xg + P["a_v23"]],
-                  [mv * zg + P["a_v13"], -mv * xg + P["a_v23"], P["J_v"] + P["a_v33"]]])
-    pm, pm_dot = M @ nu, M @ nu_dot
-    dP = pm_dot[0] * Xb + pm_dot[1] * Zb + thd * (pm[1] * Xb - pm[0] * Zb)
+    dP = vehicle_momentum_rate(P, v_v, a_v, thd, thdd, Xb, Zb)
     return main + body + tail + weight - dP
 
 

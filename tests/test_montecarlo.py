@@ -5,16 +5,14 @@ from __future__ import annotations
 
 import json
 import math
-import signal
-import sqlite3
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
 
-from tuvgen.errors import ParameterError, StoreError
+from tests.conftest import kill_once_stored
+from tuvgen.errors import ParameterError
 from tuvgen.sea import Current, SeaState
 from tuvgen.studies.executor import Executor
 from tuvgen.studies.montecarlo import Z95, draws, montecarlo, specs_for, wilson
@@ -147,21 +145,8 @@ def test_a_killed_study_resumes_without_recomputing(tmp_path):
     store = tmp_path / "k.sqlite"
     args = ["--controller", "lqi-kalman", "--sea", "2:8", "--current", "0.3", "--runs", "300", "--seed", "1",
             "--store", str(store), "--no-progress", "--format", "json"]
-    p = subprocess.Popen([sys.executable, "-m", "tuvgen.montecarlo", *args], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE)
-    done_before, t0 = 0, time.time()
-    while time.time() - t0 < 120 and p.poll() is None:
-        time.sleep(0.05)  # 300 runs of 300 s take ~3 s on 2 cores: poll often enough to catch the study midway
-        if store.exists():
-            try:
-                done_before = Store(store).count()
-            except (StoreError, sqlite3.Error):
-                continue
-            if done_before >= 32:
-                break
-    p.send_signal(signal.SIGKILL)
-    p.wait()
-    done_before = Store(store).count()
+    # 300 runs of 300 s take ~3 s on 2 cores: poll often enough to catch the study midway
+    done_before = kill_once_stored(["tuvgen.montecarlo", *args], store, poll=0.05)
     assert 0 < done_before < 300, f"{done_before} of 300 runs stored when the study was killed: the test proves nothing"
     with Executor(store, progress=False) as ex:
         e = montecarlo(ex, "C2", 1, ["lqi-kalman"], sea=MODERATE, runs=300, seed=1)[0]

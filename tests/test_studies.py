@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import json
 import os
-import signal
 import sqlite3
 import subprocess
 import sys
@@ -12,6 +11,7 @@ import time
 
 import pytest
 
+from tests.conftest import kill_once_stored
 from tuvgen.errors import SchedulerError, StoreError
 from tuvgen.studies.executor import Executor
 from tuvgen.studies.idmax import id_max, patterns
@@ -94,20 +94,7 @@ def test_killed_study_resumes_without_recomputing(tmp_path):
     store = tmp_path / "k.sqlite"
     cmd = [sys.executable, "-m", "tuvgen.idmax", "--controller", "lq-state", "--step", "0.2", "--store", str(store),
            "--format", "json", "--no-progress"]
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    done_before = 0
-    t0 = time.time()
-    while time.time() - t0 < 120:
-        time.sleep(0.5)
-        if store.exists():
-            try:
-                done_before = Store(store).count()
-            except (StoreError, sqlite3.Error):
-                continue
-            if done_before >= 32:
-                break
-    p.send_signal(signal.SIGKILL)
-    p.wait()
+    done_before = kill_once_stored(cmd[2:], store)
     assert 0 < done_before
     with Executor(store, progress=False) as ex:
         resumed = id_max(ex, "C2", 1, "lq-state", step=0.2)

@@ -76,6 +76,20 @@ def external_forces(n, x, u, P):
     return np.array(nodes), main + body + tail + weight
 
 
+
+def vehicle_momentum_rate(P, v_v, a_v, thd, thdd, Xb, Zb):
+    """d/dt of the vehicle's linear momentum (rigid body + added mass) in earth axes [N], from the body-axis
+    velocity nu = (v.X_b, v.Z_b, theta_dot) and its rate in the rotating frame: Newton-Euler in numpy, an
+    independent restatement of the Lagrangian T_v = 1/2 nu^T M nu."""
+    nu = np.array([v_v @ Xb, v_v @ Zb, thd])
+    nu_dot = np.array([a_v @ Xb - thd * (v_v @ Zb), a_v @ Zb + thd * (v_v @ Xb), thdd])
+    mv, xg, zg = P["m_v"], P["x_g"], P["z_g"]
+    M = np.array([[mv + P["a_v11"], 0.0, mv * zg + P["a_v13"]],
+                  [0.0, mv + P["a_v22"], -mv * xg + P["a_v23"]],
+                  [mv * zg + P["a_v13"], -mv * xg + P["a_v23"], P["J_v"] + P["a_v33"]]])
+    pm, pm_dot = M @ nu, M @ nu_dot
+    return pm_dot[0] * Xb + pm_dot[1] * Zb + thd * (pm[1] * Xb - pm[0] * Zb)
+
 def inertial_forces(n, x, qdd, P, v0dot):
     """m a of each cable node and dP/dt of the vehicle's linear impulse (X0, Z0) [N]."""
     q, qd = x[:n + 1], x[n + 1:]
@@ -89,14 +103,7 @@ def inertial_forces(n, x, qdd, P, v0dot):
     Xb, Zb = Xv(th), Zv(th)
     a_v = a + P["L_v"] * (thdd * Xb - thd ** 2 * Zb)
     _, v_v, _ = kinematics(n, x, P)
-    nu = np.array([v_v @ Xb, v_v @ Zb, thd])
-    nu_dot = np.array([a_v @ Xb - thd * (v_v @ Zb), a_v @ Zb + thd * (v_v @ Xb), thdd])
-    mv, xg, zg = P["m_v"], P["x_g"], P["z_g"]
-    M = np.array([[mv + P["a_v11"], 0.0, mv * zg + P["a_v13"]],
-                  [0.0, mv + P["a_v22"], -mv * xg + P["a_v23"]],
-                  [mv * zg + P["a_v13"], -mv * xg + P["a_v23"], P["J_v"] + P["a_v33"]]])
-    pm, pm_dot = M @ nu, M @ nu_dot
-    dP = pm_dot[0] * Xb + pm_dot[1] * Zb + thd * (pm[1] * Xb - pm[0] * Zb)
+    dP = vehicle_momentum_rate(P, v_v, a_v, thd, thdd, Xb, Zb)
     return np.array(nodes), dP
 
 
