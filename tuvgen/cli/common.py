@@ -121,6 +121,24 @@ def sea_state(a):
     return SeaState(current, regular, irregular, int(getattr(a, "seed", 0) or 0), build_up, source)
 
 
+def study_sea(a, vehicles=()):
+    """The sea state a study's every run is in (tuvgen.studies.spec.at_sea), or None when calm. A steady
+    current is checked against each vehicle's equilibrium first (a current reaching the towing speed, or
+    one no equilibrium holds: a one-line refusal before any run)."""
+    st = sea_state(a)
+    if not st.moving and st.spec_current() is None:
+        return None
+    if st.spec_current() is not None:
+        from tuvgen.model.equilibrium import find_equilibrium
+        for p in vehicles:
+            kw = {k: getattr(a, k, d) for k, d in (("hydro_scale", 1.0), ("payload_scale", 1.0), ("v0", None))}
+            eq = find_equilibrium(p.perturbed(**kw, current=st.current), 1)
+            if not eq.success:
+                raise ParameterError(f"no equilibrium of {p.label} holds its design depth in the current "
+                                     f"{st.current.c0:g} m/s ({eq.message}); use a weaker --current")
+    return st
+
+
 def numbers(text: str, count: int | None = None, what: str = "values") -> list[float]:
     """Comma-separated finite numbers (exactly `count` when given), or ParameterError naming them."""
     try:

@@ -6,7 +6,7 @@ it finishes.
 """
 from __future__ import annotations
 
-from tuvgen.cli.common import dump_json, executor_from_args, parse_n, sea_state, tool, vehicles
+from tuvgen.cli.common import dump_json, executor_from_args, parse_n, study_sea, tool, vehicles
 from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
@@ -15,7 +15,8 @@ PROG = "python -m tuvgen.idmax"
 
 
 def build_parser(prog: str = PROG):
-    return parser(prog, DESCRIPTION, ["cases", "params", "n", "hydro-scale", "payload-scale", "v0", "current", "format",
+    return parser(prog, DESCRIPTION, ["cases", "params", "n", "hydro-scale", "payload-scale", "v0", "current", "heave", "sea", "seed", "build-up",
+                                      "conditions", "format",
                                       "controllers", "search", "patterns", "step", "initial", "cable", "store",
                                       "scheduler", "no-progress"])
 
@@ -31,14 +32,9 @@ def body(a, prog: str = PROG) -> int:
         raise ParameterError(f"--step must be in (0, 5] deg, got {a.step}")
     vs = vehicles(a)
     kw = dict(hydro_scale=a.hydro_scale, payload_scale=a.payload_scale, v0=a.v0)
-    current = sea_state(a).current if a.current is not None else None
-    for p in vs:  # validate the perturbations (and that the current leaves an equilibrium) before any run
-        p.perturbed(**kw, current=current)
-    if current is not None and (current.c0 or current.c1):
-        from tuvgen.model.equilibrium import find_equilibrium
-        for p in vs:
-            find_equilibrium(p.perturbed(**kw, current=current), 1)  # a current reaching v0: a one-line refusal
-        kw["current"] = (current.c0, current.c1)
+    for p in vs:  # validate the perturbations before any run
+        p.perturbed(**kw)
+    kw["sea"] = study_sea(a, vs)  # and that the current leaves an equilibrium
     kw["initial"] = a.initial
     kw["cable"] = a.cable
     with executor_from_args(a) as ex:
@@ -54,6 +50,8 @@ def body(a, prog: str = PROG) -> int:
         print(f"{r['params']:16} {r['n']:>2} {r['controller']:11} {r['id_max_deg'][0]:13.1f} "
               f"{r['id_max_deg'][1]:15.1f} {r['depth_range'][0]:9.3f} .. {r['depth_range'][1]:7.3f} "
               f"{'(%.1f, %.1f)' % tuple(r['id_max_valid_deg']):>25} {r['runs']:6d}")
+    if results[0]["sea_text"]:
+        print(results[0]["sea_text"])
     if results[0]["plant_notes"]:
         print(f"plant: {'; '.join(results[0]['plant_notes'])}")
     print(f"criterion: {results[0]['criterion']}; search {a.search}, {a.patterns} sign patterns; "

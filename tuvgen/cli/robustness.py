@@ -2,11 +2,16 @@
 
 LQI robustness matrix: towing-speed change x hydrodynamic coefficients x payload, controllers A (high-gain
 observer) and B (Kalman), plant orders n; each cell success/failure with its reason, peak attitude [deg] and
-peak depth deviation [m].
+peak depth deviation [m]. At sea (--current, --heave / --sea, --conditions) every cell runs in that sea (one
+realisation, --seed) and succeeds by holding on to T; the cells then give the depth error RMS [m] too.
+
+examples:
+    python -m tuvgen.robustness --n 1,5
+    python -m tuvgen.robustness --n 1 --current 0.3 --sea 2:8 --seed 1
 """
 from __future__ import annotations
 
-from tuvgen.cli.common import dump_json, executor_from_args, nominal_params, parse_ns, tool
+from tuvgen.cli.common import dump_json, executor_from_args, nominal_params, parse_ns, study_sea, tool
 from tuvgen.cli.options import parser
 
 DESCRIPTION = __doc__.split("\n\n", 1)[1]
@@ -14,28 +19,41 @@ PROG = "python -m tuvgen.robustness"
 
 
 def build_parser(prog: str = PROG):
-    return parser(prog, DESCRIPTION, ["case", "params", "ns", "initial", "cable", "format", "store", "scheduler", "no-progress"], ns={"default": "1,2,3,5"})
+    return parser(prog, DESCRIPTION, ["case", "params", "ns", "initial", "cable", "current", "heave", "sea", "seed",
+                                      "build-up", "conditions", "format", "store", "scheduler", "no-progress"],
+                  ns={"default": "1,2,3,5"}, raw=True)
 
 
 def body(a, prog: str = PROG) -> int:
     from tuvgen.studies.robustness import matrix
     p = nominal_params(a)
     ns = parse_ns(a.n)
+    sea = study_sea(a, [p])
     with executor_from_args(a) as ex:
-        out = matrix(ex, p, ns=ns, initial=a.initial, cable=a.cable)
+        out = matrix(ex, p, ns=ns, initial=a.initial, cable=a.cable, sea=sea)
         computed, reused, store = ex.computed, ex.reused, ex.store.path
     if a.format == "json":
         dump_json([out])
         return 0
-    print(f"LQI robustness, {out['params']} (peak attitude [deg], peak depth deviation [m]; x = failure):")
+    moving = bool(out["sea"] and (out["sea"]["heave"] or out["sea"]["sea"]))
+    third = "depth error RMS [m]" if moving else "peak depth deviation [m]"
+    print(f"LQI robustness, {out['params']} (peak attitude [deg], {third}; x = failure):")
+    if out["sea_text"]:
+        print(f"  {out['sea_text']}")
     print(f"  {'n':>2} {'towing':6} {'coef':>5} {'payload':>7}   {'A':22} {'B':22}")
     rows = out["rows"]
+
+    def cell(r):
+        if r["peak_attitude_deg"] is None:
+            return r["reason"][:22]
+        third = r["metrics"].get("depth_error_rms_m", float("nan")) if moving else r["peak_depth_dev"]
+        return f"{'ok' if r['success'] else 'x '} {r['peak_attitude_deg']:6.2f} {third:7.3f}"
     for i in range(0, len(rows), 2):
         ra, rb = rows[i], rows[i + 1]
-        cell = lambda r: (f"{'ok' if r['success'] else 'x '} {r['peak_attitude_deg']:6.2f} {r['peak_depth_dev']:7.3f}"
-                          if r["peak_attitude_deg"] is not None else r["reason"][:22])
         print(f"  {ra['n']:>2} {ra['towing']:6} {ra['coef_scale']:5.1f} {ra['payload_scale']:7.1f}   {cell(ra):22} {cell(rb):22}")
     print(f"failures: {', '.join(out['failures']) or 'none'}")
+    if moving:
+        print(f"criterion: {out['criterion']}")
     if out["published"]:
         print(f"published: {out['published']}")
     print(f"{computed} runs computed, {reused} reused from {store}")

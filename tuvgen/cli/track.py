@@ -2,11 +2,16 @@
 
 Depth tracking: LQ gain switching over the bank of equilibria (patterns 1-4, dd_max, operating range) and LQI
 reference ramping (reachable dd_max per direction). Depths [m] relative to the vehicle's design depth (the n =
-1 CEP), times [s].
+1 CEP), times [s]. At sea (--current, --heave / --sea, --conditions) every run is in that sea (one
+realisation, --seed); under a moving tow point a run succeeds by holding on to T.
+
+examples:
+    python -m tuvgen.track --study switching
+    python -m tuvgen.track --study ramp --n 1 --current 0.3 --sea 2:8 --seed 1
 """
 from __future__ import annotations
 
-from tuvgen.cli.common import dump_json, executor_from_args, nominal_params, parse_ns, tool
+from tuvgen.cli.common import dump_json, executor_from_args, nominal_params, parse_ns, study_sea, tool
 from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
@@ -15,8 +20,10 @@ PROG = "python -m tuvgen.track"
 
 
 def build_parser(prog: str = PROG):
-    return parser(prog, DESCRIPTION, ["case", "params", "study", "ns", "perturbation", "no-refinements", "initial", "format", "store", "scheduler", "no-progress"],
-                  ns={"help": "plant orders for ramp tracking, comma list of integers >= 1"})
+    return parser(prog, DESCRIPTION, ["case", "params", "study", "ns", "perturbation", "no-refinements", "initial", "current",
+                                      "heave", "sea", "seed", "build-up", "conditions", "format", "store", "scheduler",
+                                      "no-progress"],
+                  ns={"help": "plant orders for ramp tracking, comma list of integers >= 1"}, raw=True)
 
 
 def body(a, prog: str = PROG) -> int:
@@ -32,18 +39,22 @@ def body(a, prog: str = PROG) -> int:
     for x in perts:
         if x not in PERTURBATIONS:
             raise ParameterError(f"unknown perturbation {x!r}; known: {', '.join(PERTURBATIONS)}, all")
+    sea = study_sea(a, [p])
     out = []
     with executor_from_args(a) as ex:
         if "switching" in studies:
-            out.append({"study": "switching", **gain_switching(ex, p)})
+            out.append({"study": "switching", **gain_switching(ex, p, sea=sea)})
         if "ramp" in studies:
             out.append({"study": "ramp", **ramp_tracking(ex, p, ns=ns, perturbations=perts,
-                                                         refinements=not a.no_refinements, initial=a.initial)})
+                                                         refinements=not a.no_refinements, initial=a.initial,
+                                                         sea=sea)})
         computed, reused, store = ex.computed, ex.reused, ex.store.path
     if a.format == "json":
         dump_json(out)
         return 0
     for r in out:
+        if r["sea_text"]:
+            print(r["sea_text"])
         if r["study"] == "switching":
             print(f"LQ gain switching, {r['params']} (from the design depth {r['cep_depth']:g} m):")
             for ctrl, row in r["controllers"].items():

@@ -71,6 +71,21 @@ class SeaState:
             return regular_heave(*self.regular).with_build_up(B)
         return realise_sea(*self.irregular, seed=self.seed if seed is None else seed).with_build_up(B)
 
+    def spec_sea(self, seed: int | None = None) -> dict | None:
+        """The run spec's "sea" entry (tuvgen.studies.spec.run_spec) realised from seed (None: the state's):
+        None for a steady tow point."""
+        if not self.moving:
+            return None
+        return {"regular": list(self.regular) if self.regular else None,
+                "irregular": list(self.irregular) if self.irregular else None, "build_up": self.build_up,
+                "seed": int(self.seed if seed is None else seed)}
+
+    def spec_current(self, c0: float | None = None):
+        """The run spec's "current" entry (c0 [m/s], c1 [1/s]) with an optional surface current c0 in place of
+        the state's; None in still water (a still-water spec stays what it always was)."""
+        c0 = self.current.c0 if c0 is None else c0
+        return (c0, self.current.c1) if (c0 or self.current.c1) else None
+
     def describe(self) -> dict:
         return {"current": {"c0": self.current.c0, "c1": self.current.c1},
                 "heave": None if self.regular is None else {"amplitude_m": self.regular[0], "period_s": self.regular[1]},

@@ -21,7 +21,7 @@ import numpy as np
 from tuvgen.errors import ParameterError, TuvgenError
 from tuvgen.loop import controllers as _controllers
 from tuvgen.loop.result import Status
-from tuvgen.studies.spec import as_params, run_spec, spec_params
+from tuvgen.studies.spec import as_params, at_sea, run_spec, sea_text, spec_params
 
 
 def patterns(id1: float, id2: float, kind: str = "16") -> list[tuple]:
@@ -62,10 +62,13 @@ def _search(ok, start: int, how: str, k_max: int) -> int:
 
 
 def id_max(ex, params="C2", n=1, controller="lq-state", *, step=0.1, search="linear", kind="16",
-           max_level=20.0, **spec_kw) -> dict:
+           max_level=20.0, sea=None, **spec_kw) -> dict:
     """Run the two-step search on executor `ex` for the vehicle `params` (Params or case name);
-    returns the JSON-able result (id_max in deg, deg/s; depth range in m)."""
+    returns the JSON-able result (id_max in deg, deg/s; depth range in m). sea: a tuvgen.sea.SeaState every
+    run is in (None: still water; tuvgen.studies.spec.at_sea): under a moving tow point a run succeeds by
+    holding on to T, so id_max is the largest deviation the vehicle recovers from in that sea."""
     params = as_params(params)
+    spec_kw = {**spec_kw, **at_sea(sea)}
     _controllers.get(controller)
     if search not in ("linear", "bisect"):
         raise ParameterError(f"--search must be linear or bisect, got {search!r}")
@@ -108,7 +111,9 @@ def id_max(ex, params="C2", n=1, controller="lq-state", *, step=0.1, search="lin
            "cable": spec0["cable"]}
     out["first_failures"] = fails
     out["first_failures_valid"] = fails_v
-    out["criterion"] = criterion_text(controller)
+    out["criterion"] = criterion_text(controller, sea)
+    out["sea"] = None if sea is None else sea.describe()
+    out["sea_text"] = sea_text(sea)
     return out
 
 
@@ -123,13 +128,17 @@ def id_max_many(ex, jobs, n=1, **kw) -> list[dict]:
         return list(pool.map(f, jobs))
 
 
-def criterion_text(controller):
+def criterion_text(controller, sea=None):
     from tuvgen import defaults
     from tuvgen.loop.engine import engine_text
     from tuvgen.loop.simulate import criterion_text as run_criterion
-    step = (engine_text(controller=controller) + f"; once within {defaults.PREDICT_RADIUS:g} (rad, rad/s) of the "
-            "equilibrium the state at T is predicted by the loop's linearisation")
-    return (f"all sign patterns succeed: {run_criterion(steps=step)}; id_max_deg by the dissertation's "
+    if sea is not None and sea.moving:
+        run = run_criterion(at_sea=True, steps=engine_text(controller=controller, method=defaults.MC_METHOD,
+                                                             rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL))
+    else:
+        run = run_criterion(steps=engine_text(controller=controller) + f"; once within {defaults.PREDICT_RADIUS:g} "
+                            "(rad, rad/s) of the equilibrium the state at T is predicted by the loop's linearisation")
+    return (f"all sign patterns succeed: {run}; id_max_deg by the dissertation's "
             "criterion (the rigid-link equations integrated on through a slack link), id_max_valid_deg counting "
             "a run only if every link also stayed in tension")
 

@@ -115,14 +115,8 @@ def specs_for(params, n, controller, sea, runs, seed, *, w0_range_deg=0.0, curre
 
 def _spec(params, n, controller, sea, sea_seed, w0, c0, T, method, rtol, atol, spec_kw) -> dict:
     """One run: the sea realised from sea_seed, the surface current c0 [m/s] (None: the sea state's)."""
-    c0 = sea.current.c0 if c0 is None else c0
-    current = (c0, sea.current.c1) if (c0 or sea.current.c1) else None
-    sea_k = None
-    if sea.moving:
-        sea_k = {"regular": list(sea.regular) if sea.regular else None,
-                 "irregular": list(sea.irregular) if sea.irregular else None, "build_up": sea.build_up,
-                 "seed": int(sea_seed)}
-    return run_spec(params, n, controller, w0, T=T, finish="simulate", on_slack="continue", current=current, sea=sea_k,
+    return run_spec(params, n, controller, w0, T=T, finish="simulate", on_slack="continue", current=sea.spec_current(c0),
+                    sea=sea.spec_sea(sea_seed),
                     method=method, rtol=rtol, atol=atol, **spec_kw)
 
 

@@ -136,6 +136,32 @@ def sea_state(spec: dict):
                     sea.get("build_up"), "spec")
 
 
+def at_sea(state) -> dict:
+    """run_spec keyword arguments that put every run of a study in the sea state `state` (a tuvgen.sea.SeaState,
+    or None: calm): its steady current and, for a moving tow point, its sea (every run the same realisation,
+    the state's seed, so that the study's runs differ by what the study varies only), integration to T, and
+    the at-sea study accuracy of the Monte-Carlo study (defaults.MC_METHOD, MC_RTOL, MC_ATOL: every metric
+    within 1 % of a tight run, tests/test_montecarlo.py). {} when calm: a still-water study is unchanged."""
+    if state is None:
+        return {}
+    kw = {}
+    if state.spec_current() is not None:
+        kw["current"] = state.spec_current()
+    if state.moving:
+        kw.update(sea=state.spec_sea(), finish="simulate", method=defaults.MC_METHOD, rtol=defaults.MC_RTOL,
+                  atol=defaults.MC_ATOL)
+    return kw
+
+
+def sea_text(state) -> str | None:
+    """How a study's sea reads in its table (None when calm)."""
+    if state is None or not (state.moving or state.spec_current() is not None):
+        return None
+    acc = (f"; every run integrated to T at the at-sea study accuracy ({defaults.MC_METHOD}, rtol "
+           f"{defaults.MC_RTOL:g}, atol {defaults.MC_ATOL:g})" if state.moving else "")
+    return f"at sea: {state.text()}{acc}"
+
+
 def _engine_check(method, rtol, atol) -> None:
     from tuvgen.loop.adaptive import METHODS
     if method is not None and method not in (*METHODS, "rk4"):

@@ -12,6 +12,10 @@ the last dd before the first failure (a target with no equilibrium within the wi
 failure, with that reason). Pattern 3: 50.205 -> 85.205 -> 5.205; pattern 4: 50.205 -> 5.205 -> 85.205,
 and 4' with the 50.205 m controller in between (t in [200, 320) s).
 
+At sea (sea: a tuvgen.sea.SeaState; tuvgen.studies.spec.at_sea) every run is in that sea; under a moving tow
+point a run succeeds by holding on to T (attitude limit, finite state), and the results give each run's depth
+error RMS [m] against the active target as well (metrics after the build-up).
+
 LQI reference ramping (chapter 7.3): the depth reference r1 changes in steps every 20 s (5 m a step
 shallower, 2 m a step deeper) up to dd, then holds for the default horizon; reachable dd_max per
 direction, controller (A = lqi-hgo, B = lqi-kalman), perturbation and plant order n. Refinements: 1 m
@@ -21,7 +25,7 @@ integrator reset.
 from __future__ import annotations
 
 from tuvgen.model.equilibrium import design_depth
-from tuvgen.studies.spec import as_params, run_spec
+from tuvgen.studies.spec import as_params, at_sea, run_spec, sea_text
 
 # the dissertation's perturbations of ramp tracking: name -> (hydrodynamic coefficient scale, payload scale)
 PERTURBATIONS = {"nominal": (1.0, 1.0), "payload+50%/coef+20%": (1.2, 1.5), "payload+50%/coef-20%": (0.8, 1.5)}
@@ -37,16 +41,17 @@ def _first_failure(results, values):
     return best, None
 
 
-def gain_switching(ex, params="C2", controllers=("lq-state", "lq-hgo"), dds=range(5, 50, 5)) -> dict:
-    """LQ gain switching patterns 1-4 for each controller; depths in m."""
+def gain_switching(ex, params="C2", controllers=("lq-state", "lq-hgo"), dds=range(5, 50, 5), sea=None) -> dict:
+    """LQ gain switching patterns 1-4 for each controller; depths in m; sea: None (still water) or a SeaState."""
     params = as_params(params)
+    kw = at_sea(sea)
     CEP = round(design_depth(params), 6)
     out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cep_depth": CEP,
            "initial": "equilibrium", "controllers": {}}
     for ctrl in controllers:
         row = {}
         for name, sign in (("descending", +1), ("ascending", -1)):  # deeper / shallower
-            specs = [run_spec(params, 1, ctrl, switches=[(10, CEP + sign * dd, False), (200, CEP, False)])
+            specs = [run_spec(params, 1, ctrl, switches=[(10, CEP + sign * dd, False), (200, CEP, False)], **kw)
                      for dd in dds]
             res = ex.run(specs, desc=f"{params.label} {ctrl} switching {name}")
             dd_max, fail = _first_failure(res, list(dds))
@@ -56,11 +61,17 @@ def gain_switching(ex, params="C2", controllers=("lq-state", "lq-hgo"), dds=rang
         fixed = {f"pattern3 {CEP:g}->{hi:g}->{lo:g}": [(10, hi, False), (200, lo, False)],
                  f"pattern4 {CEP:g}->{lo:g}->{hi:g}": [(10, lo, False), (200, hi, False)],
                  f"pattern4' via {CEP:g} in [200, 320) s": [(10, lo, False), (200, CEP, False), (320, hi, False)]}
-        specs = [run_spec(params, 1, ctrl, switches=v) for v in fixed.values()]
+        specs = [run_spec(params, 1, ctrl, switches=v, **kw) for v in fixed.values()]
         for (k, _), r in zip(fixed.items(), ex.run(specs, desc=f"{params.label} {ctrl} patterns 3-4")):
             row[k] = {"success": r["success"], "status": r.get("status"), "reason": r["reason"],
-                      "peak_attitude_deg": r.get("peak_attitude_deg")}
+                      "peak_attitude_deg": r.get("peak_attitude_deg"), "metrics": r.get("metrics") or {}}
         out["controllers"][ctrl] = row
+    return _with_sea(out, sea)
+
+
+def _with_sea(out: dict, sea) -> dict:
+    out["sea"] = None if sea is None else sea.describe()
+    out["sea_text"] = sea_text(sea)
     return out
 
 
@@ -69,8 +80,9 @@ def _staircase(step, count, start, t0=20.0, dt=20.0):
 
 
 def ramp_tracking(ex, params="C2", controllers=("lqi-hgo", "lqi-kalman"), ns=(1,), perturbations=("nominal",),
-                  asc_max=45, desc_max=38, refinements=True, initial="equilibrium") -> dict:
-    """Reachable dd_max [m] per direction for each (n, perturbation, controller)."""
+                  asc_max=45, desc_max=38, refinements=True, initial="equilibrium", sea=None) -> dict:
+    """Reachable dd_max [m] per direction for each (n, perturbation, controller); sea: None (still water) or
+    a SeaState."""
     params = as_params(params)
     CEP = round(design_depth(params), 6)
     rows = []
@@ -78,7 +90,7 @@ def ramp_tracking(ex, params="C2", controllers=("lqi-hgo", "lqi-kalman"), ns=(1,
         for pert in perturbations:
             hydro, payload = PERTURBATIONS[pert]
             for ctrl in controllers:
-                kw = dict(hydro_scale=hydro, payload_scale=payload, initial=initial)
+                kw = dict(hydro_scale=hydro, payload_scale=payload, initial=initial, **at_sea(sea))
                 row = {"n": n, "perturbation": pert, "controller": ctrl}
                 asc = list(range(5, asc_max + 1, 5))
                 specs = [run_spec(params, n, ctrl, references=_staircase(-5, dd // 5, CEP), **kw) for dd in asc]
@@ -92,26 +104,27 @@ def ramp_tracking(ex, params="C2", controllers=("lqi-hgo", "lqi-kalman"), ns=(1,
     out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cep_depth": CEP,
            "step_time": 20.0, "ascending_step": 5, "descending_step": 2, "initial": initial, "rows": rows}
     if refinements:
-        out["refinements"] = refinement_runs(ex, params, controllers)
-    return out
+        out["refinements"] = refinement_runs(ex, params, controllers, sea)
+    return _with_sea(out, sea)
 
 
-def refinement_runs(ex, params, controllers) -> list:
+def refinement_runs(ex, params, controllers, sea=None) -> list:
     """Descending with 1 m steps after 220 s, and the switch to the LQI designed at d* + 20 m (70.205 m
     for C2) at 220 s, with and without integrator reset."""
     params = as_params(params)
     CEP = round(design_depth(params), 6)
     deep = round(CEP + 20, 6)
+    kw = at_sea(sea)
     out = []
     for ctrl in controllers:
         base = _staircase(2, 10, CEP)  # 2 m steps to d* + 20 m by 200 s
         vals = list(range(1, 19))  # d* + 21 .. d* + 38 m (88.205 m: C2's deepest equilibrium within the wing limit)
-        specs = [run_spec(params, 1, ctrl, references=base + _staircase(1, k, deep, t0=220.0)) for k in vals]
+        specs = [run_spec(params, 1, ctrl, references=base + _staircase(1, k, deep, t0=220.0), **kw) for k in vals]
         dd1, fail1 = _first_failure(ex.run(specs, desc=f"{ctrl} 1 m steps after 220 s"), vals)
         row = {"controller": ctrl, "descending_1m_after_220s_dd_max": 20 + dd1, "failure": fail1,
                "switch_depth": deep}
         for reset in (True, False):
-            s = run_spec(params, 1, ctrl, references=base, switches=[(220.0, deep, reset)])
+            s = run_spec(params, 1, ctrl, references=base, switches=[(220.0, deep, reset)], **kw)
             r = ex.run([s])[0]
             row[f"switch_at_220s_reset_{str(reset).lower()}"] = {"success": r["success"], "status": r.get("status"),
                                                                  "reason": r["reason"]}
