@@ -78,3 +78,91 @@ def test_conditions_file(tmp_path):
         f.write_text(text)
         with pytest.raises(ParameterError, match=match):
             load_conditions_file(f)
+
+
+# ---- the conditions file's tables (issue 15 item 2): a measured current profile, the ship's RAO, a heave record
+
+def test_a_conditions_file_fits_a_current_profile_and_shapes_the_sea_by_the_ships_rao(tmp_path):
+    from tuvgen.sea import load_sea_state
+    f = tmp_path / "c.toml"
+    z = [0.0, 20.0, 50.0, 100.0]
+    f.write_text('[current]\ndepths = { value = [0, 20, 50, 100], unit = "m" }\n'
+                 f'speeds = {{ value = {[0.4 - 0.002 * d for d in z]}, unit = "m/s" }}\n'
+                 '[sea]\nHs = { value = 2.0, unit = "m" }\nTp = { value = 8.0, unit = "s" }\nseed = 4\n'
+                 '[ship]\nomega = { value = [0.1, 5.0], unit = "rad/s" }\nrao = { value = [0.5, 0.5], unit = "-" }\n'
+                 'phase = { value = [90, 90], unit = "deg" }\n')
+    st = load_sea_state(f)
+    assert st.current.c0 == pytest.approx(0.4, abs=1e-12) and st.current.c1 == pytest.approx(-0.002, abs=1e-14)
+    assert "RMS residual" in st.source
+    surface = realise_sea(2.0, 8.0, seed=4)
+    ship = st.heave()
+    # |RAO| 0.5 halves every harmonic; a 90 deg phase shifts each by a quarter of its own period
+    assert np.allclose(ship.a, 0.5 * surface.a) and np.allclose(ship.phi, surface.phi + math.pi / 2)
+    assert ship.significant_height == pytest.approx(0.5 * surface.significant_height, rel=1e-12)
+    # the spec carries the table's values (content): another RAO is another run
+    from tuvgen.studies.spec import run_key, run_spec, sea_state
+    spec = run_spec("C2", 1, "lqi-kalman", finish="simulate", sea=st.spec_sea())
+    assert np.allclose(sea_state(spec).heave().a, ship.a)
+    other = run_spec("C2", 1, "lqi-kalman", finish="simulate",
+                     sea={**st.spec_sea(), "rao": [[0.1, 5.0], [0.6, 0.6], [0.0, 0.0]]})
+    assert run_key(other) != run_key(spec)
+
+
+@pytest.mark.parametrize("text, match", [
+    ('[current]\nc0 = { value = 0.3, unit = "m/s" }\ndepths = { value = [0, 10], unit = "m" }\n'
+     'speeds = { value = [0.3, 0.2], unit = "m/s" }\n', "not both"),
+    ('[current]\ndepths = { value = [0, 10], unit = "m" }\n', "both depths"),
+    ('[current]\ndepths = { value = 10, unit = "m" }\nspeeds = { value = [0.3], unit = "m/s" }\n', "list of finite"),
+    ('[heave]\namplitude = { value = 1, unit = "m" }\nperiod = { value = 8, unit = "s" }\n'
+     '[ship]\nomega = { value = [0.1, 5], unit = "rad/s" }\nrao = { value = [1, 1], unit = "-" }\n'
+     'phase = { value = [0, 0], unit = "deg" }\n', "needs \\[sea\\]"),
+    ('[sea]\nHs = { value = 2, unit = "m" }\nTp = { value = 8, unit = "s" }\n'
+     '[ship]\nomega = { value = [0.1, 5], unit = "rad/s" }\nrao = { value = [1, 1], unit = "-" }\n', "missing phase"),
+    ('[sea]\nHs = { value = 2, unit = "m" }\nTp = { value = 8, unit = "s" }\n'
+     '[ship]\nomega = { value = [5, 0.1], unit = "rad/s" }\nrao = { value = [1, 1], unit = "-" }\n'
+     'phase = { value = [0, 0], unit = "rad" }\n', "expected 'deg'"),
+    ('[heave]\nfile = "missing.csv"\n', "no such file"),
+])
+def test_conditions_tables_refuse_bad_input_in_one_line(tmp_path, text, match):
+    from tuvgen.sea import load_sea_state
+    f = tmp_path / "c.toml"
+    f.write_text(text)
+    with pytest.raises(ParameterError, match=match):
+        load_sea_state(f)
+
+
+def _record_file(path, t, z, header="t_s,z0_m"):
+    path.write_text("# a test record\n" + header + "\n" + "".join(f"{float(a)!r},{float(b)!r}\n" for a, b in zip(t, z)))
+    return path
+
+
+def test_a_heave_record_reproduces_the_heave_it_samples(tmp_path):
+    """A regular swell sampled at 4 Hz and read back as a record: z0 and its derivatives within what a quintic
+    spline on that grid gives (value 1e-6 m, velocity 1e-5 m/s, acceleration 2e-4 m/s^2), and a conditions
+    file naming it."""
+    from tuvgen.sea import load_sea_state
+    from tuvgen.sea.waves import read_heave_record
+    h = regular_heave(1.2, 8.0)
+    t = np.arange(0.0, 400.0, 0.25)
+    rec = read_heave_record(_record_file(tmp_path / "h.csv", t + 1000.0, h.z0(t)))  # times from the record's start
+    tt = np.linspace(2.0, 390.0, 1001)
+    assert np.max(np.abs(rec.z0(tt) - h.z0(tt))) < 1e-6
+    assert np.max(np.abs(rec.z0dot(tt) - h.z0dot(tt))) < 1e-5
+    assert np.max(np.abs(rec.z0ddot(tt) - h.z0ddot(tt))) < 2e-4
+    assert rec.mean_period == pytest.approx(8.0, rel=1e-3) and rec.duration == pytest.approx(399.75)
+    (tmp_path / "c.toml").write_text('[heave]\nfile = "h.csv"\n')
+    st = load_sea_state(tmp_path / "c.toml")
+    assert st.moving and st.period == pytest.approx(8.0, rel=1e-3) and st.heave().build_up == pytest.approx(16.0, rel=1e-3)
+    with pytest.raises(ParameterError, match="shorter than the run's T = 500 s"):
+        st.heave().nodes(500.0)
+
+
+@pytest.mark.parametrize("t, z, header, match", [
+    ([0, 1, 1, 2, 3, 4, 5], [0] * 7, "t_s,z0_m", "must increase"),
+    ([0, 1, 2, 3, 4, 5], [0] * 6, "time,heave", "t_s and z0_m"),
+    ([0, 1, 2], [0] * 3, "t_s,z0_m", "at least 6"),
+])
+def test_bad_heave_records(tmp_path, t, z, header, match):
+    from tuvgen.sea.waves import read_heave_record
+    with pytest.raises(ParameterError, match=match):
+        read_heave_record(_record_file(tmp_path / "h.csv", t, z, header))

@@ -54,6 +54,23 @@ def test_heave_run_agrees_with_dop853_on_the_exact_signal(kalman):
     assert res.metrics["tow_tension_max_N"] == pytest.approx(float(np.max(res.tension[late, 0])), rel=1e-12)
 
 
+def test_a_heave_record_drives_the_loop_as_the_heave_it_samples(kalman):
+    """A measured record (tuvgen.sea.waves.HeaveRecord: an irregular sea sampled at 10 Hz, spline-interpolated)
+    against the sum of harmonics it samples, in the closed loop: states within 1e-4 of each excursion."""
+    from tuvgen.sea.waves import HeaveRecord
+    sim, ls = kalman
+    hv = realise_sea(2.0, 8.0, seed=5, n=40)
+    t = np.arange(0.0, 61.0, 0.1)
+    rec = HeaveRecord(t, hv.z0(t), 16.0)
+    T = 60.0
+    a = simulate(sim, ls, np.zeros(4), T, heave=hv.with_build_up(16.0))
+    b = simulate(sim, ls, np.zeros(4), T, heave=rec)
+    scale = np.max(np.abs(a.x - a.x[:1]), axis=0)
+    assert a.status is b.status is Status.HELD and np.all(scale > 0)
+    assert np.max(np.abs(a.x - b.x) / scale) < 1e-4
+    assert b.inputs["heave"]["samples"] == t.size
+
+
 def test_zero_heave_and_zero_current_reproduce_still_water_exactly(kalman):
     sim, ls = kalman
     w0 = np.radians([0.3, -0.3, 0.2, 0.2])

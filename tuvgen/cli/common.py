@@ -8,6 +8,8 @@ JSON output (--format json) follows the schema of README "JSON output".
 """
 from __future__ import annotations
 
+import dataclasses
+
 import argparse
 import json
 import math
@@ -28,7 +30,15 @@ def limit_blas_threads() -> None:
         os.environ.setdefault(v, "1")
 
 
-class RawParserFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
+class DefaultsFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Shows each option's default, unless its help already says it ("(default: ...)" in the text)."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        return text if "(default" in text else super()._get_help_string(action)
+
+
+class RawParserFormatter(argparse.RawDescriptionHelpFormatter, DefaultsFormatter):
     """Keeps an epilog's line breaks (examples) and shows defaults."""
 
 
@@ -36,7 +46,7 @@ class Parser(argparse.ArgumentParser):
     """argparse with one-line errors (exit 2) and defaults shown in --help."""
 
     def __init__(self, *a, **kw):
-        kw.setdefault("formatter_class", argparse.ArgumentDefaultsHelpFormatter)
+        kw.setdefault("formatter_class", DefaultsFormatter)
         super().__init__(*a, **kw)
 
     def error(self, message):
@@ -102,23 +112,28 @@ def sea_state(a):
         if given:
             raise ParameterError(f"--conditions FILE replaces {', '.join(given)}: give one or the other")
         st = load_sea_state(a.conditions)
-        return SeaState(st.current, st.regular, st.irregular, st.seed, build_up, st.source)
+        return dataclasses.replace(st, build_up=build_up)
     current = Current()
     if a.current is not None:
         c = numbers(a.current, None, "--current C0[,C1] ([m/s], [1/s])")
         if len(c) not in (1, 2):
             raise ParameterError(f"--current takes C0 [m/s] or C0,C1 ([m/s], [1/s]), got {a.current!r}")
         current = Current(c[0], c[1] if len(c) > 1 else 0.0)
-    regular = irregular = None
-    if getattr(a, "heave", None) is not None:
-        regular = _colon_numbers(a.heave, (2,), "--heave takes A:T, amplitude [m] and period [s], e.g. --heave 1.5:8")
+    regular = irregular = record = None
+    if getattr(a, "heave", None) is not None and a.heave.lower().endswith(".csv"):
+        from tuvgen.sea.waves import read_heave_record
+        r = read_heave_record(a.heave)
+        record = (tuple(r.t), tuple(r.z), r.source)
+    elif getattr(a, "heave", None) is not None:
+        regular = _colon_numbers(a.heave, (2,), "--heave takes A:T, amplitude [m] and period [s], e.g. --heave 1.5:8, "
+                                                "or a record FILE.csv (columns t_s, z0_m)")
     if getattr(a, "sea", None) is not None:
         irregular = _colon_numbers(a.sea, (2, 3), "--sea takes HS:TP[:GAMMA] ([m], [s], [-]), e.g. --sea 2.0:8")
         if len(irregular) == 2:
             irregular = (*irregular, 3.3)  # JONSWAP's standard peak enhancement
     source = " ".join(f"{o} {v}" for o, v in (("--current", a.current), ("--heave", getattr(a, "heave", None)),
                                               ("--sea", getattr(a, "sea", None))) if v is not None) or "calm"
-    return SeaState(current, regular, irregular, int(getattr(a, "seed", 0) or 0), build_up, source)
+    return SeaState(current, regular, irregular, int(getattr(a, "seed", 0) or 0), build_up, source, record=record)
 
 
 def study_sea(a, vehicles=()):

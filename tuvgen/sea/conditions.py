@@ -3,11 +3,20 @@
     [current]
     c0 = { value = 0.3, unit = "m/s" }        # at the surface
     c1 = { value = -0.002, unit = "1/s" }     # shear (c(z) = c0 + c1 z, z down)
-    [sea]                                     # or [heave] amplitude/period for a regular swell
+    # or a measured profile, fitted by least squares (tuvgen.sea.fit_current):
+    # depths = { value = [0, 25, 50, 100], unit = "m" }
+    # speeds = { value = [0.35, 0.30, 0.24, 0.12], unit = "m/s" }
+    [sea]                                     # an irregular sea
     Hs = { value = 2.0, unit = "m" }
     Tp = { value = 8.0, unit = "s" }
     gamma = { value = 3.3, unit = "-" }
     seed = 1
+    [ship]                                    # the ship's heave RAO at the tow point (default: |RAO| 1, phase 0)
+    omega = { value = [0.2, 0.6, 1.0, 1.5], unit = "rad/s" }
+    rao = { value = [1.0, 0.9, 0.4, 0.1], unit = "-" }
+    phase = { value = [0, -10, -60, -120], unit = "deg" }
+    # or [heave]: amplitude = {..., unit = "m"} and period = {..., unit = "s"} (a regular swell), or
+    # file = "heave.csv" (a measured tow-point heave: columns t_s, z0_m; relative to this file)
 """
 from __future__ import annotations
 
@@ -16,10 +25,13 @@ from dataclasses import dataclass, field
 
 from tuvgen.errors import ParameterError
 from tuvgen.sea.current import Current
-from tuvgen.sea.waves import Heave, realise_sea, regular_heave
+from tuvgen.sea.current import fit_current
+from tuvgen.sea.waves import Heave, HeaveRecord, read_heave_record, realise_sea, regular_heave
 
-_UNITS = {"current": {"c0": "m/s", "c1": "1/s"}, "sea": {"Hs": "m", "Tp": "s", "gamma": "-"},
-          "heave": {"amplitude": "m", "period": "s"}}
+_UNITS = {"current": {"c0": "m/s", "c1": "1/s", "depths": "m", "speeds": "m/s"},
+          "sea": {"Hs": "m", "Tp": "s", "gamma": "-"}, "heave": {"amplitude": "m", "period": "s"},
+          "ship": {"omega": "rad/s", "rao": "-", "phase": "deg"}}
+_TABLES = {("current", "depths"), ("current", "speeds"), ("ship", "omega"), ("ship", "rao"), ("ship", "phase")}
 
 
 @dataclass(frozen=True)
@@ -34,8 +46,11 @@ class Conditions:
 @dataclass(frozen=True)
 class SeaState:
     """Sea conditions as asked (not yet realised): a current, and a regular swell (amplitude [m], period [s])
-    or an irregular JONSWAP sea (Hs [m], Tp [s], gamma [-]) with its seed; build_up [s] over which the ship's
-    motion grows from rest (None: two periods). heave(seed) realises one run's tow-point motion."""
+    or an irregular JONSWAP sea (Hs [m], Tp [s], gamma [-]) with its seed, or a measured heave record
+    ((t [s], z0 [m] down, name)); build_up [s] over which the ship's motion grows from rest (None: two
+    periods, a record's mean zero-up-crossing period); rao: the ship's heave response to the irregular sea,
+    (omega [rad/s], |RAO| [-], phase [rad]) tuples (None: the tow point follows the surface). heave(seed)
+    realises one run's tow-point motion."""
 
     current: Current = field(default_factory=Current)
     regular: tuple | None = None
@@ -43,42 +58,65 @@ class SeaState:
     seed: int = 0
     build_up: float | None = None
     source: str = "calm"
+    rao: tuple | None = None
+    record: tuple | None = None
 
     def __post_init__(self):
-        if self.regular is not None and self.irregular is not None:
-            raise ParameterError("give either a regular swell (--heave) or an irregular sea (--sea), not both")
+        given = [k for k, v in (("a regular swell (--heave A:T)", self.regular),
+                                ("an irregular sea (--sea)", self.irregular),
+                                ("a heave record (--heave FILE.csv)", self.record)) if v is not None]
+        if len(given) > 1:
+            raise ParameterError(f"give one tow-point motion, not both {' and '.join(given)}")
         if self.regular is not None:
             regular_heave(*self.regular)  # validates
         if self.irregular is not None:
-            realise_sea(*self.irregular, n=8)
+            realise_sea(*self.irregular, n=8, rao=self.rao)
+        if self.rao is not None and self.irregular is None:
+            raise ParameterError("a ship RAO ([ship]) shapes an irregular sea's surface into the tow point's heave: "
+                                 "it needs [sea] (a regular [heave] or a record is the ship's motion already)")
+        if self.record is not None:
+            HeaveRecord(self.record[0], self.record[1], 0.0, self.record[2])
         if self.build_up is not None and not (math.isfinite(self.build_up) and self.build_up >= 0):
             raise ParameterError(f"--build-up must be >= 0 s, got {self.build_up!r}")
 
     @property
     def period(self) -> float | None:
+        if self.record is not None:
+            return self._record().mean_period
         return self.regular[1] if self.regular else (self.irregular[1] if self.irregular else None)
 
     @property
     def moving(self) -> bool:
-        return self.regular is not None or self.irregular is not None
+        return self.regular is not None or self.irregular is not None or self.record is not None
 
-    def heave(self, seed: int | None = None) -> Heave | None:
+    def _record(self, build_up: float = 0.0) -> HeaveRecord:
+        return HeaveRecord(self.record[0], self.record[1], build_up, self.record[2])
+
+    def heave(self, seed: int | None = None) -> Heave | HeaveRecord | None:
         """The tow-point heave of one run (seed: the run's, default the state's), with its build-up."""
         if not self.moving:
             return None
         B = 2 * self.period if self.build_up is None else self.build_up
+        if self.record is not None:
+            return self._record(B)
         if self.regular is not None:
             return regular_heave(*self.regular).with_build_up(B)
-        return realise_sea(*self.irregular, seed=self.seed if seed is None else seed).with_build_up(B)
+        return realise_sea(*self.irregular, seed=self.seed if seed is None else seed, rao=self.rao).with_build_up(B)
 
     def spec_sea(self, seed: int | None = None) -> dict | None:
         """The run spec's "sea" entry (tuvgen.studies.spec.run_spec) realised from seed (None: the state's):
         None for a steady tow point."""
         if not self.moving:
             return None
-        return {"regular": list(self.regular) if self.regular else None,
-                "irregular": list(self.irregular) if self.irregular else None, "build_up": self.build_up,
-                "seed": int(self.seed if seed is None else seed)}
+        out = {"regular": list(self.regular) if self.regular else None,
+               "irregular": list(self.irregular) if self.irregular else None, "build_up": self.build_up,
+               "seed": int(self.seed if seed is None else seed)}
+        if self.rao is not None:  # content, not a file name: the store key follows the table's values
+            out["rao"] = [list(map(float, v)) for v in self.rao]
+        if self.record is not None:
+            out["record"] = {"t": list(map(float, self.record[0])), "z0": list(map(float, self.record[1])),
+                             "name": str(self.record[2])}
+        return out
 
     def spec_current(self, c0: float | None = None):
         """The run spec's "current" entry (c0 [m/s], c1 [1/s]) with an optional surface current c0 in place of
@@ -91,18 +129,26 @@ class SeaState:
                 "heave": None if self.regular is None else {"amplitude_m": self.regular[0], "period_s": self.regular[1]},
                 "sea": None if self.irregular is None else {"Hs_m": self.irregular[0], "Tp_s": self.irregular[1],
                                                              "gamma": self.irregular[2]},
+                "record": None if self.record is None else {k: v for k, v in self._record().describe().items()
+                                                             if k != "build_up_s"},
+                "ship_rao": None if self.rao is None else {"omega_rad_s": list(self.rao[0]), "rao": list(self.rao[1]),
+                                                           "phase_deg": [math.degrees(v) for v in self.rao[2]]},
                 "seed": self.seed, "build_up_s": (2 * self.period if self.build_up is None and self.moving
                                                   else self.build_up), "source": self.source}
 
     def text(self) -> str:
         parts = []
         if self.current.c0 or self.current.c1:
-            parts.append(f"current {self.current.c0:g} m/s" + (f" + {self.current.c1:g} 1/s z" if self.current.c1 else ""))
+            parts.append(f"current {self.current.c0:g} m/s" + (f" {self.current.c1:+g} 1/s x z" if self.current.c1 else ""))
         if self.regular:
             parts.append(f"regular heave {self.regular[0]:g} m at {self.regular[1]:g} s")
         if self.irregular:
             parts.append(f"JONSWAP sea Hs {self.irregular[0]:g} m, Tp {self.irregular[1]:g} s, gamma "
-                         f"{self.irregular[2]:g} (seed {self.seed})")
+                         f"{self.irregular[2]:g} (seed {self.seed})"
+                         + (f" through the ship's RAO ({len(self.rao[0])} points)" if self.rao else ""))
+        if self.record:
+            r = self._record()
+            parts.append(f"heave record {r.source} ({r.t.size} samples, {r.duration:g} s, Hs {r.significant_height:.3g} m)")
         return ", ".join(parts) or "calm (still water, steady tow point)"
 
 
@@ -117,34 +163,74 @@ def load_sea_state(path) -> SeaState:
     from tuvgen.datafile import read_sections
     path, data = read_sections(path, "conditions", _UNITS)
     if "sea" in data and "heave" in data:
-        raise ParameterError(f"{path}: give either [sea] (irregular) or [heave] (regular), not both")
+        raise ParameterError(f"{path}: give either [sea] (irregular) or [heave] (regular or a record), not both")
     vals = {}
     for sec, table in data.items():
         for k, entry in table.items():
             if sec == "sea" and k == "seed":
-                if not isinstance(entry, int):
+                if not isinstance(entry, int) or isinstance(entry, bool):
                     raise ParameterError(f"{path}: [sea] seed must be an integer, got {entry!r}")
                 vals[(sec, k)] = entry
                 continue
+            if sec == "heave" and k == "file":
+                if not isinstance(entry, str):
+                    raise ParameterError(f"{path}: [heave] file must be a CSV path (columns t_s, z0_m), got {entry!r}")
+                vals[(sec, k)] = entry
+                continue
             if k not in _UNITS[sec]:
-                raise ParameterError(f"{path}: [{sec}] unknown key {k!r}; known: {', '.join(_UNITS[sec])}")
+                extra = ", file" if sec == "heave" else (", seed" if sec == "sea" else "")
+                raise ParameterError(f"{path}: [{sec}] unknown key {k!r}; known: {', '.join(_UNITS[sec])}{extra}")
             if not isinstance(entry, dict) or "value" not in entry or "unit" not in entry:
-                raise ParameterError(f"{path}: [{sec}] {k} must be {{ value = <number>, unit = \"{_UNITS[sec][k]}\" }}")
+                raise ParameterError(f"{path}: [{sec}] {k} must be {{ value = <number{'s' if (sec, k) in _TABLES else ''}>, "
+                                     f"unit = \"{_UNITS[sec][k]}\" }}")
             if str(entry["unit"]).replace(" ", "") != _UNITS[sec][k]:
                 raise ParameterError(f"{path}: [{sec}] {k} has unit {entry['unit']!r}, expected {_UNITS[sec][k]!r}")
-            if not isinstance(entry["value"], (int, float)) or isinstance(entry["value"], bool):
-                raise ParameterError(f"{path}: [{sec}] {k} must be a number, got {entry['value']!r}")
-            vals[(sec, k)] = float(entry["value"])
-    current = Current(vals.get(("current", "c0"), 0.0), vals.get(("current", "c1"), 0.0))
-    regular = irregular = None
+            v = entry["value"]
+            is_num = lambda x: isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+            if (sec, k) in _TABLES:
+                if not (isinstance(v, list) and v and all(is_num(x) for x in v)):
+                    raise ParameterError(f"{path}: [{sec}] {k} must be a list of finite numbers [{_UNITS[sec][k]}], got {v!r}")
+                vals[(sec, k)] = [float(x) for x in v]
+            else:
+                if not is_num(v):
+                    raise ParameterError(f"{path}: [{sec}] {k} must be a finite number, got {v!r}")
+                vals[(sec, k)] = float(v)
+    source = path.name
+    has = lambda *keys: [k for k in keys if k in vals]
+    if has(("current", "depths"), ("current", "speeds")):
+        if has(("current", "c0"), ("current", "c1")):
+            raise ParameterError(f"{path}: [current] takes c0, c1 or a profile (depths, speeds), not both")
+        if len(has(("current", "depths"), ("current", "speeds"))) < 2:
+            raise ParameterError(f"{path}: [current] a profile needs both depths [m] and speeds [m/s]")
+        current, rms = fit_current(vals[("current", "depths")], vals[("current", "speeds")])
+        source += f" (current fitted to {len(vals[('current', 'depths')])} depths, RMS residual {rms:.3g} m/s)"
+    else:
+        current = Current(vals.get(("current", "c0"), 0.0), vals.get(("current", "c1"), 0.0))
+    regular = irregular = record = rao = None
     if "sea" in data:
         for k in ("Hs", "Tp"):
             if ("sea", k) not in vals:
                 raise ParameterError(f"{path}: [sea] needs {k} [{_UNITS['sea'][k]}]")
         irregular = (vals[("sea", "Hs")], vals[("sea", "Tp")], vals.get(("sea", "gamma"), 3.3))
     elif "heave" in data:
-        for k in ("amplitude", "period"):
-            if ("heave", k) not in vals:
-                raise ParameterError(f"{path}: [heave] needs {k} [{_UNITS['heave'][k]}]")
-        regular = (vals[("heave", "amplitude")], vals[("heave", "period")])
-    return SeaState(current, regular, irregular, int(vals.get(("sea", "seed"), 0)), None, path.name)
+        if ("heave", "file") in vals:
+            if has(("heave", "amplitude"), ("heave", "period")):
+                raise ParameterError(f"{path}: [heave] takes amplitude and period (a regular swell) or a file, not both")
+            f = path.parent / vals[("heave", "file")]
+            r = read_heave_record(f)
+            record = (tuple(r.t), tuple(r.z), r.source)
+        else:
+            for k in ("amplitude", "period"):
+                if ("heave", k) not in vals:
+                    raise ParameterError(f"{path}: [heave] needs {k} [{_UNITS['heave'][k]}] (or file = a CSV record)")
+            regular = (vals[("heave", "amplitude")], vals[("heave", "period")])
+    if "ship" in data:
+        missing = [k for k in ("omega", "rao", "phase") if ("ship", k) not in vals]
+        if missing:
+            raise ParameterError(f"{path}: [ship] needs omega [rad/s], rao [-] and phase [deg]; missing {', '.join(missing)}")
+        w, amp, ph = (vals[("ship", k)] for k in ("omega", "rao", "phase"))
+        if not (len(w) == len(amp) == len(ph) >= 2):
+            raise ParameterError(f"{path}: [ship] omega, rao and phase need the same length >= 2, got "
+                                 f"{len(w)}, {len(amp)}, {len(ph)}")
+        rao = (tuple(w), tuple(amp), tuple(math.radians(v) for v in ph))
+    return SeaState(current, regular, irregular, int(vals.get(("sea", "seed"), 0)), None, source, rao, record)

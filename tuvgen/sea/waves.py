@@ -71,13 +71,7 @@ class Heave:
 
     def ramp(self, t):
         """(r, r', r'') of the build-up at t: the quintic smoothstep from 0 to 1 on [0, build_up]."""
-        t = np.asarray(t, float)
-        if self.build_up <= 0:
-            return np.ones_like(t), np.zeros_like(t), np.zeros_like(t)
-        s = np.clip(t / self.build_up, 0.0, 1.0)
-        B = self.build_up
-        return (10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5, 30 * s ** 2 * (1 - s) ** 2 / B,
-                (60 * s - 180 * s ** 2 + 120 * s ** 3) / B ** 2)
+        return build_up_ramp(t, self.build_up)
 
     def z0(self, t):
         """Heave [m] at t [s] (the harmonics times the build-up ramp)."""
@@ -92,9 +86,19 @@ class Heave:
         return r2 * self._sum(t, 0) + 2 * r1 * self._sum(t, 1) + r * self._sum(t, 2)
 
     def with_build_up(self, seconds: float) -> "Heave":
-        if not (math.isfinite(seconds) and seconds >= 0):
-            raise ParameterError(f"a heave build-up must be >= 0 s, got {seconds!r}")
+        _check_build_up(seconds)
         return Heave(self.a, self.w, self.phi, float(seconds))
+
+    @property
+    def is_still(self) -> bool:
+        """No motion at all (every amplitude 0): the run is the steady tow point's, exactly."""
+        return not np.any(self.a)
+
+    def nodes(self, T: float):
+        """(t0 [s], dt [s], nodes (K, 3)) of z0 and its two derivatives on [0, T] for the engine's signal
+        (tuvgen.loop.adaptive.heave_nodes: computed in C by rotation)."""
+        from tuvgen.loop.adaptive import heave_nodes
+        return heave_nodes(self, T)
 
     def describe(self) -> dict:
         """The realisation in a few numbers (what a result's JSON echoes)."""
@@ -107,6 +111,140 @@ class Heave:
     def significant_height(self) -> float:
         """4 sqrt(m0) of the realised harmonics [m]."""
         return 4 * math.sqrt(0.5 * float(np.sum(self.a ** 2)))
+
+
+def build_up_ramp(t, build_up: float):
+    """(r, r', r'') at t [s] of a build-up over build_up [s]: the quintic smoothstep from 0 to 1 (C2, so the
+    motion and its velocity and acceleration all start at 0); ones and zeros without a build-up."""
+    t = np.asarray(t, float)
+    if build_up <= 0:
+        return np.ones_like(t), np.zeros_like(t), np.zeros_like(t)
+    s = np.clip(t / build_up, 0.0, 1.0)
+    B = build_up
+    return (10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5, 30 * s ** 2 * (1 - s) ** 2 / B,
+            (60 * s - 180 * s ** 2 + 120 * s ** 3) / B ** 2)
+
+
+def _check_build_up(seconds) -> None:
+    if not (isinstance(seconds, (int, float)) and math.isfinite(seconds) and seconds >= 0):
+        raise ParameterError(f"a heave build-up must be >= 0 s, got {seconds!r}")
+
+
+class HeaveRecord:
+    """A measured tow-point heave z0(t) [m] (positive down) at times t [s] (increasing, from the record's
+    start; shifted to start at 0), interpolated by a quintic spline (scipy make_interp_spline, k = 5) so that
+    z0, z0dot and z0ddot are continuous, as the plant's kinematics need; held at its last value beyond the
+    record, which a run may not outlast (nodes refuses it). The build-up multiplies it by the same C2 ramp
+    as a Heave. A noisy record should be smoothed first: the spline interpolates it, and its second
+    derivative (the tow point's acceleration, a force on the cable) amplifies noise."""
+
+    def __init__(self, t, z, build_up: float = 0.0, source: str = "record"):
+        t = np.asarray(t, float).ravel()
+        z = np.asarray(z, float).ravel()
+        if t.size != z.size or t.size < 6:
+            raise ParameterError(f"a heave record needs at least 6 (t, z0) samples of equal length, got {t.size} and "
+                                 f"{z.size}")
+        if not (np.all(np.isfinite(t)) and np.all(np.isfinite(z))):
+            raise ParameterError("a heave record must hold finite times [s] and heaves [m]")
+        if not np.all(np.diff(t) > 0):
+            k = int(np.argmin(np.diff(t)))
+            raise ParameterError(f"a heave record's times must increase: t = {t[k + 1]:g} s follows {t[k]:g} s "
+                                 f"(sample {k + 2})")
+        _check_build_up(build_up)
+        from scipy.interpolate import make_interp_spline
+        self.t, self.z = t - t[0], z
+        self.build_up = float(build_up)
+        self.source = source
+        self._spline = make_interp_spline(self.t, z, k=5)
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1])
+
+    def _d(self, t, d):
+        return self._spline(np.clip(np.asarray(t, float), 0.0, self.duration), d) * (np.asarray(t) <= self.duration
+                                                                                     if d else 1.0)
+
+    def ramp(self, t):
+        return build_up_ramp(t, self.build_up)
+
+    def z0(self, t):
+        """Heave [m] at t [s] (the record times the build-up ramp)."""
+        return self.ramp(t)[0] * self._d(t, 0)
+
+    def z0dot(self, t):
+        r, r1, _ = self.ramp(t)
+        return r1 * self._d(t, 0) + r * self._d(t, 1)
+
+    def z0ddot(self, t):
+        r, r1, r2 = self.ramp(t)
+        return r2 * self._d(t, 0) + 2 * r1 * self._d(t, 1) + r * self._d(t, 2)
+
+    def with_build_up(self, seconds: float) -> "HeaveRecord":
+        _check_build_up(seconds)
+        return HeaveRecord(self.t, self.z, float(seconds), self.source)
+
+    @property
+    def is_still(self) -> bool:
+        return not np.any(self.z)
+
+    @property
+    def significant_height(self) -> float:
+        """4 x the record's standard deviation [m] (4 sqrt(m0))."""
+        return 4 * float(np.std(self.z))
+
+    @property
+    def mean_period(self) -> float:
+        """The mean zero-up-crossing period of the record about its mean [s] (its duration without one)."""
+        d = self.z - np.mean(self.z)
+        up = np.flatnonzero((d[:-1] < 0) & (d[1:] >= 0))
+        return float((self.t[up[-1]] - self.t[up[0]]) / (up.size - 1)) if up.size > 1 else self.duration
+
+    def nodes(self, T: float):
+        """(t0 [s], dt [s], nodes (K, 3)) of z0, z0dot, z0ddot on [0, T] for the engine's signal: dt the
+        finer of 0.2 s and the record's median sample spacing (the spline is a quintic between samples, so
+        the quintic Hermite between nodes on that grid reproduces it closely)."""
+        if T > self.duration + 1e-9:
+            raise ParameterError(f"the heave record {self.source} lasts {self.duration:g} s, shorter than the run's "
+                                 f"T = {T:g} s: give a longer record or a shorter --T")
+        dt = min(0.2, float(np.median(np.diff(self.t))))
+        K = int(math.ceil(T / dt)) + 2
+        tt = dt * np.arange(K)
+        return 0.0, dt, np.ascontiguousarray(np.column_stack([self.z0(tt), self.z0dot(tt), self.z0ddot(tt)]))
+
+    def describe(self) -> dict:
+        return {"record": self.source, "samples": int(self.t.size), "duration_s": self.duration,
+                "significant_height_m": self.significant_height, "mean_period_s": self.mean_period,
+                "max_amplitude_m": float(np.max(np.abs(self.z))), "build_up_s": self.build_up}
+
+
+def read_heave_record(path) -> HeaveRecord:
+    """A heave record from a CSV file: a header naming the columns t_s and z0_m (tow-point heave [m],
+    positive down, as the model's z), then one sample per line; '#' lines are comments."""
+    from pathlib import Path
+    path = Path(path)
+    if not path.is_file():
+        raise ParameterError(f"heave record {path}: no such file (a CSV with columns t_s, z0_m)")
+    rows, header = [], None
+    for k, line in enumerate(path.read_text().splitlines(), 1):
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        cells = [c.strip() for c in line.split(",")]
+        if header is None:
+            header = cells
+            if "t_s" not in header or "z0_m" not in header:
+                raise ParameterError(f"heave record {path}: the header must name the columns t_s and z0_m (tow-point "
+                                     f"heave [m], positive down), got {line!r}")
+            continue
+        try:
+            rows.append((float(cells[header.index("t_s")]), float(cells[header.index("z0_m")])))
+        except (ValueError, IndexError):
+            raise ParameterError(f"heave record {path}: line {k} is not numbers in the columns t_s, z0_m: {line!r}") from None
+    if header is None:
+        raise ParameterError(f"heave record {path}: empty (a CSV with columns t_s, z0_m)")
+    t, z = np.array(rows, float).reshape(-1, 2).T
+    return HeaveRecord(t, z, source=path.name)
 
 
 def regular_heave(amplitude: float, period: float, phase: float = 0.0) -> Heave:

@@ -106,9 +106,10 @@ def _sea_field(sea: dict) -> dict:
     """The spec's "sea" entry, validated: {"regular" | "irregular": [...], "seed": int, "build_up": s | None}."""
     if not isinstance(sea, dict):
         raise ParameterError(f"sea must be a dict like {{'irregular': [Hs, Tp, gamma], 'seed': 1}}, got {sea!r}")
-    unknown = set(sea) - {*_SEA_KEYS, "seed", "build_up"}
+    unknown = set(sea) - {*_SEA_KEYS, "seed", "build_up", "rao", "record"}
     if unknown:
-        raise ParameterError(f"sea: unknown key(s) {sorted(unknown)}; known: regular, irregular, seed, build_up")
+        raise ParameterError(f"sea: unknown key(s) {sorted(unknown)}; known: regular, irregular, seed, build_up, rao, "
+                             "record")
     out = {}
     for k, size in _SEA_KEYS.items():
         if sea.get(k) is not None:
@@ -121,6 +122,16 @@ def _sea_field(sea: dict) -> dict:
         raise ParameterError(f"sea seed must be an integer, got {seed!r}")
     out["seed"] = int(seed)
     out["build_up"] = None if sea.get("build_up") is None else float(sea["build_up"])
+    if sea.get("rao") is not None:  # (omega [rad/s], |RAO| [-], phase [rad]) lists
+        if len(sea["rao"]) != 3:
+            raise ParameterError("sea rao needs three lists: omega [rad/s], |RAO| [-], phase [rad]")
+        out["rao"] = [[float(x) for x in v] for v in sea["rao"]]
+    if sea.get("record") is not None:  # {"t": [s], "z0": [m], "name": str}
+        r = sea["record"]
+        if not isinstance(r, dict) or not {"t", "z0"} <= set(r):
+            raise ParameterError("sea record needs {'t': [s], 'z0': [m] (down), 'name': str}")
+        out["record"] = {"t": [float(x) for x in r["t"]], "z0": [float(x) for x in r["z0"]],
+                         "name": str(r.get("name", "record"))}
     sea_state({"sea": out})  # validates the values (Hs > 0, Tp in 2-30 s, ...)
     return out
 
@@ -131,9 +142,11 @@ def sea_state(spec: dict):
     from tuvgen.sea import Current, SeaState
     sea = spec.get("sea") or {}
     cur = spec.get("current")
+    rec = sea.get("record")
     return SeaState(Current(*cur) if cur else Current(), tuple(sea["regular"]) if sea.get("regular") else None,
                     tuple(sea["irregular"]) if sea.get("irregular") else None, int(sea.get("seed", 0)),
-                    sea.get("build_up"), "spec")
+                    sea.get("build_up"), "spec", tuple(tuple(v) for v in sea["rao"]) if sea.get("rao") else None,
+                    (tuple(rec["t"]), tuple(rec["z0"]), rec["name"]) if rec else None)
 
 
 def at_sea(state) -> dict:
