@@ -108,3 +108,22 @@ def test_fast_system_matches_the_observer_poles(slow, calibration):
     assert np.allclose(ev, pub, atol=1e-3)
     assert np.all(np.linalg.eigvalsh(f["P_e"]) > 0)
     assert f["eps_star"] > 0 and np.isfinite(f["beta5"]) and np.isfinite(f["beta6"])
+
+
+def test_the_region_in_a_uniform_current_is_the_region_at_the_relative_speed():
+    """Galilean invariance of the whole analysis (issue 15: roa --current): the C2 design and its region of
+    attraction in a 0.5 m/s current equal those at 3.5 m/s in still water, to solver precision; and differ
+    from still water at 4 m/s."""
+    from tuvgen.model.params import case
+    from tuvgen.sea import Current
+    from tuvgen.studies.roa import analyse
+    C2 = case("C2")
+    kw = dict(optimise=False, neighbour_depths=None)
+    a = analyse(C2.perturbed(current=Current(0.5)), **kw)
+    b = analyse(C2.perturbed(v0=3.5), **kw)
+    c = analyse(C2, **kw)
+    assert np.allclose(a["P"], b["P"], rtol=1e-8, atol=0) and np.allclose(a["beta"], b["beta"], rtol=1e-8)
+    for k in a["estimates"]:
+        for q in ("r_w", "mu0_conventional", "mu0_scaled"):
+            assert a["estimates"][k][q] == pytest.approx(b["estimates"][k][q], rel=1e-7), (k, q)
+    assert abs(a["lambda_min_P"] / c["lambda_min_P"] - 1) > 0.05

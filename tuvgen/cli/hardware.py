@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import sys
 
-from tuvgen.cli.common import check_output_path, dump_json, nominal_params, parse_n, save_figure, tool
+from tuvgen.cli.common import check_output_path, dump_json, nominal_params, parse_n, save_figure, study_sea, tool
 from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
@@ -26,7 +26,7 @@ def build_parser(prog: str = PROG):
         "0.5 m over the second half) and their RMS depth error; a rate at which the sampled loop is unstable is "
         "marked so."),
         ["case", "params", "controllers", "rates", "noise-levels", "hardware", "discretisation", "servo", "delay",
-         "seeds", "w0-level", "sweep-T", "n", "plot", "format"],
+         "seeds", "w0-level", "sweep-T", "n", "current", "plot", "format"],
         epilog=__doc__.split("Examples::")[1], raw=True, controllers={"default": "lqi-hgo,lqi-kalman"},
         n={"help": "cable segments of the plant, integer >= 1 (the controller is the n = 1 design)"})
 
@@ -55,6 +55,7 @@ def body(a, prog: str = PROG) -> int:
     hw = hardware(a.hardware, servo="keep" if a.servo is None else a.servo, discretisation=a.discretisation,
                   delay=a.delay)
     p = nominal_params(a)
+    sea = study_sea(a, [p])  # a steady current in the plant's water (checked against its equilibrium)
     tty = sys.stderr.isatty()
 
     def progress(done, total):
@@ -62,7 +63,8 @@ def body(a, prog: str = PROG) -> int:
             print(f"\r{prog}: {done} of {total} runs", end="", file=sys.stderr, flush=True)
 
     cells = sweep(p, names, rates, noises, hardware=hw, n=n, w0_level=math.radians(a.w0_level),
-                  seeds=tuple(range(seeds)), T=a.T, progress=progress)
+                  seeds=tuple(range(seeds)), T=a.T, progress=progress,
+                  current=None if sea is None else sea.current)
     if tty:
         print(file=sys.stderr)
     beats = a_beats_b(cells, names[0], names[1]) if len(names) >= 2 else []
@@ -71,10 +73,12 @@ def body(a, prog: str = PROG) -> int:
     if a.format == "json":
         dump_json([{"params": p.label, "params_digest": p.digest(), "case": p.case, "n": n, "T": a.T,
                     "w0_level_deg": a.w0_level, "hardware": hw.to_dict(), "cells": cells,
+                    "sea": None if sea is None else sea.describe(),
                     "first_beats_second": beats}])
         return 0
     print(f"{p.label}, n = {n}: runs from w0 = {a.w0_level:g} (deg, deg/s) in 4 sign patterns x {seeds} seed(s), "
-          f"T = {a.T:g} s; hardware besides rate and noise: {hw.text().split('; ', 1)[1]}")
+          f"T = {a.T:g} s; hardware besides rate and noise: {hw.text().split('; ', 1)[1]}"
+          + (f"; {sea.text()}" if sea is not None else ""))
     print("  controller        rate [Hz]  sigma depth [m]  sigma att [deg]  hold  RMS depth err [m]  RMS att [deg]")
     for c in cells:
         if not c["stable"]:

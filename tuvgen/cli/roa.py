@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sys
 
-from tuvgen.cli.common import check_output_path, dump_json, numbers, plant_params, save_figure, tool, vehicles
+from tuvgen.cli.common import check_output_path, dump_json, numbers, plant_params, save_figure, study_sea, tool, vehicles
 from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 
@@ -18,7 +18,8 @@ PROG = "python -m tuvgen.roa"
 
 
 def build_parser(prog: str = PROG):
-    return parser(prog, DESCRIPTION, ["cases", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "d1", "simulate-region",
+    return parser(prog, DESCRIPTION, ["cases", "params", "n", "hydro-scale", "payload-scale", "v0", "current", "format", "d1",
+                                      "simulate-region",
                    "no-optimise", "neighbours", "plot"],
                   plot={"help": "write the (w1, w2) projection of the estimates to this PNG"})
 
@@ -33,8 +34,9 @@ def body(a, prog: str = PROG) -> int:
     nb_opt = None if a.neighbours in (None, "none") else numbers(a.neighbours, None, "--neighbours [m]")
     plot_path = check_output_path(a.plot, "--plot")
     results = []
+    current = study_sea(a, vehicles(a))  # a steady current only: the region is that of an equilibrium
     for nominal in vehicles(a):
-        p = plant_params(a, nominal)
+        p = plant_params(a, nominal, None if current is None else current.current)
         d1_case, nb_case = case_defaults(nominal)
         d1 = d1_opt if d1_opt is not None else d1_case
         nb = None if a.neighbours == "none" else (nb_opt if nb_opt is not None else nb_case)
