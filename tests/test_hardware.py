@@ -52,6 +52,32 @@ def test_sampled_loop_converges_to_the_continuous_loop(controller, rates, lo, hi
     assert errs[-1] < 1e-3  # [rad, rad/s] at the fastest rate
 
 
+def test_sampled_loop_at_sea_converges_to_the_continuous_loop_at_sea():
+    """The heave in the sampled loop (its value and derivatives at every sample, the quintic Hermite between
+    them for the plant's sub-steps) against the adaptive engine's heave (its own nodes, in C) at rtol 1e-10: first
+    order in 1/f_c as in still water (measured 1.03, 1.02 on an irregular sea, Hs 2 m, Tp 8 s, with a 0.5 m
+    reference step), and the heave matters: without it the sampled run is 10x further off."""
+    from tuvgen.sea import realise_sea
+    sea = realise_sea(2.0, 8.0, seed=2, n=60).with_build_up(8.0)
+    rows = loop_convergence(C2, "lqi-kalman", rates=(100, 200, 400), heave=sea)
+    errs = [r["error"] for r in rows]
+    orders = [r["order"] for r in rows[1:]]
+    print([f"{r['rate_hz']:g} Hz: {r['error']:.3e}" for r in rows], "orders", [f"{o:.2f}" for o in orders])
+    assert all(r["status"] == "held at sea" for r in rows)
+    assert all(b < a for a, b in itertools.pairwise(errs)) and all(0.9 <= o <= 1.2 for o in orders), (errs, orders)
+    # the same comparison with the sampled loop in still water: the heave's effect, not sampling, dominates
+    from tuvgen.hardware.sampled import simulate_sampled
+    from tuvgen.loop.engine import Simulator
+    from tuvgen.loop.setup import with_reference
+    from tuvgen.loop.simulate import simulate
+    ls = with_reference(setup(C2, 1, "lqi-kalman"), setup(C2, 1, "lqi-kalman").depth + 0.5)
+    ref = simulate(Simulator(1, "lqi-kalman", rtol=1e-10, atol=1e-12), ls, np.zeros(4), 20.0, heave=sea)
+    calm = simulate_sampled(C2, 1, "lqi-kalman", hardware=Hardware(rate=400.0), T=20.0, on_slack="continue",
+                            reference_depth=ls.depth)
+    m = min(ref.x.shape[0], calm.x[::8].shape[0])
+    assert np.max(np.abs(calm.x[::8][:m] - ref.x[:m])) > 10 * errs[-1]
+
+
 def test_plant_step_checked_against_a_finer_one():
     """The plant's RK4 step of at most 1 ms between samples against 0.25 ms, with servos (the rate limit makes
     the right-hand side non-smooth) and noise."""

@@ -26,7 +26,8 @@ def build_parser(prog: str = PROG):
         "0.5 m over the second half) and their RMS depth error; a rate at which the sampled loop is unstable is "
         "marked so."),
         ["case", "params", "controllers", "rates", "noise-levels", "hardware", "discretisation", "servo", "delay",
-         "seeds", "w0-level", "sweep-T", "n", "current", "plot", "format"],
+         "seeds", "w0-level", "sweep-T", "n", "current", "heave", "sea", "seed", "build-up", "conditions", "plot",
+         "format"],
         epilog=__doc__.split("Examples::")[1], raw=True, controllers={"default": "lqi-hgo,lqi-kalman"},
         n={"help": "cable segments of the plant, integer >= 1 (the controller is the n = 1 design)"})
 
@@ -55,7 +56,7 @@ def body(a, prog: str = PROG) -> int:
     hw = hardware(a.hardware, servo="keep" if a.servo is None else a.servo, discretisation=a.discretisation,
                   delay=a.delay)
     p = nominal_params(a)
-    sea = study_sea(a, [p])  # a steady current in the plant's water (checked against its equilibrium)
+    sea = study_sea(a, [p])  # the plant's water and the ship's motion (a current checked against its equilibrium)
     tty = sys.stderr.isatty()
 
     def progress(done, total):
@@ -64,7 +65,7 @@ def body(a, prog: str = PROG) -> int:
 
     cells = sweep(p, names, rates, noises, hardware=hw, n=n, w0_level=math.radians(a.w0_level),
                   seeds=tuple(range(seeds)), T=a.T, progress=progress,
-                  current=None if sea is None else sea.current)
+                  current=None if sea is None else sea.current, heave=None if sea is None else sea.heave())
     if tty:
         print(file=sys.stderr)
     beats = a_beats_b(cells, names[0], names[1]) if len(names) >= 2 else []

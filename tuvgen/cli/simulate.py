@@ -176,7 +176,7 @@ def body(a, prog: str = PROG) -> int:
     if any(v is not None for v in (a.hardware, a.rate, a.discretisation, a.noise, a.servo, a.delay, a.noise_seed)):
         from tuvgen.cli.export import hardware_from_args
         hw = hardware_from_args(a)
-        for opt, given in (("--heave / --sea", sea.moving), ("--w0-file", a.w0_file is not None),
+        for opt, given in (("--w0-file", a.w0_file is not None),
                            ("--method", a.method is not None), ("--h", a.h is not None)):
             if given:
                 raise ParameterError(f"{opt} is not available with the sampled controller (--hardware, --rate, "
@@ -224,9 +224,10 @@ def _sampled(a, ls, hw, w0, T, schedule, csv_path, plot_path, nominal, n, ctrl, 
     check_output_feedback(ctrl)
     for one in [ls] + [sw.ls for sw in schedule]:
         check_rate(one, hw)  # a one-line refusal naming the smallest stable rate, before compiling
+    heave = sea.heave()
     res = run_sampled(simulator_for(ls, hw), ls, hw, np.radians(w0), T, schedule=schedule, on_slack=a.on_slack,
-                      stop_on_failure=a.stop_on_failure, check=False)
-    return _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, None)
+                      stop_on_failure=a.stop_on_failure, check=False, heave=heave)
+    return _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave)
 
 
 def _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave) -> int:

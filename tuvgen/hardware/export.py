@@ -348,7 +348,8 @@ def run_in_loop(ctrl: CController, ssim, ls, hw: Hardware, w0, T: float, seed: i
         t = ext[0]
         y_used, buf_next, _ = (np.array(v).ravel() for v in ssim.sensor_call(s, t, noise[:, k], pp, e, hwv))
         u, xc = ctrl.step(y_used, r)
-        pacc = np.array(ssim.plant_call(np.concatenate([s[ssim.plant_slice], ext]), u, pp, e, hwv, h)[0]).ravel()
+        pacc = np.array(ssim.plant_call(np.concatenate([s[ssim.plant_slice], ext]), u, pp, e, hwv, h, np.zeros(6),
+                                        t)[0]).ravel()  # still water: the export's check is the design's
         n_pl = ssim.nx + ssim.nsv
         ext = pacc[n_pl:]
         s = np.concatenate([pacc[:n_pl], xc, buf_next])

@@ -43,6 +43,24 @@ from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, Layout, accumulato
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, derive_on_first_use, load_model, parse_cable
 from tuvgen.model.state import attitude_index, state_size
 
+def hermite5(y, s, h):
+    """(z, dz/dt, d2z/dt2) at s = (t - t_a) / h in [0, 1] of the quintic Hermite interpolant of
+    y = (z, z', z'') at t_a and at t_a + h (h [s]): the interpolant of the adaptive engine's signal
+    (tuvgen/loop/native/adaptive.c, signal_at), here over one controller sample. Its error on a harmonic of
+    frequency w is about (w h)^6 / 46080 of its amplitude: below 1e-4 for w h < 1.3 (e.g. a 4 s wave at 5 Hz)."""
+    s2, s3 = s * s, s * s * s
+    s4, s5 = s3 * s, s3 * s2
+    H = [1 - 10 * s3 + 15 * s4 - 6 * s5, s - 6 * s3 + 8 * s4 - 3 * s5, 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5,
+         10 * s3 - 15 * s4 + 6 * s5, -4 * s3 + 7 * s4 - 3 * s5, 0.5 * s3 - s4 + 0.5 * s5]
+    D = [-30 * s2 + 60 * s3 - 30 * s4, 1 - 18 * s2 + 32 * s3 - 15 * s4, s - 4.5 * s2 + 6 * s3 - 2.5 * s4,
+         30 * s2 - 60 * s3 + 30 * s4, -12 * s2 + 28 * s3 - 15 * s4, 1.5 * s2 - 4 * s3 + 2.5 * s4]
+    E = [-60 * s + 180 * s2 - 120 * s3, -36 * s + 96 * s2 - 60 * s3, 1 - 9 * s + 18 * s2 - 10 * s3,
+         60 * s - 180 * s2 + 120 * s3, -24 * s + 84 * s2 - 60 * s3, 3 * s - 12 * s2 + 10 * s3]
+    w = [y[0], h * y[1], h * h * y[2], y[3], h * y[4], h * h * y[5]]
+    dot = lambda B: sum(b * v for b, v in zip(B, w))
+    return dot(H), dot(D) / h, dot(E) / (h * h)
+
+
 HARDWARE_DATA = Layout("hardware data", SENSOR.fields + SERVO.fields)
 """hw, the hardware's numbers in the compiled loop: bias, quantum (sensors), tau, rate_limit, limit (servos)."""
 
@@ -130,9 +148,12 @@ class SampledSimulator:
         e, E = ENVIRONMENT.sym("e")
         hwv, H = HARDWARE_DATA.sym("hw")
 
-        def pp_at(t):
+        def pp_at(t, z=None):
+            """The plant's parameters at t: the towing profile, and the tow point's heave z = (z0, z0dot,
+            z0ddot) (default: e's, which the sample writes at the sample's instants)."""
             v0, dv0 = v0_profile(t, E["v0a"], E["v0b"], E["t1"], E["t2"])
-            return with_parameters(pp, v0=v0, v0dot=dv0)
+            z = (E["z0"], E["z0dot"], E["z0ddot"]) if z is None else z
+            return with_parameters(pp, v0=v0, v0dot=dv0, z0=z[0], z0dot=z[1], z0ddot=z[2])
 
         def applied(p, u_cmd):
             """The wing angles the plant feels: the servos' (clipped to their limit) or the held command."""
@@ -158,10 +179,12 @@ class SampledSimulator:
         pacc, P = pl.sym("pacc")
         u_cmd = ca.SX.sym("u_cmd", 2)
         hp = ca.SX.sym("hp")
+        hv = ca.SX.sym("heave", 6)  # the heave over the sample: (z0, z0dot, z0ddot) at its start and its end
+        tk, hk = ca.SX.sym("tk"), ca.SX.sym("hk")  # the sample's start [s] and length [s]
 
         def rhs(p, tt):
             ua = applied(p, u_cmd)
-            xdot = plant["ode"](p[:nx], ua, pp_at(tt))
+            xdot = plant["ode"](p[:nx], ua, pp_at(tt, hermite5(hv, (tt - tk) / hk, hk)))
             return ca.vertcat(xdot, servo_rate(p[nx:nx + 2], u_cmd, H)) if self.servo else xdot
 
         p0, t0 = P["s"], P["t"]
@@ -171,18 +194,18 @@ class SampledSimulator:
         k4 = rhs(p0 + hp * k3, t0 + hp)
         p1 = p0 + hp / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         # tensions at the sub-step's start (the first stage's accelerations), attitude and flow at its end
-        ten = plant["tension"](p0[:nx], applied(p0, u_cmd), pp_at(t0))[0]
-        vx = ca.mmin(plant["flow"](p1[:nx], pp_at(t0 + hp)))
+        ten = plant["tension"](p0[:nx], applied(p0, u_cmd), pp_at(t0, hermite5(hv, (t0 - tk) / hk, hk)))[0]
+        vx = ca.mmin(plant["flow"](p1[:nx], pp_at(t0 + hp, hermite5(hv, (t0 + hp - tk) / hk, hk))))
         nxt = ca.vertcat(p1, t0 + hp, ca.fmax(P["peak_attitude"], ca.fabs(p1[attitude_index(n)])),
                          ca.fmin(P["min_vx"], vx), ca.fmin(P["min_tension"], ca.mmin(ten)),
                          ca.fmax(P["max_tension"], ca.mmax(ten)), ca.fmax(P["max_tow_tension"], ten[0]))
-        sub = ca.Function("hw_substep", [pacc, u_cmd, pp, e, hwv, hp], [ca.cse(nxt)])
-        m_args = [ca.MX.sym(sub.name_in(i), sub.size1_in(i)) for i in range(6)]
+        sub = ca.Function("hw_substep", [pacc, u_cmd, pp, e, hwv, hp, hv, tk, hk], [ca.cse(nxt)])
+        m_args = [ca.MX.sym(sub.name_in(i), sub.size1_in(i)) for i in range(8)]
         m_args[5] = ca.MX.sym("h")
-        pacc_M = sub.mapaccum("hw_substeps", self.M)(m_args[0], m_args[1], m_args[2], m_args[3], m_args[4],
-                                                       m_args[5] / self.M)[:, -1]
+        pacc_M = sub.mapaccum("hw_substeps", self.M)(*m_args[:5], m_args[5] / self.M, m_args[6], m_args[7],
+                                                       m_args[5])[:, -1]
         self.plant_sample = ca.Function(f"hw_plant_{self.tag}", m_args, [pacc_M],
-                                        ["pacc", "u_cmd", "pp", "e", "hw", "h"], ["pacc_next"])
+                                        ["pacc", "u_cmd", "pp", "e", "hw", "h", "heave", "tk"], ["pacc_next"])
         self.plant_acc = pl
 
         # -- what is stored at a sample: the sample fields at a loop state
@@ -200,26 +223,29 @@ class SampledSimulator:
 
         # -- one sample, then a chunk of samples (MX: the pieces above are called, not copied)
         acc_l = self.acc
-        names = ["acc", "noise", "pp", "pc", "c", "e", "hw", "d"]
-        sizes = [acc_l.size, 2, npp, npp, CONTROLLER_DATA.size, ENVIRONMENT.size, HARDWARE_DATA.size,
+        names = ["acc", "noise", "heave", "pp", "pc", "c", "e", "hw", "d"]
+        sizes = [acc_l.size, 2, 6, npp, npp, CONTROLLER_DATA.size, ENVIRONMENT.size, HARDWARE_DATA.size,
                  self.step.size1_in(5)]
         A = [ca.MX.sym(nm, sz) for nm, sz in zip(names, sizes)]
-        acc_s, noise_s, pp_s, pc_s, c_s, e_s, hw_s, d_s = A
+        acc_s, noise_s, hv_s, pp_s, pc_s, c_s, e_s, hw_s, d_s = A
         ss, ts = acc_s[acc_l.slice("s")], acc_s[acc_l.slice("t").start]
-        y_u, b_n, _ = self.sensor(ss, ts, noise_s, pp_s, e_s, hw_s)
+        zi = ENVIRONMENT.slice("z0").start
+        e_at = lambda z: ca.vertcat(e_s[:zi], z, e_s[zi + 3:])  # e holding the heave at one instant
+        y_u, b_n, _ = self.sensor(ss, ts, noise_s, pp_s, e_at(hv_s[:3]), hw_s)
         r_t = reference(CONTROLLER_DATA.unpack(c_s), ts)
         xc_n, u_k, _ = self.step(ss[self.ctrl_slice], y_u, r_t, c_s, pc_s, d_s)
         ext = ca.vertcat(*[acc_s[acc_l.slice(k)] for k in ("t", "peak_attitude", "min_vx", "min_tension",
                                                             "max_tension", "max_tow_tension")])
         pa = self.plant_sample(ca.vertcat(ss[self.plant_slice], ext), u_k, pp_s, e_s, hw_s,
-                               d_s[0])  # d[0] = h (discrete_layout)
+                               d_s[0], hv_s, ts)  # d[0] = h (discrete_layout)
         s_n = ca.vertcat(pa[:nx + nsv], xc_n, b_n)
         acc_n = ca.vertcat(s_n, pa[nx + nsv:])
-        smp = self.outputs_fn(s_n, acc_n[acc_l.slice("t").start], pp_s, pc_s, c_s, e_s, hw_s, d_s)
+        smp = self.outputs_fn(s_n, acc_n[acc_l.slice("t").start], pp_s, pc_s, c_s, e_at(hv_s[3:]), hw_s, d_s)
         macro = ca.Function("hw_sample", A, [acc_n, smp, ca.vertcat(y_u, u_k)])
         chunk = macro.mapaccum("hw_chunk", self.samples_per_chunk)
-        # the noise is the one mapped input: one column per sample of the chunk
-        B = [A[0], ca.MX.sym("noise", 2, self.samples_per_chunk), *A[2:]]
+        # the noise and the heave are the mapped inputs: one column per sample of the chunk
+        K = self.samples_per_chunk
+        B = [A[0], ca.MX.sym("noise", 2, K), ca.MX.sym("heave", 6, K), *A[3:]]
         self.chunk_fn = ca.Function(f"hw_chunk_{self.tag}_K{self.samples_per_chunk}", B, chunk(*B), names,
                                     ["traj", "samples", "read"])
         self.chunk = lambda *a: [np.array(o) for o in self.chunk_fn(*a)]
@@ -312,13 +338,16 @@ def initial_loop_state(ssim: SampledSimulator, ls, hw: Hardware, w0, x_plant=Non
 def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = None, *,
                 tol: float = defaults.CONVERGENCE_TOL, seed: int | None = None, x_plant=None,
                 on_slack: str = "stop", stop_on_failure: bool = False, check: bool = True,
-                noise: np.ndarray | None = None, schedule=()) -> SampledResult:
+                noise: np.ndarray | None = None, schedule=(), heave=None) -> SampledResult:
     """One sampled-data run of setup `ls` on hardware `hw` from w0 (4,) [rad, rad/s] to T [s] (default
     ls.T_default), on the SampledSimulator `ssim` (simulator_for(ls, hw)). seed: of the noise (default
     hw.seed); noise: the per-sample noise (2, K) [m, rad] itself instead (tests). check: refuse a rate at
     which the sampled loop is unstable (tuvgen.hardware.discrete.check_rate), for every design of the
     schedule. schedule: tuvgen.loop.setup.Switch events (gain switching, LQI reference changes; times on the
     compiled chunk's grid, 1 s at an integer rate). on_slack, stop_on_failure as tuvgen.loop.simulate.
+    heave: None or the tow point's motion (a tuvgen.sea.Heave or HeaveRecord; a steady current is the
+    plant's parameters): its value and two derivatives at every sample, the quintic Hermite between them
+    (hermite5) for the plant's sub-steps; the run then succeeds by holding on (status "held at sea").
     Never raises for a diverging run (a failed result with its reason)."""
     from tuvgen.loop.simulate import ON_SLACK, _inputs, _result, check_horizon
     if on_slack not in ON_SLACK:
@@ -338,6 +367,8 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
         for seg in segs:
             check_rate(seg[3], hw)
     T = check_horizon(ls.T_default if T is None else T)
+    if heave is not None and hasattr(heave, "duration") and T > heave.duration + 1e-9:
+        heave.nodes(T)  # a record shorter than the run: its one-line refusal
     pp, pc, c, e = ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e
     hwv = hardware_vector(hw, float(CONTROLLER_DATA.get(c, "u_limit")))
     d = segs[0][4]
@@ -350,6 +381,10 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
     n_samples = max(1, math.ceil(T * hw.rate - 1e-9))
     n_chunks = math.ceil(n_samples / K)
     stream = NoiseStream(hw.sigma, hw.seed if seed is None else seed)
+    hz = _heave_samples(heave, hw.h, n_chunks * K)
+    zi = ENVIRONMENT.slice("z0").start
+    e0 = e.copy()
+    e0[zi:zi + 3] = hz[:3, 0]  # the t = 0 sample sees the heave at 0
     trajs, samps, reads = [], [], []
     i_peak, i_slack = A.slice("peak_attitude").start, A.slice("min_tension").start
     starts = {seg[0]: seg for seg in segs}
@@ -361,7 +396,7 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
                 acc = acc.copy()
                 acc[law:law + ls.controller.law.size] = 0.0
         nz = stream.take(K) if noise is None else _slab(noise, k * K, K)
-        traj, samp, rd = ssim.chunk(acc, nz, pp, pc, c, e, hwv, d)
+        traj, samp, rd = ssim.chunk(acc, nz, hz[:, k * K:(k + 1) * K], pp, pc, c, e, hwv, d)
         trajs.append(traj)
         samps.append(samp)
         reads.append(rd)
@@ -373,11 +408,11 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
     traj, samp, rd = (np.concatenate(v, axis=1) for v in (trajs, samps, reads))
     c0, d0 = segs[0][1], segs[0][4]
     adapter = _Adapter(ssim, hw, hwv, d0)
-    inputs = _inputs(ls, w0, T, schedule, "simulate", x_plant, on_slack)
+    inputs = _inputs(ls, w0, T, schedule, "simulate", x_plant, on_slack, heave)
     inputs["hardware"] = hw.to_dict()
     # the result assembly of the continuous loop: columns from t = 0, segments by their start times [s]
     full_all = np.concatenate([acc0[:, None], traj], axis=1)
-    smp_all = np.concatenate([ssim.outputs(s0, 0.0, pp, pc, c0, e, hwv, d0)[:, None], samp], axis=1)
+    smp_all = np.concatenate([ssim.outputs(s0, 0.0, pp, pc, c0, e0, hwv, d0)[:, None], samp], axis=1)
     steps = int(round(float(full_all[A.slice("t").start, -1]) / hw.h)) * ssim.M
     res = _result(adapter, ls, [(k * adapter.chunk_seconds, *seg[:3]) for k, *seg in segs], acc0, full_all, smp_all, T,
                   tol, None, inputs, {"method": "sampled", "steps": steps, "rejected": 0, "status": "fixed step"})
@@ -408,6 +443,25 @@ def _segments(ssim: SampledSimulator, ls, hw: Hardware, schedule) -> list:
     return segs
 
 
+def _heave_samples(heave, h: float, count: int) -> np.ndarray:
+    """(6, count): for sample j (t_j = j h [s]) the heave (z0 [m], z0dot [m/s], z0ddot [m/s^2]) at t_j and at
+    t_j + h; zeros for a steady tow point. Beyond the heave's own nodes (a record's end) it is held."""
+    out = np.zeros((6, count))
+    if heave is None or heave.is_still:
+        return out
+    T = count * h
+    if hasattr(heave, "duration"):  # a record: it must last the run (checked there); held past it
+        T = min(T, heave.duration)
+    _, dt, nodes = heave.nodes(T, dt=h)
+    if abs(dt - h) > 1e-12 * h:
+        raise ParameterError(f"the heave's nodes are {dt:g} s apart, not the sample's {h:g} s")
+    if nodes.shape[0] < count + 1:
+        nodes = np.vstack([nodes, np.repeat(nodes[-1:], count + 1 - nodes.shape[0], axis=0)])
+    out[:3] = nodes[:count].T
+    out[3:] = nodes[1:count + 1].T
+    return out
+
+
 def _slab(noise, start, k):
     """Columns start .. start + k of the given noise (2, K) [m, rad], zero-padded past its end."""
     out = np.zeros((2, k))
@@ -421,7 +475,7 @@ def simulate_sampled(params, n: int = 1, controller="lqi-hgo", w0=(0.0, 0.0, 0.0
                      u_limit: float = defaults.WING_LIMIT, eps: float = defaults.HGO_EPS, initial: str = "equilibrium",
                      cable: str | None = None, on_slack: str = "stop", stop_on_failure: bool = False,
                      plant_step: float = PLANT_STEP_MAX, reference_depth: float | None = None,
-                     switches=(), references=(), **weights) -> SampledResult:
+                     switches=(), references=(), heave=None, **weights) -> SampledResult:
     """One sampled-data closed-loop run: the nominal n = 1 design of `params` (tuvgen.loop.setup.setup
     with plant, depth, profile, u_limit [rad], eps, initial, cable and the weights) as a controller at
     the hardware's rate on an order-n plant, from w0 (4,) [rad, rad/s] to T [s].
@@ -430,7 +484,7 @@ def simulate_sampled(params, n: int = 1, controller="lqi-hgo", w0=(0.0, 0.0, 0.0
     hardware file's path, or None (50 Hz, ideal sensors and wings); seed overrides its noise seed;
     plant_step [s] the plant's largest RK4 step between samples; reference_depth [m]: an LQI reference step
     at t = 0; switches [(t [s], depth [m], reset)] and references [(t [s], depth [m], ramp [s])] as
-    tuvgen.loop.setup.build_schedule. Raises ParameterError for a rate at which the sampled loop is unstable
+    tuvgen.loop.setup.build_schedule; heave: the tow point's motion (run_sampled). Raises ParameterError for a rate at which the sampled loop is unstable
     (naming the smallest stable one); returns a SampledResult (a SimResult: .status, .to_dict(), plot_run,
     write_csv work)."""
     from tuvgen.loop.setup import build_schedule, setup, with_reference
@@ -447,7 +501,7 @@ def simulate_sampled(params, n: int = 1, controller="lqi-hgo", w0=(0.0, 0.0, 0.0
         T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
     ssim = simulator_for(ls, hw, plant_step)
     return run_sampled(ssim, ls, hw, np.asarray(w0, float), T, seed=seed, on_slack=on_slack,
-                       stop_on_failure=stop_on_failure, check=False, schedule=schedule)
+                       stop_on_failure=stop_on_failure, check=False, schedule=schedule, heave=heave)
 
 
 __all__ = [

@@ -94,11 +94,11 @@ class Heave:
         """No motion at all (every amplitude 0): the run is the steady tow point's, exactly."""
         return not np.any(self.a)
 
-    def nodes(self, T: float):
+    def nodes(self, T: float, dt: float | None = None):
         """(t0 [s], dt [s], nodes (K, 3)) of z0 and its two derivatives on [0, T] for the engine's signal
-        (tuvgen.loop.adaptive.heave_nodes: computed in C by rotation)."""
+        (tuvgen.loop.adaptive.heave_nodes: computed in C by rotation; dt default its accuracy bound)."""
         from tuvgen.loop.adaptive import heave_nodes
-        return heave_nodes(self, T)
+        return heave_nodes(self, T, dt)
 
     def describe(self) -> dict:
         """The realisation in a few numbers (what a result's JSON echoes)."""
@@ -200,14 +200,14 @@ class HeaveRecord:
         up = np.flatnonzero((d[:-1] < 0) & (d[1:] >= 0))
         return float((self.t[up[-1]] - self.t[up[0]]) / (up.size - 1)) if up.size > 1 else self.duration
 
-    def nodes(self, T: float):
-        """(t0 [s], dt [s], nodes (K, 3)) of z0, z0dot, z0ddot on [0, T] for the engine's signal: dt the
-        finer of 0.2 s and the record's median sample spacing (the spline is a quintic between samples, so
+    def nodes(self, T: float, dt: float | None = None):
+        """(t0 [s], dt [s], nodes (K, 3)) of z0, z0dot, z0ddot on [0, T] for the engine's signal: dt default
+        the finer of 0.2 s and the record's median sample spacing (the spline is a quintic between samples, so
         the quintic Hermite between nodes on that grid reproduces it closely)."""
         if T > self.duration + 1e-9:
             raise ParameterError(f"the heave record {self.source} lasts {self.duration:g} s, shorter than the run's "
                                  f"T = {T:g} s: give a longer record or a shorter --T")
-        dt = min(0.2, float(np.median(np.diff(self.t))))
+        dt = min(0.2, float(np.median(np.diff(self.t)))) if dt is None else float(dt)
         K = int(math.ceil(T / dt)) + 2
         tt = dt * np.arange(K)
         return 0.0, dt, np.ascontiguousarray(np.column_stack([self.z0(tt), self.z0dot(tt), self.z0ddot(tt)]))
