@@ -222,6 +222,10 @@ def test_report_section_at_sea(tmp_path):
     rows = [ln for ln in lines if ln.startswith("| 1 |")]
     assert len(rows) == len(out) == 2 * len(SEA_STATES) and all("Wilson interval" in r for r in rows)
     assert (tmp_path / "sea.png").stat().st_size > 10_000 and "per_run" not in out[0]
+    # and the robustness matrix with every cell in the moderate sea: 12 rows of A and B
+    assert "### The robustness matrix at sea (moderate sea, 0.3 m/s current)" in text
+    cells = [ln for ln in lines if ln.split("|")[1:2] in ([" none "], [" a "], [" b "])]
+    assert len(cells) == 12 and all(ln.count("ok") + ln.count("FAIL") == 2 for ln in cells), cells
 
 
 def test_a_random_current_gives_each_run_its_plant(tmp_path):

@@ -461,6 +461,43 @@ def sea_section(ex, out_dir, lines, quick, ns=(1, 5), runs=None) -> list[dict]:
               "vehicle-end tension min, p5 [kN] |", "|---|---|---|---|---|---|---|---|---|---|", *rows,
               "", *(f"First failure: {t}." for t in fails),
               "", "![C2 n = 1 in the moderate sea: histograms and box plots per controller](sea.png)", ""]
+    sea_studies_lines(ex, lines, quick)
+    return out
+
+
+def sea_studies_lines(ex, lines, quick) -> dict:
+    """The dissertation's studies at sea: the robustness matrix (n = 1) in the moderate sea with the current,
+    one realisation (seed 1) for every cell, and (not quick) id_max of A and B there (bisection)."""
+    from tuvgen.sea import Current, SeaState
+    from tuvgen.studies.idmax import id_max
+    from tuvgen.studies.robustness import PUBLISHED as ROBUSTNESS_PUBLISHED
+    from tuvgen.studies.robustness import matrix
+    name, Hs, Tp = SEA_STATES[1]
+    sea = SeaState(Current(SEA_CURRENT), None, (Hs, Tp, 3.3), 1, None, f"--sea {Hs:g}:{Tp:g}")
+    rob = matrix(ex, "C2", ns=(1,), sea=sea)
+    cell = lambda r: (f"{'ok' if r['success'] else 'FAIL'} {r['peak_attitude_deg']:.1f} / "
+                      f"{r['metrics'].get('depth_error_rms_m', float('nan')):.3f}" if r["peak_attitude_deg"] is not None
+                      else r["reason"][:30])
+    rows = rob["rows"]
+    table = [f"| {a['towing']} | x{a['coef_scale']:g} | x{a['payload_scale']:g} | {cell(a)} | {cell(b)} |"
+             for a, b in zip(rows[0::2], rows[1::2])]
+    lines += [f"### The robustness matrix at sea ({name} sea, {SEA_CURRENT:g} m/s current)", "",
+              f"Chapter 7.2's matrix (n = 1) with every cell in the {name} sea (Hs {Hs:g} m, Tp {Tp:g} s, one realisation, "
+              f"seed 1) and the current; a cell: success, peak attitude [deg] / depth error RMS after the build-up [m]. "
+              f"Criterion: {rob['criterion']}. `python -m tuvgen.robustness --n 1 --current {SEA_CURRENT:g} --sea {Hs:g}:{Tp:g} "
+              f"--seed 1`.", "", "| towing | coefficients | payload | A | B |", "|---|---|---|---|---|", *table, "",
+              f"Failures at sea: {', '.join(rob['failures']) or 'none'} (chapter 7.2 in still water, n = 1 .. 5: {ROBUSTNESS_PUBLISHED}).", ""]
+    out = {"robustness": rob}
+    if not quick:
+        ids = [id_max(ex, "C2", 1, c, search="bisect", sea=sea) for c in ("lqi-hgo", "lqi-kalman")]
+        still = [id_max(ex, "C2", 1, c, search="bisect") for c in ("lqi-hgo", "lqi-kalman")]
+        v = lambda r: f"({r['id_max_deg'][0]:.1f}, {r['id_max_deg'][1]:.1f})"
+        lines += [f"id_max in that sea (bisection, every run the same realisation): A {v(ids[0])}, B {v(ids[1])} "
+                  f"(deg, deg/s), against A {v(still[0])}, B {v(still[1])} in still water (same search). The deviation "
+                  f"is the state at t = 0, while the sea is still building up (over two periods), so this is the "
+                  f"deviation each recovers from and then holds on in the sea. `python -m tuvgen.idmax --controller "
+                  f"lqi-hgo,lqi-kalman --current {SEA_CURRENT:g} --sea {Hs:g}:{Tp:g} --seed 1 --search bisect`.", ""]
+        out["id_max"], out["id_max_still"] = ids, still
     return out
 
 
