@@ -55,8 +55,34 @@ def _check_sea(Hs, Tp, gamma):
         raise ParameterError(f"--sea: the peak enhancement gamma must be within 1-10, got {gamma!r}")
 
 
+class RampedSignal:
+    """z(t) = r(t) s(t) with its two derivatives: a raw signal s (a subclass's _raw(t, d), the d-th derivative)
+    grown from rest by the build-up ramp r over self.build_up [s] (build_up_ramp)."""
+
+    build_up: float = 0.0
+
+    def _raw(self, t, d):
+        raise NotImplementedError
+
+    def ramp(self, t):
+        """(r, r', r'') of the build-up at t: the quintic smoothstep from 0 to 1 on [0, build_up]."""
+        return build_up_ramp(t, self.build_up)
+
+    def z0(self, t):
+        """The signal at t [s] (raw times the build-up ramp)."""
+        return self.ramp(t)[0] * self._raw(t, 0)
+
+    def z0dot(self, t):
+        r, r1, _ = self.ramp(t)
+        return r1 * self._raw(t, 0) + r * self._raw(t, 1)
+
+    def z0ddot(self, t):
+        r, r1, r2 = self.ramp(t)
+        return r2 * self._raw(t, 0) + 2 * r1 * self._raw(t, 1) + r * self._raw(t, 2)
+
+
 @dataclass(frozen=True)
-class Heave:
+class Heave(RampedSignal):
     """z0(t) = sum_i a_i cos(w_i t + phi_i) [m] (positive down) and its derivatives, at any t [s]."""
 
     a: np.ndarray    # amplitudes [m]
@@ -64,26 +90,10 @@ class Heave:
     phi: np.ndarray  # phases [rad]
     build_up: float = 0.0  # [s]: the motion grows from rest over this time (a C2 ramp r(t)), 0: none
 
-    def _sum(self, t, d):
+    def _raw(self, t, d):
         t = np.asarray(t, float)[..., None]
         th = self.w * t + self.phi
         return np.sum(self.a * self.w ** d * [np.cos, lambda x: -np.sin(x), lambda x: -np.cos(x)][d](th), axis=-1)
-
-    def ramp(self, t):
-        """(r, r', r'') of the build-up at t: the quintic smoothstep from 0 to 1 on [0, build_up]."""
-        return build_up_ramp(t, self.build_up)
-
-    def z0(self, t):
-        """Heave [m] at t [s] (the harmonics times the build-up ramp)."""
-        return self.ramp(t)[0] * self._sum(t, 0)
-
-    def z0dot(self, t):
-        r, r1, _ = self.ramp(t)
-        return r1 * self._sum(t, 0) + r * self._sum(t, 1)
-
-    def z0ddot(self, t):
-        r, r1, r2 = self.ramp(t)
-        return r2 * self._sum(t, 0) + 2 * r1 * self._sum(t, 1) + r * self._sum(t, 2)
 
     def with_build_up(self, seconds: float) -> "Heave":
         _check_build_up(seconds)
@@ -130,7 +140,7 @@ def _check_build_up(seconds) -> None:
         raise ParameterError(f"a heave build-up must be >= 0 s, got {seconds!r}")
 
 
-class HeaveRecord:
+class HeaveRecord(RampedSignal):
     """A measured tow-point heave z0(t) [m] (positive down) at times t [s] (increasing, from the record's
     start; shifted to start at 0), interpolated by a quintic spline (scipy make_interp_spline, k = 5) so that
     z0, z0dot and z0ddot are continuous, as the plant's kinematics need; held at its last value beyond the
@@ -161,24 +171,9 @@ class HeaveRecord:
     def duration(self) -> float:
         return float(self.t[-1])
 
-    def _d(self, t, d):
+    def _raw(self, t, d):
         return self._spline(np.clip(np.asarray(t, float), 0.0, self.duration), d) * (np.asarray(t) <= self.duration
                                                                                      if d else 1.0)
-
-    def ramp(self, t):
-        return build_up_ramp(t, self.build_up)
-
-    def z0(self, t):
-        """Heave [m] at t [s] (the record times the build-up ramp)."""
-        return self.ramp(t)[0] * self._d(t, 0)
-
-    def z0dot(self, t):
-        r, r1, _ = self.ramp(t)
-        return r1 * self._d(t, 0) + r * self._d(t, 1)
-
-    def z0ddot(self, t):
-        r, r1, r2 = self.ramp(t)
-        return r2 * self._d(t, 0) + 2 * r1 * self._d(t, 1) + r * self._d(t, 2)
 
     def with_build_up(self, seconds: float) -> "HeaveRecord":
         _check_build_up(seconds)
