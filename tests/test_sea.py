@@ -166,3 +166,15 @@ def test_bad_heave_records(tmp_path, t, z, header, match):
     from tuvgen.sea.waves import read_heave_record
     with pytest.raises(ParameterError, match=match):
         read_heave_record(_record_file(tmp_path / "h.csv", t, z, header))
+
+
+def test_the_example_conditions_file(tmp_path):
+    """examples/sea_conditions.toml (the README's) loads: a fitted sheared current, the sea through the RAO."""
+    from pathlib import Path
+
+    from tuvgen.sea import load_sea_state
+    st = load_sea_state(Path(__file__).resolve().parent.parent / "examples" / "sea_conditions.toml")
+    assert 0.3 < st.current.c0 < 0.34 and -0.003 < st.current.c1 < -0.0015
+    assert st.irregular == (2.0, 8.0, 3.3) and st.seed == 1 and len(st.rao[0]) == 8
+    hv, surface = st.heave(), realise_sea(2.0, 8.0, seed=1)
+    assert 0.5 * surface.significant_height < hv.significant_height < surface.significant_height

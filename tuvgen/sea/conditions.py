@@ -139,7 +139,7 @@ class SeaState:
     def text(self) -> str:
         parts = []
         if self.current.c0 or self.current.c1:
-            parts.append(f"current {self.current.c0:g} m/s" + (f" {self.current.c1:+g} 1/s x z" if self.current.c1 else ""))
+            parts.append(f"current {self.current.c0:.4g} m/s" + (f" {self.current.c1:+.4g} 1/s x z" if self.current.c1 else ""))
         if self.regular:
             parts.append(f"regular heave {self.regular[0]:g} m at {self.regular[1]:g} s")
         if self.irregular:
