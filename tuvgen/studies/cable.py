@@ -266,19 +266,24 @@ def moordyn_available() -> bool:
 
 
 def moordyn_input(params: Params, F_end, end_guess, *, segments: int = MOORDYN["segments"], EA: float = MOORDYN["EA"],
-                  cfl: float = MOORDYN["cfl"], tow_point: str = "Fixed", depth_of_water: float | None = None) -> str:
+                  cfl: float = MOORDYN["cfl"], tow_point: str = "Fixed", vehicle_end: str = "Free",
+                  depth_of_water: float | None = None) -> str:
     """The MoorDyn v2 input file of tuvgen's cable (text). Towing frame: MoorDyn's x is X0, its z is up (-Z0);
-    the tow point (point 1) at the origin, the vehicle end (point 2) free, starting at end_guess (x, z down)
-    [m] with the constant force F_end [N] (X0, Z0) applied; line type: diameter d_c, mass m_c, drag Cd_n
-    (on d_c) and Cd_t (on pi d_c), added mass a_c as the coefficient a_c / (rho pi d_c^2/4) across and along
-    the line, EA [N] (nearly inextensible), critical internal damping. The water flows past at -v0 (the
-    uniform current of current_profile.txt beside the input file)."""
+    the tow point (point 1, `tow_point`: "Fixed" or "Coupled") at the origin, the vehicle end (point 2) at
+    end_guess (x, z down) [m]: "Free" with the constant force F_end [N] (X0, Z0) applied, or "Coupled" (moved by
+    the caller; F_end unused, None allowed); line type: diameter d_c, mass m_c, drag Cd_n (on d_c) and Cd_t
+    (on pi d_c), added mass a_c as the coefficient a_c / (rho pi d_c^2/4) across and along the line, EA [N]
+    (nearly inextensible), critical internal damping. The water flows past at -v0 (the uniform current of
+    current_profile.txt beside the input file)."""
+    if tow_point not in ("Fixed", "Coupled") or vehicle_end not in ("Free", "Coupled"):
+        raise ParameterError(f"MoorDyn's tow point is Fixed or Coupled and its vehicle end Free or Coupled, got "
+                             f"{tow_point!r} and {vehicle_end!r}")
     d, rho = params["d_c"], params["rho"]
     Ca = params["a_c"] / (rho * math.pi * d * d / 4)
     displaced = rho * math.pi * d * d / 4
     wd = depth_of_water or 10 * params["L"]
     xe, ze = float(end_guess[0]), -float(end_guess[1])
-    fx, fz = float(F_end[0]), -float(F_end[1])
+    fx, fz = (0.0, 0.0) if vehicle_end == "Coupled" else (float(F_end[0]), -float(F_end[1]))
     return f"""--------------------- MoorDyn Input File ------------------------------------
 tuvgen cable ({params.label}): {params['L']:g} m, {params['m_c']:g} kg/m, displaced {displaced:.4g} kg/m, towed at {params['v0']:g} m/s
 ---------------------- LINE TYPES ----------------------------------------------------------------------
@@ -289,7 +294,7 @@ cable  {d!r}  {params['m_c']!r}  {EA!r}  -1.0  0  {params['Cd_n']!r}  {Ca!r}  {p
 ID   Attachment  X       Y     Z      Mass   Volume  FX  FY  FZ  CdA    Ca
 (#)   (word/ID) (m)     (m)   (m)    (kg)   (m^3)   (N) (N) (N) (m^2)  (-)
 1     {tow_point}   0.0   0.0   0.0   0   0   0 0 0  0   0
-2     Free  {xe!r}  0.0  {ze!r}  0   0  {fx!r} 0 {fz!r}  0   0
+2     {vehicle_end}  {xe!r}  0.0  {ze!r}  0   0  {fx!r} 0 {fz!r}  0   0
 ---------------------- LINES ----------------------------------------
 ID   LineType   AttachA  AttachB  UnstrLen  NumSegs  LineOutputs
 (#)   (name)     (ID)     (ID)      (m)       (-)      (-)
@@ -348,20 +353,29 @@ class _MoorDyn:
         path = Path(self.tmp.name) / "cable.dat"
         path.write_text(self.text)
         (Path(self.tmp.name) / "current_profile.txt").write_text(_current_profile(params, kw.get("depth_of_water") or 10 * params["L"]))
-        self.coupled = kw.get("tow_point", "Fixed") == "Coupled"
+        # the coupled points' positions (MoorDyn's axes, z up) in the order of their points: what step() moves
+        self.x0 = ([0.0, 0.0, 0.0] if kw.get("tow_point", "Fixed") == "Coupled" else []) + (
+            [float(end_guess[0]), 0.0, -float(end_guess[1])] if kw.get("vehicle_end", "Free") == "Coupled" else [])
         with _quiet_stdout():
             self.sys = moordyn.Create(str(path))
             moordyn.SetVerbosity(self.sys, moordyn.LEVEL_ERR)
-            x0 = [0.0, 0.0, 0.0] if self.coupled else []
-            moordyn.Init(self.sys, x0, [0.0] * len(x0))
+            moordyn.Init(self.sys, self.x0, [0.0] * len(self.x0))
         self.line = moordyn.GetLine(self.sys, 1)
         self.N = moordyn.GetLineN(self.line)
         self.dt = _moordyn_dt(self.sys)
         self.t = 0.0
 
-    def step(self, dt, x=None, v=None):
-        with _quiet_stdout():
-            self.md.Step(self.sys, x or [], v or [], self.t, dt)
+    def step(self, dt, x=None, v=None, quiet=True):
+        """Advance dt [s]. x, v: the coupled points' positions at the start of the step and their velocities
+        over it (MoorDyn's axes, z up; 3 entries a coupled point), which MoorDyn moves them by linearly.
+        quiet=False: the caller keeps MoorDyn off stdout (_quiet_stdout around many steps)."""
+        x = list(x) if x is not None else []
+        v = list(v) if v is not None else []
+        if quiet:
+            with _quiet_stdout():
+                self.md.Step(self.sys, x, v, self.t, dt)
+        else:
+            self.md.Step(self.sys, x, v, self.t, dt)
         self.t += dt
 
     def nodes(self) -> np.ndarray:
