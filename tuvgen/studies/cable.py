@@ -14,6 +14,12 @@ volume, cross-flow drag coefficients of parameters.toml, nearly inextensible), t
 tow point fixed, the water flowing past at v0: a uniform current), with tuvgen's vehicle-end force applied at its
 free end, and is time-stepped to steady state; its shape and tensions are compared with tuvgen's.
 
+Under a tow-point heave the two cables are driven kinematically at both ends: tuvgen's plant (vehicle and
+cable) from its equilibrium with the tow point heaving, the vehicle under its LQ controller
+(tuvgen_heave_response: the generated CasADi functions in CVODES, nothing compiled), and MoorDyn's cable with
+both ends coupled, its tow point on the same heave and its lower end moved by tuvgen's hinge displacement from
+MoorDyn's own steady end position (moordyn_heave_response); compare_heave compares their tow tensions.
+
 Units: SI and radians inside; keys in other units say so (``*_deg``). Positions (x, z) in the towing frame
 X0 Z0 (x towards the towing direction, z down, origin at the tow point).
 """
@@ -435,30 +441,196 @@ def moordyn_steady_state(params: Params, F_vehicle, end_guess, *, segments: int 
         sim.close()
 
 
-def moordyn_heave_response(params: Params, F_vehicle, end_guess, *, amplitude: float = 1.0, period: float = 8.0,
-                           cycles: int = 5, settle: float = 300.0, segments: int = MOORDYN["segments"],
-                           EA: float = MOORDYN["EA"], cfl: float = MOORDYN["cfl"], sample: float = 0.05) -> dict:
-    """MoorDyn's tow-point tension under a tow-point heave z0(t) = -amplitude sin(2 pi t / period) (up at
-    first; t from the end of `settle` seconds at rest), the vehicle-end force held at -F_vehicle:
-    t [s], heave (X0 Z0 z of the tow point) [m] and tow_tension [N], sampled every `sample` seconds."""
-    sim = _MoorDyn(params, -np.asarray(F_vehicle, float), end_guess, segments=segments, EA=EA, cfl=cfl,
-                   tow_point="Coupled")
+# ---------------------------------------------------------------- tow-point heave: both cables driven at both ends
+
+
+def heave_motion(t, amplitude: float, period: float, build_up: float):
+    """The tow point's heave z0(t) = -amplitude sin(2 pi t / period) r(t) [m] (Z0, down: the tow point rises
+    first) and its rates (z0, z0dot [m/s], z0ddot [m/s^2]), r the quintic smoothstep from 0 to 1 over
+    build_up [s] (tuvgen.sea.waves.Heave.ramp; the same motion as
+    regular_heave(amplitude, period, pi / 2).with_build_up(build_up)). t: a CasADi expression or a float."""
+    import casadi as ca
+    w = 2 * math.pi / period
+    if build_up > 0:
+        s = ca.fmin(ca.fmax(t / build_up, 0), 1)
+        r0, r1, r2 = (10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5, 30 * s ** 2 * (1 - s) ** 2 / build_up,
+                      (60 * s - 180 * s ** 2 + 120 * s ** 3) / build_up ** 2)
+    else:
+        r0, r1, r2 = 1, 0, 0
+    h0, h1, h2 = -amplitude * ca.sin(w * t), -amplitude * w * ca.cos(w * t), amplitude * w * w * ca.sin(w * t)
+    return r0 * h0, r1 * h0 + r0 * h1, r2 * h0 + 2 * r1 * h1 + r0 * h2
+
+
+HEAVE = {"amplitude": 1.0, "period": 8.0, "cycles": 6, "build_up_cycles": 2.0, "dt": 0.002, "sample": 0.01,
+         "tol": 1e-8}
+
+
+def tuvgen_heave_response(params: Params, n: int = 20, cable: str = STUDY_CABLE, *,
+                          amplitude: float = HEAVE["amplitude"], period: float = HEAVE["period"],
+                          cycles: int = HEAVE["cycles"], build_up_cycles: float = HEAVE["build_up_cycles"],
+                          dt: float = HEAVE["dt"], sample: float = HEAVE["sample"], tol: float = HEAVE["tol"],
+                          depth: float | None = None) -> dict:
+    """The order-n plant (vehicle and cable) from its equilibrium at `depth` (default: the design depth) with
+    the tow point heaving by heave_motion(t, amplitude [m], period [s], build_up_cycles x period) for
+    cycles x period seconds.
+
+    The vehicle is open-loop unstable in pitch (with the wings held it noses down past -45 deg within 6 s), so
+    it flies under the dissertation's LQ state feedback as the loop runs it (controller lq-state: the n = 1
+    design's gain K on the n = 1 state equivalent to the measured depth and attitude and their rates, the
+    controller's model in still water with a steady tow point), trimmed at the order-n equilibrium inputs
+    (u = u*_n - K (x_hat - x*_1), clipped to +-WING_LIMIT), so it starts at rest. No compilation: the generated
+    CasADi functions (ode, T, tension; the CasADi virtual machine, derived on demand when not generated)
+    inside CVODES (relative and absolute tolerance tol), the time t explicit in p's z0, z0dot, z0ddot.
+
+    Returns a dict of numpy arrays (SI; X0 Z0, z down, origin at the tow point's mean position):
+    t (M,) [s] every dt; tow (M, 2), the tow point (0, z0); hinge (M, 2), hinge_velocity (M, 2), the cable's
+    lower end (the vehicle's hinge, node n); t_sample (K,) every `sample` s; tow_tension (K,) |F_tow| [N],
+    F_tow (K, 2) [N], u (K, 2) [rad], depth (K,) [m] (the gauge's, z0 included), attitude (K,) [rad]; and
+    x_eq (2n+2,), u_eq (2,) (the equilibrium's) [rad, rad/s], K (2, 4), period, amplitude, build_up [s], wall_s."""
+    import casadi as ca
+
+    from tuvgen import defaults
+    from tuvgen.control.design import design
+    from tuvgen.model.params import INDEX
+    t0 = time.perf_counter()
+    cable = parse_cable(cable)
+    d = design_depth(params) if depth is None else float(depth)
+    eq = find_equilibrium(params, n, d, cable=cable, generate=True, solver="statics")
+    eq1 = find_equilibrium(params, 1, d)
+    if not (eq.success and eq1.success):
+        raise ModelError(f"no equilibrium at depth {d:g} m: n = {n}: {eq.message}; n = 1: {eq1.message}")
+    K = design(eq1).K
+    plant = load_model(n, backend="vm", cable=cable, functions=("ode", "T", "tension"), generate=True).f
+    ctrl = load_model(1, backend="vm", functions=("Tinv",)).f
+    nx = 2 * (n + 1)
+    x, t = ca.SX.sym("x", nx), ca.SX.sym("t")
+    build_up = build_up_cycles * period
+    z0, z0dot, z0ddot = heave_motion(t, amplitude, period, build_up)
+    pv = params.vector()
+    p = ca.SX(pv)
+    for k, v in (("z0", z0), ("z0dot", z0dot), ("z0ddot", z0ddot)):
+        p[INDEX[k]] = pv[INDEX[k]] + v
+    x_hat = ctrl["Tinv"](plant["T"](x, p), ca.DM(pv))
+    lim = defaults.WING_LIMIT
+    u = ca.fmin(ca.fmax(ca.DM(eq.u) - ca.mtimes(ca.DM(K), x_hat - ca.DM(eq1.x)), -lim), lim)
+    steps = int(round(cycles * period / dt))
+    every = int(round(sample / dt))
+    if steps < 2 or every < 1 or abs(every * dt - sample) > 1e-9 * sample or steps % every:
+        raise ParameterError(f"the run of {cycles * period:g} s needs whole steps of dt = {dt:g} s and samples "
+                             f"every whole number of steps (sample = {sample:g} s)")
+    grid = dt * np.arange(steps + 1)
+    sim = ca.integrator("heave", "cvodes", {"x": x, "t": t, "ode": plant["ode"](x, u, p)}, 0.0, grid[1:],
+                        {"abstol": tol, "reltol": tol})
+    X = np.hstack([eq.x[:, None], np.array(sim(x0=eq.x)["xf"])])
+    zf = ca.Function("z0", [t], [z0, z0dot]).map(grid.size)(grid[None, :])
+    z, zdot = np.array(zf[0]).ravel(), np.array(zf[1]).ravel()
+    ell = params["L"] / n
+    a, ad = X[:n], X[n + 1:n + 1 + n]
+    hinge = np.column_stack([ell * np.sin(a).sum(0), z + ell * np.cos(a).sum(0)])
+    hinge_v = np.column_stack([ell * (np.cos(a) * ad).sum(0), zdot - ell * (np.sin(a) * ad).sum(0)])
+    ks = np.arange(0, steps + 1, every)
+    out = ca.Function("out", [x, t], [plant["tension"](x, u, p)[1], u, plant["T"](x, p)[0]]).map(ks.size)
+    F_tow, U, y = (np.array(v) for v in out(X[:, ks], grid[None, ks]))
+    return {"t": grid, "tow": np.column_stack([np.zeros_like(z), z]), "hinge": hinge, "hinge_velocity": hinge_v,
+            "t_sample": grid[ks], "tow_tension": np.linalg.norm(F_tow, axis=0), "F_tow": F_tow.T, "u": U.T,
+            "depth": y.ravel(), "attitude": X[n, ks], "x_eq": eq.x, "u_eq": eq.u, "K": K, "period": period,
+            "amplitude": amplitude, "build_up": build_up, "wall_s": time.perf_counter() - t0}
+
+
+def moordyn_heave_response(params: Params, steady: dict, motion: dict, *, settle_max: float = 300.0,
+                           tol_end: float = MOORDYN["tol_end"], tol_tension: float = MOORDYN["tol_tension"]) -> dict:
+    """MoorDyn's cable driven at both ends by `motion` (tuvgen_heave_response's: t (M,) [s], tow (M, 2) and
+    hinge (M, 2) [m], X0 Z0, z down, t_sample (K,) [s]): its tow point (Coupled) follows motion's tow point;
+    its vehicle end (Coupled) starts at its own steady position under tuvgen's end force (`steady`,
+    moordyn_steady_state's result: the same segments and EA are used) and moves by the hinge's displacement
+    from motion's first sample. Both ends held, the cable first settles (1 s steps, at most settle_max s, until
+    the nodes move less than tol_end [m] and the tow force changes by less than tol_tension, relative, in
+    5 s); then each interval of motion's t is one MoorDyn coupling step, over which MoorDyn moves the coupled
+    points linearly (start position, mean velocity: the path is motion's, piecewise linear). MoorDyn's segment
+    damping sees that mean velocity, so a tension read at the end of a step is off by about the damping
+    times the end's acceleration times half the step: a phase error of the tension's fundamental of
+    ~0.5 deg at 10 ms and < 0.1 deg at 2 ms (measured, C2 under a 1 m, 8 s heave).
+
+    Returns: t (K,) [s] (motion's t_sample), tow_tension (K,) [N] (the net force of the line's tow node, as
+    moordyn_steady_state's), tow_force (K, 2) [N] X0 Z0, end_start (2,) [m], settle_s, settled,
+    coupling_step [s], wall_s."""
+    if not moordyn_available():
+        raise ModelError("MoorDyn is not installed: pip install moordyn (it is in the test extra)")
+    t0 = time.perf_counter()
+    tg = np.asarray(motion["t"], float)
+    tow = np.asarray(motion["tow"], float)
+    hinge = np.asarray(motion["hinge"], float)
+    want = np.searchsorted(tg, np.asarray(motion["t_sample"], float))
+    if np.any(want >= tg.size) or not np.allclose(tg[np.minimum(want, tg.size - 1)], motion["t_sample"]):
+        raise ParameterError("motion's t_sample must be among its t")
+    end = np.asarray(steady["nodes"][-1], float)
+    # both coupled points along motion's t, MoorDyn's axes (z up), and their mean velocities between samples
+    e = end + hinge - hinge[0]
+    zero = np.zeros(tg.size)
+    X = np.column_stack([tow[:, 0], zero, -tow[:, 1], e[:, 0], zero, -e[:, 1]])
+    h = np.diff(tg)
+    V = np.diff(X, axis=0) / h[:, None]
+    if np.any(h <= 0):
+        raise ParameterError("motion's t must increase")
+    sim = _MoorDyn(params, None, end, segments=steady["segments"], EA=steady["EA"], cfl=MOORDYN["cfl"],
+                   tow_point="Coupled", vehicle_end="Coupled")
+    held = sim.x0
+    if not np.allclose(X[0], held):
+        sim.close()
+        raise ParameterError("motion's tow point must start at the origin")
     try:
-        while sim.t < settle:
-            sim.step(1.0, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
-        ts, zs, Ts = [], [], []
-        t_start = sim.t
-        w = 2 * math.pi / period
-        while sim.t - t_start < cycles * period - 1e-9:
-            tau = sim.t - t_start + sample
-            z_up, vz_up = amplitude * math.sin(w * tau), amplitude * w * math.cos(w * tau)
-            sim.step(sample, [0.0, 0.0, z_up], [0.0, 0.0, vz_up])
-            ts.append(tau)
-            zs.append(-z_up)
-            Ts.append(float(np.linalg.norm(sim.tow_force())))
-        return {"t": ts, "heave": zs, "tow_tension": Ts, "amplitude": amplitude, "period": period}
+        hist, settled = [], False
+        while sim.t < settle_max:
+            sim.step(1.0, held, [0.0] * len(held))
+            hist.append((sim.nodes(), sim.tow_force()))
+            if len(hist) > 5:
+                (n0, f0), (n1, f1) = hist[-6], hist[-1]
+                if np.abs(n1 - n0).max() < tol_end and np.linalg.norm(f1 - f0) < tol_tension * np.linalg.norm(f1):
+                    settled = True
+                    break
+        settle_s = sim.t
+        F = np.empty((want.size, 2))
+        j = 0
+        if want[0] == 0:
+            F[0], j = sim.tow_force(), 1
+        Xl, Vl = X.tolist(), V.tolist()
+        with _quiet_stdout():
+            for k in range(1, tg.size):
+                sim.step(h[k - 1], Xl[k - 1], Vl[k - 1], quiet=False)
+                if j < want.size and want[j] == k:
+                    F[j], j = sim.tow_force(), j + 1
+        return {"t": tg[want], "tow_tension": np.linalg.norm(F, axis=1), "tow_force": F, "end_start": end,
+                "settle_s": settle_s, "settled": settled, "coupling_step": float(h.max()),
+                "wall_s": time.perf_counter() - t0}
     finally:
         sim.close()
+
+
+def fundamental(t, y, period: float) -> dict:
+    """mean, peak-to-peak (max - min) and the fundamental of y over t: the least-squares
+    y ~ c + amplitude cos(2 pi t / period - phase); phase_deg in (-180, 180]."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    w = 2 * math.pi / period
+    c, ca_, sa = np.linalg.lstsq(np.column_stack([np.ones_like(t), np.cos(w * t), np.sin(w * t)]), y, rcond=None)[0]
+    return {"mean": float(y.mean()), "ptp": float(np.ptp(y)), "amplitude": float(math.hypot(ca_, sa)),
+            "phase_deg": float(math.degrees(math.atan2(sa, ca_))), "offset": float(c)}
+
+
+def compare_heave(ours: dict, md: dict, *, cycles: int = 2) -> dict:
+    """tuvgen's tow tension (tuvgen_heave_response) against MoorDyn's (moordyn_heave_response) over the last
+    `cycles` periods: each one's fundamental(...) and the differences mean_rel_diff, ptp_rel_diff (relative to
+    MoorDyn's), phase_diff_deg (tuvgen's minus MoorDyn's, in (-180, 180])."""
+    t = np.asarray(ours["t_sample"], float)
+    if not np.allclose(t, md["t"]):
+        raise ParameterError("the two tensions are not sampled at the same times")
+    P = ours["period"]
+    last = t >= t[-1] - cycles * P + 1e-9
+    a = fundamental(t[last], np.asarray(ours["tow_tension"])[last], P)
+    b = fundamental(t[last], np.asarray(md["tow_tension"])[last], P)
+    dphi = (a["phase_deg"] - b["phase_deg"] + 180.0) % 360.0 - 180.0
+    return {"window_s": [float(t[last][0]), float(t[last][-1])], "tuvgen": a, "moordyn": b,
+            "mean_rel_diff": a["mean"] / b["mean"] - 1, "ptp_rel_diff": a["ptp"] / b["ptp"] - 1,
+            "amplitude_rel_diff": a["amplitude"] / b["amplitude"] - 1, "phase_diff_deg": dphi}
 
 
 def _moordyn_dt(system) -> float:
