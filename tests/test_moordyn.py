@@ -8,6 +8,13 @@ current), tuvgen's vehicle-end force at the C2 equilibrium applied at the free e
 time-stepping (tuvgen.studies.cable.moordyn_steady_state writes the input file from parameters.toml; the test
 checks what it wrote). Targets (issue 14): every 20 m chord angle within 1 deg, the end depth within 0.5 m,
 the tow-point tension within 5 %, in at most 60 s.
+
+Under a 1 m, 8 s tow-point heave both cables are driven kinematically at both ends: tuvgen's C2 vehicle on its
+n = 20 cable flies under its LQ controller (tuvgen.studies.cable.tuvgen_heave_response, no compilation), and
+MoorDyn's cable, both ends coupled, follows the same tow point and the same displacement of the lower end from
+its own steady position (moordyn_heave_response). Targets (issue 14): the tow tension's mean and peak-to-peak
+over the last two cycles within 5 %, the phase of its fundamental within 10 deg; the steady and the heave
+comparisons together in at most 60 s.
 """
 from __future__ import annotations
 
@@ -71,26 +78,59 @@ def test_shape_and_tensions_match_moordyn(peer):
     assert abs(md["end_segment_tension"] / e["vehicle_tension"] - 1) <= 0.05, report
 
 
-def test_within_the_ci_budget(peer):
-    """The comparison (tuvgen's n = 20 derived on demand and compiled when not cached, MoorDyn's steady state)
-    in at most 60 s."""
+@pytest.fixture(scope="module")
+def heave(peer):
+    """Both cables under the 1 m, 8 s tow-point heave (6 cycles, built up over the first 2)."""
+    _, md, _, _ = peer
+    t0 = time.perf_counter()
+    ours = study.tuvgen_heave_response(C2, N, CABLE, amplitude=1.0, period=8.0)
+    theirs = study.moordyn_heave_response(C2, md, ours)
+    return ours, theirs, study.compare_heave(ours, theirs), {
+        "tuvgen": ours["wall_s"], "moordyn": theirs["wall_s"], "total": time.perf_counter() - t0}
+
+
+def test_within_the_ci_budget(peer, heave):
+    """The steady comparison (tuvgen's n = 20 statics derived on demand and compiled when not cached, MoorDyn's
+    steady state) and the heave comparison (the n = 20 dynamics derived on demand, run on the CasADi virtual
+    machine; MoorDyn's cable driven at both ends) in at most 60 s together."""
     *_, t = peer
-    assert t["total"] <= 60.0, t
+    *_, th = heave
+    assert t["total"] + th["total"] <= 60.0, (t, th)
 
 
-@pytest.mark.skip(reason="the heave exists now (tuvgen.simulate(..., heave=)), but MoorDyn's cable ends in a constant "
-                         "force while tuvgen's ends in the vehicle, whose dynamics answer the heave: a like-for-like "
-                         "comparison needs a cable-only tuvgen plant with a prescribed end force, which is not derived")
-def test_tension_response_to_tow_point_heave():
-    """A 1 m, 8 s tow-point heave: the tow-point tension of tuvgen's cross-flow, distributed n = 20 plant
-    (its tow point driven by the heave of the sea-conditions issue, the vehicle held at its C2 equilibrium
-    force) against MoorDyn's, cycle by cycle: mean and amplitude of the tension within 5 %, phase within
-    10 deg. MoorDyn's side is ready (tuvgen.studies.cable.moordyn_heave_response)."""
-    e = study.solve_order(C2, N, CABLE)
-    md = study.moordyn_heave_response(C2, e["F_vehicle"], e["nodes"][-1], amplitude=1.0, period=8.0, cycles=5)
-    import tuvgen  # the heaving plant: to be provided by the sea-conditions issue
-    ours = tuvgen.simulate_heave(C2, N, cable=CABLE, amplitude=1.0, period=8.0, t=md["t"])
-    T_md, T_us = np.asarray(md["tow_tension"]), np.asarray(ours["tow_tension"])
-    last = np.asarray(md["t"]) > md["t"][-1] - 2 * md["period"]
-    assert abs(T_us[last].mean() / T_md[last].mean() - 1) <= 0.05
-    assert abs(np.ptp(T_us[last]) / np.ptp(T_md[last]) - 1) <= 0.05
+def test_heave_runs_start_at_rest_on_the_same_ends(peer, heave):
+    """tuvgen's heave run starts at the steady comparison's equilibrium, with the heave of tuvgen.sea's regular
+    swell and its build-up; MoorDyn's cable, both ends held at the steady ends, settles to its free-end steady
+    state; the vehicle stays near its equilibrium under its controller."""
+    e, md, _, _ = peer
+    ours, theirs, _, _ = heave
+    from tuvgen.model.equilibrium import design_depth
+    from tuvgen.sea.waves import regular_heave
+    assert np.allclose(ours["hinge"][0], e["nodes"][-1], atol=1e-9)
+    assert abs(ours["tow_tension"][0] / e["tow_tension"] - 1) < 1e-9
+    swell = regular_heave(1.0, 8.0, math.pi / 2).with_build_up(16.0)
+    assert np.allclose(ours["tow"][:, 1], swell.z0(ours["t"]), atol=1e-12)
+    assert theirs["settled"] and abs(theirs["tow_tension"][0] / md["tow_tension"] - 1) < 1e-4, theirs["settle_s"]
+    assert np.max(np.abs(np.degrees(ours["attitude"]))) < 1.0
+    assert np.max(np.abs(ours["depth"] - design_depth(C2))) < 0.25
+    assert np.max(np.abs(ours["u"])) < np.radians(29.0)  # never at the wings' limit
+
+
+def test_tension_response_to_tow_point_heave(heave):
+    """A 1 m, 8 s tow-point heave (built up over 16 s), the tow-point tension over the last two cycles: tuvgen's
+    cross-flow, distributed n = 20 plant (the C2 vehicle under its LQ controller, from its equilibrium) against
+    MoorDyn's cable driven at both ends (its tow point by the same heave, its lower end by tuvgen's hinge
+    displacement from its own steady position): mean and peak-to-peak within 5 %, the phase of the
+    fundamental (least squares at 2 pi / 8 s) within 10 deg."""
+    ours, theirs, c, t = heave
+    a, b = c["tuvgen"], c["moordyn"]
+    report = (f"tow tension over {c['window_s'][0]:.2f}-{c['window_s'][1]:.2f} s: mean tuvgen {a['mean']:.1f} vs "
+              f"MoorDyn {b['mean']:.1f} N ({100 * c['mean_rel_diff']:+.2f} %), peak-to-peak {a['ptp']:.1f} vs "
+              f"{b['ptp']:.1f} N ({100 * c['ptp_rel_diff']:+.2f} %), fundamental {a['amplitude']:.1f} vs "
+              f"{b['amplitude']:.1f} N at {a['phase_deg']:.2f} vs {b['phase_deg']:.2f} deg "
+              f"({c['phase_diff_deg']:+.2f} deg); time: tuvgen {t['tuvgen']:.1f} s, MoorDyn {t['moordyn']:.1f} s "
+              f"({theirs['settle_s']:.0f} s settling, coupling step {1e3 * theirs['coupling_step']:.0f} ms)")
+    print(report)
+    assert abs(c["mean_rel_diff"]) <= 0.05, report
+    assert abs(c["ptp_rel_diff"]) <= 0.05, report
+    assert abs(c["phase_diff_deg"]) <= 10.0, report
