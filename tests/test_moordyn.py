@@ -90,9 +90,9 @@ def heave(peer):
 
 
 def test_within_the_ci_budget(peer, heave):
-    """The steady comparison (tuvgen's n = 20 statics derived on demand and compiled when not cached, MoorDyn's
-    steady state) and the heave comparison (the n = 20 dynamics derived on demand, run on the CasADi virtual
-    machine; MoorDyn's cable driven at both ends) in at most 60 s together."""
+    """The steady comparison (tuvgen's n = 20 static balance derived on demand when not cached and run on the
+    CasADi virtual machine, MoorDyn's steady state) and the heave comparison (the n = 20 dynamics derived on
+    demand, also uncompiled; MoorDyn's cable driven at both ends) in at most 60 s together."""
     *_, t = peer
     *_, th = heave
     assert t["total"] + th["total"] <= 60.0, (t, th)

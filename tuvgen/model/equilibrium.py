@@ -118,7 +118,8 @@ class _Statics:
 
 def find_equilibrium(params: Params, n: int = 1, depth: float | None = None, *,
                      tol: float = 1e-11, max_iter: int = 60, wing_limit: float = defaults.WING_LIMIT,
-                     cable: str = DEFAULT_CABLE, generate: bool = False, solver: str | None = None) -> Equilibrium:
+                     cable: str = DEFAULT_CABLE, generate: bool = False, solver: str | None = None,
+                     backend: str | None = None) -> Equilibrium:
     """Equilibrium of the order-n model at `depth` [m] (default: the design depth).
 
     cable : the cable option (tuvgen.model.loader.parse_cable; default the dissertation's model);
@@ -126,6 +127,7 @@ def find_equilibrium(params: Params, n: int = 1, depth: float | None = None, *,
     solver : "ode" (the generated ode and its Jacobian: the default for the dissertation's cable) or
         "statics" (the static balance: the default for the other options; it needs neither the dynamics
         nor their Jacobians compiled). Both solve qdd = 0 to tol; their last digits may differ.
+    backend : the generated functions' backend (load_model: "c", "vm"; default TUVGEN_BACKEND, else "c").
     Never raises for a non-convergent solve: returns success=False with the reason; raises
     EquilibriumError for an unreachable depth (a question with no answer).
     """
@@ -135,8 +137,8 @@ def find_equilibrium(params: Params, n: int = 1, depth: float | None = None, *,
         raise ValueError(f"solver must be 'ode' or 'statics', got {solver!r}")
     if solver == "statics":
         return _find_equilibrium_statics(params, n, depth, tol=tol, max_iter=max_iter, wing_limit=wing_limit,
-                                         cable=cable, generate=generate)
-    m = load_model(n, cable=cable, generate=generate)
+                                         cable=cable, generate=generate, backend=backend)
+    m = load_model(n, backend, cable=cable, generate=generate)
     p = params.vector()
     d = design_depth(params) if depth is None else float(depth)
     x1 = cable_angle_for_depth(params, d)
@@ -206,8 +208,8 @@ def _newton(residual_and_jac, w, max_iter, tol):
     return w, ok, res_norm, it
 
 
-def _find_equilibrium_statics(params, n, depth, *, tol, max_iter, wing_limit, cable, generate):
-    m = load_model(n, cable=cable, functions=STATICS, generate=generate)
+def _find_equilibrium_statics(params, n, depth, *, tol, max_iter, wing_limit, cable, generate, backend=None):
+    m = load_model(n, backend, cable=cable, functions=STATICS, generate=generate)
     p = params.vector()
     d = design_depth(params) if depth is None else float(depth)
     x1 = cable_angle_for_depth(params, d)
@@ -244,17 +246,18 @@ def _find_equilibrium_statics(params, n, depth, *, tol, max_iter, wing_limit, ca
 
 
 def equilibrium_at_inputs(params: Params, n: int, u, *, cable: str = DEFAULT_CABLE, x0=None, tol: float = 1e-11,
-                          max_iter: int = 60, generate: bool = False) -> Equilibrium:
+                          max_iter: int = 60, generate: bool = False, backend: str | None = None) -> Equilibrium:
     """The rest state of the order-n model with the wing angles held at u [rad]: the unknowns are all n + 1
     angles (cable and attitude), the equations qdd = 0; the depth is what it comes to. x0: the starting
-    guess (default: the equilibrium at the design depth). Solved on the static balance (any cable option)."""
+    guess (default: the equilibrium at the design depth). Solved on the static balance (any cable option);
+    backend as find_equilibrium's."""
     cable = parse_cable(cable)
-    m = load_model(n, cable=cable, functions=STATICS, generate=generate)
+    m = load_model(n, backend, cable=cable, functions=STATICS, generate=generate)
     p = params.vector()
     N = n + 1
     u = np.asarray(u, dtype=float).ravel()
     if x0 is None:
-        x0 = find_equilibrium(params, n, cable=cable, generate=generate, solver="statics").x
+        x0 = find_equilibrium(params, n, cable=cable, generate=generate, solver="statics", backend=backend).x
     st = _Statics(m, p)
     base = np.zeros(2 * N)
 

@@ -6,8 +6,9 @@ the link tensions, the tow-point and vehicle-end forces; the depth the cable com
 fixed (by default the dissertation's C2 design inputs, the n = 1 equilibrium of its own model, which its
 controllers are designed around); and the observed order of convergence of each quantity from three
 consecutive orders. The orders come from the generated code's static balance (``statics``), derived on demand
-into the cache for the orders not committed (a source checkout with SymPy); neither the dynamics nor their
-Jacobians are compiled.
+into the cache for the orders not committed (a source checkout with SymPy), and evaluated on the CasADi
+virtual machine (STATICS_BACKEND): a Newton solve needs a few dozen evaluations, far less time than compiling
+the static balance (about 35 s at n = 20); neither the dynamics nor their Jacobians are derived.
 
 MoorDyn (``pip install moordyn``, the lumped-mass cable code of OpenFAST) builds the same cable (mass, displaced
 volume, cross-flow drag coefficients of parameters.toml, nearly inextensible), towed as tuvgen tows it (the
@@ -42,6 +43,7 @@ from tuvgen.model.params import Params
 DEFAULT_NS = (1, 2, 3, 5, 10, 20, 40)
 STUDY_CABLE = "crossflow,distributed"
 CHORD = 20.0  # [m] the cable is compared with MoorDyn chord by chord, 20 m at a time
+STATICS_BACKEND = "vm"  # the static balance uncompiled (tuvgen.model.loader.load_model's backend)
 MOORDYN = {"segments": 50, "EA": 1.0e7, "cfl": 0.1, "t_max": 900.0, "tol_end": 1e-4, "tol_tension": 1e-5}
 
 
@@ -67,15 +69,17 @@ def chord_angles(nodes: np.ndarray, length: float, chord: float = CHORD) -> np.n
     return np.arctan2(d[:, 0], d[:, 1])
 
 
-def _statics(params, n, cable, x, u):
-    m = load_model(n, cable=cable, functions=STATICS, generate=True)
+def _statics(params, n, cable, x, u, backend=STATICS_BACKEND):
+    m = load_model(n, backend, cable=cable, functions=STATICS, generate=True)
     return [np.array(v).ravel() for v in m.f["statics"](x, u, params.vector())]
 
 
 def solve_order(params: Params, n: int, cable: str = STUDY_CABLE, *, depth: float | None = None,
-                inputs=None) -> dict:
+                inputs=None, backend: str | None = STATICS_BACKEND) -> dict:
     """One order of the study: the equilibrium at `depth` (default: the design depth) and the rest state at
-    fixed `inputs` [rad] (default: the dissertation's design inputs). JSON-able dict (SI, rad; *_deg keys)."""
+    fixed `inputs` [rad] (default: the dissertation's design inputs). JSON-able dict (SI, rad; *_deg keys).
+    backend: of the static balance (load_model's; timing_s "compile" is its loading, a compilation only
+    with "c")."""
     cable = parse_cable(cable)
     d = design_depth(params) if depth is None else float(depth)
     if inputs is None:
@@ -84,17 +88,17 @@ def solve_order(params: Params, n: int, cable: str = STUDY_CABLE, *, depth: floa
     t0 = time.perf_counter()
     generate_on_demand(n, cable, STATICS)
     t1 = time.perf_counter()
-    load_model(n, cable=cable, functions=STATICS, generate=True)
+    load_model(n, backend, cable=cable, functions=STATICS, generate=True)
     t2 = time.perf_counter()
-    eq = find_equilibrium(params, n, d, cable=cable, generate=True, solver="statics")
+    eq = find_equilibrium(params, n, d, cable=cable, generate=True, solver="statics", backend=backend)
     t3 = time.perf_counter()
     out = {"n": n, "cable": cable, "success": bool(eq.success), "message": eq.message,
            "timing_s": {"derive": t1 - t0, "compile": t2 - t1, "equilibrium": t3 - t2}}
     if not eq.success:
         return out
-    _, _, y, T, F_tow, F_veh = _statics(params, n, cable, eq.x, eq.u)
+    _, _, y, T, F_tow, F_veh = _statics(params, n, cable, eq.x, eq.u, backend)
     nodes = shape(params, eq.x, n)
-    fixed = equilibrium_at_inputs(params, n, inputs, cable=cable, x0=eq.x, generate=True)
+    fixed = equilibrium_at_inputs(params, n, inputs, cable=cable, x0=eq.x, generate=True, backend=backend)
     out.update({
         "depth": float(y[0]), "u": eq.u.tolist(), "u_deg": np.degrees(eq.u).tolist(),
         "angles_deg": np.degrees(eq.x[:n]).tolist(), "attitude_deg": float(np.degrees(eq.x[n])),
@@ -495,7 +499,7 @@ def tuvgen_heave_response(params: Params, n: int = 20, cable: str = STUDY_CABLE,
     t0 = time.perf_counter()
     cable = parse_cable(cable)
     d = design_depth(params) if depth is None else float(depth)
-    eq = find_equilibrium(params, n, d, cable=cable, generate=True, solver="statics")
+    eq = find_equilibrium(params, n, d, cable=cable, generate=True, solver="statics", backend=STATICS_BACKEND)
     eq1 = find_equilibrium(params, 1, d)
     if not (eq.success and eq1.success):
         raise ModelError(f"no equilibrium at depth {d:g} m: n = {n}: {eq.message}; n = 1: {eq1.message}")
