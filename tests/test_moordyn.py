@@ -134,3 +134,11 @@ def test_tension_response_to_tow_point_heave(heave):
     assert abs(c["mean_rel_diff"]) <= 0.05, report
     assert abs(c["ptp_rel_diff"]) <= 0.05, report
     assert abs(c["phase_diff_deg"]) <= 10.0, report
+
+
+def test_the_report_states_the_heave_comparison(heave):
+    """The report's cable section prints these figures (heave_lines of the comparison)."""
+    _, _, c, _ = heave
+    text = "\n".join(study.heave_lines({**c, "n": N, "amplitude": 1.0, "period": 8.0}))
+    assert f"{100 * c['mean_rel_diff']:+.2f} %" in text and f"{c['phase_diff_deg']:+.2f} deg" in text
+    assert "n = 20" in text and "| peak-to-peak [N] |" in text

@@ -637,6 +637,39 @@ def compare_heave(ours: dict, md: dict, *, cycles: int = 2) -> dict:
             "amplitude_rel_diff": a["amplitude"] / b["amplitude"] - 1, "phase_diff_deg": dphi}
 
 
+def heave_comparison(params: Params, n: int = 20, cable: str = STUDY_CABLE, *, store=None) -> dict | None:
+    """The tow-point tension of tuvgen's order-n plant and of MoorDyn's cable under the 1 m, 8 s tow-point heave
+    (HEAVE), both driven at both ends (tuvgen_heave_response, moordyn_heave_response): compare_heave's figures,
+    through the results store (keyed by the parameters' values, n, the cable and the code); None without
+    MoorDyn."""
+    if not moordyn_available():
+        return None
+    spec = {"study": "cable heave vs MoorDyn", "params": params.to_spec(), "n": int(n), "cable": cable,
+            "heave": HEAVE, "moordyn": MOORDYN, "model": _model_key()}
+
+    def compute():
+        e = solve_order(params, n, cable)
+        md = moordyn_steady_state(params, e["F_vehicle"], e["nodes"][-1])
+        ours = tuvgen_heave_response(params, n, cable)
+        return {**compare_heave(ours, moordyn_heave_response(params, md, ours)), "n": int(n),
+                "amplitude": HEAVE["amplitude"], "period": HEAVE["period"]}
+    return _cached(store, spec, compute)
+
+
+def heave_lines(h: dict | None) -> list[str]:
+    if not h:
+        return ["The heave comparison needs MoorDyn (pip install moordyn)."]
+    a, b = h["tuvgen"], h["moordyn"]
+    return [(f"Under a {h['amplitude']:g} m, {h['period']:g} s tow-point heave both cables are driven at both ends (the "
+             f"tow point by the heave, the vehicle end by tuvgen's n = {h['n']} vehicle under its LQ state feedback); "
+             f"the tow-point tension over the last two cycles ({h['window_s'][0]:.0f}-{h['window_s'][1]:.0f} s):"), "",
+            "| tow-point tension | tuvgen | MoorDyn | difference |", "|---|---|---|---|",
+            f"| mean [N] | {a['mean']:.1f} | {b['mean']:.1f} | {100 * h['mean_rel_diff']:+.2f} % |",
+            f"| peak-to-peak [N] | {a['ptp']:.1f} | {b['ptp']:.1f} | {100 * h['ptp_rel_diff']:+.2f} % |",
+            f"| phase of the fundamental [deg] | {a['phase_deg']:.2f} | {b['phase_deg']:.2f} | "
+            f"{h['phase_diff_deg']:+.2f} deg |"]
+
+
 def _moordyn_dt(system) -> float:
     """MoorDyn's time step [s] (moordyn.GetDt of 2.7.2 drops its value: ask the extension module)."""
     try:
@@ -795,4 +828,7 @@ def cable_section(ex, out_dir, lines, *, params: Params | None = None, ns=DEFAUL
               "### MoorDyn as a peer", "", *comparison_lines(res), "",
               (f"`{cmd}` gives these numbers; tests/test_moordyn.py checks the comparison (every 20 m chord within "
                "1 deg, the end depth within 0.5 m, the tow tension within 5 %)."), ""]
-    return {"cable": res, "dissertation": ref}
+    heave = heave_comparison(p, 20, cable, store=store)
+    lines += ["### The tension response to a tow-point heave, against MoorDyn", "", *heave_lines(heave), "",
+              "tests/test_moordyn.py checks it: mean and peak-to-peak within 5 %, phase within 10 deg.", ""]
+    return {"cable": res, "dissertation": ref, "heave": heave}
