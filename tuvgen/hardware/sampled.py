@@ -131,6 +131,9 @@ class SampledSimulator:
         hwv, H = HARDWARE_DATA.sym("hw")
 
         def pp_at(t):
+            # only the towing speed follows e: the sampled loop has no time signal, so its plant's tow point is
+            # steady and its current the steady one of its parameters (e's heave and gust slots stay unused; a
+            # heave or gusts are the adaptive engine's, tuvgen.loop.simulate)
             v0, dv0 = v0_profile(t, E["v0a"], E["v0b"], E["t1"], E["t2"])
             return with_parameters(pp, v0=v0, v0dot=dv0)
 

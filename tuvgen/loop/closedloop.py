@@ -7,9 +7,12 @@ generated C with no Python per step.
 Loop state s = (x_plant (2n+2), observer states, law states) in that order (the controller's
 declaration, tuvgen.loop.controllers). The controller runs the nominal n = 1 design (its x*, u*,
 gains: the controller data c, tuvgen.loop.vectors.CONTROLLER_DATA) with its own parameter vector
-pc; the plant has its own parameters pp (a steady current among them), whose v0 and dv0/dt and the
-tow point's heave z0, z0dot, z0ddot follow the environment e (tuvgen.loop.vectors.ENVIRONMENT); the
-controller's model sees still water and a steady tow point. u = sat(u* + v) clips the total wing angle
+pc; the plant has its own parameters pp (a steady current among them), whose v0 and dv0/dt, the
+tow point's heave z0, z0dot, z0ddot and a slow gust g(t) of the current follow the environment e
+(tuvgen.loop.vectors.ENVIRONMENT): the plant's surface current is c0 + g(t), taken quasi-steadily (the
+derivation has no dc0/dt term, the added mass and pressure force of accelerating water: the gusts of
+tuvgen.sea.Gusts are slow, periods of minutes against the vehicle's seconds). The controller's model sees
+still water and a steady tow point. u = sat(u* + v) clips the total wing angle
 to +-u_limit; the observer is fed the input actually applied.
 """
 from __future__ import annotations
@@ -20,6 +23,7 @@ from tuvgen.loop import controllers as _controllers
 from tuvgen.loop.observers.base import LoopContext
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, with_parameters
 from tuvgen.model.loader import DEFAULT_CABLE, derive_on_first_use, load_model, parse_cable
+from tuvgen.model.params import INDEX
 from tuvgen.model.state import attitude_index, state_size
 
 
@@ -58,7 +62,11 @@ def build(n: int, controller, cable: str = DEFAULT_CABLE) -> ca.Function:
     xo = s[nx:nx + ctrl_def.observer.size]
     xl = s[nx + ctrl_def.observer.size:]
     v0, dv0 = v0_profile(t, E["v0a"], E["v0b"], E["t1"], E["t2"])
-    pp_t = with_parameters(pp, v0=v0, v0dot=dv0, z0=E["z0"], z0dot=E["z0dot"], z0ddot=E["z0ddot"])
+    # a gust of the current is added to the plant's surface current c0, quasi-steadily: the derivation has no
+    # dc0/dt (added-mass or Froude-Krylov force of accelerating water) term, so gust_dot and gust_ddot do not
+    # enter; the gusts are slow (tuvgen.sea.Gusts: periods of minutes) against the vehicle's dynamics (seconds)
+    pp_t = with_parameters(pp, v0=v0, v0dot=dv0, z0=E["z0"], z0dot=E["z0dot"], z0ddot=E["z0ddot"],
+                           c0=pp[INDEX["c0"]] + E["gust"])
     y = plant["output"](x, pp_t)
     ctx = LoopContext(n, x, y, t, pp_t, pc, C, plant, ctrl)
     x_hat = ctrl_def.observer.estimate(xo, ctx)

@@ -7,7 +7,7 @@ pieces, and replaces pieces by name.
 
 Layouts:
   CONTROLLER_DATA  c: the nominal design the controller runs on (gains, CEP, reference, wing limit)
-  ENVIRONMENT      e: signals of the plant's environment (today the towing-speed profile v0(t))
+  ENVIRONMENT      e: signals of the plant's environment (towing-speed profile v0(t), heave, current gust)
   sample_layout(n) what the compiled chunk stores at every sample: u, y, attitude, min v_x, x_hat, tensions
   accumulator(ns)  what one integration step carries: loop state s, t, running extremes (attitude, flow, tension)
 """
@@ -100,11 +100,29 @@ CONTROLLER_DATA = Layout("controller data", [
 """c: the LQI reference is r(t) = r + (r_slope clip(t - t_r0, 0, t_r1 - t_r0), 0) [m, rad]."""
 
 ENVIRONMENT = Layout("environment", [("v0a", ()), ("v0b", ()), ("t1", ()), ("t2", ()), ("z0", ()), ("z0dot", ()),
-                                     ("z0ddot", ())], defaults={"z0": 0.0, "z0dot": 0.0, "z0ddot": 0.0})
+                                     ("z0ddot", ()), ("gust", ()), ("gust_dot", ()), ("gust_ddot", ())],
+                     defaults={"z0": 0.0, "z0dot": 0.0, "z0ddot": 0.0, "gust": 0.0, "gust_dot": 0.0, "gust_ddot": 0.0})
 """e: towing speed v0a [m/s] before t1 [s], a smooth (C1 cubic) ramp to v0b between t1 and t2 (a
 constant speed is v0a = v0b, t1 = t2 = 0); the tow point's heave z0 [m] (down), z0dot [m/s], z0ddot
-[m/s^2] at the current time, which the adaptive engine writes from its signal (tuvgen.sea.Heave) before
-every evaluation. The steady current (c0, c1) is the plant's: its parameters."""
+[m/s^2] and a slow gust of the current g [m/s] (added to the plant's c0; tuvgen.sea.Gusts), gust_dot
+[m/s^2], gust_ddot [m/s^3] at the current time, which the adaptive engine writes from its signal before
+every evaluation (SIGNALS). The steady current (c0, c1) is the plant's: its parameters."""
+
+SIGNALS = {"z0": ("z0", "z0dot", "z0ddot"), "gust": ("gust", "gust_dot", "gust_ddot")}
+"""The channels of the environment that the adaptive engine can drive along a run, in e's order: each
+(value, d/dt, d2/dt2) in three consecutive slots, the channels consecutive too (SIGNAL_SLOTS)."""
+
+
+def signal_slot(channel: str) -> int:
+    """The first of the three e slots of a signal channel ("z0" or "gust")."""
+    return ENVIRONMENT.slice(channel).start
+
+
+_names = [k for c in SIGNALS.values() for k in c]
+SIGNAL_SLOTS = slice(signal_slot(_names[0]), signal_slot(_names[0]) + len(_names))
+"""e's slots that the signal channels fill (the Jacobian's d f / d e columns, tuvgen.loop.adaptive)."""
+assert [ENVIRONMENT.slice(k).start for k in _names] == list(range(SIGNAL_SLOTS.start, SIGNAL_SLOTS.stop))
+
 
 def _aux_fields(n: int) -> list:
     return [("attitude", ()), ("min_vx", ()), ("x_hat", (4,)), ("tension", (n,))]
