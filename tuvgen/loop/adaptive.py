@@ -5,6 +5,10 @@ its right-hand side f, its sample row (u, y, aux: vectors.sample_layout) and its
 df/dt (Rodas4 needs both). They are compiled once (cached by content) and handed by pointer to the
 integrator in tuvgen/loop/native/adaptive.c, which integrates a whole run in one call; ctypes releases the
 GIL for it, so a thread pool runs a batch on both cores. Methods, events and output are described there.
+
+The moving environment of a run (the tow point's heave, a slow gust of the current: the signal channels
+vectors.SIGNALS) is a time signal of the integrator: nodes of each moving channel's value and two
+derivatives on one time grid (environment_signal), interpolated in C and written into e before every call.
 """
 from __future__ import annotations
 
@@ -15,6 +19,7 @@ from importlib import resources
 import casadi as ca
 import numpy as np
 
+from tuvgen.loop.vectors import SIGNAL_SLOTS
 from tuvgen.model.loader import cache_source, compile_functions, compile_library
 
 METHODS = {"dp5": 0, "tsit5": 1, "rodas4": 2}
@@ -30,7 +35,8 @@ class _Model(ctypes.Structure):
     _fields_ = [("f", ctypes.c_void_p), ("out", ctypes.c_void_p), ("jac", ctypes.c_void_p),
                 ("sz_arg", _cint), ("sz_res", _cint), ("sz_iw", _cint), ("sz_w", _cint),
                 ("ns", ctypes.c_int), ("iatt", ctypes.c_int), ("nx", ctypes.c_int),
-                ("nout", ctypes.c_int), ("i_minvx", ctypes.c_int), ("i_ten", ctypes.c_int), ("nten", ctypes.c_int)]
+                ("nout", ctypes.c_int), ("i_minvx", ctypes.c_int), ("i_ten", ctypes.c_int), ("nten", ctypes.c_int),
+                ("e_sig", ctypes.c_int), ("n_sig", ctypes.c_int)]
 
 
 class _Opts(ctypes.Structure):
@@ -41,7 +47,7 @@ class _Opts(ctypes.Structure):
                 ("quiet_every", ctypes.c_longlong), ("t_quiet", ctypes.c_double), ("t_try", ctypes.c_double),
                 ("radius", ctypes.c_double), ("x_end", _dp), ("sig", _dp), ("sig_n", ctypes.c_longlong),
                 ("sig_t0", ctypes.c_double), ("sig_dt", ctypes.c_double), ("sig_e", ctypes.c_int),
-                ("e_size", ctypes.c_int), ("emit_start", ctypes.c_int), ("outputs", ctypes.c_int)]
+                ("sig_m", ctypes.c_int), ("e_size", ctypes.c_int), ("emit_start", ctypes.c_int), ("outputs", ctypes.c_int)]
 
 
 class Stats(ctypes.Structure):
@@ -85,16 +91,58 @@ def driver():
     return _DRIVER
 
 
+HEAVE_NODE_DT = 0.2  # [s] the heave's node spacing at most
+GUST_NODE_DT = 10.0  # [s] a gust's at most (its periods are minutes)
+
+
 def heave_nodes(heave, T: float, dt: float | None = None):
     """(t0, dt, nodes (K, 3)) of a tuvgen.sea.Heave (z0 and its two derivatives, build-up ramp included) on
     [0, T] [s], for the integrator's signal: dt (default min(0.2 s, 0.6 / max w)) keeps the quintic Hermite
     interpolation error below ~1e-6 of the amplitude; the integrator's steps end on the nodes."""
-    t0, dt, nodes = harmonic_nodes(heave.a, heave.w, heave.phi, T, dt)
-    if heave.build_up > 0:
-        r, r1, r2 = heave.ramp(t0 + dt * np.arange(nodes.shape[0]))
+    return _ramped_nodes(heave, T, node_spacing(heave, HEAVE_NODE_DT) if dt is None else dt)
+
+
+def gust_nodes(gusts, T: float, dt: float | None = None):
+    """(t0, dt, nodes (K, 3)) of a tuvgen.sea.Gusts (the gust g [m/s] and its two derivatives, build-up ramp
+    included) on [0, T] [s], as heave_nodes: dt default min(10 s, 0.6 / max w, build_up / 10)."""
+    return _ramped_nodes(gusts, T, node_spacing(gusts, GUST_NODE_DT) if dt is None else dt)
+
+
+def node_spacing(sig, dt_max: float) -> float:
+    """The node spacing [s] a sum of harmonics sig (a, w, build_up: a Heave or a Gusts) needs for the quintic
+    Hermite's relative error (w dt)^6 / 46080 <= 1e-6 at its highest frequency, and 10 nodes over its build-up
+    ramp; at most dt_max."""
+    w = float(np.max(np.abs(sig.w))) if np.size(sig.w) else 0.0
+    dt = min(dt_max, 0.6 / max(w, 1e-9))
+    return min(dt, sig.build_up / 10) if sig.build_up > 0 else dt
+
+
+def _ramped_nodes(sig, T, dt):
+    """The nodes of sig's harmonics times its build-up ramp r(t) (sig.ramp: r, r', r'') and their derivatives."""
+    t0, dt, nodes = harmonic_nodes(sig.a, sig.w, sig.phi, T, dt)
+    if sig.build_up > 0:
+        r, r1, r2 = sig.ramp(t0 + dt * np.arange(nodes.shape[0]))
         z, z1, z2 = nodes.T.copy()
         nodes = np.column_stack([r * z, r1 * z + r * z1, r2 * z + 2 * r1 * z1 + r * z2])
     return t0, dt, np.ascontiguousarray(nodes)
+
+
+def environment_signal(T: float, heave=None, gusts=None):
+    """The adaptive engine's signal of one run on [0, T] [s]: None (a steady tow point in the plant's steady
+    current: no channel moves) or (t0, dt, nodes (K, 3 m), first e slot) of the m channels that move, in e's
+    order (tuvgen.loop.vectors.SIGNALS: the heave z0, then the gust of the current), on one node grid: the
+    finer of the channels' own (node_spacing; the heave's, where both move, the gusts being slow). heave a
+    tuvgen.sea.Heave, gusts a tuvgen.sea.Gusts; either None or of zero amplitude: that channel stays still."""
+    from tuvgen.loop.vectors import signal_slot
+    chans = [(name, sig, dt_max) for name, sig, dt_max in (("z0", heave, HEAVE_NODE_DT), ("gust", gusts, GUST_NODE_DT))
+             if sig is not None and np.any(sig.a)]
+    if not chans:
+        return None
+    dt = min(node_spacing(sig, dt_max) for _, sig, dt_max in chans)
+    parts = [_ramped_nodes(sig, T, dt)[2] for _, sig, _ in chans]
+    start = signal_slot(chans[0][0])  # the channels' slots are consecutive in e (vectors.SIGNAL_SLOTS)
+    assert [signal_slot(name) for name, _, _ in chans] == list(range(start, start + 3 * len(chans), 3))
+    return 0.0, float(dt), np.ascontiguousarray(np.hstack(parts)), start
 
 
 def harmonic_nodes(a, w, phi, T: float, dt: float | None = None):
@@ -112,21 +160,22 @@ def harmonic_nodes(a, w, phi, T: float, dt: float | None = None):
 
 def loop_functions(rhs: ca.Function) -> tuple[ca.Function, ca.Function, ca.Function]:
     """(f, out, jac) of the loop rhs(s, t, pp, pc, c, e) -> (sdot, u, y, aux): f -> sdot; out -> the sample row
-    vertcat(u, y, aux); jac -> (dense d sdot/ds (ns, ns), d sdot/dt (ns), sdot, d sdot/d(z0, z0dot, z0ddot) (ns, 3):
-    the integrator adds the heave signal's share to df/dt). Common subexpressions are
-    eliminated in each (the Jacobian shares most of its terms with sdot)."""
+    vertcat(u, y, aux); jac(s, t, pp, pc, c, e, de) -> (dense d sdot/ds (ns, ns), the total d sdot/dt (ns), sdot):
+    de (6) the rates of e's signal slots vectors.SIGNAL_SLOTS (z0, z0dot, z0ddot, gust, gust_dot, gust_ddot),
+    which the integrator fills from its signal (0 for a channel that does not move), so that df/dt = d f/d t
+    + d f/d e_sig . de takes every moving channel's share: one directional derivative, cheaper than the
+    (ns, 3) Jacobian d f/d(z0, z0dot, z0ddot) it replaces (5 % fewer operations in the C2 n = 1 lqi-hgo jac).
+    Common subexpressions are eliminated in each (the Jacobian shares most of its terms with sdot)."""
     names = ["s", "t", "pp", "pc", "c", "e"]
     sx = [ca.SX.sym(nm, rhs.size1_in(i)) for i, nm in enumerate(names)]
     sdot, u, y, aux = rhs(*sx)
     tag = rhs.name()
     f = ca.Function(f"ad_f_{tag}", sx, [ca.cse(sdot)], names, ["sdot"])
     out = ca.Function(f"ad_out_{tag}", sx, [ca.cse(ca.vertcat(u, y, aux))], names, ["row"])
-    from tuvgen.loop.vectors import ENVIRONMENT
-    assert ENVIRONMENT.slice("z0ddot").start == ENVIRONMENT.slice("z0").start + 2
-    e_sig = ca.vertcat(*[sx[5][ENVIRONMENT.slice("z0").start + k] for k in range(3)])  # the signal's slots
-    J_dfdt_f = ca.cse([ca.densify(ca.jacobian(sdot, sx[0])), ca.densify(ca.jacobian(sdot, sx[1])), sdot,
-                       ca.densify(ca.jacobian(sdot, e_sig))])
-    jac = ca.Function(f"ad_jac_{tag}", sx, J_dfdt_f, names, ["J", "dfdt", "sdot", "dfde"])
+    de = ca.SX.sym("de", SIGNAL_SLOTS.stop - SIGNAL_SLOTS.start)  # d e[SIGNAL_SLOTS] / dt
+    dfdt = ca.jacobian(sdot, sx[1]) + ca.jtimes(sdot, sx[5][SIGNAL_SLOTS], de)
+    J_dfdt_f = ca.cse([ca.densify(ca.jacobian(sdot, sx[0])), ca.densify(dfdt), sdot])
+    jac = ca.Function(f"ad_jac_{tag}", [*sx, de], J_dfdt_f, [*names, "de"], ["J", "dfdt", "sdot"])
     return f, out, jac
 
 
@@ -152,7 +201,8 @@ class NativeLoop:
         self.ns, self.nout = ns, sample.size
         ten = sample.slice("tension")
         self.model = _Model(ptr(fns[0]), ptr(fns[1]), ptr(fns[2]), *map(int, sizes), ns, iatt, nx, sample.size,
-                            sample.slice("min_vx").start, ten.start, ten.stop - ten.start)
+                            sample.slice("min_vx").start, ten.start, ten.stop - ten.start, SIGNAL_SLOTS.start,
+                            SIGNAL_SLOTS.stop - SIGNAL_SLOTS.start)
         self.drv = driver()
 
     def compiled(self, which: str = "f"):
@@ -181,8 +231,9 @@ class NativeLoop:
         e.g. Stats.extremes() of the previous call).
         emit_start: the first row is at t0. outputs False: no sample rows (rows is empty; the output function
         still runs at every step end for the extremes and the slack check). signal: None or (t0 [s], dt [s],
-        nodes (K, 3): value and two time derivatives, index in e): a time signal the integrator interpolates
-        (quintic Hermite) and writes into e[index:index + 3] before every call of the loop functions.
+        nodes (K, 3 m): each of m channels' value and two time derivatives, index in e) (environment_signal):
+        a time signal the integrator interpolates (quintic Hermite) and writes into e[index:index + 3 m] before
+        every call of the loop functions, within vectors.SIGNAL_SLOTS.
         Returns (traj (K, ns + 6), rows (K, nout), Stats): one row per sample in (t0, T], T itself, and a
         final one where the run stopped."""
         ns = self.ns
@@ -196,8 +247,10 @@ class NativeLoop:
         pp, pc, e = (np.ascontiguousarray(v, float) for v in (pp, pc, e))
         x_end = np.ascontiguousarray(quiet[4], float) if quiet else None
         sig = np.ascontiguousarray(signal[2], float) if signal is not None else None
-        if sig is not None and (sig.ndim != 2 or sig.shape[1] != 3 or sig.shape[0] < 2 or signal[3] + 3 > e.size):
-            raise ValueError(f"signal nodes must be (K >= 2, 3) and fit e at {signal[3]}, got {sig.shape}")
+        if sig is not None and (sig.ndim != 2 or sig.shape[1] % 3 or sig.shape[1] == 0 or sig.shape[0] < 2
+                                or not SIGNAL_SLOTS.start <= signal[3] <= SIGNAL_SLOTS.stop - sig.shape[1]):
+            raise ValueError(f"signal nodes must be (K >= 2, 3 m) and fit the signal slots {SIGNAL_SLOTS} of e at "
+                             f"{signal[3]}, got {sig.shape}")
         o = _Opts(METHODS[method], rtol, atol_v.ctypes.data_as(_dp), h0, hmax, hmin, 0.04, dt, att_limit,
                   int(bool(stop_attitude)), int(bool(stop_slack)), 1, int(max_steps),
                   int(quiet[0]) if quiet else 0, float(quiet[1]) if quiet else 0.0,
@@ -205,7 +258,8 @@ class NativeLoop:
                   x_end.ctypes.data_as(_dp) if quiet else None,
                   sig.ctypes.data_as(_dp) if sig is not None else None, sig.shape[0] if sig is not None else 0,
                   float(signal[0]) if sig is not None else 0.0, float(signal[1]) if sig is not None else 1.0,
-                  int(signal[3]) if sig is not None else 0, e.size, int(emit_start), int(outputs))
+                  int(signal[3]) if sig is not None else 0, sig.shape[1] // 3 if sig is not None else 0, e.size,
+                  int(emit_start), int(outputs))
         st = Stats()
         if extremes is None:
             st.peak, st.t_peak = abs(float(s0[self.model.iatt])), t0
@@ -222,4 +276,5 @@ class NativeLoop:
         return traj[:k], (rows[:k] if outputs else rows[:0]), st
 
 
-__all__ = ["NativeLoop", "Stats", "METHODS", "STATUS", "driver", "harmonic_nodes", "heave_nodes", "loop_functions"]
+__all__ = ["NativeLoop", "Stats", "METHODS", "STATUS", "driver", "environment_signal", "gust_nodes", "harmonic_nodes",
+           "heave_nodes", "loop_functions", "node_spacing"]

@@ -31,7 +31,8 @@ from tuvgen.loop import controllers as _controllers
 from tuvgen.loop.adaptive import METHODS, STATUS, NativeLoop
 from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
-from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, Layout, accumulator, aux_layout, sample_layout
+from tuvgen.loop.vectors import (CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, Layout, accumulator, aux_layout,
+                                 sample_layout)
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
 from tuvgen.model.state import attitude_index, state_size
 
@@ -180,7 +181,8 @@ class Simulator:
         du = ca.Function(f"loop_du_{tag}", sx, [ca.densify(ca.jacobian(u_app, sx[0])), u_app])
         if self.native is not None:
             jac, out = self.native.compiled("jac"), self.native.compiled("out")
-            self._jac = lambda *a: (lambda r: (r[0], r[2]))(jac(*a))  # (J, df/dt, sdot, df/de) -> (J, sdot)
+            de0 = np.zeros(SIGNAL_SLOTS.stop - SIGNAL_SLOTS.start)  # a steady environment (the tail's)
+            self._jac = lambda *a: (lambda r: (r[0], r[2]))(jac(*a, de0))  # (J, df/dt, sdot) -> (J, sdot)
             self._out = out
             self._du = self._compiled(du, du.name())
         else:
@@ -265,14 +267,16 @@ class Simulator:
         run; stop_on_slack ends it at a slack cable link (tension <= 0: outside the rigid-link model;
         without it the rigid-link equations are integrated on, as the dissertation does, and the result
         flags the run invalid); stop_on_failure also ends it once the attitude limit is passed. signal: None
-        or the tow point's heave as (t0, dt, nodes (K, 3)) (tuvgen.loop.adaptive.harmonic_nodes), written
-        into e's z0, z0dot, z0ddot along the run (adaptive methods only)."""
+        or the moving environment (the tow point's heave, a gust of the current) as (t0, dt, nodes (K, 3 m),
+        first e slot) (tuvgen.loop.adaptive.environment_signal), written into e's z0, z0dot, z0ddot and / or
+        gust, gust_dot, gust_ddot along the run (adaptive methods only)."""
         if self.method != "rk4":
             return self._run_adaptive(acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack,
                                       signal)
         if signal is not None:
-            raise ParameterError("a heaving tow point (--heave, --sea) needs an error-controlled --method (rodas4, dp5, "
-                                 "tsit5): the RK4 engine's compiled chunks take a constant environment")
+            raise ParameterError("a heaving tow point (--heave, --sea) or gusts of the current need an error-controlled "
+                                 "--method (rodas4, dp5, tsit5): the RK4 engine's compiled chunks take a constant "
+                                 "environment")
         chunk_segments = []
         for t_k, c, reset in segments:
             k = t_k / self.chunk_seconds
@@ -382,7 +386,7 @@ class Simulator:
                 atol=self.atol, dt=self.sample, hmin=defaults.HMIN, h0=h0, att_limit=defaults.ATTITUDE_LIMIT,
                 stop_attitude=stop_on_failure, stop_slack=stop_on_slack, max_steps=defaults.MAX_STEPS - info["steps"],
                 quiet=quiet, extremes=ext, emit_start=not trajs,
-                signal=None if signal is None else (*signal, ENVIRONMENT.slice("z0").start))
+                signal=signal)
             trajs.append(traj)
             rows.append(row)
             info["steps"] += st.nsteps

@@ -7,7 +7,7 @@ import numpy as np
 
 from tuvgen import defaults
 from tuvgen.errors import ParameterError
-from tuvgen.loop.adaptive import heave_nodes
+from tuvgen.loop.adaptive import environment_signal
 from tuvgen.loop.engine import Simulator
 from tuvgen.loop.result import SimResult, Status
 from tuvgen.loop.setup import LoopSetup, initial_state
@@ -71,7 +71,7 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     fin = _finish(sim, segs) if finish == "predict" else None
     jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": pp, "pc": pc, "e": ls.e,
              "segments": [(t, c, r) for t, c, r, _ in segs], "finish": fin,
-             "signal": None if h is None or not np.any(h.a) else heave_nodes(h, T)} for w, h in zip(W0, heaves)]
+             "signal": environment_signal(T, h)} for w, h in zip(W0, heaves)]
     post = lambda i, traj, samp, pred, info: _result(
         sim, ls, segs, jobs[i]["acc0"], traj, samp, T, tol, pred,
         _inputs(ls, W0[i], T, schedule, finish, x_plant, on_slack, heaves[i]), info)

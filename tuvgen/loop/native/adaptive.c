@@ -39,10 +39,12 @@ typedef int (*cfun)(const double **arg, double **res, cint *iw, double *w, int m
 typedef struct {
     cfun f;   /* (s, t, pp, pc, c, e) -> sdot (ns) */
     cfun out; /* (s, t, pp, pc, c, e) -> sample row (nout) */
-    cfun jac; /* (s, t, pp, pc, c, e) -> J (ns x ns, column-major), df/dt (ns), sdot (ns), df/de_sig (ns x 3) */
+    cfun jac; /* (s, t, pp, pc, c, e, de) -> J (ns x ns, column-major), the total df/dt (ns): d f/d t + d f/d e_sig . de,
+                 de = d e_sig/dt (n_sig) the signal slots' rates, sdot (ns) */
     cint sz_arg, sz_res, sz_iw, sz_w; /* the largest work sizes of the three */
     int ns, iatt, nx;                 /* loop state size, index of the attitude, plant state size */
     int nout, i_minvx, i_ten, nten;   /* sample row size; where min v_x and the link tensions are in it */
+    int e_sig, n_sig;                 /* the e slots e_sig .. e_sig + n_sig - 1 a signal may fill (jac's de) */
 } Model;
 
 typedef struct {
@@ -64,13 +66,15 @@ typedef struct {
     long long quiet_every; /* 0: off */
     double t_quiet, t_try, radius;
     const double *x_end;
-    /* a time signal of the environment (the tow point's heave): nodes sig_t0 + j sig_dt, j < sig_n, each
-       (value, d/dt, d2/dt2); quintic Hermite between nodes (C2), held beyond the last. Before every call of the
-       loop functions the value and its two derivatives at t go to e[sig_e], e[sig_e + 1], e[sig_e + 2] */
-    const double *sig;   /* (sig_n x 3) or NULL */
+    /* a time signal of the environment in sig_m channels (the tow point's heave, a gust of the current): nodes
+       sig_t0 + j sig_dt, j < sig_n, each channel's (value, d/dt, d2/dt2) there; quintic Hermite between nodes
+       (C2), held beyond the last. Before every call of the loop functions channel k's value and its two
+       derivatives at t go to e[sig_e + 3 k], e[sig_e + 3 k + 1], e[sig_e + 3 k + 2] (within the model's
+       e_sig .. e_sig + n_sig) */
+    const double *sig;   /* (sig_n x 3 sig_m) row-major, or NULL */
     long long sig_n;
     double sig_t0, sig_dt;
-    int sig_e, e_size;   /* where the signal goes in e, and the size of e */
+    int sig_e, sig_m, e_size; /* where the signal goes in e, its channels, and the size of e */
     int emit_start;      /* 1: the first row is at t0 itself */
     int outputs;         /* 0: no sample rows (states and extremes only; the output function runs at step ends) */
 } Opts;
@@ -95,17 +99,18 @@ typedef struct {
     long long nfev, njev, nout;
     const Opts *o;
     double *ebuf; /* a writable copy of e when a signal fills part of it */
-    double *dfde; /* (ns x 3) d f / d e at the signal's slots, column-major */
+    double *de;   /* (n_sig) d e_sig/dt for jac: the moving channels' first, second and third derivative, else 0 */
+    double *sigv; /* (sig_m x 4) each channel's value and first three derivatives at tt (set_args) */
 } Ctx;
 
-/* the signal at t: value and derivatives from the quintic Hermite interpolant of its nodes */
+/* the signal at t: for each channel k, v[4 k .. 4 k + 3] = value and three derivatives from the quintic Hermite
+   interpolant of its nodes (one set of basis polynomials for all channels) */
 static void signal_at(const Opts *o, double t, double *v) {
     double u = (t - o->sig_t0) / o->sig_dt;
     long long j = (long long)floor(u);
     if (j < 0) { j = 0; u = 0; }
     if (j >= o->sig_n - 1) { j = o->sig_n - 2; u = (double)(o->sig_n - 1); }
     double s = u - (double)j, h = o->sig_dt, s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
-    const double *a = o->sig + 3 * j, *b = a + 3;
     double H[6] = {1 - 10 * s3 + 15 * s4 - 6 * s5, s - 6 * s3 + 8 * s4 - 3 * s5, 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5,
                    10 * s3 - 15 * s4 + 6 * s5, -4 * s3 + 7 * s4 - 3 * s5, 0.5 * s3 - s4 + 0.5 * s5};
     double D[6] = {-30 * s2 + 60 * s3 - 30 * s4, 1 - 18 * s2 + 32 * s3 - 15 * s4, s - 4.5 * s2 + 6 * s3 - 2.5 * s4,
@@ -114,20 +119,26 @@ static void signal_at(const Opts *o, double t, double *v) {
                    60 * s - 180 * s2 + 120 * s3, -24 * s + 84 * s2 - 60 * s3, 3 * s - 12 * s2 + 10 * s3};
     double F[6] = {-60 + 360 * s - 360 * s2, -36 + 192 * s - 180 * s2, -9 + 36 * s - 30 * s2,
                    60 - 360 * s + 360 * s2, -24 + 168 * s - 180 * s2, 3 - 24 * s + 30 * s2};
-    double y[6] = {a[0], h * a[1], h * h * a[2], b[0], h * b[1], h * h * b[2]};
-    double p = 0, dp = 0, ddp = 0, dddp = 0;
-    for (int i = 0; i < 6; i++) { p += H[i] * y[i]; dp += D[i] * y[i]; ddp += E[i] * y[i]; dddp += F[i] * y[i]; }
-    v[0] = p; v[1] = dp / h; v[2] = ddp / (h * h); v[3] = dddp / (h * h * h);
+    const int m = o->sig_m;
+    const double *a = o->sig + (size_t)3 * m * j, *b = a + 3 * m;
+    for (int k = 0; k < m; k++, a += 3, b += 3, v += 4) {
+        double y[6] = {a[0], h * a[1], h * h * a[2], b[0], h * b[1], h * h * b[2]};
+        double p = 0, dp = 0, ddp = 0, dddp = 0;
+        for (int i = 0; i < 6; i++) { p += H[i] * y[i]; dp += D[i] * y[i]; ddp += E[i] * y[i]; dddp += F[i] * y[i]; }
+        v[0] = p; v[1] = dp / h; v[2] = ddp / (h * h); v[3] = dddp / (h * h * h);
+    }
 }
 
 static void set_args(Ctx *x, double t, const double *s) {
     x->tt = t;
     if (x->ebuf) {
-        double v[4];
-        signal_at(x->o, t, v);
-        x->ebuf[x->o->sig_e] = v[0]; x->ebuf[x->o->sig_e + 1] = v[1]; x->ebuf[x->o->sig_e + 2] = v[2];
+        const double *v = x->sigv;
+        double *eb = x->ebuf + x->o->sig_e;
+        signal_at(x->o, t, x->sigv);
+        for (int k = 0; k < x->o->sig_m; k++, v += 4, eb += 3) { eb[0] = v[0]; eb[1] = v[1]; eb[2] = v[2]; }
     }
     x->arg[0] = s; x->arg[1] = &x->tt; x->arg[2] = x->pp; x->arg[3] = x->pc; x->arg[4] = x->c; x->arg[5] = x->e;
+    x->arg[6] = x->de;
 }
 
 static int eval_f(Ctx *x, double t, const double *s, double *sdot) {
@@ -137,23 +148,19 @@ static int eval_f(Ctx *x, double t, const double *s, double *sdot) {
     return x->m->f(x->arg, x->res, x->iw, x->w, 0);
 }
 
-static void signal_at(const Opts *o, double t, double *v);
-
-/* J, the total df/dt (through the signal too: d f/d e_sig . d e_sig/dt, the signal's value, first and second
-   derivative advancing with its first, second and third) and f */
+/* J, the total df/dt (through the signal too: every moving channel's value, first and second derivative
+   advance with its first, second and third, de; the generated jac adds d f/d e_sig . de, one directional
+   derivative for all channels) and f */
 static int eval_jac(Ctx *x, double t, const double *s, double *J, double *dfdt, double *sdot) {
     set_args(x, t, s);
-    x->res[0] = J; x->res[1] = dfdt; x->res[2] = sdot; x->res[3] = x->dfde;
-    x->njev++;
-    int r = x->m->jac(x->arg, x->res, x->iw, x->w, 0);
-    if (x->ebuf) {
-        double v[4];
-        signal_at(x->o, t, v);
-        const int n = x->m->ns;
-        for (int k = 0; k < 3; k++)
-            for (int i = 0; i < n; i++) dfdt[i] += x->dfde[i + (size_t)k * n] * v[k + 1];
+    if (x->ebuf) { /* the signal at t is in sigv (set_args) */
+        double *d = x->de + (x->o->sig_e - x->m->e_sig);
+        const double *v = x->sigv;
+        for (int k = 0; k < x->o->sig_m; k++, v += 4, d += 3) { d[0] = v[1]; d[1] = v[2]; d[2] = v[3]; }
     }
-    return r;
+    x->res[0] = J; x->res[1] = dfdt; x->res[2] = sdot;
+    x->njev++;
+    return x->m->jac(x->arg, x->res, x->iw, x->w, 0);
 }
 
 static int eval_out(Ctx *x, double t, const double *s, double *o) {
@@ -285,16 +292,16 @@ static void write_traj(const Model *m, double *dst, const double *s, double t, c
 static void ctx_open(Ctx *x, const Model *m, const double *pp, const double *pc, const double *c, const double *e) {
     memset(x, 0, sizeof *x);
     x->m = m;
-    x->arg = calloc((size_t)(m->sz_arg > 6 ? m->sz_arg : 6), sizeof(double *));
-    x->res = calloc((size_t)(m->sz_res > 4 ? m->sz_res : 4), sizeof(double *));
+    x->arg = calloc((size_t)(m->sz_arg > 7 ? m->sz_arg : 7), sizeof(double *));
+    x->res = calloc((size_t)(m->sz_res > 3 ? m->sz_res : 3), sizeof(double *));
     x->iw = calloc((size_t)m->sz_iw + 1, sizeof(cint));
     x->w = calloc((size_t)m->sz_w + 1, sizeof(double));
-    x->dfde = calloc((size_t)m->ns * 3, sizeof(double));
+    x->de = calloc((size_t)(m->n_sig > 0 ? m->n_sig : 1), sizeof(double)); /* no signal: the rates stay 0 */
     x->pp = pp; x->pc = pc; x->c = c; x->e = e;
 }
 
 static void ctx_close(Ctx *x) {
-    free(x->arg); free(x->res); free(x->iw); free(x->w); free(x->ebuf); free(x->dfde);
+    free(x->arg); free(x->res); free(x->iw); free(x->w); free(x->ebuf); free(x->de); free(x->sigv);
 }
 
 /* ---------------------------------------------------------------- the integrator
@@ -315,10 +322,11 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     Ctx x;
     ctx_open(&x, m, pp, pc, NULL, e);
     x.o = o;
-    if (o->sig && o->sig_n >= 2) {
+    if (o->sig && o->sig_n >= 2 && o->sig_m >= 1) { /* (the caller checks sig_e .. sig_e + 3 sig_m within e_sig, n_sig) */
         x.ebuf = calloc((size_t)o->e_size, sizeof(double));
         memcpy(x.ebuf, e, (size_t)o->e_size * sizeof(double));
         x.e = x.ebuf;
+        x.sigv = calloc((size_t)o->sig_m * 4, sizeof(double));
     }
     double *buf = calloc((size_t)n * 24 + (size_t)n * n * 2 + (size_t)m->nout * 2 + 8, sizeof(double));
     int *piv = calloc((size_t)n, sizeof(int));
