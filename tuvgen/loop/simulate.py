@@ -29,7 +29,7 @@ def check_horizon(T: float) -> float:
 
 def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
              schedule=(), finish: str = "simulate", stop_on_failure: bool = False, x_plant=None,
-             progress=None, on_slack: str = "stop", heave=None) -> SimResult:
+             progress=None, on_slack: str = "stop", heave=None, gusts=None) -> SimResult:
     """Run one closed loop from w0 (4,) [rad, rad/s] to T [s] (default ls.T_default); schedule: Switch
     events. Never raises for a diverging run (it is a failed result with its reason).
     finish: "simulate" integrates to T; "predict" ends the integration near the end equilibrium and
@@ -40,18 +40,24 @@ def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: 
     it); "continue" integrates the rigid-link equations on (the dissertation's model, which ignores
     tension) and flags the result invalid (valid False, the slack in `validity`). heave: None (a steady
     tow point) or a tuvgen.sea.Heave, the tow point's vertical motion (a steady current is the plant's:
-    its parameters c0, c1, e.g. Params.perturbed(current=...))."""
+    its parameters c0, c1, e.g. Params.perturbed(current=...)). gusts: None (a steady current) or a
+    tuvgen.sea.Gusts, slow fluctuations g(t) added to the plant's surface current c0 (quasi-steadily: no
+    dc0/dt force; the caller may refuse gusts that reach the towing speed, Gusts.check_against_tow). A
+    heave or gusts (even of zero amplitude) make it a run at sea: success is holding on to T ("held at sea"),
+    the metrics are taken after the longer build-up, and it needs finish "simulate" and an error-controlled
+    method (the adaptive engine drives them as its time signal)."""
     return simulate_batch(sim, ls, [w0], T, tol=tol, schedule=schedule, finish=finish,
                           stop_on_failure=stop_on_failure, x_plant=x_plant, progress=progress, on_slack=on_slack,
-                          heave=None if heave is None else [heave])[0]
+                          heave=None if heave is None else [heave], gusts=None if gusts is None else [gusts])[0]
 
 
 def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
                    schedule=(), workers: int | None = None, finish: str = "simulate",
                    stop_on_failure: bool = False, x_plant=None, progress=None,
-                   on_slack: str = "stop", heave=None) -> list[SimResult]:
+                   on_slack: str = "stop", heave=None, gusts=None) -> list[SimResult]:
     """Many runs of one loop on both cores: initial deviations W0 (B, 4) [rad, rad/s]; heave: None or one
-    tuvgen.sea.Heave per run (a list of B; None entries: a steady tow point)."""
+    tuvgen.sea.Heave per run (a list of B; None entries: a steady tow point); gusts: None or one
+    tuvgen.sea.Gusts per run (a list of B; None entries: a steady current)."""
     if finish not in ("simulate", "predict"):
         raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
     if on_slack not in ON_SLACK:
@@ -66,15 +72,20 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     heaves = [None] * len(W0) if heave is None else list(heave)
     if len(heaves) != len(W0):
         raise ParameterError(f"heave: one per run, got {len(heaves)} for {len(W0)} runs")
+    gustss = [None] * len(W0) if gusts is None else list(gusts)
+    if len(gustss) != len(W0):
+        raise ParameterError(f"gusts: one per run, got {len(gustss)} for {len(W0)} runs")
     if finish == "predict" and any(h is not None for h in heaves):
         raise ParameterError("a heaving tow point never lets the loop settle: integrate to T (finish='simulate')")
+    if finish == "predict" and any(g is not None for g in gustss):
+        raise ParameterError("gusts of the current never let the loop settle: integrate to T (finish='simulate')")
     fin = _finish(sim, segs) if finish == "predict" else None
     jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": pp, "pc": pc, "e": ls.e,
              "segments": [(t, c, r) for t, c, r, _ in segs], "finish": fin,
-             "signal": environment_signal(T, h)} for w, h in zip(W0, heaves)]
+             "signal": environment_signal(T, h, g)} for w, h, g in zip(W0, heaves, gustss)]
     post = lambda i, traj, samp, pred, info: _result(
         sim, ls, segs, jobs[i]["acc0"], traj, samp, T, tol, pred,
-        _inputs(ls, W0[i], T, schedule, finish, x_plant, on_slack, heaves[i]), info)
+        _inputs(ls, W0[i], T, schedule, finish, x_plant, on_slack, heaves[i], gustss[i]), info)
     return sim.run_many(jobs, T, stop_on_failure=stop_on_failure, workers=workers, post=post, progress=progress,
                         stop_on_slack=on_slack == "stop")
 
@@ -105,7 +116,7 @@ def _finish(sim, segs):
     return end_ls.end_equilibrium, t_quiet
 
 
-def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant, on_slack, heave=None) -> dict:
+def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant, on_slack, heave=None, gusts=None) -> dict:
     """What the run was asked: echoed in its JSON (README, "JSON output")."""
     p = ls.design_params
     pl = ls.plant_params.values
@@ -123,7 +134,8 @@ def _inputs(ls: LoopSetup, w0, T, schedule, finish, x_plant, on_slack, heave=Non
             "design": {k: (np.asarray(v).tolist() if not np.isscalar(v) else v) for k, v in d.items()},
             "initial": ls.initial if x_plant is None else "given", "finish": finish, "on_slack": on_slack,
             "cable": ls.cable, "current": {"c0": float(pl.get("c0", 0.0)), "c1": float(pl.get("c1", 0.0))},
-            "heave": None if heave is None else heave.describe()}
+            "heave": None if heave is None else heave.describe(),
+            "gusts": None if gusts is None else gusts.describe()}
 
 
 def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) -> SimResult:
@@ -158,8 +170,9 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
         wh = xhat[sel] - seg_ls.target_state
         with np.errstate(over="ignore", invalid="ignore"):  # a diverging run's last samples overflow: W is inf there
             W[sel] = np.sum((wh @ seg_ls.P) * wh, axis=1)
-    # at sea the metrics are those of the sea at full strength: after the ship's motion has built up
-    t_from = float(inputs["heave"].get("build_up_s", 0.0)) if inputs.get("heave") else 0.0
+    # at sea the metrics are those of the sea at full strength: after the ship's motion and the gusts have built up
+    at_sea = _at_sea(inputs)
+    t_from = max([0.0] + [float(inputs[k].get("build_up_s", 0.0)) for k in ("heave", "gusts") if inputs.get(k)])
     metrics = run_metrics(t, Y, U, ten, segs, float(CONTROLLER_DATA.get(ls.c, "u_limit")), t_from)
     final_ls = segs[-1][3]
     x_end = final_ls.end_equilibrium
@@ -219,8 +232,8 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
     elif not reached_T:
         status, t_fail = Status.STOPPED_EARLY, float(t[-1])
         reason = f"integration stopped early at t = {t[-1]:.2f} s"
-    elif inputs.get("heave") is not None:
-        # a moving tow point never lets the loop settle: success is holding on over the horizon
+    elif at_sea:
+        # a moving tow point or current never lets the loop settle: success is holding on over the horizon
         m = metrics
         status, t_fail = Status.HELD, None
         reason = (f"held at sea to T = {T:g} s: depth error RMS {m['depth_error_rms_m']:.3f} m (max "
@@ -241,13 +254,18 @@ def _result(sim, ls, segs, acc0, traj, samp, T, tol, predicted, inputs, info) ->
         reason = "converged"
     if status not in (Status.CONVERGED, Status.HELD) and t_over is not None and status is not Status.ATTITUDE_LIMIT:
         reason += f"; attitude beyond +-{lim_deg:g} deg from t = {t_over:.2f} s"
-    crit = criterion_text(tol, T, sim.steps, inputs.get("on_slack", "stop"), inputs.get("heave") is not None)
+    crit = criterion_text(tol, T, sim.steps, inputs.get("on_slack", "stop"), at_sea)
     if predicted is not None:
         crit += (f"; simulated to t = {predicted['t']:g} s, then x(T) from the loop's linearisation "
                  f"(within {defaults.PREDICT_RADIUS:g} of the equilibrium)")
     return SimResult(status, reason, float(T), t_end, t, S[:, :nx], xhat, U, Y, W, peak, final_err, min_vx, crit,
                      t_fail, inputs, ten, run_ext["min_tension"], run_ext["max_tension"], run_ext["max_tow_tension"],
                      slack_text, t_rev, dict(info), metrics)
+
+
+def _at_sea(inputs: dict) -> bool:
+    """Whether a run's environment moves (a heave or gusts given): it never settles, success is holding on."""
+    return inputs.get("heave") is not None or inputs.get("gusts") is not None
 
 
 def run_metrics(t, Y, U, ten, segs, u_limit: float, t_from: float = 0.0) -> dict:
