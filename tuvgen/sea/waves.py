@@ -81,8 +81,36 @@ class RampedSignal:
         return r2 * self._raw(t, 0) + 2 * r1 * self._raw(t, 1) + r * self._raw(t, 2)
 
 
+class HarmonicSignal(RampedSignal):
+    """A sum of harmonics sum_i a_i cos(w_i t + phi_i) (arrays a, w, phi of the subclass) grown from rest by
+    its build-up, as the adaptive engine's signal: its nodes come from C by rotation (node_dt, nodes)."""
+
+    node_dt_max = 0.2  # [s] the largest node spacing (a subclass of slow signals allows more)
+
+    def _raw(self, t, d):
+        t = np.asarray(t, float)[..., None]
+        th = self.w * t + self.phi
+        return np.sum(self.a * self.w ** d * [np.cos, lambda x: -np.sin(x), lambda x: -np.cos(x)][d](th), axis=-1)
+
+    @property
+    def is_still(self) -> bool:
+        """No motion at all (every amplitude 0): the run is the steady environment's, exactly."""
+        return not np.any(self.a)
+
+    def node_dt(self) -> float:
+        """The node spacing [s] this signal needs (tuvgen.loop.adaptive.node_spacing)."""
+        from tuvgen.loop.adaptive import node_spacing
+        return node_spacing(self, self.node_dt_max)
+
+    def nodes(self, T: float, dt: float | None = None):
+        """(t0 [s], dt [s], nodes (K, 3)) of the signal and its two derivatives on [0, T] for the engine's
+        signal (computed in C by rotation; dt default node_dt())."""
+        from tuvgen.loop.adaptive import ramped_nodes
+        return ramped_nodes(self, T, self.node_dt() if dt is None else dt)
+
+
 @dataclass(frozen=True)
-class Heave(RampedSignal):
+class Heave(HarmonicSignal):
     """z0(t) = sum_i a_i cos(w_i t + phi_i) [m] (positive down) and its derivatives, at any t [s]."""
 
     a: np.ndarray    # amplitudes [m]
@@ -90,25 +118,9 @@ class Heave(RampedSignal):
     phi: np.ndarray  # phases [rad]
     build_up: float = 0.0  # [s]: the motion grows from rest over this time (a C2 ramp r(t)), 0: none
 
-    def _raw(self, t, d):
-        t = np.asarray(t, float)[..., None]
-        th = self.w * t + self.phi
-        return np.sum(self.a * self.w ** d * [np.cos, lambda x: -np.sin(x), lambda x: -np.cos(x)][d](th), axis=-1)
-
     def with_build_up(self, seconds: float) -> "Heave":
         _check_build_up(seconds)
         return Heave(self.a, self.w, self.phi, float(seconds))
-
-    @property
-    def is_still(self) -> bool:
-        """No motion at all (every amplitude 0): the run is the steady tow point's, exactly."""
-        return not np.any(self.a)
-
-    def nodes(self, T: float, dt: float | None = None):
-        """(t0 [s], dt [s], nodes (K, 3)) of z0 and its two derivatives on [0, T] for the engine's signal
-        (tuvgen.loop.adaptive.heave_nodes: computed in C by rotation; dt default its accuracy bound)."""
-        from tuvgen.loop.adaptive import heave_nodes
-        return heave_nodes(self, T, dt)
 
     def describe(self) -> dict:
         """The realisation in a few numbers (what a result's JSON echoes)."""
@@ -195,14 +207,20 @@ class HeaveRecord(RampedSignal):
         up = np.flatnonzero((d[:-1] < 0) & (d[1:] >= 0))
         return float((self.t[up[-1]] - self.t[up[0]]) / (up.size - 1)) if up.size > 1 else self.duration
 
+    def node_dt(self) -> float:
+        """The finer of 0.2 s and the record's median sample spacing [s] (the spline is a quintic between
+        samples, so the quintic Hermite between nodes on that grid reproduces it closely), and 10 nodes over the
+        build-up ramp."""
+        dt = min(0.2, float(np.median(np.diff(self.t))))
+        return min(dt, self.build_up / 10) if self.build_up > 0 else dt
+
     def nodes(self, T: float, dt: float | None = None):
-        """(t0 [s], dt [s], nodes (K, 3)) of z0, z0dot, z0ddot on [0, T] for the engine's signal: dt default
-        the finer of 0.2 s and the record's median sample spacing (the spline is a quintic between samples, so
-        the quintic Hermite between nodes on that grid reproduces it closely)."""
+        """(t0 [s], dt [s], nodes (K, 3)) of z0, z0dot, z0ddot on [0, T] for the engine's signal (dt default
+        node_dt()); a record shorter than T is refused."""
         if T > self.duration + 1e-9:
             raise ParameterError(f"the heave record {self.source} lasts {self.duration:g} s, shorter than the run's "
                                  f"T = {T:g} s: give a longer record or a shorter --T")
-        dt = min(0.2, float(np.median(np.diff(self.t)))) if dt is None else float(dt)
+        dt = self.node_dt() if dt is None else float(dt)
         K = int(math.ceil(T / dt)) + 2
         tt = dt * np.arange(K)
         return 0.0, dt, np.ascontiguousarray(np.column_stack([self.z0(tt), self.z0dot(tt), self.z0ddot(tt)]))
