@@ -52,6 +52,25 @@ def test_sampled_loop_converges_to_the_continuous_loop(controller, rates, lo, hi
     assert errs[-1] < 1e-3  # [rad, rad/s] at the fastest rate
 
 
+def test_sampled_loop_in_gusts_converges_to_the_continuous_loop():
+    """Gusts of the current (0.2 m/s RMS over 20-200 s, strong so that they show within 40 s) in the sampled
+    loop, the same way as the heave, against the adaptive engine's gust channel at rtol 1e-10, holding the
+    design depth: first order in 1/f_c (measured 0.97, 0.99), and the gusts' own effect on the run is 100x the
+    sampled loop's error (a sampled loop that dropped them would be that far off)."""
+    from tuvgen.loop.engine import Simulator
+    from tuvgen.loop.simulate import simulate
+    from tuvgen.sea import Gusts
+    g = Gusts(0.2, 63.0, seed=3, build_up=10.0)
+    rows = loop_convergence(C2, "lqi-kalman", rates=(100, 200, 400), gusts=g, T=40.0, step=0.0)
+    errs, orders = [r["error"] for r in rows], [r["order"] for r in rows[1:]]
+    print([f"{r['rate_hz']:g} Hz: {r['error']:.3e}" for r in rows], "orders", [f"{o:.2f}" for o in orders])
+    assert all(r["status"] == "held at sea" for r in rows)
+    assert all(0.9 <= o <= 1.2 for o in orders), (errs, orders)
+    ls, sim = setup(C2, 1, "lqi-kalman"), Simulator(1, "lqi-kalman", rtol=1e-10, atol=1e-12)
+    effect = np.max(np.abs(simulate(sim, ls, np.zeros(4), 40.0, gusts=g).x - simulate(sim, ls, np.zeros(4), 40.0).x))
+    assert effect > 100 * errs[-1], (effect, errs)
+
+
 def test_sampled_loop_at_sea_converges_to_the_continuous_loop_at_sea():
     """The heave in the sampled loop (its value and derivatives at every sample, the quintic Hermite between
     them for the plant's sub-steps) against the adaptive engine's heave (its own nodes, in C) at rtol 1e-10: first

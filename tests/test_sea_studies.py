@@ -98,3 +98,34 @@ def test_robustness_cli_at_sea_json(tmp_path, capsys):
     assert len(out["rows"]) == 24 and out["sea"]["heave"]["period_s"] == 8.0
     assert {r["status"] for r in out["rows"]} <= {"held at sea", "attitude limit", "non-finite state"}
     assert all("depth_error_rms_m" in r["metrics"] for r in out["rows"] if r["peak_attitude_deg"] is not None)
+
+
+def test_gusts_reach_every_run_of_a_study_with_each_runs_seed(ex):
+    """A Monte-Carlo study under gusts alone (RMS 0.1 m/s, 120 s): run k's gusts are realised from seed + k, and
+    each stored run is the tuvgen.simulate run with those gusts (the spec carries them as content)."""
+    from tuvgen.studies.montecarlo import montecarlo
+    st = SeaState(Current(0.3), seed=7, gusts=(0.1, 120.0))
+    e = montecarlo(ex, "C2", 1, ["lqi-kalman"], sea=st, runs=2, seed=7, T=120.0)[0]
+    p = case("C2")
+    ls = setup(p, 1, "lqi-kalman", plant=p.perturbed(current=st.current))
+    sim = Simulator(1, "lqi-kalman", method=defaults.MC_METHOD, rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL)
+    for k in range(2):
+        ref = simulate(sim, ls, np.zeros(4), 120.0, gusts=st.gust(7 + k), on_slack="continue")
+        assert e["per_run"]["depth_error_rms_m"][k] == pytest.approx(ref.metrics["depth_error_rms_m"], rel=1e-12)
+    assert e["per_run"]["depth_error_rms_m"][0] != e["per_run"]["depth_error_rms_m"][1]
+    assert e["sea"]["gusts"] == {"rms_m_s": 0.1, "period_s": 120.0}
+
+
+def test_gusts_in_a_conditions_file(tmp_path):
+    from tuvgen.errors import ParameterError
+    from tuvgen.sea import load_sea_state
+    f = tmp_path / "c.toml"
+    f.write_text('[current]\nc0 = { value = 0.3, unit = "m/s" }\ngust_rms = { value = 0.05, unit = "m/s" }\n'
+                 'gust_period = { value = 300, unit = "s" }\n')
+    st = load_sea_state(f)
+    assert st.gusts == (0.05, 300.0) and st.moving and not st.tow_moving and st.heave() is None
+    g = st.gust(3)
+    assert g.rms == 0.05 and g.period == 300.0 and g.seed == 3 and g.build_up == pytest.approx(300 / 10 ** 0.5)
+    f.write_text('[current]\ngust_period = { value = 300, unit = "s" }\n')
+    with pytest.raises(ParameterError, match="gust_period needs gust_rms"):
+        load_sea_state(f)

@@ -106,7 +106,8 @@ def sea_state(a):
     and --build-up): a tuvgen.sea.SeaState (calm when none is given)."""
     from tuvgen.sea import Current, SeaState, load_sea_state
     given = [o for o, v in (("--current", a.current), ("--heave", getattr(a, "heave", None)),
-                            ("--sea", getattr(a, "sea", None))) if v is not None]
+                            ("--sea", getattr(a, "sea", None)), ("--gusts", getattr(a, "gusts", None)))
+             if v is not None]
     build_up = getattr(a, "build_up", None)
     if getattr(a, "conditions", None):
         if given:
@@ -131,9 +132,16 @@ def sea_state(a):
         irregular = _colon_numbers(a.sea, (2, 3), "--sea takes HS:TP[:GAMMA] ([m], [s], [-]), e.g. --sea 2.0:8")
         if len(irregular) == 2:
             irregular = (*irregular, 3.3)  # JONSWAP's standard peak enhancement
+    gusts = None
+    if getattr(a, "gusts", None) is not None:
+        gusts = _colon_numbers(a.gusts, (1, 2), "--gusts takes RMS[:PERIOD] ([m/s], [s]), e.g. --gusts 0.05:190")
+        if len(gusts) == 1:
+            gusts = (gusts[0], 190.0)
     source = " ".join(f"{o} {v}" for o, v in (("--current", a.current), ("--heave", getattr(a, "heave", None)),
-                                              ("--sea", getattr(a, "sea", None))) if v is not None) or "calm"
-    return SeaState(current, regular, irregular, int(getattr(a, "seed", 0) or 0), build_up, source, record=record)
+                                              ("--sea", getattr(a, "sea", None)), ("--gusts", getattr(a, "gusts", None)))
+                      if v is not None) or "calm"
+    return SeaState(current, regular, irregular, int(getattr(a, "seed", 0) or 0), build_up, source, record=record,
+                    gusts=gusts)
 
 
 def study_sea(a, vehicles=()):
@@ -151,7 +159,22 @@ def study_sea(a, vehicles=()):
             if not eq.success:
                 raise ParameterError(f"no equilibrium of {p.label} holds its design depth in the current "
                                      f"{st.current.c0:g} m/s ({eq.message}); use a weaker --current")
+    check_gusts(a, st, vehicles, GUST_HORIZON)
     return st
+
+
+GUST_HORIZON = 1200.0  # [s] a study's gusts are checked against the towing speed over this (runs are shorter)
+
+
+def check_gusts(a, st, vehicles, T: float) -> None:
+    """Gusts that, on the steady current, reach a vehicle's towing speed within T [s] (reversed flow at the
+    surface): a one-line refusal naming the RMS that would not."""
+    g = st.gust()
+    if g is None:
+        return
+    for p in vehicles:
+        v0 = a.v0 if getattr(a, "v0", None) is not None else float(p["v0"])
+        g.check_against_tow(v0, T, st.current)
 
 
 def numbers(text: str, count: int | None = None, what: str = "values") -> list[float]:

@@ -26,7 +26,7 @@ def build_parser(prog: str = PROG):
         "0.5 m over the second half) and their RMS depth error; a rate at which the sampled loop is unstable is "
         "marked so."),
         ["case", "params", "controllers", "rates", "noise-levels", "hardware", "discretisation", "servo", "delay",
-         "seeds", "w0-level", "sweep-T", "n", "current", "heave", "sea", "seed", "build-up", "conditions", "plot",
+         "seeds", "w0-level", "sweep-T", "n", "current", "heave", "sea", "gusts", "seed", "build-up", "conditions", "plot",
          "format"],
         epilog=__doc__.split("Examples::")[1], raw=True, controllers={"default": "lqi-hgo,lqi-kalman"},
         n={"help": "cable segments of the plant, integer >= 1 (the controller is the n = 1 design)"})

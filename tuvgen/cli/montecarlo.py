@@ -39,7 +39,7 @@ PROG = "python -m tuvgen.montecarlo"
 
 def build_parser(prog: str = PROG):
     return parser(prog, DESCRIPTION, [
-        "case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "mc-controllers", "runs", "seed", "sea",
+        "case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "mc-controllers", "runs", "seed", "sea", "gusts",
         "heave", "current", "build-up", "conditions", "w0-range", "current-range", "mc-T", "mc-method", "mc-rtol",
         "mc-atol", "initial", "cable", "plot", "store", "scheduler", "no-progress"],
         epilog="examples:\n" + __doc__.split("Examples::")[1], raw=True,

@@ -19,7 +19,7 @@ PROG = "python -m tuvgen.robustness"
 
 
 def build_parser(prog: str = PROG):
-    return parser(prog, DESCRIPTION, ["case", "params", "ns", "initial", "cable", "current", "heave", "sea", "seed",
+    return parser(prog, DESCRIPTION, ["case", "params", "ns", "initial", "cable", "current", "heave", "sea", "gusts", "seed",
                                       "build-up", "conditions", "format", "store", "scheduler", "no-progress"],
                   ns={"default": "1,2,3,5"}, raw=True)
 

@@ -21,6 +21,7 @@ import numpy as np
 
 from tuvgen import defaults
 from tuvgen.cli.common import (
+    check_gusts,
     check_output_path,
     dump_json,
     nominal_params,
@@ -119,7 +120,7 @@ def build_parser(prog: str = PROG):
         "Exit code 0 when the run was done, whatever its outcome (SUCCESS or FAILURE is the result)."),
         ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controller", "w0", "T", "v0-profile",
          "u-limit", "eps", "method", "rtol", "atol", "h", "initial", "cable", "on-slack", "stop-on-failure", "csv",
-         "plot", "switch", "reference", "w0-file", "current", "heave", "sea", "seed", "build-up", "conditions",
+         "plot", "switch", "reference", "w0-file", "current", "heave", "sea", "gusts", "seed", "build-up", "conditions",
          "hardware", "rate", "discretisation", "noise", "servo", "delay", "noise-seed"],
         epilog=__doc__.split("Examples::")[1], raw=True,
         plot={"help": "write the run's figure (depth, attitude, wings, errors, W, v0, tension) to this PNG"},
@@ -170,8 +171,8 @@ def body(a, prog: str = PROG) -> int:
         raise ParameterError(f"--atol must be > 0 (rad, rad/s), got {a.atol:g} (e.g. 1e-8)")
     sea = sea_state(a)
     if sea.moving and method == "rk4":
-        raise ParameterError("--heave / --sea move the tow point along the run: that needs an error-controlled "
-                             "--method (rodas4, dp5, tsit5); the RK4 engine takes a constant environment")
+        raise ParameterError("--heave / --sea / --gusts move the environment along the run: that needs an "
+                             "error-controlled --method (rodas4, dp5, tsit5); the RK4 engine takes a constant one")
     hw = None
     if any(v is not None for v in (a.hardware, a.rate, a.discretisation, a.noise, a.servo, a.delay, a.noise_seed)):
         from tuvgen.cli.export import hardware_from_args
@@ -202,41 +203,41 @@ def body(a, prog: str = PROG) -> int:
     if T is None and schedule:
         T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
     T = check_horizon(ls.T_default if T is None else T)
+    check_gusts(a, sea, [nominal], T)  # gusts reaching the towing speed: refused before the compile
+    heave, gusts = sea.heave(), sea.gust()
     print(f"{prog}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
     if hw is not None:
-        return _sampled(a, ls, hw, w0, T, schedule, csv_path, plot_path, nominal, n, ctrl, sea)
+        return _sampled(a, ls, hw, w0, T, schedule, csv_path, plot_path, nominal, n, ctrl, sea, heave, gusts)
     sim = Simulator(n, ctrl, h=a.h, method=method, rtol=a.rtol, atol=a.atol, cable=ls.cable)
-    heave = sea.heave()
     if W0 is not None:
-        return _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl, heave)
+        return _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl, heave, gusts)
     cb = _progress(T)
     res = simulate(sim, ls, np.radians(w0), T, schedule=schedule, stop_on_failure=a.stop_on_failure, progress=cb,
-                   on_slack=a.on_slack, heave=heave)
+                   on_slack=a.on_slack, heave=heave, gusts=gusts)
     if cb:
         print(file=sys.stderr)
-    return _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave)
+    return _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave, gusts)
 
 
-def _sampled(a, ls, hw, w0, T, schedule, csv_path, plot_path, nominal, n, ctrl, sea) -> int:
+def _sampled(a, ls, hw, w0, T, schedule, csv_path, plot_path, nominal, n, ctrl, sea, heave, gusts) -> int:
     """The run with the controller as a sampled program on the vehicle's computer (tuvgen.hardware)."""
     from tuvgen.hardware.discrete import check_output_feedback, check_rate
     from tuvgen.hardware.sampled import run_sampled, simulator_for
     check_output_feedback(ctrl)
     for one in [ls] + [sw.ls for sw in schedule]:
         check_rate(one, hw)  # a one-line refusal naming the smallest stable rate, before compiling
-    heave = sea.heave()
     res = run_sampled(simulator_for(ls, hw), ls, hw, np.radians(w0), T, schedule=schedule, on_slack=a.on_slack,
-                      stop_on_failure=a.stop_on_failure, check=False, heave=heave)
-    return _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave)
+                      stop_on_failure=a.stop_on_failure, check=False, heave=heave, gusts=gusts)
+    return _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave, gusts)
 
 
-def _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave) -> int:
+def _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave, gusts) -> int:
     if csv_path:
         from tuvgen.loop.output import write_csv
         write_csv(res, csv_path)
     if plot_path:
         from tuvgen.loop.output import plot_run
-        save_figure(lambda: plot_run(res, ls, schedule, heave=heave), plot_path)
+        save_figure(lambda: plot_run(res, ls, schedule, heave=heave, gusts=gusts), plot_path)
     if a.format == "json":
         dump_json({**res.to_dict(), "sea": sea.describe()})
     else:
@@ -255,11 +256,12 @@ def _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea
     return 0
 
 
-def _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl, heave=None) -> int:
+def _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl, heave=None, gusts=None) -> int:
     """--w0-file: every deviation of the file as one batch on both cores; one JSON list or one line per run."""
     from tuvgen.loop.simulate import simulate_batch
     results = simulate_batch(sim, ls, np.radians(W0), T, schedule=schedule, stop_on_failure=a.stop_on_failure,
-                             on_slack=a.on_slack, heave=None if heave is None else [heave] * len(W0))
+                             on_slack=a.on_slack, heave=None if heave is None else [heave] * len(W0),
+                             gusts=None if gusts is None else [gusts] * len(W0))
     paths = []
     if csv_path:
         from pathlib import Path

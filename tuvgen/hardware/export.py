@@ -324,7 +324,7 @@ def run_in_loop(ctrl: CController, ssim, ls, hw: Hardware, w0, T: float, seed: i
     """The exported step in the loop with the simulated plant, sample by sample, against the in-process
     sampled-data simulation of the same run: {"max_rel_diff" (u, controller state, plant state), "u_rel_diff",
     "xc_rel_diff", "x_rel_diff", "samples", "T"}."""
-    from tuvgen.hardware.sampled import hardware_vector, initial_loop_state, run_sampled
+    from tuvgen.hardware.sampled import SIGNAL_ROWS, hardware_vector, initial_loop_state, run_sampled
     from tuvgen.hardware.sensors import NoiseStream
     hw = resolve(hw, ls.controller)
     res = run_sampled(ssim, ls, hw, w0, T, seed=seed, on_slack="continue", check=False)
@@ -348,7 +348,7 @@ def run_in_loop(ctrl: CController, ssim, ls, hw: Hardware, w0, T: float, seed: i
         t = ext[0]
         y_used, buf_next, _ = (np.array(v).ravel() for v in ssim.sensor_call(s, t, noise[:, k], pp, e, hwv))
         u, xc = ctrl.step(y_used, r)
-        pacc = np.array(ssim.plant_call(np.concatenate([s[ssim.plant_slice], ext]), u, pp, e, hwv, h, np.zeros(6),
+        pacc = np.array(ssim.plant_call(np.concatenate([s[ssim.plant_slice], ext]), u, pp, e, hwv, h, np.zeros(SIGNAL_ROWS),
                                         t)[0]).ravel()  # still water: the export's check is the design's
         n_pl = ssim.nx + ssim.nsv
         ext = pacc[n_pl:]

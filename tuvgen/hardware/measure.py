@@ -108,7 +108,7 @@ def stable_rates(ls, discretisations=("zoh", "zoh:1", "zoh:4", "rk4:1", "rk4:2",
 
 
 def loop_convergence(params, controller, rates=(50, 100, 200, 400), w0=(0.0, 0.0, 0.0, 0.0), step: float = 0.5,
-                     T: float = 20.0, discretisation: str = "zoh", heave=None) -> list[dict]:
+                     T: float = 20.0, discretisation: str = "zoh", heave=None, gusts=None) -> list[dict]:
     """[{rate_hz, error, order}]: max |x_sampled - x_cont| over the run on the 20 ms grid [rad, rad/s] of the
     sampled-data loop (noiseless, ideal wings) against tuvgen.loop.simulate at RK4 h = 0.25 ms, and the
     observed order log(e(f_prev) / e(f)) / log(f / f_prev) for successive rates (rates multiples of 50 Hz).
@@ -117,7 +117,8 @@ def loop_convergence(params, controller, rates=(50, 100, 200, 400), w0=(0.0, 0.0
     t = 0. From w0 = 0 the observer starts at the plant's state (n = 1: the CEP), so the comparison is free of
     the observer's peaking, which is pre-asymptotic below ~1 kHz (its time constant eps = 10 ms).
 
-    heave: a tow-point motion (tuvgen.sea.Heave) in both loops; the continuous reference is then the adaptive
+    heave, gusts: a tow-point motion (tuvgen.sea.Heave) and gusts of the current (tuvgen.sea.Gusts) in both
+    loops; the continuous reference is then the adaptive
     engine's (Rodas4, rtol 1e-10, atol 1e-12: RK4 takes no heave), an independent implementation of the heave
     (its own node grid and interpolation in C)."""
     from tuvgen.hardware.sampled import simulate_sampled
@@ -126,18 +127,18 @@ def loop_convergence(params, controller, rates=(50, 100, 200, 400), w0=(0.0, 0.0
     target = ls.depth + step if ls.controller.law.integral and step else None
     if target is not None:
         ls = with_reference(ls, target)
-    if heave is None:
+    if heave is None and gusts is None:
         ref = _continuous_run(ls, w0, T, 0.02)
     else:
         from tuvgen.loop.engine import Simulator
         from tuvgen.loop.simulate import simulate
         ref = simulate(Simulator(1, ls.controller, rtol=1e-10, atol=1e-12), ls, np.asarray(w0, float), T,
-                       on_slack="continue", heave=heave)
+                       on_slack="continue", heave=heave, gusts=gusts)
     out, prev = [], None
     for f in rates:
         res = simulate_sampled(params, 1, controller, w0, hardware=Hardware(rate=float(f),
                                discretisation=parse_discretisation(discretisation)), T=T, on_slack="continue",
-                               reference_depth=target, heave=heave)
+                               reference_depth=target, heave=heave, gusts=gusts)
         k = int(round(f * 0.02))
         xs = res.x[::k]
         m = min(xs.shape[0], ref.x.shape[0])

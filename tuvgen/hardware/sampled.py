@@ -41,7 +41,9 @@ from tuvgen.loop.controllers.registry import reference
 from tuvgen.loop.result import SimResult
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, Layout, accumulator, with_parameters
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, derive_on_first_use, load_model, parse_cable
+from tuvgen.model.params import INDEX
 from tuvgen.model.state import attitude_index, state_size
+
 
 def hermite5(y, s, h):
     """(z, dz/dt, d2z/dt2) at s = (t - t_a) / h in [0, 1] of the quintic Hermite interpolant of
@@ -60,6 +62,8 @@ def hermite5(y, s, h):
     dot = lambda B: sum(b * v for b, v in zip(B, w))
     return dot(H), dot(D) / h, dot(E) / (h * h)
 
+
+SIGNAL_ROWS = 12  # per sample: heave (z0, z0dot, z0ddot) at its start and end, then the gust (g, g', g'') likewise
 
 HARDWARE_DATA = Layout("hardware data", SENSOR.fields + SERVO.fields)
 """hw, the hardware's numbers in the compiled loop: bias, quantum (sensors), tau, rate_limit, limit (servos)."""
@@ -148,12 +152,16 @@ class SampledSimulator:
         e, E = ENVIRONMENT.sym("e")
         hwv, H = HARDWARE_DATA.sym("hw")
 
-        def pp_at(t, z=None):
-            """The plant's parameters at t: the towing profile, and the tow point's heave z = (z0, z0dot,
-            z0ddot) (default: e's, which the sample writes at the sample's instants)."""
+        ic0 = INDEX["c0"]
+
+        def pp_at(t, z=None, g=None):
+            """The plant's parameters at t: the towing profile, the tow point's heave z = (z0, z0dot, z0ddot)
+            and the gust g [m/s] of the surface current (default: e's, which the sample writes at the sample's
+            instants; the gust is taken quasi-steadily, as in tuvgen.loop.closedloop)."""
             v0, dv0 = v0_profile(t, E["v0a"], E["v0b"], E["t1"], E["t2"])
             z = (E["z0"], E["z0dot"], E["z0ddot"]) if z is None else z
-            return with_parameters(pp, v0=v0, v0dot=dv0, z0=z[0], z0dot=z[1], z0ddot=z[2])
+            g = E["gust"] if g is None else g
+            return with_parameters(pp, v0=v0, v0dot=dv0, z0=z[0], z0dot=z[1], z0ddot=z[2], c0=pp[ic0] + g)
 
         def applied(p, u_cmd):
             """The wing angles the plant feels: the servos' (clipped to their limit) or the held command."""
@@ -179,12 +187,19 @@ class SampledSimulator:
         pacc, P = pl.sym("pacc")
         u_cmd = ca.SX.sym("u_cmd", 2)
         hp = ca.SX.sym("hp")
-        hv = ca.SX.sym("heave", 6)  # the heave over the sample: (z0, z0dot, z0ddot) at its start and its end
+        # the environment over the sample: the heave (z0, z0dot, z0ddot) at its start and its end, then the gust
+        # (g, g', g'') at its start and its end
+        hv = ca.SX.sym("signal", SIGNAL_ROWS)
         tk, hk = ca.SX.sym("tk"), ca.SX.sym("hk")  # the sample's start [s] and length [s]
+
+        def env(tt):
+            """(z0, z0dot, z0ddot) and g at tt within the sample: the quintic Hermite of its end values."""
+            s_ = (tt - tk) / hk
+            return hermite5(hv[:6], s_, hk), hermite5(hv[6:], s_, hk)[0]
 
         def rhs(p, tt):
             ua = applied(p, u_cmd)
-            xdot = plant["ode"](p[:nx], ua, pp_at(tt, hermite5(hv, (tt - tk) / hk, hk)))
+            xdot = plant["ode"](p[:nx], ua, pp_at(tt, *env(tt)))
             return ca.vertcat(xdot, servo_rate(p[nx:nx + 2], u_cmd, H)) if self.servo else xdot
 
         p0, t0 = P["s"], P["t"]
@@ -194,8 +209,8 @@ class SampledSimulator:
         k4 = rhs(p0 + hp * k3, t0 + hp)
         p1 = p0 + hp / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         # tensions at the sub-step's start (the first stage's accelerations), attitude and flow at its end
-        ten = plant["tension"](p0[:nx], applied(p0, u_cmd), pp_at(t0, hermite5(hv, (t0 - tk) / hk, hk)))[0]
-        vx = ca.mmin(plant["flow"](p1[:nx], pp_at(t0 + hp, hermite5(hv, (t0 + hp - tk) / hk, hk))))
+        ten = plant["tension"](p0[:nx], applied(p0, u_cmd), pp_at(t0, *env(t0)))[0]
+        vx = ca.mmin(plant["flow"](p1[:nx], pp_at(t0 + hp, *env(t0 + hp))))
         nxt = ca.vertcat(p1, t0 + hp, ca.fmax(P["peak_attitude"], ca.fabs(p1[attitude_index(n)])),
                          ca.fmin(P["min_vx"], vx), ca.fmin(P["min_tension"], ca.mmin(ten)),
                          ca.fmax(P["max_tension"], ca.mmax(ten)), ca.fmax(P["max_tow_tension"], ten[0]))
@@ -205,7 +220,7 @@ class SampledSimulator:
         pacc_M = sub.mapaccum("hw_substeps", self.M)(*m_args[:5], m_args[5] / self.M, m_args[6], m_args[7],
                                                        m_args[5])[:, -1]
         self.plant_sample = ca.Function(f"hw_plant_{self.tag}", m_args, [pacc_M],
-                                        ["pacc", "u_cmd", "pp", "e", "hw", "h", "heave", "tk"], ["pacc_next"])
+                                        ["pacc", "u_cmd", "pp", "e", "hw", "h", "signal", "tk"], ["pacc_next"])
         self.plant_acc = pl
 
         # -- what is stored at a sample: the sample fields at a loop state
@@ -223,15 +238,16 @@ class SampledSimulator:
 
         # -- one sample, then a chunk of samples (MX: the pieces above are called, not copied)
         acc_l = self.acc
-        names = ["acc", "noise", "heave", "pp", "pc", "c", "e", "hw", "d"]
-        sizes = [acc_l.size, 2, 6, npp, npp, CONTROLLER_DATA.size, ENVIRONMENT.size, HARDWARE_DATA.size,
+        names = ["acc", "noise", "signal", "pp", "pc", "c", "e", "hw", "d"]
+        sizes = [acc_l.size, 2, SIGNAL_ROWS, npp, npp, CONTROLLER_DATA.size, ENVIRONMENT.size, HARDWARE_DATA.size,
                  self.step.size1_in(5)]
         A = [ca.MX.sym(nm, sz) for nm, sz in zip(names, sizes)]
         acc_s, noise_s, hv_s, pp_s, pc_s, c_s, e_s, hw_s, d_s = A
         ss, ts = acc_s[acc_l.slice("s")], acc_s[acc_l.slice("t").start]
-        zi = ENVIRONMENT.slice("z0").start
-        e_at = lambda z: ca.vertcat(e_s[:zi], z, e_s[zi + 3:])  # e holding the heave at one instant
-        y_u, b_n, _ = self.sensor(ss, ts, noise_s, pp_s, e_at(hv_s[:3]), hw_s)
+        zi, gi = ENVIRONMENT.slice("z0").start, ENVIRONMENT.slice("gust").start
+        assert gi == zi + 3  # e's signal slots: z0, z0dot, z0ddot, gust, gust_dot, gust_ddot
+        e_at = lambda z, g: ca.vertcat(e_s[:zi], z, g, e_s[gi + 3:])  # e holding heave and gust at one instant
+        y_u, b_n, _ = self.sensor(ss, ts, noise_s, pp_s, e_at(hv_s[0:3], hv_s[6:9]), hw_s)
         r_t = reference(CONTROLLER_DATA.unpack(c_s), ts)
         xc_n, u_k, _ = self.step(ss[self.ctrl_slice], y_u, r_t, c_s, pc_s, d_s)
         ext = ca.vertcat(*[acc_s[acc_l.slice(k)] for k in ("t", "peak_attitude", "min_vx", "min_tension",
@@ -240,12 +256,13 @@ class SampledSimulator:
                                d_s[0], hv_s, ts)  # d[0] = h (discrete_layout)
         s_n = ca.vertcat(pa[:nx + nsv], xc_n, b_n)
         acc_n = ca.vertcat(s_n, pa[nx + nsv:])
-        smp = self.outputs_fn(s_n, acc_n[acc_l.slice("t").start], pp_s, pc_s, c_s, e_at(hv_s[3:]), hw_s, d_s)
+        smp = self.outputs_fn(s_n, acc_n[acc_l.slice("t").start], pp_s, pc_s, c_s, e_at(hv_s[3:6], hv_s[9:12]), hw_s,
+                              d_s)
         macro = ca.Function("hw_sample", A, [acc_n, smp, ca.vertcat(y_u, u_k)])
         chunk = macro.mapaccum("hw_chunk", self.samples_per_chunk)
-        # the noise and the heave are the mapped inputs: one column per sample of the chunk
+        # the noise and the environment's signal are the mapped inputs: one column per sample of the chunk
         K = self.samples_per_chunk
-        B = [A[0], ca.MX.sym("noise", 2, K), ca.MX.sym("heave", 6, K), *A[3:]]
+        B = [A[0], ca.MX.sym("noise", 2, K), ca.MX.sym("signal", SIGNAL_ROWS, K), *A[3:]]
         self.chunk_fn = ca.Function(f"hw_chunk_{self.tag}_K{self.samples_per_chunk}", B, chunk(*B), names,
                                     ["traj", "samples", "read"])
         self.chunk = lambda *a: [np.array(o) for o in self.chunk_fn(*a)]
@@ -338,7 +355,7 @@ def initial_loop_state(ssim: SampledSimulator, ls, hw: Hardware, w0, x_plant=Non
 def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = None, *,
                 tol: float = defaults.CONVERGENCE_TOL, seed: int | None = None, x_plant=None,
                 on_slack: str = "stop", stop_on_failure: bool = False, check: bool = True,
-                noise: np.ndarray | None = None, schedule=(), heave=None) -> SampledResult:
+                noise: np.ndarray | None = None, schedule=(), heave=None, gusts=None) -> SampledResult:
     """One sampled-data run of setup `ls` on hardware `hw` from w0 (4,) [rad, rad/s] to T [s] (default
     ls.T_default), on the SampledSimulator `ssim` (simulator_for(ls, hw)). seed: of the noise (default
     hw.seed); noise: the per-sample noise (2, K) [m, rad] itself instead (tests). check: refuse a rate at
@@ -347,7 +364,8 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
     compiled chunk's grid, 1 s at an integer rate). on_slack, stop_on_failure as tuvgen.loop.simulate.
     heave: None or the tow point's motion (a tuvgen.sea.Heave or HeaveRecord; a steady current is the
     plant's parameters): its value and two derivatives at every sample, the quintic Hermite between them
-    (hermite5) for the plant's sub-steps; the run then succeeds by holding on (status "held at sea").
+    (hermite5) for the plant's sub-steps; gusts: None or a tuvgen.sea.Gusts of the surface current, the same
+    way; with either the run succeeds by holding on (status "held at sea").
     Never raises for a diverging run (a failed result with its reason)."""
     from tuvgen.loop.simulate import ON_SLACK, _inputs, _result, check_horizon
     if on_slack not in ON_SLACK:
@@ -367,8 +385,8 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
         for seg in segs:
             check_rate(seg[3], hw)
     T = check_horizon(ls.T_default if T is None else T)
-    if heave is not None and hasattr(heave, "duration") and T > heave.duration + 1e-9:
-        heave.nodes(T)  # a record shorter than the run: its one-line refusal
+    if heave is not None and not heave.is_still:
+        heave.nodes(T)  # validates: a record shorter than the run is a one-line refusal
     pp, pc, c, e = ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e
     hwv = hardware_vector(hw, float(CONTROLLER_DATA.get(c, "u_limit")))
     d = segs[0][4]
@@ -381,10 +399,10 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
     n_samples = max(1, math.ceil(T * hw.rate - 1e-9))
     n_chunks = math.ceil(n_samples / K)
     stream = NoiseStream(hw.sigma, hw.seed if seed is None else seed)
-    hz = _heave_samples(heave, hw.h, n_chunks * K)
-    zi = ENVIRONMENT.slice("z0").start
+    hz = np.vstack([_signal_samples(heave, hw.h, n_chunks * K), _signal_samples(gusts, hw.h, n_chunks * K)])
+    zi, gi = ENVIRONMENT.slice("z0").start, ENVIRONMENT.slice("gust").start
     e0 = e.copy()
-    e0[zi:zi + 3] = hz[:3, 0]  # the t = 0 sample sees the heave at 0
+    e0[zi:zi + 3], e0[gi:gi + 3] = hz[0:3, 0], hz[6:9, 0]  # the t = 0 sample sees the environment at 0
     trajs, samps, reads = [], [], []
     i_peak, i_slack = A.slice("peak_attitude").start, A.slice("min_tension").start
     starts = {seg[0]: seg for seg in segs}
@@ -408,7 +426,7 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
     traj, samp, rd = (np.concatenate(v, axis=1) for v in (trajs, samps, reads))
     c0, d0 = segs[0][1], segs[0][4]
     adapter = _Adapter(ssim, hw, hwv, d0)
-    inputs = _inputs(ls, w0, T, schedule, "simulate", x_plant, on_slack, heave)
+    inputs = _inputs(ls, w0, T, schedule, "simulate", x_plant, on_slack, heave, gusts)
     inputs["hardware"] = hw.to_dict()
     # the result assembly of the continuous loop: columns from t = 0, segments by their start times [s]
     full_all = np.concatenate([acc0[:, None], traj], axis=1)
@@ -443,18 +461,19 @@ def _segments(ssim: SampledSimulator, ls, hw: Hardware, schedule) -> list:
     return segs
 
 
-def _heave_samples(heave, h: float, count: int) -> np.ndarray:
-    """(6, count): for sample j (t_j = j h [s]) the heave (z0 [m], z0dot [m/s], z0ddot [m/s^2]) at t_j and at
-    t_j + h; zeros for a steady tow point. Beyond the heave's own nodes (a record's end) it is held."""
+def _signal_samples(sig, h: float, count: int) -> np.ndarray:
+    """(6, count): for sample j (t_j = j h [s]) a signal's value and two derivatives (the heave: z0 [m], z0dot
+    [m/s], z0ddot [m/s^2]; the gusts: g [m/s], g', g'') at t_j and at t_j + h; zeros for a still one. Beyond the
+    signal's own nodes (a record's end, past the run's T) it is held."""
     out = np.zeros((6, count))
-    if heave is None or heave.is_still:
+    if sig is None or sig.is_still:
         return out
     T = count * h
-    if hasattr(heave, "duration"):  # a record: it must last the run (checked there); held past it
-        T = min(T, heave.duration)
-    _, dt, nodes = heave.nodes(T, dt=h)
+    if hasattr(sig, "duration"):  # a record: it must last the run (checked there); held past it
+        T = min(T, sig.duration)
+    _, dt, nodes = sig.nodes(T, dt=h)
     if abs(dt - h) > 1e-12 * h:
-        raise ParameterError(f"the heave's nodes are {dt:g} s apart, not the sample's {h:g} s")
+        raise ParameterError(f"the signal's nodes are {dt:g} s apart, not the sample's {h:g} s")
     if nodes.shape[0] < count + 1:
         nodes = np.vstack([nodes, np.repeat(nodes[-1:], count + 1 - nodes.shape[0], axis=0)])
     out[:3] = nodes[:count].T
@@ -475,7 +494,7 @@ def simulate_sampled(params, n: int = 1, controller="lqi-hgo", w0=(0.0, 0.0, 0.0
                      u_limit: float = defaults.WING_LIMIT, eps: float = defaults.HGO_EPS, initial: str = "equilibrium",
                      cable: str | None = None, on_slack: str = "stop", stop_on_failure: bool = False,
                      plant_step: float = PLANT_STEP_MAX, reference_depth: float | None = None,
-                     switches=(), references=(), heave=None, **weights) -> SampledResult:
+                     switches=(), references=(), heave=None, gusts=None, **weights) -> SampledResult:
     """One sampled-data closed-loop run: the nominal n = 1 design of `params` (tuvgen.loop.setup.setup
     with plant, depth, profile, u_limit [rad], eps, initial, cable and the weights) as a controller at
     the hardware's rate on an order-n plant, from w0 (4,) [rad, rad/s] to T [s].
@@ -484,7 +503,8 @@ def simulate_sampled(params, n: int = 1, controller="lqi-hgo", w0=(0.0, 0.0, 0.0
     hardware file's path, or None (50 Hz, ideal sensors and wings); seed overrides its noise seed;
     plant_step [s] the plant's largest RK4 step between samples; reference_depth [m]: an LQI reference step
     at t = 0; switches [(t [s], depth [m], reset)] and references [(t [s], depth [m], ramp [s])] as
-    tuvgen.loop.setup.build_schedule; heave: the tow point's motion (run_sampled). Raises ParameterError for a rate at which the sampled loop is unstable
+    tuvgen.loop.setup.build_schedule; heave, gusts: the tow point's motion and the current's (run_sampled).
+    Raises ParameterError for a rate at which the sampled loop is unstable
     (naming the smallest stable one); returns a SampledResult (a SimResult: .status, .to_dict(), plot_run,
     write_csv work)."""
     from tuvgen.loop.setup import build_schedule, setup, with_reference
@@ -501,7 +521,7 @@ def simulate_sampled(params, n: int = 1, controller="lqi-hgo", w0=(0.0, 0.0, 0.0
         T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
     ssim = simulator_for(ls, hw, plant_step)
     return run_sampled(ssim, ls, hw, np.asarray(w0, float), T, seed=seed, on_slack=on_slack,
-                       stop_on_failure=stop_on_failure, check=False, schedule=schedule, heave=heave)
+                       stop_on_failure=stop_on_failure, check=False, schedule=schedule, heave=heave, gusts=gusts)
 
 
 __all__ = [

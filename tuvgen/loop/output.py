@@ -36,11 +36,12 @@ def write_csv(res: SimResult, path) -> None:
                         *[f"{v:.3f}" for v in res.tension[k]]])
 
 
-def plot_run(res: SimResult, ls, schedule=(), fig=None, heave=None):
+def plot_run(res: SimResult, ls, schedule=(), fig=None, heave=None, gusts=None):
     """The dissertation's figure set for one run, on a new (or the given) matplotlib Figure:
     depth with the reference depth, attitude with the +-45 deg limit, wing inputs with the +-30 deg
     limit (full run and first second), estimation errors (n = 1), W(w), the towing speed and, with a
-    heave (tuvgen.sea.Heave), the tow point's motion beside them; schedule events as vertical lines.
+    heave (tuvgen.sea.Heave or HeaveRecord), the tow point's motion, and with gusts (tuvgen.sea.Gusts) the surface
+    current beside them; schedule events as vertical lines.
     Returns the Figure."""
     if fig is None:
         import matplotlib.pyplot as plt
@@ -97,6 +98,12 @@ def plot_run(res: SimResult, ls, schedule=(), fig=None, heave=None):
     ax[5].set(xlabel="t [s]", ylabel="W(w) = w'Pw", title="Lyapunov function (w from the current target)")
     ax[6].plot(t, towing_speed(ls.e, t))
     ax[6].set(xlabel="t [s]", ylabel="v0 [m/s]", title="towing speed")
+    if gusts is not None:  # the surface current with its gusts, on its own axis (a few cm/s on tens of cm/s)
+        c0 = float(res.inputs.get("current", {}).get("c0", 0.0))
+        axc = ax[6].twinx()
+        axc.plot(t, c0 + gusts.value(t), color="C1")
+        axc.set_ylabel("surface current c0 + g [m/s]", color="C1")
+        ax[6].set_title("towing speed and the gusting surface current")
     for i in range(res.tension.shape[1]):
         ax[7].plot(t, res.tension[:, i] / 1e3, label=f"link {i + 1}" + (" (tow point)" if i == 0 else ""))
     ax[7].axhline(0, color="C3", ls="--", lw=1)

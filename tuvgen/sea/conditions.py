@@ -6,6 +6,8 @@
     # or a measured profile, fitted by least squares (tuvgen.sea.fit_current):
     # depths = { value = [0, 25, 50, 100], unit = "m" }
     # speeds = { value = [0.35, 0.30, 0.24, 0.12], unit = "m/s" }
+    gust_rms = { value = 0.05, unit = "m/s" }   # optional slow gusts of c0 (tuvgen.sea.Gusts)
+    gust_period = { value = 190, unit = "s" }  # their characteristic period (default 190 s: 60-600 s)
     [sea]                                     # an irregular sea
     Hs = { value = 2.0, unit = "m" }
     Tp = { value = 8.0, unit = "s" }
@@ -26,9 +28,11 @@ from dataclasses import dataclass, field
 from tuvgen.errors import ParameterError
 from tuvgen.sea.current import Current
 from tuvgen.sea.current import fit_current
+from tuvgen.sea.gusts import Gusts
 from tuvgen.sea.waves import Heave, HeaveRecord, read_heave_record, realise_sea, regular_heave
 
-_UNITS = {"current": {"c0": "m/s", "c1": "1/s", "depths": "m", "speeds": "m/s"},
+_UNITS = {"current": {"c0": "m/s", "c1": "1/s", "depths": "m", "speeds": "m/s", "gust_rms": "m/s",
+                     "gust_period": "s"},
           "sea": {"Hs": "m", "Tp": "s", "gamma": "-"}, "heave": {"amplitude": "m", "period": "s"},
           "ship": {"omega": "rad/s", "rao": "-", "phase": "deg"}}
 _TABLES = {("current", "depths"), ("current", "speeds"), ("ship", "omega"), ("ship", "rao"), ("ship", "phase")}
@@ -49,8 +53,9 @@ class SeaState:
     or an irregular JONSWAP sea (Hs [m], Tp [s], gamma [-]) with its seed, or a measured heave record
     ((t [s], z0 [m] down, name)); build_up [s] over which the ship's motion grows from rest (None: two
     periods, a record's mean zero-up-crossing period); rao: the ship's heave response to the irregular sea,
-    (omega [rad/s], |RAO| [-], phase [rad]) tuples (None: the tow point follows the surface). heave(seed)
-    realises one run's tow-point motion."""
+    (omega [rad/s], |RAO| [-], phase [rad]) tuples (None: the tow point follows the surface); gusts: slow
+    fluctuations of the surface current (RMS [m/s], characteristic period [s]; tuvgen.sea.Gusts), realised from
+    the same seed (their own random stream). heave(seed) and gust(seed) realise one run's."""
 
     current: Current = field(default_factory=Current)
     regular: tuple | None = None
@@ -60,6 +65,7 @@ class SeaState:
     source: str = "calm"
     rao: tuple | None = None
     record: tuple | None = None
+    gusts: tuple | None = None
 
     def __post_init__(self):
         given = [k for k, v in (("a regular swell (--heave A:T)", self.regular),
@@ -78,6 +84,10 @@ class SeaState:
             HeaveRecord(self.record[0], self.record[1], 0.0, self.record[2])
         if self.build_up is not None and not (math.isfinite(self.build_up) and self.build_up >= 0):
             raise ParameterError(f"--build-up must be >= 0 s, got {self.build_up!r}")
+        if self.gusts is not None:
+            if len(self.gusts) != 2:
+                raise ParameterError(f"gusts need (RMS [m/s], period [s]), got {self.gusts!r}")
+            Gusts(*self.gusts)  # validates
 
     @property
     def period(self) -> float | None:
@@ -86,17 +96,38 @@ class SeaState:
         return self.regular[1] if self.regular else (self.irregular[1] if self.irregular else None)
 
     @property
-    def moving(self) -> bool:
+    def tow_moving(self) -> bool:
+        """The tow point moves (a swell, a sea or a record)."""
         return self.regular is not None or self.irregular is not None or self.record is not None
+
+    @property
+    def moving(self) -> bool:
+        """The environment moves along a run (the tow point, or gusts of the current): it never settles."""
+        return self.tow_moving or self.gusts is not None
+
+    def _build_up(self) -> float:
+        """The build-up [s]: given, else two periods of the ship's motion, else (gusts alone) the shortest period
+        of the gusts' band (60 s at the default 190 s)."""
+        if self.build_up is not None:
+            return self.build_up
+        if self.tow_moving:
+            return 2 * self.period
+        return Gusts(*self.gusts).band[0] if self.gusts is not None else 0.0
+
+    def gust(self, seed: int | None = None) -> Gusts | None:
+        """The gusts of one run (seed: the run's, default the state's), with the build-up; None without."""
+        if self.gusts is None:
+            return None
+        return Gusts(*self.gusts, seed=int(self.seed if seed is None else seed), build_up=self._build_up())
 
     def _record(self, build_up: float = 0.0) -> HeaveRecord:
         return HeaveRecord(self.record[0], self.record[1], build_up, self.record[2])
 
     def heave(self, seed: int | None = None) -> Heave | HeaveRecord | None:
         """The tow-point heave of one run (seed: the run's, default the state's), with its build-up."""
-        if not self.moving:
+        if not self.tow_moving:
             return None
-        B = 2 * self.period if self.build_up is None else self.build_up
+        B = self._build_up()
         if self.record is not None:
             return self._record(B)
         if self.regular is not None:
@@ -116,6 +147,8 @@ class SeaState:
         if self.record is not None:
             out["record"] = {"t": list(map(float, self.record[0])), "z0": list(map(float, self.record[1])),
                              "name": str(self.record[2])}
+        if self.gusts is not None:  # only where given: a spec without gusts keeps its content (and key)
+            out["gusts"] = [float(v) for v in self.gusts]
         return out
 
     def spec_current(self, c0: float | None = None):
@@ -133,8 +166,9 @@ class SeaState:
                                                              if k != "build_up_s"},
                 "ship_rao": None if self.rao is None else {"omega_rad_s": list(self.rao[0]), "rao": list(self.rao[1]),
                                                            "phase_deg": [math.degrees(v) for v in self.rao[2]]},
-                "seed": self.seed, "build_up_s": (2 * self.period if self.build_up is None and self.moving
-                                                  else self.build_up), "source": self.source}
+                "gusts": None if self.gusts is None else {"rms_m_s": self.gusts[0], "period_s": self.gusts[1]},
+                "seed": self.seed, "build_up_s": self._build_up() if self.moving else self.build_up,
+                "source": self.source}
 
     def text(self) -> str:
         parts = []
@@ -146,6 +180,8 @@ class SeaState:
             parts.append(f"JONSWAP sea Hs {self.irregular[0]:g} m, Tp {self.irregular[1]:g} s, gamma "
                          f"{self.irregular[2]:g} (seed {self.seed})"
                          + (f" through the ship's RAO ({len(self.rao[0])} points)" if self.rao else ""))
+        if self.gusts:
+            parts.append(f"gusts of the current RMS {self.gusts[0]:g} m/s, period {self.gusts[1]:g} s")
         if self.record:
             r = self._record()
             parts.append(f"heave record {r.source} ({r.t.size} samples, {r.duration:g} s, Hs {r.significant_height:.3g} m)")
@@ -233,4 +269,9 @@ def load_sea_state(path) -> SeaState:
             raise ParameterError(f"{path}: [ship] omega, rao and phase need the same length >= 2, got "
                                  f"{len(w)}, {len(amp)}, {len(ph)}")
         rao = (tuple(w), tuple(amp), tuple(math.radians(v) for v in ph))
-    return SeaState(current, regular, irregular, int(vals.get(("sea", "seed"), 0)), None, source, rao, record)
+    gusts = None
+    if has(("current", "gust_rms")):
+        gusts = (vals[("current", "gust_rms")], vals.get(("current", "gust_period"), 190.0))
+    elif has(("current", "gust_period")):
+        raise ParameterError(f"{path}: [current] gust_period needs gust_rms [m/s]")
+    return SeaState(current, regular, irregular, int(vals.get(("sea", "seed"), 0)), None, source, rao, record, gusts)

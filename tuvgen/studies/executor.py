@@ -99,12 +99,15 @@ def run_batch(specs: list[dict], workers: int | None = None) -> list[dict]:
         T = max(e.t for e in events) + events[-1].ls.T_default  # the final design's settling horizon
     # a still-water spec has no "sea": heave None, exactly the call it always was. The batch shares its sea
     # state but for the seed (loop_key), so it is validated once and realised per run from each run's seed
-    heave = None
+    heave = gusts = None
     if spec0.get("sea"):
         st = sea_state(spec0)
-        heave = [st.heave(s["sea"]["seed"]) for s in specs]
+        if st.tow_moving:
+            heave = [st.heave(s["sea"]["seed"]) for s in specs]
+        if st.gusts is not None:
+            gusts = [st.gust(s["sea"]["seed"]) for s in specs]
     res = simulate_batch(sim, ls, W0, T, schedule=events, workers=workers, finish=spec0["finish"],
-                         stop_on_failure=True, on_slack=spec0.get("on_slack", "continue"), heave=heave)
+                         stop_on_failure=True, on_slack=spec0.get("on_slack", "continue"), heave=heave, gusts=gusts)
     return [_summarise(r, ls) for r in res]
 
 

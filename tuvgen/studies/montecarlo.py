@@ -96,7 +96,7 @@ def check_inputs(runs, seed, w0_range_deg, current_range, sea) -> None:
         if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
             raise ParameterError(f"--current-range LO:HI needs finite LO <= HI [m/s], got {lo:g}:{hi:g}")
     random_current = current_range is not None and current_range[1] > current_range[0]
-    if runs > 1 and not (sea.irregular is not None or w0_range_deg > 0 or random_current):
+    if runs > 1 and not (sea.irregular is not None or sea.gusts is not None or w0_range_deg > 0 or random_current):
         raise ParameterError("nothing is random: every run would be the same; give an irregular sea (--sea HS:TP, a "
                              "new realisation per run), --w0-range DEG or --current-range LO:HI")
 

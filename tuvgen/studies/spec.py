@@ -48,8 +48,9 @@ def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None,
     At sea (issue 15; every one None by default, and then absent from the spec, so that a still-water spec
     is exactly what it was before): current (c0 [m/s], c1 [1/s]), the plant's steady current
     (Params.perturbed(current=...)); sea, the tow point's heave as data: {"regular": [A [m], T [s]]} or
-    {"irregular": [Hs [m], Tp [s], gamma [-]]}, with "seed" (the realisation's, an int) and "build_up" [s]
-    (None: two periods), realised per run by sea_state(spec).heave(); a moving sea needs finish
+    {"irregular": [Hs [m], Tp [s], gamma [-]]} or {"record": {"t", "z0", "name"}}, optionally "rao" (the ship's
+    table) and "gusts" ([RMS [m/s], period [s]]), with "seed" (the realisation's, an int) and "build_up" [s]
+    (None: two periods), realised per run by sea_state(spec).heave() and .gust(); a moving sea needs finish
     "simulate"; method, rtol, atol: the engine of this run (tuvgen.loop.engine.Simulator; None: its
     defaults), e.g. a study's own accuracy."""
     from tuvgen.loop.setup import INITIAL_STATES
@@ -106,10 +107,10 @@ def _sea_field(sea: dict) -> dict:
     """The spec's "sea" entry, validated: {"regular" | "irregular": [...], "seed": int, "build_up": s | None}."""
     if not isinstance(sea, dict):
         raise ParameterError(f"sea must be a dict like {{'irregular': [Hs, Tp, gamma], 'seed': 1}}, got {sea!r}")
-    unknown = set(sea) - {*_SEA_KEYS, "seed", "build_up", "rao", "record"}
+    unknown = set(sea) - {*_SEA_KEYS, "seed", "build_up", "rao", "record", "gusts"}
     if unknown:
         raise ParameterError(f"sea: unknown key(s) {sorted(unknown)}; known: regular, irregular, seed, build_up, rao, "
-                             "record")
+                             "record, gusts")
     out = {}
     for k, size in _SEA_KEYS.items():
         if sea.get(k) is not None:
@@ -132,6 +133,10 @@ def _sea_field(sea: dict) -> dict:
             raise ParameterError("sea record needs {'t': [s], 'z0': [m] (down), 'name': str}")
         out["record"] = {"t": [float(x) for x in r["t"]], "z0": [float(x) for x in r["z0"]],
                          "name": str(r.get("name", "record"))}
+    if sea.get("gusts") is not None:  # [RMS [m/s], period [s]]
+        if len(sea["gusts"]) != 2:
+            raise ParameterError("sea gusts needs [RMS [m/s], period [s]]")
+        out["gusts"] = [float(v) for v in sea["gusts"]]
     sea_state({"sea": out})  # validates the values (Hs > 0, Tp in 2-30 s, ...)
     return out
 
@@ -146,7 +151,8 @@ def sea_state(spec: dict):
     return SeaState(Current(*cur) if cur else Current(), tuple(sea["regular"]) if sea.get("regular") else None,
                     tuple(sea["irregular"]) if sea.get("irregular") else None, int(sea.get("seed", 0)),
                     sea.get("build_up"), "spec", tuple(tuple(v) for v in sea["rao"]) if sea.get("rao") else None,
-                    (tuple(rec["t"]), tuple(rec["z0"]), rec["name"]) if rec else None)
+                    (tuple(rec["t"]), tuple(rec["z0"]), rec["name"]) if rec else None,
+                    tuple(sea["gusts"]) if sea.get("gusts") else None)
 
 
 def at_sea(state) -> dict:
