@@ -142,3 +142,21 @@ def test_the_report_states_the_heave_comparison(heave):
     text = "\n".join(study.heave_lines({**c, "n": N, "amplitude": 1.0, "period": 8.0}))
     assert f"{100 * c['mean_rel_diff']:+.2f} %" in text and f"{c['phase_diff_deg']:+.2f} deg" in text
     assert "n = 20" in text and "| peak-to-peak [N] |" in text
+
+
+def test_shape_and_tensions_in_a_sheared_current_match_moordyn():
+    """A sheared current c(z) = 1.0 - 0.008 z [m/s] (issue 15: every relative velocity of the derivation sees
+    it) against MoorDyn's current profile file with the same c(z): the issue-14 thresholds hold (measured: chords
+    within 0.06 deg, tow tension within 0.1 %), and the still-water cable misses them against the same MoorDyn run
+    (chords 2.6 deg, tension 58 % off): the comparison sees the current."""
+    from tuvgen.sea import Current
+    p = C2.perturbed(current=Current(1.0, -0.008))
+    e = study.solve_order(p, N, CABLE)
+    md = study.moordyn_steady_state(p, e["F_vehicle"], e["nodes"][-1])
+    # MoorDyn's water flows past at -(v0 - c(z)): 3.0 m/s at the surface, 3.8 m/s at 100 m
+    assert md["converged"] and "\n-100.0 -3.8 0 0\n0.0 -3.0 0 0" in study._current_profile(p, 100.0)
+    c = study.compare(e, md, p)
+    assert np.all(np.abs(c["chord_angle_diff_deg"]) <= 1.0) and abs(c["end_depth_diff"]) <= 0.5, c
+    assert abs(c["tow_tension_rel_diff"]) <= 0.05, c
+    still = study.compare(study.solve_order(C2, N, CABLE), md, p)
+    assert np.max(np.abs(still["chord_angle_diff_deg"])) > 2.0 and abs(still["tow_tension_rel_diff"]) > 0.3

@@ -14,7 +14,7 @@ import sys
 
 import numpy as np
 
-from tuvgen.cli.common import check_output_path, dump_json, numbers, parse_ns, save_figure, tool, vehicles
+from tuvgen.cli.common import check_output_path, dump_json, numbers, parse_ns, save_figure, study_sea, tool, vehicles
 from tuvgen.cli.options import parser
 
 DESCRIPTION = __doc__.split("\n\n", 1)[1]
@@ -24,7 +24,7 @@ PROG = "python -m tuvgen.cable"
 def build_parser(prog: str = PROG):
     from tuvgen.model.loader import cable_choices
     from tuvgen.studies.cable import DEFAULT_NS, STUDY_CABLE
-    ap = parser(prog, DESCRIPTION, ["cases", "params", "ns", "depth", "plot", "format", "store"],
+    ap = parser(prog, DESCRIPTION, ["cases", "params", "ns", "depth", "current", "plot", "format", "store"],
                 ns={"default": ",".join(map(str, DEFAULT_NS))},
                 plot={"metavar": "PNG", "help": "write the cable shapes (x-z) of every n, over MoorDyn's, to this PNG"})
     ap.add_argument("--cable", default=STUDY_CABLE, help=f"cable model: {cable_choices(default=False)}")
@@ -46,7 +46,8 @@ def body(a, prog: str = PROG) -> int:
     if a.inputs_deg is not None:
         inputs = np.radians(numbers(a.inputs_deg, 2, "--inputs-deg (main wing, tail wing) [deg]"))
     plot_path = check_output_path(a.plot, "--plot")
-    vs = vehicles(a)
+    sea = study_sea(a, vehicles(a))  # a steady current: every cable (and MoorDyn's) in that water
+    vs = [p if sea is None else p.perturbed(current=sea.current) for p in vehicles(a)]
     if a.depth is not None:
         for p in vs:
             from tuvgen.model.equilibrium import cable_angle_for_depth
@@ -69,6 +70,8 @@ def body(a, prog: str = PROG) -> int:
     if a.format == "json":
         dump_json(results)
         return 0
+    if sea is not None:
+        print(f"in the water of {sea.text()} (MoorDyn's current profile the same)")
     for r in results:
         _print(r)
     if not a.no_moordyn and not moordyn_available():

@@ -325,10 +325,15 @@ ID   LineType   AttachA  AttachB  UnstrLen  NumSegs  LineOutputs
 
 
 def _current_profile(params: Params, wd: float) -> str:
+    """MoorDyn's current profile: the water flowing past the towed cable at v0 - c(z) (the towing speed less
+    the plant's steady current c(z) = c0 + c1 z, z down; MoorDyn's z is up), at the surface and at depth wd [m]
+    (linear in z, so MoorDyn's linear interpolation between the two is exact)."""
+    v0 = float(params["v0"])
+    c = lambda z: float(params.values.get("c0", 0.0)) + float(params.values.get("c1", 0.0)) * z
     return ("--------------------- MoorDyn steady currents File ----------------------------------\n"
-            "the water flows past the towed cable at the towing speed\n"
+            "the water flows past the towed cable at the towing speed less the current\n"
             "z (m), ux (m/s), uy (m/s), uz (m/s)\n"
-            f"{-wd!r} {-params['v0']!r} 0 0\n0.0 {-params['v0']!r} 0 0\n")
+            f"{-wd!r} {-(v0 - c(wd))!r} 0 0\n0.0 {-(v0 - c(0.0))!r} 0 0\n")
 
 
 @contextmanager
