@@ -68,7 +68,8 @@ def test_dask_local_cluster_equals_serial_and_survives_a_killed_worker(tmp_path,
         got = ex.run(SMALL)
         assert [_strip(r) for r in got] == [_strip(r) for r in serial_small]
         # a second study, with a worker killed while it runs: no result is lost or different
-        specs = [run_spec("C2", 1, "lq-state", w, T=600.0) for w in patterns(1.0, 1.0) + patterns(3.0, 3.0)]
+        # (160 observer runs, ~1 s on the cluster: long enough that the kill lands while batches are pending)
+        specs = [run_spec("C2", 1, "lq-hgo", w, T=600.0) for k in range(1, 11) for w in patterns(0.3 * k, 0.3 * k)]
         out = {}
         t = threading.Thread(target=lambda: out.setdefault("r", ex.run(specs)))
         t.start()
