@@ -26,6 +26,7 @@ bench:
 	$(PY) bench/bench_model.py
 	$(PY) bench/bench_simulate.py
 	$(PY) bench/bench_studies.py
+	$(PY) bench/bench_sea.py
 
 linearize:
 	$(PY) -m tuvgen.linearize --case C2

@@ -32,21 +32,24 @@ from tuvgen.studies.montecarlo import montecarlo  # noqa: E402
 from tuvgen.studies.store import Store  # noqa: E402
 
 SEA = SeaState(Current(0.3), None, (2.0, 8.0, 3.3), 1, None, "--sea 2:8 --current 0.3")
+T_RUN = 431.0  # [s] the issue's horizon per run (the dissertation's 431 s runs)
+W0_STILL = np.radians([3.0, 3.0, 3.0, 3.0])  # the still-water reference runs' deviation (bench_simulate.py's)
 CONTROLLERS = {"A": "lqi-hgo", "B": "lqi-kalman"}
 
 
-def study(ctrl, runs, scheduler):
-    """Wall time [s] of one Monte-Carlo study on a fresh store, and its summary."""
+def study(ctrl, runs, scheduler, T):
+    """Wall time [s] of one Monte-Carlo study on a fresh store (every run to T [s]), and its summary."""
     with tempfile.TemporaryDirectory() as d:
         with Executor(Store(Path(d) / "s.sqlite"), scheduler=scheduler, progress=False) as ex:
             t = time.perf_counter()
-            e = montecarlo(ex, "C2", 1, [ctrl], sea=SEA, runs=runs, seed=1)[0]
+            e = montecarlo(ex, "C2", 1, [ctrl], sea=SEA, runs=runs, seed=1, T=T)[0]
             return time.perf_counter() - t, e
 
 
-def cvodes_still(ctrl, runs):
-    """Wall time [s] of `runs` still-water runs of casadi.integrator('cvodes') from Python on the SX loop (the
-    same deviation as the study's runs: none; to the same T on the 20 ms grid, at the study's tolerances)."""
+def cvodes_still(ctrl, runs, T):
+    """Wall time [s] of `runs` still-water runs of casadi.integrator('cvodes') from Python on the SX loop, from
+    W0_STILL to T [s] on the 20 ms grid, at the study's tolerances (a run from rest in still water would not
+    move at all)."""
     sim = Simulator(1, ctrl)
     ls = setup(case("C2"), 1, ctrl)
     rhs = sim.rhs
@@ -54,45 +57,46 @@ def cvodes_still(ctrl, runs):
     s, t = ca.SX.sym("s", sizes[0]), ca.SX.sym("t")
     P = ca.SX.sym("P", sum(sizes[2:]))
     parts = ca.vertsplit(P, list(np.cumsum([0] + sizes[2:])))
-    T = ls.T_default
     grid = list(defaults.SAMPLE * np.arange(1, int(round(T / defaults.SAMPLE)) + 1))
     F = ca.integrator("F", "cvodes", {"x": s, "t": t, "p": P, "ode": rhs(s, t, *parts)[0]}, 0.0, grid,
                       {"abstol": defaults.MC_ATOL, "reltol": defaults.MC_RTOL, "max_num_steps": 10 ** 7,
                        "disable_internal_warnings": True})
     pv = np.concatenate([ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e])
-    s0 = initial_state(ls, np.zeros(4))
+    s0 = initial_state(ls, W0_STILL)
     F(x0=s0, p=pv)
     t0 = time.perf_counter()
     for _ in range(runs):
         F(x0=s0, p=pv)
-    return time.perf_counter() - t0, T
+    return time.perf_counter() - t0
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--runs", type=int, default=1000, help="runs per study (default 1000, the issue's)")
+    ap.add_argument("--T", type=float, default=T_RUN, help=f"horizon of every run [s] (default {T_RUN:g}, the issue's)")
     ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_SEA.md"), help="the Markdown table to write")
     a = ap.parse_args(argv)
     rows = []
     for label, ctrl in CONTROLLERS.items():
         Simulator(1, ctrl, method=defaults.MC_METHOD, rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL)  # compiled
-        t_thr, e = study(ctrl, a.runs, None)
-        t_dask, e2 = study(ctrl, a.runs, "local")
-        t_cv, T = cvodes_still(ctrl, a.runs)
+        t_thr, e = study(ctrl, a.runs, None, a.T)
+        t_dask, e2 = study(ctrl, a.runs, "local", a.T)
+        t_cv = cvodes_still(ctrl, a.runs, a.T)
         same = e["success_probability"] == e2["success_probability"] and e["metrics"] == e2["metrics"]
-        rows.append((label, ctrl, t_thr, t_dask, t_cv, e, same, T))
+        rows.append((label, ctrl, t_thr, t_dask, t_cv, e, same))
         print(f"{label} {ctrl}: threads {t_thr:.1f} s, Dask {t_dask:.1f} s, CVODES still water {t_cv:.1f} s",
               file=sys.stderr)
     lines = ["# Monte-Carlo at sea: benchmark", "",
              f"`python bench/bench_sea.py` ({platform.processor() or platform.machine()}, 2 cores). C2, n = 1, "
-             f"{a.runs} runs per study, each integrated to T = {rows[0][7]:g} s in a JONSWAP sea (Hs 2 m, Tp 8 s, "
+             f"{a.runs} runs per study, each integrated to T = {a.T:g} s in a JONSWAP sea (Hs 2 m, Tp 8 s, "
              f"gamma 3.3; run k realised from seed 1 + k) with a 0.3 m/s current, Rodas4 at the study accuracy "
              f"(rtol {defaults.MC_RTOL:g}, atol {defaults.MC_ATOL:g}), fresh results store each. CVODES: "
-             f"casadi.integrator('cvodes') from Python on the same SX loop, {a.runs} still-water runs at the same "
-             f"tolerances (the issue's reference, a plain loop; it has no sea). Target: <= 20 s per study.", "",
+             f"casadi.integrator('cvodes') from Python on the same SX loop, {a.runs} still-water runs from w0 = (3, 3, 3, "
+             f"3) (deg, deg/s) to the same T at the same tolerances (the issue's reference, a plain loop; it has no "
+             f"sea). Target: <= 20 s per study.", "",
              "| controller | study on threads [s] | on Dask, 2 workers [s] | CVODES still water [s] | threads / CVODES | "
              "success | runs/s (threads) | Dask = threads |", "|---|---|---|---|---|---|---|---|"]
-    for label, ctrl, t_thr, t_dask, t_cv, e, same, _ in rows:
+    for label, ctrl, t_thr, t_dask, t_cv, e, same in rows:
         lines.append(f"| {label} ({ctrl}) | {t_thr:.1f} | {t_dask:.1f} | {t_cv:.1f} | {t_thr / t_cv:.2f} | "
                      f"{100 * e['success_probability']:.1f} % | {a.runs / t_thr:.0f} | {same} |")
     Path(a.out).write_text("\n".join(lines) + "\n")
