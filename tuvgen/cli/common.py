@@ -35,7 +35,9 @@ class DefaultsFormatter(argparse.ArgumentDefaultsHelpFormatter):
 
     def _get_help_string(self, action):
         text = action.help or ""
-        return text if "(default" in text else super()._get_help_string(action)
+        if "(default" in text or action.default is None or action.nargs == 0:  # said, nothing to say, or a flag
+            return text
+        return super()._get_help_string(action)
 
 
 class RawParserFormatter(argparse.RawDescriptionHelpFormatter, DefaultsFormatter):
