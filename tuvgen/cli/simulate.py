@@ -9,6 +9,8 @@ Examples::
     python -m tuvgen.simulate --controller lq-hgo --w0-file deviations.csv --format json > runs.json
     python -m tuvgen.simulate --controller lq-hgo --method rk4 --h 0.001     # the fixed-step engine
     python -m tuvgen.simulate --controller lqi-hgo --w0 0,0,0,0 --current 0.3 --sea 2.0:8 --seed 1 --plot sea.png
+    python -m tuvgen.simulate --controller lqi-kalman --w0 0,0,0,0 --current 0.3 --gusts 0.05:190 --heave ship.csv
+    python -m tuvgen.simulate --controller lqi-kalman --w0 0,0,0,0 --conditions examples/sea_conditions.toml --rate 50
     python -m tuvgen.simulate --controller lqi-hgo --rate 50 --noise 0.02,0.1 --servo 0.1:60   # on the vehicle's computer
 """
 from __future__ import annotations
