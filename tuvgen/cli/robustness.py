@@ -35,7 +35,7 @@ def body(a, prog: str = PROG) -> int:
     if a.format == "json":
         dump_json([out])
         return 0
-    moving = bool(out["sea"] and (out["sea"]["heave"] or out["sea"]["sea"]))
+    moving = bool(out["sea"] and any(out["sea"][k] for k in ("heave", "sea", "record", "gusts")))
     third = "depth error RMS [m]" if moving else "peak depth deviation [m]"
     print(f"LQI robustness, {out['params']} (peak attitude [deg], {third}; x = failure):")
     if out["sea_text"]:

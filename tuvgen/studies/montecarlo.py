@@ -268,7 +268,8 @@ def table(entries: list[dict]) -> list[str]:
     """One block per controller, every number with its unit."""
     lines = []
     e0 = entries[0]
-    random = [f"sea seed {e0['seeds'][0]} + k"] if e0["sea"]["sea"] else []
+    random = [f"{' and '.join(k for k in ('sea', 'gusts') if e0['sea'][k])} seed {e0['seeds'][0]} + k"] \
+        if (e0["sea"]["sea"] or e0["sea"]["gusts"]) else []
     if e0["w0_range_deg"]:
         random.append(f"w0 uniform in +-{e0['w0_range_deg']:g} (deg, deg, deg/s, deg/s)")
     if e0["current_range"]:
