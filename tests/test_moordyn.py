@@ -136,12 +136,23 @@ def test_tension_response_to_tow_point_heave(heave):
     assert abs(c["phase_diff_deg"]) <= 10.0, report
 
 
-def test_the_report_states_the_heave_comparison(heave):
-    """The report's cable section prints these figures (heave_lines of the comparison)."""
-    _, _, c, _ = heave
-    text = "\n".join(study.heave_lines({**c, "n": N, "amplitude": 1.0, "period": 8.0}))
-    assert f"{100 * c['mean_rel_diff']:+.2f} %" in text and f"{c['phase_diff_deg']:+.2f} deg" in text
-    assert "n = 20" in text and "| peak-to-peak [N] |" in text
+def test_the_fundamental_is_the_sinusoid_of_the_tension(heave):
+    """compare_heave's fundamental, checked independently: a sinusoid sampled at the run's times with a known
+    mean, amplitude and phase gives them back (to rounding), and the tuvgen tension over the window equals its
+    own mean plus that fundamental within 3 % of the peak-to-peak (the response is near-sinusoidal)."""
+    ours, _, c, _ = heave
+    t = np.asarray(ours["t_sample"], float)
+    last = t >= c["window_s"][0] - 1e-9
+    tt = t[last]
+    w = 2 * math.pi / 8.0
+    f = study.fundamental(tt, 2400.0 + 340.0 * np.cos(w * tt - math.radians(-12.0)), 8.0)
+    assert f["mean"] == pytest.approx(2400.0, abs=1.0) and f["amplitude"] == pytest.approx(340.0, rel=1e-9)
+    assert f["phase_deg"] == pytest.approx(-12.0, abs=1e-9)
+    a = c["tuvgen"]
+    y = np.asarray(ours["tow_tension"], float)[last]
+    fit = a["offset"] + a["amplitude"] * np.cos(w * tt - math.radians(a["phase_deg"]))
+    assert np.max(np.abs(y - fit)) <= 0.03 * a["ptp"], np.max(np.abs(y - fit)) / a["ptp"]
+
 
 
 def test_shape_and_tensions_in_a_sheared_current_match_moordyn():

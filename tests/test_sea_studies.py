@@ -71,9 +71,14 @@ def test_a_robustness_cell_at_sea_is_the_run_simulate_makes(ex):
 
 
 def test_a_calm_sea_leaves_a_study_as_it_was(ex):
-    """No current and a steady tow point: the same specs (and so the same store keys) as before the sea."""
+    """No current and a steady tow point: a spec has exactly the fields it had before the sea (commit 92ad3ee's
+    run_spec), so its store key is what it was; the sea's fields appear only where given."""
     assert at_sea(None) == {} and at_sea(SeaState()) == {}
-    assert run_spec("C2", 1, "lq-hgo", **at_sea(SeaState())) == run_spec("C2", 1, "lq-hgo")
+    before_the_sea = {"params", "plant", "n", "controller", "w0_deg", "T", "profile", "switches", "references",
+                      "u_limit_deg", "eps", "design_depth", "finish", "initial", "on_slack", "cable"}
+    assert set(run_spec("C2", 1, "lq-hgo", **at_sea(SeaState()))) == before_the_sea
+    assert set(run_spec("C2", 1, "lq-hgo", **at_sea(SWELL))) - before_the_sea == {"current", "sea", "method", "rtol",
+                                                                                   "atol"}
     kw = at_sea(SWELL)
     assert kw["finish"] == "simulate" and kw["sea"]["regular"] == [1.0, 8.0] and kw["current"] == (0.3, 0.0)
 
@@ -129,3 +134,50 @@ def test_gusts_in_a_conditions_file(tmp_path):
     f.write_text('[current]\ngust_period = { value = 300, unit = "s" }\n')
     with pytest.raises(ParameterError, match="gust_period needs gust_rms"):
         load_sea_state(f)
+
+
+def test_a_heave_record_is_keyed_and_stored_by_its_digest(tmp_path):
+    """A record's samples key the run through their digest (another sample: another key) and the store keeps
+    the digest, not the samples; a study whose record does not last T is refused before any run."""
+    from tuvgen.errors import ParameterError
+    from tuvgen.studies.montecarlo import plan
+    from tuvgen.studies.spec import compact, run_key
+    t = np.arange(0.0, 500.0, 0.5)
+    z = 0.5 * np.cos(2 * np.pi * t / 9.0)
+    st = SeaState(record=(tuple(t), tuple(z), "ship.csv"))
+    spec = run_spec("C2", 1, "lqi-kalman", finish="simulate", sea=st.spec_sea())
+    z2 = z.copy()
+    z2[100] += 1e-9
+    other = run_spec("C2", 1, "lqi-kalman", finish="simulate",
+                     sea=SeaState(record=(tuple(t), tuple(z2), "ship.csv")).spec_sea())
+    assert run_key(spec) != run_key(other) and run_key(spec) == run_key(json_roundtrip(spec))
+    small = compact(spec)["sea"]["record"]
+    assert small["samples"] == t.size and len(small["digest"]) == 16 and "t" not in small
+    store = Store(tmp_path / "s.sqlite")
+    store.put_many([(run_key(spec), spec, {"ok": True})])
+    (stored,) = store.db.execute("SELECT spec FROM results").fetchone()
+    assert len(stored) < 5000 and small["digest"] in stored
+    short = SeaState(seed=1, record=(tuple(t[:100]), tuple(z[:100]), "short.csv"))
+    with pytest.raises(ParameterError, match="lasts 49.5 s, shorter than the run's T = 300 s"):
+        plan("C2", 1, ["lqi-kalman"], sea=short, runs=1, seed=1)
+
+
+def json_roundtrip(spec):
+    return json.loads(json.dumps(spec))
+
+
+def test_gusts_that_could_reverse_the_flow_are_refused_before_a_monte_carlo_study():
+    from tuvgen.errors import ParameterError
+    from tuvgen.studies.montecarlo import plan
+    with pytest.raises(ParameterError, match="reach the towing speed"):
+        plan("C2", 1, ["lqi-kalman"], sea=SeaState(Current(0.3), gusts=(3.0, 190.0)), runs=2, seed=1)
+
+
+def test_the_hardware_map_honours_gusts():
+    """The sweep's cells under gusts are not the calm ones (the gusts reach the sampled loop)."""
+    from tuvgen.hardware.sweep import sweep
+    from tuvgen.sea import Gusts
+    kw = dict(seeds=(0,), T=60.0)
+    calm = sweep(case("C2"), ["lqi-kalman"], [50.0], [(0.0, 0.0)], **kw)[0]
+    gust = sweep(case("C2"), ["lqi-kalman"], [50.0], [(0.0, 0.0)], gusts=Gusts(0.2, 63.0, seed=1), **kw)[0]
+    assert calm["held"] == gust["held"] == 4 and gust["rms_depth"] > 2 * calm["rms_depth"]

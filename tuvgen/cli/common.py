@@ -8,9 +8,8 @@ JSON output (--format json) follows the schema of README "JSON output".
 """
 from __future__ import annotations
 
-import dataclasses
-
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -146,10 +145,11 @@ def sea_state(a):
                     gusts=gusts)
 
 
-def study_sea(a, vehicles=()):
+def study_sea(a, vehicles=(), v0_min=None):
     """The sea state a study's every run is in (tuvgen.studies.spec.at_sea), or None when calm. A steady
     current is checked against each vehicle's equilibrium first (a current reaching the towing speed, or
-    one no equilibrium holds: a one-line refusal before any run)."""
+    one no equilibrium holds: a one-line refusal before any run); so are gusts that could reach the towing
+    speed, the slowest of the study (v0_min [m/s]: a towing-speed profile's) where given."""
     st = sea_state(a)
     if not st.moving and st.spec_current() is None:
         return None
@@ -161,22 +161,24 @@ def study_sea(a, vehicles=()):
             if not eq.success:
                 raise ParameterError(f"no equilibrium of {p.label} holds its design depth in the current "
                                      f"{st.current.c0:g} m/s ({eq.message}); use a weaker --current")
-    check_gusts(a, st, vehicles, GUST_HORIZON)
+    check_gusts(a, st, vehicles, GUST_HORIZON, v0_min)
     return st
 
 
 GUST_HORIZON = 1200.0  # [s] a study's gusts are checked against the towing speed over this (runs are shorter)
 
 
-def check_gusts(a, st, vehicles, T: float) -> None:
-    """Gusts that, on the steady current, reach a vehicle's towing speed within T [s] (reversed flow at the
-    surface): a one-line refusal naming the RMS that would not."""
+def check_gusts(a, st, vehicles, T: float, v0_min=None) -> None:
+    """Gusts that, on the steady current anywhere along the cable (depths 0 .. L), reach a vehicle's towing
+    speed (or v0_min [m/s], the slowest phase of a towing-speed profile, where lower) within T [s]: reversed
+    flow; a one-line refusal naming the RMS that would not."""
     g = st.gust()
     if g is None:
         return
     for p in vehicles:
         v0 = a.v0 if getattr(a, "v0", None) is not None else float(p["v0"])
-        g.check_against_tow(v0, T, st.current)
+        v0 = v0 if v0_min is None else min(v0, float(v0_min))
+        g.check_against_tow(v0, T, st.current, depths=(0.0, float(p["L"])))
 
 
 def numbers(text: str, count: int | None = None, what: str = "values") -> list[float]:

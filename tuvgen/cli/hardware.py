@@ -65,7 +65,8 @@ def body(a, prog: str = PROG) -> int:
 
     cells = sweep(p, names, rates, noises, hardware=hw, n=n, w0_level=math.radians(a.w0_level),
                   seeds=tuple(range(seeds)), T=a.T, progress=progress,
-                  current=None if sea is None else sea.current, heave=None if sea is None else sea.heave())
+                  current=None if sea is None else sea.current, heave=None if sea is None else sea.heave(),
+                  gusts=None if sea is None else sea.gust())
     if tty:
         print(file=sys.stderr)
     beats = a_beats_b(cells, names[0], names[1]) if len(names) >= 2 else []

@@ -121,6 +121,8 @@ def _sea_args(a, f) -> list[str]:
         out.append(f"--sea {a.sea}")
     elif a.heave:
         out.append(f"--heave {a.heave}")
+    if a.gusts:
+        out.append(f"--gusts {a.gusts}")
     if f.get("seed") is not None:
         out.append(f"--seed {f['seed']}")
     if a.build_up is not None:

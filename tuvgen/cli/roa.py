@@ -9,7 +9,16 @@ from __future__ import annotations
 
 import sys
 
-from tuvgen.cli.common import check_output_path, dump_json, numbers, plant_params, save_figure, study_sea, tool, vehicles
+from tuvgen.cli.common import (
+    check_output_path,
+    dump_json,
+    numbers,
+    plant_params,
+    save_figure,
+    study_sea,
+    tool,
+    vehicles,
+)
 from tuvgen.cli.options import parser
 from tuvgen.errors import ParameterError
 

@@ -28,7 +28,9 @@ def body(a, prog: str = PROG) -> int:
     from tuvgen.studies.robustness import matrix
     p = nominal_params(a)
     ns = parse_ns(a.n)
-    sea = study_sea(a, [p])
+    from tuvgen import defaults
+    slowest = min(min(v[0], v[1]) for v in defaults.V0_PROFILES.values() if v)  # profile a's 2 m/s
+    sea = study_sea(a, [p], v0_min=slowest)
     with executor_from_args(a) as ex:
         out = matrix(ex, p, ns=ns, initial=a.initial, cable=a.cable, sea=sea)
         computed, reused, store = ex.computed, ex.reused, ex.store.path

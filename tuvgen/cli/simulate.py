@@ -205,7 +205,8 @@ def body(a, prog: str = PROG) -> int:
     if T is None and schedule:
         T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
     T = check_horizon(ls.T_default if T is None else T)
-    check_gusts(a, sea, [nominal], T)  # gusts reaching the towing speed: refused before the compile
+    # gusts reaching the towing speed (a profile's slowest): refused before the compile
+    check_gusts(a, sea, [nominal], T, None if prof is None else min(prof[0], prof[1]))
     heave, gusts = sea.heave(), sea.gust()
     print(f"{prog}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
     if hw is not None:

@@ -24,10 +24,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from tuvgen.errors import ParameterError
-from tuvgen.sea.current import Current
-from tuvgen.sea.current import fit_current
+from tuvgen.sea.current import Current, fit_current
 from tuvgen.sea.gusts import Gusts
 from tuvgen.sea.waves import Heave, HeaveRecord, read_heave_record, realise_sea, regular_heave
 
@@ -45,6 +45,7 @@ class Conditions:
     current: Current = field(default_factory=Current)
     heave: Heave | None = None
     source: str = "calm"
+    gusts: Gusts | None = None
 
 
 @dataclass(frozen=True)
@@ -81,7 +82,7 @@ class SeaState:
             raise ParameterError("a ship RAO ([ship]) shapes an irregular sea's surface into the tow point's heave: "
                                  "it needs [sea] (a regular [heave] or a record is the ship's motion already)")
         if self.record is not None:
-            HeaveRecord(self.record[0], self.record[1], 0.0, self.record[2])
+            self._record()  # validates (and caches the spline)
         if self.build_up is not None and not (math.isfinite(self.build_up) and self.build_up >= 0):
             raise ParameterError(f"--build-up must be >= 0 s, got {self.build_up!r}")
         if self.gusts is not None:
@@ -121,7 +122,7 @@ class SeaState:
         return Gusts(*self.gusts, seed=int(self.seed if seed is None else seed), build_up=self._build_up())
 
     def _record(self, build_up: float = 0.0) -> HeaveRecord:
-        return HeaveRecord(self.record[0], self.record[1], build_up, self.record[2])
+        return _heave_record(self.record, float(build_up))
 
     def heave(self, seed: int | None = None) -> Heave | HeaveRecord | None:
         """The tow-point heave of one run (seed: the run's, default the state's), with its build-up."""
@@ -188,10 +189,16 @@ class SeaState:
         return ", ".join(parts) or "calm (still water, steady tow point)"
 
 
+@lru_cache(maxsize=8)
+def _heave_record(record: tuple, build_up: float) -> HeaveRecord:
+    """A record's spline, built once per (samples, build-up): a study realises the same record for every run."""
+    return HeaveRecord(record[0], record[1], build_up, record[2])
+
+
 def load_conditions_file(path) -> Conditions:
     """Read and validate a conditions file and realise its sea (its seed); see load_sea_state."""
     st = load_sea_state(path)
-    return Conditions(st.current, st.heave(), st.source)
+    return Conditions(st.current, st.heave(), st.source, st.gust())
 
 
 def load_sea_state(path) -> SeaState:

@@ -102,7 +102,15 @@ def run_batch(specs: list[dict], workers: int | None = None) -> list[dict]:
     heave = gusts = None
     if spec0.get("sea"):
         st = sea_state(spec0)
-        if st.tow_moving:
+        if st.record is not None:  # a measured record: the same motion whatever the seed, and it must last T
+            rec = st.heave()
+            try:
+                rec.nodes(ls.T_default if T is None else T)
+            except TuvgenError as exc:
+                return [{"status": Status.SETUP_FAILED.value, "success": False, "reason": f"setup failed: {exc}"}
+                        for _ in specs]
+            heave = [rec] * len(specs)
+        elif st.tow_moving:
             heave = [st.heave(s["sea"]["seed"]) for s in specs]
         if st.gusts is not None:
             gusts = [st.gust(s["sea"]["seed"]) for s in specs]

@@ -120,6 +120,19 @@ def _spec(params, n, controller, sea, sea_seed, w0, c0, T, method, rtol, atol, s
                     method=method, rtol=rtol, atol=atol, **spec_kw)
 
 
+def _check_signals(sea, runs, seed, T, plant, current_range) -> None:
+    """Before any run: a heave record that does not last T [s], or gusts of some run (seed + k) that on the
+    strongest current of the study reach the plant's towing speed (reversed flow), are one-line refusals."""
+    if sea.record is not None:
+        sea.heave().nodes(T)  # a record shorter than T: its refusal
+    if sea.gusts is not None:
+        from tuvgen.sea import Current
+        c0 = max([sea.current.c0, *(current_range or [])])
+        cur = Current(c0, sea.current.c1)
+        for k in range(runs):  # each run's own realisation (~1 ms each)
+            sea.gust(int(seed) + k).check_against_tow(float(plant["v0"]), T, cur, depths=(0.0, float(plant["L"])))
+
+
 @dataclass
 class Plan:
     """A validated study, ready to run: its specs per controller (run k at index k) and each summary's
@@ -156,6 +169,7 @@ def plan(params="C2", n=1, controllers=("lqi-hgo", "lqi-kalman"), *, sea, runs=1
     for c in ctrls:
         for c0 in ends:
             ls, _ = _setup_for(_spec(params, n, c, sea, seed, [0.0] * 4, c0, T, method, rtol, atol, spec_kw))
+        _check_signals(sea, runs, seed, float(ls.T_default if T is None else T), ls.plant_params, current_range)
         specs[c] = specs_for(params, n, c, sea, runs, seed, w0_range_deg=w0_range_deg, current_range=current_range,
                              T=T, method=method, rtol=rtol, atol=atol, **spec_kw)
         meta[c] = {"params": params.label, "params_digest": params.digest(), "case": params.case, "n": int(n),

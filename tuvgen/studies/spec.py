@@ -207,9 +207,23 @@ def loop_key(spec: dict) -> str:
     return _canonical(d)
 
 
+def compact(spec: dict) -> dict:
+    """The spec with a heave record's samples replaced by their digest, sample count and name: what keys it
+    (_canonical) and what the store keeps beside its result (a record of an hour at 10 Hz is 72 000 numbers;
+    the run itself reads the samples from the spec it was given)."""
+    rec = (spec.get("sea") or {}).get("record")
+    if not rec or "t" not in rec:
+        return spec
+    t, z = np.asarray(rec["t"], float), np.asarray(rec["z0"], float)
+    digest = hashlib.sha256(t.tobytes() + b"|" + z.tobytes()).hexdigest()[:16]
+    return {**spec, "sea": {**spec["sea"], "record": {"name": rec.get("name"), "samples": int(t.size),
+                                                      "digest": digest}}}
+
+
 def _canonical(spec: dict) -> str:
-    """The spec's content as text, parameter sets by their digest (labels and notes do not decide)."""
-    d = dict(spec)
+    """The spec's content as text, parameter sets by their digest (labels and notes do not decide), a heave
+    record by its samples' digest (compact)."""
+    d = dict(compact(spec))
     for k in ("params", "plant"):
         if isinstance(d.get(k), dict):
             d[k] = Params.from_spec(d[k]).digest()

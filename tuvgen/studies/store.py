@@ -15,7 +15,7 @@ import time
 from pathlib import Path
 
 from tuvgen.errors import StoreError
-from tuvgen.studies.spec import code_signature
+from tuvgen.studies.spec import code_signature, compact
 
 STORE_FORMAT = "tuvgen-results-2"  # 2: specs hold parameter values, results the status taxonomy
 
@@ -86,7 +86,7 @@ class Store:
         """items: [(key, spec, result)]; one transaction (all or nothing)."""
         with self.lock, self.db:
             self.db.executemany("INSERT OR REPLACE INTO results VALUES (?, ?, ?, ?, ?)",
-                                [(k, json.dumps(s, sort_keys=True), json.dumps(r), code_signature(), time.time())
+                                [(k, json.dumps(compact(s), sort_keys=True), json.dumps(r), code_signature(), time.time())
                                  for k, s, r in items])
 
     def count(self) -> int:
