@@ -137,7 +137,8 @@ def sea_state(a):
     if getattr(a, "gusts", None) is not None:
         gusts = _colon_numbers(a.gusts, (1, 2), "--gusts takes RMS[:PERIOD] ([m/s], [s]), e.g. --gusts 0.05:190")
         if len(gusts) == 1:
-            gusts = (gusts[0], 190.0)
+            from tuvgen.sea.gusts import DEFAULT_PERIOD
+            gusts = (gusts[0], DEFAULT_PERIOD)
     source = " ".join(f"{o} {v}" for o, v in (("--current", a.current), ("--heave", getattr(a, "heave", None)),
                                               ("--sea", getattr(a, "sea", None)), ("--gusts", getattr(a, "gusts", None)))
                       if v is not None) or "calm"

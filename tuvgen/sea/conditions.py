@@ -28,7 +28,7 @@ from functools import lru_cache
 
 from tuvgen.errors import ParameterError
 from tuvgen.sea.current import Current, fit_current
-from tuvgen.sea.gusts import Gusts
+from tuvgen.sea.gusts import DEFAULT_PERIOD, Gusts
 from tuvgen.sea.waves import Heave, HeaveRecord, read_heave_record, realise_sea, regular_heave
 
 _UNITS = {"current": {"c0": "m/s", "c1": "1/s", "depths": "m", "speeds": "m/s", "gust_rms": "m/s",
@@ -278,7 +278,7 @@ def load_sea_state(path) -> SeaState:
         rao = (tuple(w), tuple(amp), tuple(math.radians(v) for v in ph))
     gusts = None
     if has(("current", "gust_rms")):
-        gusts = (vals[("current", "gust_rms")], vals.get(("current", "gust_period"), 190.0))
+        gusts = (vals[("current", "gust_rms")], vals.get(("current", "gust_period"), DEFAULT_PERIOD))
     elif has(("current", "gust_period")):
         raise ParameterError(f"{path}: [current] gust_period needs gust_rms [m/s]")
     return SeaState(current, regular, irregular, int(vals.get(("sea", "seed"), 0)), None, source, rao, record, gusts)

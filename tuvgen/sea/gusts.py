@@ -35,6 +35,7 @@ from tuvgen.errors import ParameterError
 from tuvgen.sea.waves import HarmonicSignal
 
 MIN_PERIOD = 10.0  # [s] the shortest gust period the quasi-steady current admits
+DEFAULT_PERIOD = 190.0  # [s] the characteristic period when none is given (its band: 60-600 s)
 _STREAM = 0x67757374  # "gust": the gusts' random stream differs from a sea's (realise_sea) of the same seed
 
 
@@ -55,7 +56,7 @@ class Gusts(HarmonicSignal):
     [rad]) is drawn once, at construction."""
 
     rms: float
-    period: float = 190.0
+    period: float = DEFAULT_PERIOD
     seed: int = 0
     build_up: float = 0.0
     band: tuple | None = None
@@ -183,4 +184,4 @@ class Gusts(HarmonicSignal):
         return cls(d["rms_m_s"], d["period_s"], d["seed"], d["build_up_s"], tuple(d["band_s"]), d["harmonics"])
 
 
-__all__ = ["Gusts", "MIN_PERIOD"]
+__all__ = ["DEFAULT_PERIOD", "Gusts", "MIN_PERIOD"]
