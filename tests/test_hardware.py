@@ -245,3 +245,20 @@ def test_rate_noise_map():
     assert cell["lqi-hgo", 50, 0.05]["success"] == 0.0
     assert cell["lqi-kalman", 50, 0.05]["success"] == 1.0 and cell["lqi-kalman", 50, 0.05]["rms_depth"] < 0.05
     assert not any(b["beats"] for b in a_beats_b(cells, "lqi-hgo", "lqi-kalman") if b["sigma"][0] > 0)
+
+
+def test_hermite5_is_the_quintic_hermite_interpolant():
+    """The sampled loop's per-sample heave interpolant against SciPy's (BPoly.from_derivatives, an independent
+    implementation): value, first and second derivative at random points of a random sample, to 1e-10."""
+    import casadi as ca
+    from scipy.interpolate import BPoly
+
+    from tuvgen.hardware.sampled import hermite5
+    rng = np.random.default_rng(4)
+    y, h = rng.normal(size=6), 0.37
+    s = ca.SX.sym("s")
+    f = ca.Function("f", [s], list(hermite5(list(y), s, h)))
+    ref = BPoly.from_derivatives([0.0, h], [y[:3], y[3:]])
+    for u in rng.uniform(0, 1, 7):
+        got = [float(v) for v in f(u)]
+        assert np.allclose(got, [ref(u * h, nu=k) for k in range(3)], rtol=1e-10, atol=1e-10), (u, got)
