@@ -216,7 +216,9 @@ def test_report_section_at_sea(tmp_path):
     from tuvgen.studies.report import SEA_STATES, sea_section
     lines = []
     with Executor(tmp_path / "rep.sqlite", progress=False) as ex:
-        out = sea_section(ex, tmp_path, lines, True, ns=(1,), runs=2)
+        res = sea_section(ex, tmp_path, lines, True, ns=(1,), runs=2)
+    out = res["montecarlo"]
+    assert len(res["robustness"]["rows"]) == 24  # the at-sea matrix is in the report's JSON too
     text = "\n".join(lines)
     assert "## Beyond the dissertation: controllers A and B at sea" in text
     rows = [ln for ln in lines if ln.startswith("| 1 |")]

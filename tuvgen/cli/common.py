@@ -114,7 +114,8 @@ def sea_state(a):
         if given:
             raise ParameterError(f"--conditions FILE replaces {', '.join(given)}: give one or the other")
         st = load_sea_state(a.conditions)
-        return dataclasses.replace(st, build_up=build_up)
+        seed = getattr(a, "seed", None)  # --seed given: it replaces the file's
+        return dataclasses.replace(st, build_up=build_up, **({} if seed is None else {"seed": int(seed)}))
     current = Current()
     if a.current is not None:
         c = numbers(a.current, None, "--current C0[,C1] ([m/s], [1/s])")
@@ -142,15 +143,16 @@ def sea_state(a):
     source = " ".join(f"{o} {v}" for o, v in (("--current", a.current), ("--heave", getattr(a, "heave", None)),
                                               ("--sea", getattr(a, "sea", None)), ("--gusts", getattr(a, "gusts", None)))
                       if v is not None) or "calm"
-    return SeaState(current, regular, irregular, int(getattr(a, "seed", 0) or 0), build_up, source, record=record,
+    return SeaState(current, regular, irregular, int(getattr(a, "seed", None) or 0), build_up, source, record=record,
                     gusts=gusts)
 
 
-def study_sea(a, vehicles=(), v0_min=None):
+def study_sea(a, vehicles=(), v0_min=None, horizon=None):
     """The sea state a study's every run is in (tuvgen.studies.spec.at_sea), or None when calm. A steady
     current is checked against each vehicle's equilibrium first (a current reaching the towing speed, or
     one no equilibrium holds: a one-line refusal before any run); so are gusts that could reach the towing
-    speed, the slowest of the study (v0_min [m/s]: a towing-speed profile's) where given."""
+    speed, the slowest of the study (v0_min [m/s]: a towing-speed profile's) where given, within the study's
+    horizon [s] (default GUST_HORIZON)."""
     st = sea_state(a)
     if not st.moving and st.spec_current() is None:
         return None
@@ -162,24 +164,25 @@ def study_sea(a, vehicles=(), v0_min=None):
             if not eq.success:
                 raise ParameterError(f"no equilibrium of {p.label} holds its design depth in the current "
                                      f"{st.current.c0:g} m/s ({eq.message}); use a weaker --current")
-    check_gusts(a, st, vehicles, GUST_HORIZON, v0_min)
+    check_flow(a, st, vehicles, GUST_HORIZON if horizon is None else horizon, v0_min)
     return st
 
 
 GUST_HORIZON = 1200.0  # [s] a study's gusts are checked against the towing speed over this (runs are shorter)
 
 
-def check_gusts(a, st, vehicles, T: float, v0_min=None) -> None:
-    """Gusts that, on the steady current anywhere along the cable (depths 0 .. L), reach a vehicle's towing
-    speed (or v0_min [m/s], the slowest phase of a towing-speed profile, where lower) within T [s]: reversed
-    flow; a one-line refusal naming the RMS that would not."""
+def check_flow(a, st, vehicles, T: float, v0_min=None) -> None:
+    """The steady current, and on it the gusts within T [s], anywhere along the cable (depths 0 .. L) reaching a
+    vehicle's towing speed (or v0_min [m/s], the slowest phase of a towing-speed profile, where lower):
+    reversed flow; a one-line refusal naming the current or the gust RMS that would not."""
     g = st.gust()
-    if g is None:
-        return
     for p in vehicles:
         v0 = a.v0 if getattr(a, "v0", None) is not None else float(p["v0"])
         v0 = v0 if v0_min is None else min(v0, float(v0_min))
-        g.check_against_tow(v0, T, st.current, depths=(0.0, float(p["L"])))
+        depths = (0.0, float(p["L"]))
+        st.current.check_against_tow(v0, depths)
+        if g is not None:
+            g.check_against_tow(v0, T, st.current, depths=depths)
 
 
 def numbers(text: str, count: int | None = None, what: str = "values") -> list[float]:

@@ -25,7 +25,7 @@ def build_parser(prog: str = PROG):
         "patterns; per cell the fraction of runs that hold (attitude within +-45 deg, RMS depth error below "
         "0.5 m over the second half) and their RMS depth error; a rate at which the sampled loop is unstable is "
         "marked so."),
-        ["case", "params", "controllers", "rates", "noise-levels", "hardware", "discretisation", "servo", "delay",
+        ["case", "params", "controllers", "rates", "noise-levels", "map-hardware", "discretisation", "servo", "delay",
          "seeds", "w0-level", "sweep-T", "n", "current", "heave", "sea", "gusts", "seed", "build-up", "conditions", "plot",
          "format"],
         epilog=__doc__.split("Examples::")[1], raw=True, controllers={"default": "lqi-hgo,lqi-kalman"},
@@ -56,7 +56,7 @@ def body(a, prog: str = PROG) -> int:
     hw = hardware(a.hardware, servo="keep" if a.servo is None else a.servo, discretisation=a.discretisation,
                   delay=a.delay)
     p = nominal_params(a)
-    sea = study_sea(a, [p])  # the plant's water and the ship's motion (a current checked against its equilibrium)
+    sea = study_sea(a, [p], horizon=a.T)  # the plant's water and the ship's motion (a current checked against its equilibrium)
     tty = sys.stderr.isatty()
 
     def progress(done, total):

@@ -100,23 +100,37 @@ def body(a, prog: str = PROG) -> int:
     for line in table(entries):
         print(line)
     vehicle = f"--params {a.params}" if a.params else f"--case {a.case}"
-    # a conditions file fixes its own seed (simulate's --seed does not replace it): no rerun line then
-    fails = [] if a.conditions else [(e, f) for e in entries for f in e["failures"]][:1]
+    # a conditions file fixes its current, which simulate cannot replace: no rerun line under a current range
+    fails = [] if (a.conditions and current_range) else [(e, f) for e in entries for f in e["failures"]][:1]
     for e, f in fails:
         print(f"rerun a failed run: python -m tuvgen.simulate {vehicle} --n {n} --controller {e['controller']} "
-              + " ".join(_sea_args(a, f)) + f" --w0 {','.join(repr(float(v)) for v in f['w0_deg'])} --T {e['T']!r} "
+              + " ".join(_plant_args(a) + _sea_args(a, f))
+              + f" --w0 {','.join(repr(float(v)) for v in f['w0_deg'])} --T {e['T']!r} "
               f"--method {a.method} --rtol {a.rtol!r} --atol {a.atol!r} --on-slack continue --plot run.png")
     print(f"{computed} runs computed, {reused} reused from {store}; {time.perf_counter() - t0:.1f} s"
           + (f"; wrote {plot_path}" if plot_path else ""))
     return 0
 
 
+def _plant_args(a) -> list[str]:
+    """The options of python -m tuvgen.simulate that give the study's plant (its perturbations and cable)."""
+    out = [f"--{k.replace('_', '-')} {getattr(a, k)!r}" for k, d in (("hydro_scale", 1.0), ("payload_scale", 1.0))
+           if getattr(a, k) != d]
+    if a.v0 is not None:
+        out.append(f"--v0 {a.v0!r}")
+    out += [f"--{k} {getattr(a, k)}" for k in ("initial", "cable") if getattr(a, k) is not None]
+    return out
+
+
 def _sea_args(a, f) -> list[str]:
     """The options of python -m tuvgen.simulate that give a failed run's sea and current."""
     out = []
+    if a.conditions:  # the file holds the current and the sea; the run's seed replaces the file's
+        return [f"--conditions {a.conditions}", f"--seed {f['seed']}"] + (
+            [f"--build-up {a.build_up!r}"] if a.build_up is not None else [])
     if f.get("current"):
         c0, c1 = f["current"]
-        out.append(f"--current {c0:g}" + (f",{c1:g}" if c1 else ""))
+        out.append(f"--current {c0!r}" + (f",{c1!r}" if c1 else ""))
     if a.sea:
         out.append(f"--sea {a.sea}")
     elif a.heave:

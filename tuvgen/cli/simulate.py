@@ -23,7 +23,7 @@ import numpy as np
 
 from tuvgen import defaults
 from tuvgen.cli.common import (
-    check_gusts,
+    check_flow,
     check_output_path,
     dump_json,
     nominal_params,
@@ -206,7 +206,7 @@ def body(a, prog: str = PROG) -> int:
         T = max(sw.t for sw in schedule) + schedule[-1].ls.T_default
     T = check_horizon(ls.T_default if T is None else T)
     # gusts reaching the towing speed (a profile's slowest): refused before the compile
-    check_gusts(a, sea, [nominal], T, None if prof is None else min(prof[0], prof[1]))
+    check_flow(a, sea, [nominal], T, None if prof is None else min(prof[0], prof[1]))
     heave, gusts = sea.heave(), sea.gust()
     print(f"{prog}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
     if hw is not None:

@@ -72,7 +72,7 @@ def observer_error(ls, discretisations=("zoh", "zoh:1", "rk4:1", "rk4:4", "euler
     held)}]: max |x_hat - x_ref| over t in [t_skip, T] [rad and rad/s mixed: the largest component]. Rates must
     divide 1000 Hz (the reference's 1 ms grid). The driving run starts from w0 (4,) [rad, rad/s]."""
     run = _continuous_run(ls, w0, T, 1e-3)
-    out = []
+    out, exact_at = [], {}  # the rk4:256 reference depends on the rate only: once per rate
     for text in discretisations:
         for f in rates:
             step = round(1000 / f)
@@ -83,7 +83,9 @@ def observer_error(ls, discretisations=("zoh", "zoh:1", "rk4:1", "rk4:4", "euler
             Y, U = run.y[idx].T, run.u[idx].T
             hw = resolve(Hardware(rate=float(f), discretisation=parse_discretisation(text)), ls.controller)
             xh = _run_observer(ls, hw.discretisation, f, Y, U)
-            exact = _run_observer(ls, Discretisation("rk4", 256), f, Y, U)
+            if f not in exact_at:
+                exact_at[f] = _run_observer(ls, Discretisation("rk4", 256), f, Y, U)
+            exact = exact_at[f]
             late = run.t[idx] >= t_skip - 1e-12
             err = float(np.max(np.abs(xh[late] - run.x_hat[idx][late])))
             m_err = float(np.max(np.abs(xh[late] - exact[late])))

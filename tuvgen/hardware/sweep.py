@@ -88,10 +88,10 @@ def sweep(params, controllers, rates, noises, *, hardware: Hardware | None = Non
     for name in controllers:
         ctrl = check_output_feedback(name)
         ls = setup(params, n, ctrl, plant=None if current is None else params.perturbed(current=current))
+        f_min = smallest_stable_rate(ls, base)  # scans the rates itself: one per controller, not per rate
         for f in rates:
             hw_rate = base.replace(rate=float(f))
             stable = spectral_radius(ls, hw_rate) < 1.0
-            f_min = smallest_stable_rate(ls, hw_rate)
             ssim = simulator_for(ls, hw_rate) if stable else None
             for sd, sa in noises:
                 cell = {"controller": ctrl.name, "rate_hz": float(f), "sigma": [sd, sa],

@@ -420,8 +420,8 @@ class Simulator:
         """The loop state at T from s at t by the loop's exact linearisation about its equilibrium:
         s(T) = s_eq + expm(J (T - t)) (s - s_eq), with s_eq found by Newton from s and J the Jacobian
         of the compiled loop there. The neglected terms are O(|s - s_eq|^2); tests compare this
-        with the full simulation. None when Newton fails or J is not Hurwitz (then we simulate on)."""
-        from scipy.linalg import expm
+        with the full simulation. None when Newton fails, J is not Hurwitz or its eigenbasis is near-defective
+        (cond >= 1e8; then we simulate on)."""
         se = np.array(s, float)
         for _ in range(10):
             J, f = (np.array(v) for v in self._jac(se, t, pp, pc, c, e))
@@ -437,25 +437,23 @@ class Simulator:
         else:
             return None
         nx = state_size(self.n)  # the equilibrium Newton found must be the plant's nearby one
-        if np.max(np.abs(se[:nx] - s[:nx])) > 10 * defaults.PREDICT_RADIUS or np.max(np.linalg.eigvals(J).real) >= 0:
+        if np.max(np.abs(se[:nx] - s[:nx])) > 10 * defaults.PREDICT_RADIUS:
+            return None
+        lam, V = np.linalg.eig(J)  # s(tau) - s_eq = V exp(lam tau) V^-1 (s - s_eq)
+        if np.max(lam.real) >= 0 or np.linalg.cond(V) >= 1e8:  # unstable, or a near-defective basis: simulate on
             return None
         # the prediction is linear only if the wings stay off their limit along it: check the applied
         # input u(s) ~ u(s_eq) + Du (s - s_eq) on a time grid of the remaining horizon (90 % of the limit)
         Du, u_eq = (np.array(v) for v in self._du(se, t, pp, pc, c, e))
         lim = 0.9 * float(CONTROLLER_DATA.get(c, "u_limit"))
-        taus = np.concatenate([[0.0], np.geomspace(0.01, max(T - t, 0.02), 60)])
-        lam, V = np.linalg.eig(J)  # s(tau) - s_eq = V exp(lam tau) V^-1 (s - s_eq) on the whole grid at once
-        a = np.linalg.solve(V, (s - se).astype(complex))
+        h = max(T - t, 1e-9)
+        taus = np.concatenate([[0.0], np.geomspace(min(0.01, h / 2), h, 60)])  # ends at T - t exactly
+        a = np.linalg.solve(V, (s - se).astype(complex))  # on the whole grid at once
         ds = (np.exp(np.outer(taus, lam)) * a) @ V.T
         if np.max(np.abs(u_eq.ravel()[None, :] + ds.real @ Du.T)) > lim:
             return None
-        # x(T) on the same eigenbasis (scipy's expm of J (T - t) costs ~10 ms here: |J| (T - t) ~ 3e4 needs many
-        # squarings); an ill-conditioned basis (near-defective J) falls back to expm
-        if np.linalg.cond(V) < 1e8:
-            s_T = se + (V @ (np.exp(lam * (T - t)) * a)).real
-        else:
-            s_T = se + expm(J * (T - t)) @ (s - se)
-        return {"t": float(t), "s_T": s_T, "s_eq": se}
+        # x(T) on the same eigenbasis: the grid's last point is T - t (scipy's expm of J (T - t) cost ~10 ms here)
+        return {"t": float(t), "s_T": se + ds[-1].real, "s_eq": se}
 
     def run_many(self, jobs, T, stop_on_failure=True, workers: int | None = None, post=None, progress=None,
                  stop_on_slack=True):

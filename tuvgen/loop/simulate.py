@@ -80,9 +80,16 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     if finish == "predict" and any(g is not None for g in gustss):
         raise ParameterError("gusts of the current never let the loop settle: integrate to T (finish='simulate')")
     fin = _finish(sim, segs) if finish == "predict" else None
+    signals = {}  # one node set per distinct (heave, gusts): a batch often shares one (a record, a swell)
+
+    def signal(h, g):
+        key = (id(h), id(g))
+        if key not in signals:
+            signals[key] = environment_signal(T, h, g)
+        return signals[key]
     jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": pp, "pc": pc, "e": ls.e,
              "segments": [(t, c, r) for t, c, r, _ in segs], "finish": fin,
-             "signal": environment_signal(T, h, g)} for w, h, g in zip(W0, heaves, gustss)]
+             "signal": signal(h, g)} for w, h, g in zip(W0, heaves, gustss)]
     post = lambda i, traj, samp, pred, info: _result(
         sim, ls, segs, jobs[i]["acc0"], traj, samp, T, tol, pred,
         _inputs(ls, W0[i], T, schedule, finish, x_plant, on_slack, heaves[i], gustss[i]), info)

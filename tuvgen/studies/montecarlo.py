@@ -127,7 +127,7 @@ def _check_signals(sea, runs, seed, T, plant, current_range) -> None:
         sea.heave().nodes(T)  # a record shorter than T: its refusal
     if sea.gusts is not None:
         from tuvgen.sea import Current
-        c0 = max([sea.current.c0, *(current_range or [])])
+        c0 = max(current_range) if current_range else sea.current.c0  # a range replaces the state's c0
         cur = Current(c0, sea.current.c1)
         for k in range(runs):  # each run's own realisation (~1 ms each)
             sea.gust(int(seed) + k).check_against_tow(float(plant["v0"]), T, cur, depths=(0.0, float(plant["L"])))
@@ -166,10 +166,11 @@ def plan(params="C2", n=1, controllers=("lqi-hgo", "lqi-kalman"), *, sea, runs=1
     spec_kw = dict(hydro_scale=hydro_scale, payload_scale=payload_scale, v0=v0, initial=initial, cable=cable)
     ends = [None] if current_range is None else sorted(set(current_range))
     specs, meta = {}, {}
+    horizons = []
     for c in ctrls:
         for c0 in ends:
             ls, _ = _setup_for(_spec(params, n, c, sea, seed, [0.0] * 4, c0, T, method, rtol, atol, spec_kw))
-        _check_signals(sea, runs, seed, float(ls.T_default if T is None else T), ls.plant_params, current_range)
+        horizons.append(float(ls.T_default if T is None else T))
         specs[c] = specs_for(params, n, c, sea, runs, seed, w0_range_deg=w0_range_deg, current_range=current_range,
                              T=T, method=method, rtol=rtol, atol=atol, **spec_kw)
         meta[c] = {"params": params.label, "params_digest": params.digest(), "case": params.case, "n": int(n),
@@ -180,6 +181,8 @@ def plan(params="C2", n=1, controllers=("lqi-hgo", "lqi-kalman"), *, sea, runs=1
                    "cable": specs[c][0]["cable"], "plant_notes": specs[c][0]["plant"]["notes"],
                    "sea": {**sea.describe(), "seed": int(seed), "run_seeds": "run k uses seed + k",
                            "text": sea.text().replace(f" (seed {sea.seed})", "")}}
+    # the realisations are the controllers' common sea: checked once, over the longest horizon
+    _check_signals(sea, runs, seed, max(horizons), ls.plant_params, current_range)
     return Plan(ctrls, specs, meta)
 
 

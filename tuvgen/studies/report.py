@@ -417,11 +417,12 @@ SEA_STATES = [("calm", 1.0, 6.0), ("moderate", 2.0, 8.0), ("rough", 4.0, 10.0)] 
 SEA_CURRENT = 0.3  # [m/s] at the surface, along the towing direction
 
 
-def sea_section(ex, out_dir, lines, quick, ns=(1, 5), runs=None) -> list[dict]:
+def sea_section(ex, out_dir, lines, quick, ns=(1, 5), runs=None) -> dict:
     """Beyond the dissertation: controllers A and B at sea (issue 15). C2 on n = 1 and 5 in a calm, a moderate
     and a rough irregular sea (JONSWAP, gamma 3.3) with a 0.3 m/s current: a Monte-Carlo study of `runs`
     realisations each (seeds 1 ..), through the results store. runs: default 4 with quick (the section adds ~5 s
-    to a ~25 s quick report), else 100 (~80 s)."""
+    to a ~25 s quick report), else 100 (~80 s). Returns {"montecarlo": the entries, "robustness": the at-sea
+    matrix, and (not quick) "id_max", "id_max_still"} (sea_studies_lines)."""
     from tuvgen.sea import Current, SeaState
     from tuvgen.studies.montecarlo import figure, montecarlo, percent_text
     runs = runs or (4 if quick else 100)
@@ -461,8 +462,7 @@ def sea_section(ex, out_dir, lines, quick, ns=(1, 5), runs=None) -> list[dict]:
               "vehicle-end tension min, p5 [kN] |", "|---|---|---|---|---|---|---|---|---|---|", *rows,
               "", *(f"First failure: {t}." for t in fails),
               "", "![C2 n = 1 in the moderate sea: histograms and box plots per controller](sea.png)", ""]
-    sea_studies_lines(ex, lines, quick)
-    return out
+    return {"montecarlo": out, **sea_studies_lines(ex, lines, quick)}
 
 
 def sea_studies_lines(ex, lines, quick) -> dict:
