@@ -31,23 +31,24 @@ def sims():
     return {c: Simulator(1, c) for c in ("lq-state", "lq-hgo", "lqi-kalman")}
 
 
-def reference(sim, ls, w0, T, schedule=(), t_eval=None):
-    """DOP853 (rtol 1e-10, atol 1e-12) on the compiled loop, restarted at every event of the schedule
-    (controller data switched, LQI integrator reset as the engine does). Returns (t, S (K, ns))."""
-    from tuvgen.loop.simulate import segments
+def reference(sim, ls, w0, T, pieces=None, t_eval=None):
+    """DOP853 (rtol 1e-10, atol 1e-12) on the compiled loop, restarted at every piece start: pieces =
+    [(t0 [s], controller data c, reset the LQI integrator?)] as the test itself states them (default: the
+    setup's own data from 0), not the engine's event list, which is what the engine tests check. Returns
+    (t, S (K, ns))."""
     f = sim.native.compiled("f")
     pp, pc = ls.plant_params.vector(), ls.design_params.vector()
-    seg_t, seg_c, seg_r = sim.events([(t, c, r) for t, c, r, _ in segments(sim, ls, schedule)], ls.e, T)
+    pieces = [(0.0, ls.c, False)] if pieces is None else list(pieces)
     s = initial_state(ls, w0)
     ts, Ss = [], []
-    bounds = list(seg_t) + [T]
+    bounds = [p[0] for p in pieces] + [T]
     law = sim.controller.law
-    for k in range(len(seg_t)):
-        if seg_r[k] and law.integral:
+    for k, (_, c, reset) in enumerate(pieces):
+        if reset and law.integral:
             s = s.copy()
             s[sim.ns - law.size:] = 0.0
         a, b = bounds[k], bounds[k + 1]
-        sol = solve_ivp(lambda t, x, c=seg_c[k]: f(x, t, pp, pc, c, ls.e)[0].ravel(), (a, b), s,
+        sol = solve_ivp(lambda t, x, c=c: f(x, t, pp, pc, c, ls.e)[0].ravel(), (a, b), s,
                         method="DOP853", rtol=1e-10, atol=1e-12, dense_output=True)
         assert sol.success
         te = sol.t if t_eval is None else t_eval[(t_eval >= a) & (t_eval <= b)]
@@ -93,6 +94,43 @@ def test_dp5_coefficients_are_scipys():
     assert abs(rodas_step(-1e8)[0]) < 1e-6
 
 
+def _rk_order_defects(A, b, c, order):
+    """The Butcher order conditions (rooted trees up to `order`, 17 at order 5) of the explicit tableau (A, b,
+    c): the largest |b . Phi(tree) - 1 / gamma(tree)|."""
+    one = np.ones_like(c)
+    Ac, c2 = A @ c, c * c
+    conds = [(b @ one, 1), (b @ c, 1 / 2), (b @ c2, 1 / 3), (b @ Ac, 1 / 6), (b @ c ** 3, 1 / 4),
+             (b @ (c * Ac), 1 / 8), (b @ (A @ c2), 1 / 12), (b @ (A @ Ac), 1 / 24)]
+    if order >= 5:
+        conds += [(b @ c ** 4, 1 / 5), (b @ (c2 * Ac), 1 / 10), (b @ (Ac * Ac), 1 / 20), (b @ (c * (A @ c2)), 1 / 15),
+                  (b @ (A @ c ** 3), 1 / 20), (b @ (c * (A @ Ac)), 1 / 30), (b @ (A @ (c * Ac)), 1 / 40),
+                  (b @ (A @ (A @ c2)), 1 / 60), (b @ (A @ (A @ Ac)), 1 / 120)]
+    return max(abs(v - g) for v, g in conds)
+
+
+@pytest.mark.parametrize("name", ["DP5", "TS5"])
+def test_explicit_tableaus_have_their_orders(name):
+    """tableau.h's explicit pairs from the Butcher order conditions themselves (an independent source): the
+    row sums are c, the solution is 5th order, the embedded solution b - E 4th order (and not 5th), the dense
+    output reaches the step's end at theta = 1 and is 4th order in between (Tsit5 is otherwise untested)."""
+    text = resources.files("tuvgen.loop.native").joinpath("tableau.h").read_text()
+    arr = {m.group(1): np.array([float(v) for v in m.group(2).split(",")])
+           for m in re.finditer(r"static const double (\w+)\[\d+\] = \{([^}]*)\}", text)}
+    A, c, E, P = arr[f"{name}_A"].reshape(7, 7), arr[f"{name}_C"], arr[f"{name}_E"], arr[f"{name}_P"].reshape(7, 4)
+    b = A[6]  # FSAL: the last stage is the solution
+    assert np.allclose(A.sum(axis=1), c, atol=1e-14)
+    assert _rk_order_defects(A, b, c, 5) < 1e-12
+    bh = b - E
+    assert _rk_order_defects(A, bh, c, 4) < 1e-12 and _rk_order_defects(A, bh, c, 5) > 1e-6
+    assert np.allclose(P.sum(axis=1), b, atol=1e-13)
+    for th in (0.3, 0.7):  # b(theta) . Phi = theta^k / gamma for the trees up to order 4
+        bt = P @ th ** np.arange(1, 5)
+        scaled = [(bt @ np.ones(7), th), (bt @ c, th ** 2 / 2), (bt @ c ** 2, th ** 3 / 3), (bt @ (A @ c), th ** 3 / 6),
+                  (bt @ c ** 3, th ** 4 / 4), (bt @ (c * (A @ c)), th ** 4 / 8), (bt @ (A @ c ** 2), th ** 4 / 12),
+                  (bt @ (A @ (A @ c)), th ** 4 / 24)]
+        assert max(abs(v - g) for v, g in scaled) < 1e-10, (name, th)
+
+
 @pytest.mark.parametrize("controller, w0, T, bound", [
     ("lq-state", W3, 60.0, 2e-4),     # saturating wings (42.8 deg peak attitude), then settling
     ("lq-hgo", W0 * 0.5, 10.0, 2e-4),  # the observer's peaking, reversed flow in its model
@@ -113,7 +151,11 @@ def test_switching_and_ramps_agree_with_dop853(sims):
     ramp = with_reference(ls, 52.205, slope=-0.1, t0=25.0, t1=45.0)
     sched = [Switch(10.5, deeper, reset_integrator=True), Switch(20.0, ramp)]
     res = simulate(sim, ls, np.radians([1, -1, 0.5, 0.5]), 80.0, schedule=sched, on_slack="continue")
-    t_ref, S_ref = reference(sim, ls, np.radians([1, -1, 0.5, 0.5]), 80.0, sched, t_eval=res.t)
+    # the reference's pieces from the schedule as written here (and restarts at the two ramps' kinks: 25, 45 s
+    # for the reference ramp, 30, 40 s for the towing speed), independent of Simulator.events
+    pieces = [(0.0, ls.c, False), (10.5, deeper.c, True), (20.0, ramp.c, False), (25.0, ramp.c, False),
+              (30.0, ramp.c, False), (40.0, ramp.c, False), (45.0, ramp.c, False)]
+    t_ref, S_ref = reference(sim, ls, np.radians([1, -1, 0.5, 0.5]), 80.0, pieces, t_eval=res.t)
     assert _compare(res, t_ref, S_ref, 4) < 2e-4
     assert res.integration["steps"] < 5000
 

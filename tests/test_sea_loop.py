@@ -16,7 +16,7 @@ from tuvgen.loop.result import Status
 from tuvgen.loop.setup import initial_state
 from tuvgen.loop.vectors import ENVIRONMENT
 from tuvgen.model import params
-from tuvgen.sea import Current, realise_sea, regular_heave
+from tuvgen.sea import Current, Heave, realise_sea, regular_heave
 
 C2 = params.case("C2")
 
@@ -76,8 +76,17 @@ def test_zero_heave_and_zero_current_reproduce_still_water_exactly(kalman):
     w0 = np.radians([0.3, -0.3, 0.2, 0.2])
     a = simulate(sim, ls, w0, 60.0)
     b = simulate(sim, ls, w0, 60.0, heave=regular_heave(0.0, 8.0))
-    c = simulate(sim, setup(C2, 1, "lqi-kalman", plant=C2.perturbed(current=Current(0.0, 0.0))), w0, 60.0)
-    assert np.array_equal(a.x, b.x) and np.array_equal(a.x, c.x)
+    assert np.array_equal(a.x, b.x)  # a still heave takes the steady path: the run is today's, bit for bit
+    # and the signal path itself (nodes, steps landing on them, the signal's df/dt share) with a heave too small
+    # to move anything (1e-200 m) leaves the run where it was, to the integrator's accuracy
+    w = realise_sea(2.0, 8.0, seed=1, n=40).w
+    tiny = simulate(sim, ls, w0, 60.0, heave=Heave(np.full(40, 1e-200), w, np.zeros(40), 16.0))
+    assert tiny.integration["steps"] > a.integration["steps"]  # it did go through the signal's nodes
+    scale = np.max(np.abs(a.x - a.x[-1]), axis=0)
+    assert np.max(np.abs(tiny.x - a.x) / scale) < 1e-5
+    # a zero current is the plant's parameters unchanged (Params.perturbed keeps c0 = c1 = 0)
+    pz = C2.perturbed(current=Current(0.0, 0.0))
+    assert np.array_equal(pz.vector(), C2.vector())
 
 
 def test_a_steady_current_is_the_plants_and_moves_its_equilibrium(kalman):
