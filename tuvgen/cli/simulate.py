@@ -15,7 +15,6 @@ Examples::
 """
 from __future__ import annotations
 
-import argparse
 import math
 import sys
 
@@ -127,10 +126,6 @@ def build_parser(prog: str = PROG):
         epilog=__doc__.split("Examples::")[1], raw=True,
         plot={"help": "write the run's figure (depth, attitude, wings, errors, W, v0, tension) to this PNG"},
         noise_seed={"flags": ["--noise-seed"]})
-
-
-class _Formatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
-    pass
 
 
 def _progress(T):

@@ -103,11 +103,10 @@ def node_spacing(sig, dt_max: float) -> float:
 def ramped_nodes(sig, T, dt):
     """(t0, dt, nodes (K, 3)) on [0, T] of a sum of harmonics sig (a, w, phi) times its build-up ramp r(t)
     (sig.ramp: r, r', r'') and their derivatives (the harmonics in C, tuv_harmonic_nodes)."""
+    from tuvgen.sea.waves import ramped
     t0, dt, nodes = harmonic_nodes(sig.a, sig.w, sig.phi, T, dt)
     if sig.build_up > 0:
-        r, r1, r2 = sig.ramp(t0 + dt * np.arange(nodes.shape[0]))
-        z, z1, z2 = nodes.T.copy()
-        nodes = np.column_stack([r * z, r1 * z + r * z1, r2 * z + 2 * r1 * z1 + r * z2])
+        nodes = np.column_stack(ramped(sig.ramp(t0 + dt * np.arange(nodes.shape[0])), nodes.T))
     return t0, dt, np.ascontiguousarray(nodes)
 
 
@@ -130,12 +129,10 @@ def environment_signal(T: float, heave=None, gusts=None):
     return 0.0, float(dt), np.ascontiguousarray(np.hstack([p[:K] for p in parts])), start
 
 
-def harmonic_nodes(a, w, phi, T: float, dt: float | None = None):
-    """(t0, dt, nodes (K, 3)) of z(t) = sum a cos(w t + phi) and its two derivatives on [0, T] [s] (computed
-    in C by rotation, tuv_harmonic_nodes)."""
+def harmonic_nodes(a, w, phi, T: float, dt: float):
+    """(t0, dt, nodes (K, 3)) of z(t) = sum a cos(w t + phi) and its two derivatives on [0, T] [s] every dt [s]
+    (node_spacing gives the accuracy's; computed in C by rotation, tuv_harmonic_nodes)."""
     a, w, phi = (np.ascontiguousarray(np.ravel(v), float) for v in (a, w, phi))
-    if dt is None:  # (w dt)^6 / 46080 <= 1e-6: the quintic's relative error
-        dt = min(0.2, 0.6 / max(float(np.max(np.abs(w))), 1e-9))
     K = int(math.ceil(T / dt)) + 2
     out = np.empty((K, 3))
     driver().tuv_harmonic_nodes(a.size, a.ctypes.data_as(_dp), w.ctypes.data_as(_dp), phi.ctypes.data_as(_dp), 0.0,

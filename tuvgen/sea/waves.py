@@ -55,6 +55,12 @@ def _check_sea(Hs, Tp, gamma):
         raise ParameterError(f"--sea: the peak enhancement gamma must be within 1-10, got {gamma!r}")
 
 
+def ramped(r, z):
+    """(r z, (r z)', (r z)'') from the ramp (r, r', r'') and the raw signal (z, z', z'') (Leibniz's rule)."""
+    (r0, r1, r2), (z0, z1, z2) = r, z
+    return r0 * z0, r1 * z0 + r0 * z1, r2 * z0 + 2 * r1 * z1 + r0 * z2
+
+
 class RampedSignal:
     """z(t) = r(t) s(t) with its two derivatives: a raw signal s (a subclass's _raw(t, d), the d-th derivative)
     grown from rest by the build-up ramp r over self.build_up [s] (build_up_ramp)."""
@@ -73,12 +79,10 @@ class RampedSignal:
         return self.ramp(t)[0] * self._raw(t, 0)
 
     def z0dot(self, t):
-        r, r1, _ = self.ramp(t)
-        return r1 * self._raw(t, 0) + r * self._raw(t, 1)
+        return ramped(self.ramp(t), [self._raw(t, d) for d in range(2)] + [0.0])[1]
 
     def z0ddot(self, t):
-        r, r1, r2 = self.ramp(t)
-        return r2 * self._raw(t, 0) + 2 * r1 * self._raw(t, 1) + r * self._raw(t, 2)
+        return ramped(self.ramp(t), [self._raw(t, d) for d in range(3)])[2]
 
 
 class HarmonicSignal(RampedSignal):
