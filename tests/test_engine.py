@@ -229,3 +229,14 @@ def test_options_are_honoured_or_refused():
             Simulator(1, "lq-state", **kw)
     assert Simulator(1, "lq-state", h=0.001).method == "rk4"
     assert "rtol 1e-07" in Simulator(1, "lq-state", rtol=1e-7).steps
+
+
+def test_a_watched_run_is_the_unwatched_one(sims):
+    """Progress reports (the CLI's) do not change the integration: the same steps and states bit for bit, and
+    the reports advance to T."""
+    sim, ls = sims["lq-hgo"], setup(C2, 1, "lq-hgo")
+    a = simulate(sim, ls, W3 * 0.2, 431.0)
+    seen = []
+    b = simulate(sim, ls, W3 * 0.2, 431.0, progress=seen.append)
+    assert a.integration["steps"] == b.integration["steps"] and np.array_equal(a.x, b.x) and np.array_equal(a.u, b.u)
+    assert seen and seen[-1] == pytest.approx(431.0) and all(x <= y for x, y in zip(seen, seen[1:]))

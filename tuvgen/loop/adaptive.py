@@ -203,8 +203,10 @@ class NativeLoop:
                   rtol: float, atol, dt: float, hmin: float, hmax: float = 0.0, h0: float = 0.0,
                   att_limit: float = math.inf, stop_attitude: bool = False, stop_slack: bool = False,
                   max_steps: int = 10_000_000, quiet=None, extremes=None, emit_start: bool = False,
-                  outputs: bool = True, signal=None):
-        """One call of the integrator from s0 (ns,) at t0 [s] (a sample time) to T [s].
+                  outputs: bool = True, signal=None, watch=None):
+        """One call of the integrator from s0 (ns,) at t0 [s] (a sample time) to T [s]. watch: None or
+        callable(t [s]) told the simulated time about every PROGRESS_POLL seconds of wall time while the call
+        runs (it runs on a thread, which the C call lets go: the integration is exactly the unwatched one).
 
         seg_t (k,) segment start times [s] (sorted; the first <= t0), seg_c (k, nc) their controller data,
         seg_reset (k,) bool: zero the states reset_range = (lo, hi) when that segment starts. quiet: None or
@@ -249,14 +251,25 @@ class NativeLoop:
         else:
             for k in EXTREMES:
                 setattr(st, k, float(extremes[k]))
-        self.drv.tuv_integrate(ctypes.byref(self.model), ctypes.byref(o), s0.ctypes.data_as(_dp), float(t0),
-                               float(T), pp.ctypes.data_as(_dp), pc.ctypes.data_as(_dp), e.ctypes.data_as(_dp),
-                               len(seg_t), seg_t.ctypes.data_as(_dp), seg_c.ctypes.data_as(_dp), seg_c.shape[1],
-                               reset, int(reset_range[0]), int(reset_range[1]), traj.ctypes.data_as(_dp),
-                               rows.ctypes.data_as(_dp), K, ctypes.byref(st))
+        call = lambda: self.drv.tuv_integrate(
+            ctypes.byref(self.model), ctypes.byref(o), s0.ctypes.data_as(_dp), float(t0), float(T),
+            pp.ctypes.data_as(_dp), pc.ctypes.data_as(_dp), e.ctypes.data_as(_dp), len(seg_t),
+            seg_t.ctypes.data_as(_dp), seg_c.ctypes.data_as(_dp), seg_c.shape[1], reset, int(reset_range[0]),
+            int(reset_range[1]), traj.ctypes.data_as(_dp), rows.ctypes.data_as(_dp), K, ctypes.byref(st))
+        if watch is None:
+            call()
+        else:  # the rows written so far (every dt of simulated time) tell where the integration is
+            import threading
+            runner = threading.Thread(target=call)
+            runner.start()
+            while runner.is_alive():
+                runner.join(PROGRESS_POLL)
+                watch(min(T, t0 + dt * max(st.nrows - int(emit_start), 0)))
         k = st.nrows
         return traj[:k], (rows[:k] if outputs else rows[:0]), st
 
+
+PROGRESS_POLL = 0.2  # [s] of wall time between progress reports of a watched call
 
 __all__ = ["NativeLoop", "Stats", "METHODS", "STATUS", "driver", "environment_signal", "harmonic_nodes",
            "loop_functions", "node_spacing", "ramped_nodes"]

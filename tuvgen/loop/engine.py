@@ -352,8 +352,9 @@ class Simulator:
         return (np.array([v[0] for v in out]), np.array([v[1] for v in out]), np.array([v[2] for v in out]))
 
     def _run_adaptive(self, acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack, signal):
-        """run_one for the error-controlled methods: one C call per run (a few with progress, which hands
-        back to Python every PROGRESS_SECONDS of simulated time, or a failed tail prediction)."""
+        """run_one for the error-controlled methods: one C call per run (progress watches it from Python without
+        cutting it, so a watched run is the unwatched one bit for bit; a second call only after a failed tail
+        prediction)."""
         A, ns = self.acc, self.ns
         seg_t, seg_c, seg_r = self.events(segments, e, T)
         law = self.controller.law
@@ -369,15 +370,12 @@ class Simulator:
         if finish is not None:
             quiet = [self.samples_per_chunk, float(finish[1]), 0.0, defaults.PREDICT_RADIUS,
                      np.asarray(finish[0], float)]
-        piece = T if progress is None else max(self.chunk_seconds, self.chunk_seconds * round(T / 50 / self.chunk_seconds))
         trajs, rows, predicted, h0 = [], [], None, 0.0
         info = {"method": self.method, "steps": 0, "rejected": 0, "forced": 0, "f_evals": 0, "jacobians": 0,
                 "status": "reached T", "t_stop": None}
-        while True:
-            t_to = min(T, t + piece)
-            if t_to > T - 1e-9 * max(1.0, T) or T - t_to < 1e-6:
-                t_to = T
-            # a segment that starts exactly where this call starts (a piece boundary): its reset is due now
+        while True:  # one call to T (progress is watched, not cut into pieces); again only after a failed tail
+            t_to = T
+            # a segment that starts exactly where this call starts (a restart after a tail): its reset is due now
             at = np.where((np.abs(seg_t - t) <= 1e-9 * max(1.0, t)) & seg_r)[0]
             if t > 0 and at.size:
                 s[reset_range[0]:reset_range[1]] = 0.0
@@ -386,7 +384,7 @@ class Simulator:
                 atol=self.atol, dt=self.sample, hmin=defaults.HMIN, h0=h0, att_limit=defaults.ATTITUDE_LIMIT,
                 stop_attitude=stop_on_failure, stop_slack=stop_on_slack, max_steps=defaults.MAX_STEPS - info["steps"],
                 quiet=quiet, extremes=ext, emit_start=not trajs,
-                signal=signal)
+                signal=signal, watch=progress)
             trajs.append(traj)
             rows.append(row)
             info["steps"] += st.nsteps
@@ -408,8 +406,6 @@ class Simulator:
                 continue
             if st.status != 0 or t >= T - 1e-9 * max(1.0, T):
                 break
-            if progress is not None:
-                progress(t)
         if progress is not None:
             progress(min(t, T))
         traj = trajs[0] if len(trajs) == 1 else np.concatenate(trajs, axis=0)
