@@ -124,9 +124,8 @@ def sea_state(a):
         current = Current(c[0], c[1] if len(c) > 1 else 0.0)
     regular = irregular = record = None
     if getattr(a, "heave", None) is not None and a.heave.lower().endswith(".csv"):
-        from tuvgen.sea.waves import read_heave_record
-        r = read_heave_record(a.heave)
-        record = (tuple(r.t), tuple(r.z), r.source)
+        from tuvgen.sea.waves import read_heave_record, record_samples
+        record = record_samples(read_heave_record(a.heave))
     elif getattr(a, "heave", None) is not None:
         regular = _colon_numbers(a.heave, (2,), "--heave takes A:T, amplitude [m] and period [s], e.g. --heave 1.5:8, "
                                                 "or a record FILE.csv (columns t_s, z0_m)")

@@ -29,7 +29,7 @@ from functools import lru_cache
 from tuvgen.errors import ParameterError
 from tuvgen.sea.current import Current, fit_current
 from tuvgen.sea.gusts import DEFAULT_PERIOD, Gusts
-from tuvgen.sea.waves import Heave, HeaveRecord, read_heave_record, realise_sea, regular_heave
+from tuvgen.sea.waves import Heave, HeaveRecord, read_heave_record, realise_sea, record_samples, regular_heave
 
 _UNITS = {"current": {"c0": "m/s", "c1": "1/s", "depths": "m", "speeds": "m/s", "gust_rms": "m/s",
                      "gust_period": "s"},
@@ -146,7 +146,7 @@ class SeaState:
         if self.rao is not None:  # content, not a file name: the store key follows the table's values
             out["rao"] = [list(map(float, v)) for v in self.rao]
         if self.record is not None:
-            out["record"] = {"t": list(map(float, self.record[0])), "z0": list(map(float, self.record[1])),
+            out["record"] = {"t": self.record[0], "z0": self.record[1],  # shared, not copied per run
                              "name": str(self.record[2])}
         if self.gusts is not None:  # only where given: a spec without gusts keeps its content (and key)
             out["gusts"] = [float(v) for v in self.gusts]
@@ -260,8 +260,7 @@ def load_sea_state(path) -> SeaState:
             if has(("heave", "amplitude"), ("heave", "period")):
                 raise ParameterError(f"{path}: [heave] takes amplitude and period (a regular swell) or a file, not both")
             f = path.parent / vals[("heave", "file")]
-            r = read_heave_record(f)
-            record = (tuple(r.t), tuple(r.z), r.source)
+            record = record_samples(read_heave_record(f))
         else:
             for k in ("amplitude", "period"):
                 if ("heave", k) not in vals:

@@ -235,6 +235,12 @@ class HeaveRecord(RampedSignal):
                 "max_amplitude_m": float(np.max(np.abs(self.z))), "build_up_s": self.build_up}
 
 
+def record_samples(rec: HeaveRecord) -> tuple:
+    """(t, z0, name) of a record as a SeaState holds it: tuples of Python floats, made once, so that every run
+    spec of a study shares the same two tuples (not a copy each) and a spec's JSON needs no conversion."""
+    return tuple(rec.t.tolist()), tuple(rec.z.tolist()), rec.source
+
+
 def read_heave_record(path) -> HeaveRecord:
     """A heave record from a CSV file: a header naming the columns t_s and z0_m (tow-point heave [m],
     positive down, as the model's z), then one sample per line; '#' lines are comments."""

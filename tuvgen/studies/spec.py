@@ -131,8 +131,8 @@ def _sea_field(sea: dict) -> dict:
         r = sea["record"]
         if not isinstance(r, dict) or not {"t", "z0"} <= set(r):
             raise ParameterError("sea record needs {'t': [s], 'z0': [m] (down), 'name': str}")
-        out["record"] = {"t": [float(x) for x in r["t"]], "z0": [float(x) for x in r["z0"]],
-                         "name": str(r.get("name", "record"))}
+        floats = lambda v: v if isinstance(v, tuple) else tuple(float(x) for x in v)  # a SeaState's: shared as is
+        out["record"] = {"t": floats(r["t"]), "z0": floats(r["z0"]), "name": str(r.get("name", "record"))}
     if sea.get("gusts") is not None:  # [RMS [m/s], period [s]]
         if len(sea["gusts"]) != 2:
             raise ParameterError("sea gusts needs [RMS [m/s], period [s]]")
