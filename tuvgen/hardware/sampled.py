@@ -36,12 +36,11 @@ from tuvgen.hardware.servo import NO_RATE_LIMIT, SERVO, servo_rate
 from tuvgen.hardware.spec import PLANT_STEP_MAX, Hardware, parse_discretisation
 from tuvgen.hardware.spec import hardware as make_hardware
 from tuvgen.loop.cfunc import CFunction
-from tuvgen.loop.closedloop import v0_profile
+from tuvgen.loop.closedloop import plant_params_at
 from tuvgen.loop.controllers.registry import reference
 from tuvgen.loop.result import SimResult
-from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, Layout, accumulator, with_parameters
+from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, Layout, accumulator
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, derive_on_first_use, load_model, parse_cable
-from tuvgen.model.params import INDEX
 from tuvgen.model.state import attitude_index, state_size
 
 
@@ -152,16 +151,10 @@ class SampledSimulator:
         e, E = ENVIRONMENT.sym("e")
         hwv, H = HARDWARE_DATA.sym("hw")
 
-        ic0 = INDEX["c0"]
-
         def pp_at(t, z=None, g=None):
-            """The plant's parameters at t: the towing profile, the tow point's heave z = (z0, z0dot, z0ddot)
-            and the gust g [m/s] of the surface current (default: e's, which the sample writes at the sample's
-            instants; the gust is taken quasi-steadily, as in tuvgen.loop.closedloop)."""
-            v0, dv0 = v0_profile(t, E["v0a"], E["v0b"], E["t1"], E["t2"])
-            z = (E["z0"], E["z0dot"], E["z0ddot"]) if z is None else z
-            g = E["gust"] if g is None else g
-            return with_parameters(pp, v0=v0, v0dot=dv0, z0=z[0], z0dot=z[1], z0ddot=z[2], c0=pp[ic0] + g)
+            """The plant's parameters at t (the continuous loop's, closedloop.plant_params_at): e's heave and
+            gust are those the sample writes at its instants; within it, the quintic's (env)."""
+            return plant_params_at(pp, t, E, z, g)
 
         def applied(p, u_cmd):
             """The wing angles the plant feels: the servos' (clipped to their limit) or the held command."""

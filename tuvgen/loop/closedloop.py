@@ -37,6 +37,20 @@ def v0_profile(t, v0a, v0b, t1, t2):
     return v, dv
 
 
+def plant_params_at(pp, t, E, z=None, g=None):
+    """The plant's parameters at t (SX): pp with the towing profile v0(t), dv0/dt of the environment E, the
+    tow point's heave z = (z0, z0dot, z0ddot) and the gust g [m/s] of the surface current (default: E's).
+
+    The gust is added to the surface current c0 quasi-steadily: the derivation has no dc0/dt (added-mass or
+    Froude-Krylov force of accelerating water) term, so gust_dot and gust_ddot do not enter; the gusts are
+    slow (tuvgen.sea.Gusts: periods of minutes) against the vehicle's dynamics (seconds). The continuous loop
+    (build) and the sampled one (tuvgen.hardware.sampled) both take the plant's parameters from here."""
+    v0, dv0 = v0_profile(t, E["v0a"], E["v0b"], E["t1"], E["t2"])
+    z = (E["z0"], E["z0dot"], E["z0ddot"]) if z is None else z
+    g = E["gust"] if g is None else g
+    return with_parameters(pp, v0=v0, v0dot=dv0, z0=z[0], z0dot=z[1], z0ddot=z[2], c0=pp[INDEX["c0"]] + g)
+
+
 def build(n: int, controller, cable: str = DEFAULT_CABLE) -> ca.Function:
     """The closed-loop right-hand side of an order-n plant with the cable model `cable` (the dissertation's
     by default; tuvgen.model.loader.parse_cable) under `controller` (name or Controller):
@@ -61,12 +75,7 @@ def build(n: int, controller, cable: str = DEFAULT_CABLE) -> ca.Function:
     x = s[:nx]
     xo = s[nx:nx + ctrl_def.observer.size]
     xl = s[nx + ctrl_def.observer.size:]
-    v0, dv0 = v0_profile(t, E["v0a"], E["v0b"], E["t1"], E["t2"])
-    # a gust of the current is added to the plant's surface current c0, quasi-steadily: the derivation has no
-    # dc0/dt (added-mass or Froude-Krylov force of accelerating water) term, so gust_dot and gust_ddot do not
-    # enter; the gusts are slow (tuvgen.sea.Gusts: periods of minutes) against the vehicle's dynamics (seconds)
-    pp_t = with_parameters(pp, v0=v0, v0dot=dv0, z0=E["z0"], z0dot=E["z0dot"], z0ddot=E["z0ddot"],
-                           c0=pp[INDEX["c0"]] + E["gust"])
+    pp_t = plant_params_at(pp, t, E)
     y = plant["output"](x, pp_t)
     ctx = LoopContext(n, x, y, t, pp_t, pc, C, plant, ctrl)
     x_hat = ctrl_def.observer.estimate(xo, ctx)
