@@ -262,3 +262,42 @@ def test_hermite5_is_the_quintic_hermite_interpolant():
     for u in rng.uniform(0, 1, 7):
         got = [float(v) for v in f(u)]
         assert np.allclose(got, [ref(u * h, nu=k) for k in range(3)], rtol=1e-10, atol=1e-10), (u, got)
+
+
+@pytest.mark.parametrize("ctrl, hw", [
+    ("lqi-kalman", Hardware(rate=50.0)),
+    ("lqi-kalman", Hardware(rate=50.0, delay=2, servo=Servo(0.1, 1.0))),
+    ("lqi-hgo", Hardware(rate=100.0, delay=1, servo=Servo(0.05, 1.0))),
+])
+def test_loop_matrix_is_the_jacobian_of_one_simulated_sample(ctrl, hw):
+    """tuvgen.hardware.discrete.loop_matrix (the sampled loop's linearisation, assembled by hand with the servos
+    and the delay line, which decides the stable rates) against central finite differences of one sample of the
+    simulation itself (sensor -> controller step -> plant over the sample) at the design point: equal to 1e-5 and
+    the same spectral radius (measured: 3e-8 to 5e-7)."""
+    from tuvgen.hardware.sampled import SIGNAL_ROWS, hardware_vector, initial_loop_state, simulator_for
+    from tuvgen.loop.vectors import CONTROLLER_DATA
+    ls = setup(C2, 1, ctrl)
+    hw = D.resolve(hw, ls.controller)
+    ss = simulator_for(ls, hw)
+    pp, pc, c, e = ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e
+    hwv = hardware_vector(hw, float(CONTROLLER_DATA.get(c, "u_limit")))
+    d = D.discrete_data(ls, hw.rate, hw.discretisation)
+    r = np.array(CONTROLLER_DATA.get(c, "r"), float)
+    ext = np.array([0.0, 0.0, np.inf, np.inf, -np.inf, -np.inf])
+
+    def sample(s):
+        y_used, buf_next, _ = (np.array(v).ravel() for v in ss.sensor_call(s, 0.0, np.zeros(2), pp, e, hwv))
+        xn, u, _ = ss.step(s[ss.ctrl_slice], y_used, r, c, pc, d)
+        pacc = np.array(ss.plant_call(np.concatenate([s[ss.plant_slice], ext]), np.array(u).ravel(), pp, e, hwv,
+                                      hw.h, np.zeros(SIGNAL_ROWS), 0.0)[0]).ravel()
+        return np.concatenate([pacc[:ss.nx + ss.nsv], np.array(xn).ravel(), buf_next])
+    s0 = initial_loop_state(ss, ls, hw, np.zeros(4))
+    assert np.max(np.abs(sample(s0) - s0)) < 1e-9  # the design point is the sampled loop's fixed point
+    J = np.zeros((s0.size, s0.size))
+    for i in range(s0.size):
+        dv = np.zeros(s0.size)
+        dv[i] = 1e-6 * max(1.0, abs(s0[i]))
+        J[:, i] = (sample(s0 + dv) - sample(s0 - dv)) / (2 * dv[i])
+    T = D.loop_matrix(ls, hw)
+    assert np.max(np.abs(J - T)) < 1e-5
+    assert max(abs(np.linalg.eigvals(J))) == pytest.approx(max(abs(np.linalg.eigvals(T))), abs=1e-6)
