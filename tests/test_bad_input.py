@@ -385,3 +385,23 @@ def test_console_script_lists_tools(tmp_path, cache_env):
     assert "Traceback" not in p.stderr, p.stderr
     missing = _lists_tools(p.stdout)
     assert not missing, f"tuvgen does not list {missing}:\n{p.stdout}"
+
+
+def test_warnings_are_one_line(capsys):
+    """A library warning reaches the user as `prog: warning: message`, not Python's file:line and source."""
+    import warnings
+
+    from tuvgen.cli.common import run
+    from tuvgen.model.ccache import CacheWarning
+
+    saved = warnings.showwarning
+
+    def body():
+        warnings.warn("cached library x.so has no recorded SHA-256: rebuilding it", CacheWarning)
+        return 0
+    try:
+        assert run(body, "python -m tuvgen.simulate") == 0
+    finally:
+        warnings.showwarning = saved
+    err = capsys.readouterr().err
+    assert err == "python -m tuvgen.simulate: warning: cached library x.so has no recorded SHA-256: rebuilding it\n"

@@ -14,6 +14,7 @@ import json
 import math
 import os
 import sys
+import warnings
 from pathlib import Path
 
 from tuvgen.datafile import check_output_dir  # noqa: F401  (the tools' import place)
@@ -346,9 +347,19 @@ def dump_json(obj) -> None:
     sys.stdout.flush()
 
 
+def one_line_warnings(prog: str) -> None:
+    """Warnings of the library (a rebuilt cache entry, a model left outside its validity) as one line on
+    stderr, `prog: warning: message`: Python's default adds the file, line and source of the warn() call,
+    which tells a user nothing."""
+    def show(message, category, filename, lineno, file=None, line=None):
+        print(f"{prog}: warning: {message}", file=file or sys.stderr)
+    warnings.showwarning = show
+
+
 def run(main_body, prog: str) -> int:
     """Run a command body: expected errors become one line on stderr and exit code 2, an internal
     error one line and exit code 1, a closed output pipe a quiet exit."""
+    one_line_warnings(prog)
     try:
         rc = main_body()
         sys.stdout.flush()
