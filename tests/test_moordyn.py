@@ -10,7 +10,8 @@ checks what it wrote). Targets (issue 14): every 20 m chord angle within 1 deg, 
 the tow-point tension within 5 % (issue 14 also asked for at most 60 s: a benchmark figure, not a test).
 
 Under a 1 m, 8 s tow-point heave both cables are driven kinematically at both ends: tuvgen's C2 vehicle on its
-n = 20 cable flies under its LQ controller (tuvgen.studies.cable.tuvgen_heave_response, no compilation), and
+n = 20 cable flies under the registered lq-state controller, trimmed at the plant's equilibrium inputs, run as every
+closed loop is (tuvgen.studies.cable.tuvgen_heave_response: setup, Simulator, simulate with a tuvgen.sea.Heave), and
 MoorDyn's cable, both ends coupled, follows the same tow point and the same displacement of the lower end from
 its own steady position (moordyn_heave_response). Targets (issue 14): the tow tension's mean and peak-to-peak
 over the last two cycles within 5 %, the phase of its fundamental within 10 deg.
@@ -100,6 +101,7 @@ def test_heave_runs_start_at_rest_on_the_same_ends(peer, heave):
     assert abs(ours["tow_tension"][0] / e["tow_tension"] - 1) < 1e-9
     swell = regular_heave(1.0, 8.0, math.pi / 2).with_build_up(16.0)
     assert np.allclose(ours["tow"][:, 1], swell.z0(ours["t"]), atol=1e-12)
+    assert ours["controller"] == "lq-state" and ours["status"] == "held at sea", ours["status"]
     assert theirs["settled"] and abs(theirs["tow_tension"][0] / md["tow_tension"] - 1) < 1e-4, theirs["settle_s"]
     assert np.max(np.abs(np.degrees(ours["attitude"]))) < 1.0
     assert np.max(np.abs(ours["depth"] - design_depth(C2))) < 0.25
