@@ -85,14 +85,14 @@ def test_sampled_loop_at_sea_converges_to_the_continuous_loop_at_sea():
     assert all(r["status"] == "held at sea" for r in rows)
     assert all(b < a for a, b in itertools.pairwise(errs)) and all(0.9 <= o <= 1.2 for o in orders), (errs, orders)
     # the same comparison with the sampled loop in still water: the heave's effect, not sampling, dominates
-    from tuvgen.hardware.sampled import simulate_sampled
+    from tuvgen.hardware.sampled import run_sampled, simulator_for
     from tuvgen.loop.engine import Simulator
     from tuvgen.loop.setup import with_reference
     from tuvgen.loop.simulate import simulate
     ls = with_reference(setup(C2, 1, "lqi-kalman"), setup(C2, 1, "lqi-kalman").depth + 0.5)
     ref = simulate(Simulator(1, "lqi-kalman", rtol=1e-10, atol=1e-12), ls, np.zeros(4), 20.0, heave=sea)
-    calm = simulate_sampled(C2, 1, "lqi-kalman", hardware=Hardware(rate=400.0), T=20.0, on_slack="continue",
-                            reference_depth=ls.depth)
+    hw = Hardware(rate=400.0)
+    calm = run_sampled(simulator_for(ls, hw), ls, hw, np.zeros(4), 20.0, on_slack="continue")
     m = min(ref.x.shape[0], calm.x[::8].shape[0])
     assert np.max(np.abs(calm.x[::8][:m] - ref.x[:m])) > 10 * errs[-1]
 
@@ -166,7 +166,7 @@ def test_zero_noise_reproduces_the_noiseless_run_exactly_and_a_seed_reproduces_a
     hw = hardware(rate=50, noise="0.01,0.05", seed=7)
     a = simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hw, T=20)
     b = simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hw, T=20)
-    c = simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hw, T=20, seed=8)
+    c = simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hw.replace(seed=8), T=20)
     assert np.array_equal(a.x, b.x)
     assert not np.array_equal(a.x, c.x)
     # the readings carry the noise: their deviation from the true depth has the given sigma [m]
@@ -222,14 +222,15 @@ def test_hardware_file(tmp_path):
 def test_schedule_reference_step_and_gain_switch():
     """A schedule on the sampled loop (times on its 1 s chunk grid): an LQI reference step, then a switch to the
     design at the new depth with the integrator reset; the run ends at the new depth."""
+    from tuvgen.config import Schedule
     r = simulate_sampled(C2, 1, "lqi-kalman", np.zeros(4), hardware=hardware(rate=50), T=300,
-                         references=[(10.0, 51.205, 0.0)], switches=[(150.0, 51.205, True)])
+                         schedule=Schedule(references=((10.0, 51.205, 0.0),), switches=((150.0, 51.205, True),)))
     assert r.success, r.reason
     assert abs(r.y[-1, 0] - 51.205) < 1e-3
     assert [s["t"] for s in r.inputs["schedule"]] == [10.0, 150.0]
     with pytest.raises(ParameterError, match="multiple of 1 s"):
         simulate_sampled(C2, 1, "lqi-kalman", np.zeros(4), hardware=hardware(rate=50), T=30,
-                         references=[(10.5, 51.205, 0.0)])
+                         schedule=Schedule(references=((10.5, 51.205, 0.0),)))
 
 
 def test_rate_noise_map():

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import tuvgen
-from tuvgen.identify import identify, read_record, write_record
+from tuvgen.identify import Shooting, identify, read_record, write_record
 from tuvgen.identify.design_input import dithered_record, multisine
 from tuvgen.identify.synth import closed_loop_record, steps_around
 
@@ -175,7 +175,7 @@ def test_the_tow_point_tension_as_a_third_channel(truth, record):
     sigma = (*SIGMA, 20.0)
     noisy = record.with_noise(sigma, 4)
     two = identify(C2, 1, noisy, FIT, profile=None, start=False)
-    three = identify(C2, 1, noisy, FIT, profile=None, start=False, tension=True)
+    three = identify(C2, 1, noisy, FIT, profile=None, start=False, shooting=Shooting(tension=True))
     for k in FIT:
         w2, w3 = (r.ci95[k][1] - r.ci95[k][0] for r in (two, three))
         assert w3 < 0.8 * w2, (k, w2, w3)

@@ -176,8 +176,8 @@ def test_gusts_that_could_reverse_the_flow_are_refused_before_a_monte_carlo_stud
 def test_the_hardware_map_honours_gusts():
     """The sweep's cells under gusts are not the calm ones (the gusts reach the sampled loop)."""
     from tuvgen.hardware.sweep import sweep
-    from tuvgen.sea import Gusts
+    from tuvgen.sea import SeaState
     kw = dict(seeds=(0,), T=60.0)
     calm = sweep(case("C2"), ["lqi-kalman"], [50.0], [(0.0, 0.0)], **kw)[0]
-    gust = sweep(case("C2"), ["lqi-kalman"], [50.0], [(0.0, 0.0)], gusts=Gusts(0.2, 63.0, seed=1), **kw)[0]
+    gust = sweep(case("C2"), ["lqi-kalman"], [50.0], [(0.0, 0.0)], sea=SeaState(gusts=(0.2, 63.0), seed=1), **kw)[0]
     assert calm["held"] == gust["held"] == 4 and gust["rms_depth"] > 2 * calm["rms_depth"]

@@ -7,7 +7,15 @@ from __future__ import annotations
 
 
 class TuvgenError(ValueError):
-    """Base of every expected tuvgen error (bad input, missing generated code, no equilibrium ...)."""
+    """Base of every expected tuvgen error (bad input, missing generated code, no equilibrium ...).
+
+    field: the name (or names) of the Python API's fields the message speaks of, as it spells them (a keyword
+    parameter or a configuration field: ``T``, ``build_up``, ``on_slack``); a command-line tool prints the
+    message with each of them as the option the user typed (tuvgen.cli.common.error_line)."""
+
+    def __init__(self, *args, field: str | tuple[str, ...] | None = None):
+        super().__init__(*args)
+        self.fields: tuple[str, ...] = (field,) if isinstance(field, str) else tuple(field or ())
 
 
 class ParameterError(TuvgenError):

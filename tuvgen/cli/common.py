@@ -346,15 +346,42 @@ def dump_json(obj) -> None:
     sys.stdout.flush()
 
 
-def run(main_body, prog: str) -> int:
-    """Run a command body: expected errors become one line on stderr and exit code 2, an internal
-    error one line and exit code 1, a closed output pipe a quiet exit."""
+# a library field whose option is named otherwise (the field -> the option's dest); every other field is the
+# option of its own name (T -> --T, on_slack -> --on-slack, build_up -> --build-up)
+FIELD_OPTIONS = {"sigma": "noise", "noise_seed": "noise_seed", "window_s": "window", "path": "store"}
+
+
+def option_for(ap, field: str) -> str | None:
+    """The option of parser ap (as the user types it, e.g. --on-slack) that sets the library field `field`."""
+    dest = FIELD_OPTIONS.get(field, field)
+    for act in getattr(ap, "_actions", ()):
+        if act.option_strings and act.dest == dest:
+            return act.option_strings[0]
+    return None
+
+
+def error_line(exc: Exception, ap=None) -> str:
+    """The message of an expected error as a tool prints it: each library field it names (exc.fields, e.g. T,
+    build_up) written as the tool's option (--T, --build-up), so that the line names what the user typed."""
+    import re
+    msg = str(exc)
+    for field in getattr(exc, "fields", ()):
+        flag = option_for(ap, field)
+        if flag:
+            msg = re.sub(rf"(?<![\w.-]){re.escape(field)}(?![\w-])", flag, msg)
+    return msg
+
+
+def run(main_body, prog: str, ap=None) -> int:
+    """Run a command body: expected errors become one line on stderr and exit code 2 (a library field the message
+    names as the option of parser ap: error_line), an internal error one line and exit code 1, a closed output
+    pipe a quiet exit."""
     try:
         rc = main_body()
         sys.stdout.flush()
         return rc
     except TuvgenError as exc:
-        print(f"{prog}: error: {exc}", file=sys.stderr)
+        print(f"{prog}: error: {error_line(exc, ap)}", file=sys.stderr)
         return 2
     except BrokenPipeError:
         # the reader (e.g. `| head`) has what it wanted; silence the flush at exit
@@ -393,7 +420,7 @@ def tool(prog: str, build_parser, body):
                 return body(a, prog)
             finally:
                 _TOOL.clear()
-        return run(go, prog)
+        return run(go, prog, ap)
     return main
 
 

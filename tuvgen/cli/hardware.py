@@ -73,9 +73,7 @@ def body(a, prog: str = PROG) -> int:
         shown.update(done - shown.n)
 
     cells = sweep(p, names, rates, noises, hardware=hw, n=n, w0_level=math.radians(a.w0_level),
-                  seeds=tuple(range(seeds)), T=a.T, progress=progress,
-                  current=None if sea is None else sea.current, heave=None if sea is None else sea.heave(),
-                  gusts=None if sea is None else sea.gust(), design=saved_design(a))
+                  seeds=tuple(range(seeds)), T=a.T, progress=progress, sea=sea, design=saved_design(a))
     shown.close()
     beats = a_beats_b(cells, names[0], names[1]) if len(names) >= 2 else []
     if plot_path:

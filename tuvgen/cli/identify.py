@@ -30,7 +30,7 @@ def build_parser(prog: str = PROG):
 
 
 def body(a, prog: str = PROG) -> int:
-    from tuvgen.identify.estimate import identify, parse_fit
+    from tuvgen.identify.estimate import Shooting, identify, parse_fit
     from tuvgen.model.params import params_file_text
     if not a.fit:
         raise ParameterError("--fit NAMES is required (e.g. --fit CL_m1,CL_t1 or a group: hydro)")
@@ -63,8 +63,8 @@ def body(a, prog: str = PROG) -> int:
         if bad:
             raise ParameterError(f"--profile {', '.join(bad)} is not among --fit {', '.join(names)}")
     print(f"{prog}: fitting {', '.join(names)} (n = {n}) to {', '.join(r.name for r in records)} ...", file=sys.stderr)
-    res = identify(p, n, records, names, bounds=bounds, window=a.window, cable=a.cable, sigma=noise,
-                   validate=validate, profile=profile, tension=a.tension)
+    res = identify(p, n, records, names, bounds=bounds, sigma=noise, validate=validate, profile=profile,
+                   shooting=Shooting(window=a.window, cable=a.cable, tension=a.tension))
     if out:
         out.write_text(params_file_text(res.to_params()))
         print(f"wrote {out}", file=sys.stderr)

@@ -217,7 +217,7 @@ def body(a, prog: str = PROG) -> int:
         check_rk4_step(a.h)
     print(f"{prog}: compiling / loading the closed loop (n = {n}, {ctrl.name}) ...", file=sys.stderr, flush=True)
     if hw is not None:
-        return _sampled(a, ls, hw, w0, T, schedule, csv_path, plot_path, nominal, n, ctrl, sea, heave, gusts)
+        return _sampled(a, ls, hw, w0, T, schedule, (csv_path, plot_path), sea, (heave, gusts))
     sim = Simulator(n, ctrl, h=a.h, method=method, rtol=a.rtol, atol=a.atol, cable=ls.cable)
     if W0 is not None:
         return _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl, heave, gusts)
@@ -226,18 +226,26 @@ def body(a, prog: str = PROG) -> int:
                    on_slack=a.on_slack, heave=heave, gusts=gusts)
     if cb:
         cb.close()
-    return _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave, gusts)
+    return _report(a, res, ls, schedule, (csv_path, plot_path), w0, sea, (heave, gusts))
 
 
-def _sampled(a, ls, hw, w0, T, schedule, csv_path, plot_path, nominal, n, ctrl, sea, heave, gusts) -> int:
-    """The run with the controller as a sampled program on the vehicle's computer (tuvgen.hardware)."""
+def _sampled(a, ls, hw, w0, T, schedule, paths, sea, signals) -> int:
+    """The run with the controller as a sampled program on the vehicle's computer (tuvgen.hardware); paths and
+    signals as _report's."""
     from tuvgen.hardware.sampled import run_sampled, simulator_for
+    heave, gusts = signals
     res = run_sampled(simulator_for(ls, hw), ls, hw, np.radians(w0), T, schedule=schedule, on_slack=a.on_slack,
                       stop_on_failure=a.stop_on_failure, check=False, heave=heave, gusts=gusts)
-    return _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave, gusts)
+    return _report(a, res, ls, schedule, paths, w0, sea, (heave, gusts))
 
 
-def _report(a, res, ls, schedule, csv_path, plot_path, nominal, n, ctrl, w0, sea, heave, gusts) -> int:
+def _report(a, res, ls, schedule, paths, w0, sea, signals) -> int:
+    """Print or write one run's result. paths: (the --csv path, the --plot path), each None when not asked;
+    signals: (heave, gusts), the realised tow-point motion and gusts the run saw (each None when still); the
+    vehicle, order and controller are the setup's (ls)."""
+    csv_path, plot_path = paths
+    heave, gusts = signals
+    nominal, n, ctrl = ls.design_params, ls.n, ls.controller
     if csv_path:
         from tuvgen.loop.output import write_csv
         write_csv(res, csv_path, ls.plant_params, heave=heave)

@@ -346,7 +346,9 @@ def run_in_loop(ctrl: CController, ssim, ls, hw: Hardware, w0, T: float, seed: i
     from tuvgen.hardware.sampled import SIGNAL_ROWS, hardware_vector, initial_loop_state, run_sampled
     from tuvgen.hardware.sensors import NoiseStream
     hw = resolve(hw, ls.controller)
-    res = run_sampled(ssim, ls, hw, w0, T, seed=seed, on_slack="continue", check=False)
+    if seed is not None:
+        hw = hw.replace(seed=int(seed))
+    res = run_sampled(ssim, ls, hw, w0, T, on_slack="continue", check=False)
     K = res.t.size - 1  # steps taken in the simulation's record
     pp, e = ls.plant_params.vector(), ls.e
     c = ls.c
@@ -355,7 +357,7 @@ def run_in_loop(ctrl: CController, ssim, ls, hw: Hardware, w0, T: float, seed: i
     r = CONTROLLER_DATA.get(c, "r")
     if float(CONTROLLER_DATA.get(c, "r_slope")) != 0.0:
         raise ParameterError("the loop check runs a constant reference")
-    stream = NoiseStream(hw.sigma, hw.seed if seed is None else seed)
+    stream = NoiseStream(hw.sigma, hw.seed)
     noise = stream.take(K)
     s = initial_loop_state(ssim, ls, hw, w0)
     A = ssim.acc

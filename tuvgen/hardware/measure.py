@@ -123,7 +123,7 @@ def loop_convergence(params, controller, rates=(50, 100, 200, 400), w0=(0.0, 0.0
     loops; the continuous reference is then the adaptive
     engine's (Rodas4, rtol 1e-10, atol 1e-12: RK4 takes no heave), an independent implementation of the heave
     (its own node grid and interpolation in C)."""
-    from tuvgen.hardware.sampled import simulate_sampled
+    from tuvgen.hardware.sampled import run_sampled, simulator_for
     from tuvgen.loop.setup import setup, with_reference
     ls = setup(params, 1, controller)
     target = ls.depth + step if ls.controller.law.integral and step else None
@@ -138,9 +138,8 @@ def loop_convergence(params, controller, rates=(50, 100, 200, 400), w0=(0.0, 0.0
                        on_slack="continue", heave=heave, gusts=gusts)
     out, prev = [], None
     for f in rates:
-        res = simulate_sampled(params, 1, controller, w0, hardware=Hardware(rate=float(f),
-                               discretisation=parse_discretisation(discretisation)), T=T, on_slack="continue",
-                               reference_depth=target, heave=heave, gusts=gusts)
+        hw = Hardware(rate=float(f), discretisation=parse_discretisation(discretisation))
+        res = run_sampled(simulator_for(ls, hw), ls, hw, w0, T, on_slack="continue", heave=heave, gusts=gusts)
         k = int(round(f * 0.02))
         xs = res.x[::k]
         m = min(xs.shape[0], ref.x.shape[0])

@@ -72,20 +72,22 @@ def _rms_tail(res, target: float) -> tuple[float, float]:
 
 
 def sweep(params, controllers, rates, noises, *, hardware: Hardware | None = None, n: int = 1,
-          w0_level: float = math.radians(0.25), seeds=(0,), T: float = 120.0, rms_tol: float = RMS_TOL,
-          workers: int | None = None, progress=None, current=None, heave=None, gusts=None,
-          design=None) -> list[dict]:
+          w0_level: float = math.radians(0.25), seeds=(0,), T: float = 120.0, sea=None, design=None,
+          progress=None) -> list[dict]:
     """The map: one entry per (controller, rate [Hz], noise (sigma_depth [m], sigma_attitude [rad])) with
     stable, f_min [Hz], success (fraction), runs, rms_depth [m], rms_attitude [rad] (module docstring).
     hardware: the rest of the hardware (servos, bias, quantisation, delay, discretisation; default ideal);
-    w0_level [rad, rad/s] of the four sign patterns; seeds of the noise; T [s] per run; current: None or a
-    steady tuvgen.sea.Current in the plant's water (the controller's design sees still water); heave: None or
-    the tow point's motion and gusts: None or the current's gusts (tuvgen.sea.Gusts) every run sees (one
+    w0_level [rad, rad/s] of the four sign patterns; seeds of the noise; T [s] per run; sea: None or a
+    tuvgen.sea.SeaState: its steady current in the plant's water (the controller's design sees still water), and
+    the tow point's heave and the current's gusts it realises from its seed, which every run sees (one
     realisation: the cells differ by rate and noise only); design: a design file's SavedDesign (None: the
-    default weights)."""
+    default weights); progress: None or a callable(done, total) of the runs. A run holds the depth when its RMS
+    depth error over the second half is below RMS_TOL; the runs go to a thread pool on every core."""
     from tuvgen.hardware.sampled import run_sampled, simulator_for
     from tuvgen.loop.setup import setup
     base = hardware or Hardware()
+    current = None if sea is None else sea.current
+    heave, gusts = (None, None) if sea is None else (sea.heave(), sea.gust())
     jobs, cells = [], []
     for name in controllers:
         ctrl = check_output_feedback(name)
@@ -111,13 +113,13 @@ def sweep(params, controllers, rates, noises, *, hardware: Hardware | None = Non
 
     def work(job):
         cell, ssim, ls, hw, w0, seed = job
-        res = run_sampled(ssim, ls, hw, w0, T, seed=seed, on_slack="continue", stop_on_failure=True, check=False,
-                          heave=heave, gusts=gusts)
+        res = run_sampled(ssim, ls, hw.replace(seed=seed), w0, T, on_slack="continue", stop_on_failure=True,
+                          check=False, heave=heave, gusts=gusts)
         held = res.peak_attitude <= defaults.ATTITUDE_LIMIT and math.isfinite(res.final_error) and res.t_end >= T - 1e-6
         rd, ra = _rms_tail(res, ls.depth) if held else (math.inf, math.inf)
-        return cell, held and rd < rms_tol, rd, ra
+        return cell, held and rd < RMS_TOL, rd, ra
 
-    workers = workers or os.cpu_count() or 1
+    workers = os.cpu_count() or 1
     done = 0
     with ThreadPoolExecutor(workers) as ex:  # the compiled chunks release the GIL
         for cell, ok, rd, ra in ex.map(work, jobs):

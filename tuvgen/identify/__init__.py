@@ -10,7 +10,7 @@ package and would otherwise hide the function of that name.
 import sys as _sys
 import types as _types
 
-from tuvgen.identify.estimate import GROUPS, identify, parse_fit, validation  # noqa: F401
+from tuvgen.identify.estimate import GROUPS, Shooting, identify, parse_fit, validation  # noqa: F401
 from tuvgen.identify.record import Record, read_record, record_from_result, write_record  # noqa: F401
 from tuvgen.identify.result import IdentResult, Validation  # noqa: F401
 

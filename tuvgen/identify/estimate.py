@@ -6,7 +6,9 @@
 """
 from __future__ import annotations
 
+import dataclasses
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -60,6 +62,18 @@ def parse_fit(text: str):
     return names, bounds
 
 
+@dataclass(frozen=True)
+class Shooting:
+    """How the records are explained (the fit's model of them): windows of `window` seconds, each replayed from its
+    own fitted state (multiple shooting); the order-n model of cable option `cable` with `substeps` RK4 steps per
+    sample; with `tension`, the records' tension1_N (the cable's link at the tow point [N]) as a third channel."""
+
+    window: float = 1.0
+    cable: str = "dissertation,lumped"
+    substeps: int = 1
+    tension: bool = False
+
+
 def _records(records) -> list:
     out = []
     for r in _fit.records_or_one(records):
@@ -67,23 +81,23 @@ def _records(records) -> list:
     return out
 
 
-def fit_states(params, n: int, records, names, *, window: float = 1.0, cable="dissertation,lumped",
-               substeps: int = 1, sigma=None, tension: bool = False):
-    """The records explained with the parameters fixed (only each window's state fitted): (problem, S, rms)."""
+def fit_states(params, n: int, records, names, shooting: Shooting = Shooting(), sigma=None):
+    """The records explained with the parameters fixed (only each window's state fitted, as `shooting` says):
+    (problem, S, rms); sigma the sensor noise (default: estimated from the records)."""
     records = _records(records)
-    prob = _fit.make_problem(params, n, records, names, window_s=window, cable=cable, substeps=substeps,
-                             bounds={k: (-math.inf, math.inf) for k in names}, tension=tension)
+    sh = shooting
+    prob = _fit.make_problem(params, n, records, names, window_s=sh.window, cable=sh.cable, substeps=sh.substeps,
+                             bounds={k: (-math.inf, math.inf) for k in names}, tension=sh.tension)
     th = prob.p0[list(prob.fit)]
-    w = _fit.weights(prob, _fit.noise_from_differences(records, tension) if sigma is None else sigma)
+    w = _fit.weights(prob, _fit.noise_from_differences(records, sh.tension) if sigma is None else sigma)
     S = _fit.initial_states(prob, th)
     for frac in (0.25, 1.0):  # the fit's own continuation in the horizon (identify)
         S = _fit.solve_states(prob, th, S, w * _fit.horizon_mask(prob, frac), continuation=False)
     return prob, S, _fit.channel_rms(prob, th, S)
 
 
-def identify(params, n: int, records, fit, *, bounds=None, window: float = 1.0, cable="dissertation,lumped",
-             substeps: int = 1, sigma=None, validate=(), profile="auto", max_iter: int = 60,
-             start: bool = True, tension: bool = False) -> IdentResult:
+def identify(params, n: int, records, fit, *, bounds=None, shooting: Shooting = Shooting(), sigma=None,
+             validate=(), profile="auto", max_iter: int = 60, start: bool = True) -> IdentResult:
     """Fit the parameters `fit` of the order-n model to the records, from `params`.
 
     Parameters
@@ -93,19 +107,23 @@ def identify(params, n: int, records, fit, *, bounds=None, window: float = 1.0, 
     records : a Record, a record CSV path, or a list of them (fitted together, one theta).
     fit : parameter names (or a --fit text: names, NAME:LOW:HIGH, groups of GROUPS).
     bounds : {name: (low, high)} in SI (default: fit.default_bounds).
-    window : length of a shooting window [s]; cable : the cable option; substeps : RK4 steps per sample.
+    shooting : how the records are explained (Shooting: the window [s], the cable option, the RK4 steps per
+        sample, the tension channel).
     sigma : the sensor noise (depth [m], attitude [rad] [, tension [N]]); default: estimated from the residuals.
     validate : held-out records (Records or paths) predicted with the start and with the fitted parameters.
     profile : names to check by the profile likelihood, "auto" (the identifiable ones, at most 4) or None.
     start : also explain the records with the starting parameters (start_rms; one more pass of the windows).
-    tension : also fit the records' tension1_N (the cable's link at the tow point [N]) as a third channel.
     """
     if isinstance(fit, str):
         fit, more = parse_fit(fit)
         bounds = {**more, **(bounds or {})}
     records = _records(records)
-    prob = _fit.make_problem(params, n, records, fit, bounds=bounds, window_s=window, cable=cable, substeps=substeps,
-                             tension=tension)
+    if not isinstance(shooting, Shooting):
+        raise ParameterError(f"shooting must be a tuvgen.identify.Shooting, got {type(shooting).__name__}",
+                             field="shooting")
+    tension = shooting.tension
+    prob = _fit.make_problem(params, n, records, fit, bounds=bounds, window_s=shooting.window, cable=shooting.cable,
+                             substeps=shooting.substeps, tension=tension)
     th0 = prob.p0[list(prob.fit)]
     sig = np.asarray(_fit.noise_from_differences(records, tension) if sigma is None else sigma, float)
     if sig.size != prob.win.ny:
@@ -131,8 +149,7 @@ def identify(params, n: int, records, fit, *, bounds=None, window: float = 1.0, 
             it += it2
     start_rms = None
     if start:  # the starting parameters' own best fit (each window's state), for the report
-        _, _, start_rms = fit_states(params, n, records, prob.names, window=window, cable=cable,
-                                     substeps=substeps, sigma=sig, tension=tension)
+        _, _, start_rms = fit_states(params, n, records, prob.names, shooting, sigma=sig)
     w = _fit.weights(prob, sig)
     cost = sum(float(e[0] @ e[0]) for e in _fit.evaluate(prob, th, S, w, jac=False))  # with the final weights
     F = _stats.information(prob, th, S, w)
@@ -161,19 +178,18 @@ def identify(params, n: int, records, fit, *, bounds=None, window: float = 1.0, 
         records=[r.name for r in records], params=params, profile=prof, residuals=_residuals(prob, th, S),
         at_bound=at_bound, tension=bool(tension))
     for v in _records(validate):
-        res.validation.append(validation(res, v, window=window, cable=cable, substeps=substeps))
+        res.validation.append(validation(res, v, shooting))
     return res
 
 
-def validation(res: IdentResult, record, *, window: float = 1.0, cable="dissertation,lumped",
-               substeps: int = 1) -> Validation:
+def validation(res: IdentResult, record, shooting: Shooting = Shooting()) -> Validation:
     """The held-out record explained by the starting and by the fitted parameters (window states fitted alone,
-    the same way for both): RMS depth [m] and attitude [rad] errors."""
+    the same way for both, as `shooting` says with the fit's own tension channel): RMS depth [m] and attitude
+    [rad] errors."""
     rec = _records(record)[0]
-    _, _, a = fit_states(res.params, res.n, [rec], res.names, window=window, cable=cable, substeps=substeps,
-                         sigma=res.sigma, tension=res.tension)
-    _, _, b = fit_states(res.to_params(), res.n, [rec], res.names, window=window, cable=cable, substeps=substeps,
-                         sigma=res.sigma, tension=res.tension)
+    sh = dataclasses.replace(shooting, tension=res.tension)
+    _, _, a = fit_states(res.params, res.n, [rec], res.names, sh, sigma=res.sigma)
+    _, _, b = fit_states(res.to_params(), res.n, [rec], res.names, sh, sigma=res.sigma)
     return Validation(rec.name, tuple(map(float, a[0])), tuple(map(float, b[0])))
 
 

@@ -8,12 +8,11 @@ not accuracy; Rodas4 takes a few hundred to a few thousand steps for a 431 s run
 (BENCHMARKS_SIM.md). DP5 and Tsit5 (explicit pairs, same driver) and RK4 (method "rk4", below) stay for
 comparison.
 
-RK4: the loop is non-smooth (saturation) and mildly stiff; |lambda h| <= 0.5 at h = 5 ms is well inside
-RK4's stability region. The observer's peaking needs 1 ms for accuracy, so observer runs take 1 ms for the
-first 1 s (default_steps). RK4 steps, samples (20 ms) and chunks (1 s) are one CasADi function generated as
+RK4 (its step, default_steps and one step of the loop: tuvgen.loop.rk4): RK4 steps, samples (20 ms) and chunks (1 s) are one CasADi function generated as
 C, compiled once (cached by hash) and called through ctypes (tuvgen.loop.cfunc); Python only loops over
 chunks, which gives early exit, gain / reference schedules and progress.
 
+Near the end equilibrium a study's run may end by the loop's linearisation (tuvgen.loop.tail.predict_tail).
 Either way a batch of runs goes to a thread pool: the compiled call releases the GIL, so both cores work.
 """
 from __future__ import annotations
@@ -32,80 +31,12 @@ from tuvgen.loop import controllers as _controllers
 from tuvgen.loop.adaptive import METHODS, STATUS, NativeLoop
 from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
-from tuvgen.loop.vectors import (CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, Layout, accumulator, aux_layout,
-                                 sample_layout)
+# the RK4 pieces' home was here: their names are this module's too (__all__)
+from tuvgen.loop.rk4 import MAX_RK4_STEPS, check_rk4_step, default_steps, engine_text, rk4_step, steps_text
+from tuvgen.loop.tail import predict_tail
+from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, accumulator, aux_layout, sample_layout
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
 from tuvgen.model.state import attitude_index, state_size
-
-MAX_RK4_STEPS = 2000  # RK4 steps per sample (each is unrolled into the compiled chunk: memory and compile time)
-
-
-def check_rk4_step(h: float, sample: float = defaults.SAMPLE, name: str = "--h") -> None:
-    """Refuse an RK4 step so small that a sample needs more than MAX_RK4_STEPS of them (before anything is built)."""
-    if isinstance(h, (int, float)) and math.isfinite(h) and h > 0 and sample / h > MAX_RK4_STEPS:
-        raise ParameterError(f"step {name} = {h:g} s gives {sample / h:.3g} RK4 steps per {sample:g} s sample: at "
-                             f"most {MAX_RK4_STEPS} (h >= {sample / MAX_RK4_STEPS:g} s)")
-
-
-def default_steps(controller) -> tuple[float, float, float]:
-    """(h_start [s], t_start [s], h [s]): the RK4 step for the first t_start seconds and after.
-
-    The high-gain observer's peaking (attitude ~45 deg at 0.27 s from the C2 id_max deviation) needs
-    a fine step: its peak is 42.45 deg at h = 5 ms, 44.83 at 2.5 ms, 45.01 at 1 ms against 45.09 in
-    an independent reimplementation. Once the estimation error has decayed (real part of the error
-    poles -70/s: a factor e^-70 after 1 s) the loop is smooth and 5 ms is as accurate as the plant
-    needs (|lambda h| = 0.5 for the observer poles, well inside RK4's stability region). So observers
-    with a peaking start run 1 ms for 1 s, then 5 ms; the others 5 ms throughout. tests/test_simulate.py
-    checks both against a tight reference."""
-    if _controllers.get(controller).observer.fine_start:
-        return defaults.STEP_OBSERVER_START, defaults.OBSERVER_START_S, defaults.STEP
-    return defaults.STEP, 0.0, defaults.STEP
-
-
-def steps_text(h_start: float, t_start: float, h: float) -> str:
-    if t_start > 0 and h_start != h:
-        return f"RK4 h = {h_start * 1e3:g} ms for {t_start:g} s, then {h * 1e3:g} ms"
-    return f"RK4 h = {h * 1e3:g} ms"
-
-
-def engine_text(method: str | None = None, rtol: float | None = None, atol: float | None = None,
-                controller=None) -> str:
-    """The integration of a Simulator built with these options (defaults: defaults.METHOD, RTOL, ATOL), in words."""
-    method = defaults.METHOD if method is None else method
-    if method == "rk4":
-        return steps_text(*default_steps(_controllers.get(controller or "lq-state")))
-    name = {"rodas4": "Rodas4", "ros34pw2": "ROS34PW2", "dp5": "DP5", "tsit5": "Tsit5"}[method]
-    return (f"{name} error-controlled, rtol {defaults.RTOL if rtol is None else rtol:g}, "
-            f"atol {defaults.ATOL if atol is None else atol:g}")
-
-
-def rk4_step(rhs: ca.Function, ns: int, h: float, aux_l: Layout) -> ca.Function:
-    """One RK4 step of the loop, carrying t and the running extremes (attitude and flow at the step's
-    end, link tensions at its start, where they share the first stage's accelerations):
-
-    step(acc, pp, pc, c, e) -> acc_next, acc in the layout vectors.accumulator(ns)."""
-    acc_l = accumulator(ns)
-    acc, A = acc_l.sym("acc")
-    pp = ca.SX.sym("pp", rhs.size1_in(2))
-    pc = ca.SX.sym("pc", rhs.size1_in(3))
-    c = ca.SX.sym("c", rhs.size1_in(4))
-    e = ca.SX.sym("e", rhs.size1_in(5))
-    s, t = A["s"], A["t"]
-    f = lambda ss, tt: rhs(ss, tt, pp, pc, c, e)[0]
-    k1, _, _, aux0 = rhs(s, t, pp, pc, c, e)
-    ten = aux_l.unpack(aux0)["tension"]
-    k2 = f(s + h / 2 * k1, t + h / 2)
-    k3 = f(s + h / 2 * k2, t + h / 2)
-    k4 = f(s + h * k3, t + h)
-    s_next = s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    _, _, _, aux = rhs(s_next, t + h, pp, pc, c, e)
-    X = aux_l.unpack(aux)
-    nxt = ca.vertcat(s_next, t + h, ca.fmax(A["peak_attitude"], ca.fabs(X["attitude"])), ca.fmin(A["min_vx"], X["min_vx"]),
-                     ca.fmin(A["min_tension"], ca.mmin(ten)), ca.fmax(A["max_tension"], ca.mmax(ten)),
-                     ca.fmax(A["max_tow_tension"], ten[0]))
-    # common-subexpression elimination across the four stages and the inlined model functions (ode,
-    # lie, T^-1 share most of their terms): 20-30 % fewer operations per step
-    return ca.Function("rk4_step", [acc, pp, pc, c, e], [ca.cse(nxt)], ["acc", "pp", "pc", "c", "e"], ["acc_next"])
 
 
 class Simulator:
@@ -132,22 +63,22 @@ class Simulator:
             method = "rk4" if (h is not None or h_start is not None) else defaults.METHOD
         method = str(method)
         if method not in (*METHODS, "rk4"):
-            raise ParameterError(f"--method must be one of {', '.join([*METHODS, 'rk4'])}, got {method!r}")
+            raise ParameterError(f"method must be one of {', '.join([*METHODS, 'rk4'])}, got {method!r}", field="method")
         if method != "rk4":
             if h is not None or h_start is not None or t_start is not None:
-                raise ParameterError(f"--h {h} s is the step of --method rk4; the {method} engine chooses its own "
-                                     f"steps (set its accuracy with --rtol / --atol)")
+                raise ParameterError(f"h = {h} s is the step of method rk4; the {method} engine chooses its own "
+                                     f"steps (set its accuracy with rtol / atol)", field=("h", "method", "rtol", "atol"))
             rtol = defaults.RTOL if rtol is None else float(rtol)
             atol = defaults.ATOL if atol is None else float(atol)
             if not (math.isfinite(rtol) and 0 < rtol < 1):
-                raise ParameterError(f"--rtol must be in (0, 1), got {rtol:g} (e.g. 1e-6)")
+                raise ParameterError(f"rtol must be in (0, 1), got {rtol:g} (e.g. 1e-6)", field="rtol")
             if not (math.isfinite(atol) and atol > 0):
-                raise ParameterError(f"--atol must be > 0 (rad, rad/s), got {atol:g} (e.g. 1e-8)")
+                raise ParameterError(f"atol must be > 0 (rad, rad/s), got {atol:g} (e.g. 1e-8)", field="atol")
             if not compiled:
                 raise ParameterError(f"the {method} engine is compiled C; compiled=False needs method='rk4'")
         elif rtol is not None or atol is not None:
-            raise ParameterError("--rtol / --atol set the error control of the adaptive methods; --method rk4 "
-                                 "takes a fixed step --h")
+            raise ParameterError("rtol / atol set the error control of the adaptive methods; method rk4 takes a fixed "
+                                 "step h", field=("rtol", "atol", "method", "h"))
         self.method, self.rtol, self.atol = method, rtol, atol
         if method == "rk4":
             d_hs, d_ts, d_h = default_steps(self.controller)
@@ -158,11 +89,11 @@ class Simulator:
             else:
                 h_start = h if h_start is None else h_start
                 t_start = 0.0 if t_start is None else t_start
-            for name, v in (("--h", h), ("h_start", h_start)):
+            for name, v in (("h", h), ("h_start", h_start)):
                 check_rk4_step(v, sample, name)
                 if not (math.isfinite(v) and v > 0) or abs(sample / v - round(sample / v)) > 1e-9:
                     raise ParameterError(f"step {name} = {v} s must be > 0 and divide the sample spacing {sample} s "
-                                         f"(e.g. 0.005, 0.002, 0.001)")
+                                         f"(e.g. 0.005, 0.002, 0.001)", field=name)
         else:
             t_start = 0.0
         self.n, self.h, self.h_start, self.sample = n, h, h_start, sample
@@ -183,8 +114,8 @@ class Simulator:
                 self.native = NativeLoop(self.rhs, self.ns, attitude_index(n), state_size(n), self.samples,
                                          "-O2" if n <= 3 else "-O1")
             except OSError as exc:
-                raise ParameterError(f"{exc}; the {method} engine needs a C compiler (or use --method rk4, which "
-                                     f"falls back to CasADi's virtual machine)") from None
+                raise ParameterError(f"{exc}; the {method} engine needs a C compiler (or use method rk4, which "
+                                     f"falls back to CasADi's virtual machine)", field="method") from None
         # the loop's Jacobians (predict_tail) and outputs at a single state (the t = 0 sample), compiled
         # too: in the VM they cost ~0.4 ms a call and hold the GIL against the other threads. The adaptive
         # engine's library already has the Jacobian and the sample row; only du/ds is compiled beside it.
@@ -287,15 +218,15 @@ class Simulator:
             return self._run_adaptive(acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack,
                                       signal)
         if signal is not None:
-            raise ParameterError("a heaving tow point (--heave, --sea) or gusts of the current need an error-controlled "
-                                 "--method (rodas4, dp5, tsit5): the RK4 engine's compiled chunks take a constant "
-                                 "environment")
+            raise ParameterError("a heaving tow point (heave) or gusts of the current (gusts) need an error-controlled "
+                                 "method (rodas4, dp5, tsit5): the RK4 engine's compiled chunks take a constant "
+                                 "environment", field=("heave", "gusts", "method"))
         chunk_segments = []
         for t_k, c, reset in segments:
             k = t_k / self.chunk_seconds
             if abs(k - round(k)) > 1e-9:
                 raise ParameterError(f"switch time {t_k:g} s must be a multiple of {self.chunk_seconds:g} s with "
-                                     f"--method rk4 (the compiled chunk)")
+                                     f"method rk4 (the compiled chunk)", field="method")
             chunk_segments.append((int(round(k)), c, reset))
         traj, samp, predicted = self._run_rk4(acc0, pp, pc, chunk_segments, T, e, stop_on_failure, finish, progress,
                                               stop_on_slack)
@@ -431,43 +362,9 @@ class Simulator:
         return traj.T, row.T, predicted, info
 
     def predict_tail(self, s, t, pp, pc, c, e, T):
-        """The loop state at T from s at t by the loop's exact linearisation about its equilibrium:
-        s(T) = s_eq + expm(J (T - t)) (s - s_eq), with s_eq found by Newton from s and J the Jacobian
-        of the compiled loop there. The neglected terms are O(|s - s_eq|^2); tests compare this
-        with the full simulation. None when Newton fails, J is not Hurwitz or its eigenbasis is near-defective
-        (cond >= 1e8; then we simulate on)."""
-        se = np.array(s, float)
-        for _ in range(10):
-            J, f = (np.array(v) for v in self._jac(se, t, pp, pc, c, e))
-            f = f.ravel()
-            # 1e-9: the residual stalls at ~1e-10 (rounding through the saturation and arccos clips);
-            # its effect on x(T) is below 1e-9 / |slowest pole| ~ 1e-7, far under the 1e-4 criterion
-            if np.max(np.abs(f)) < 1e-9:
-                break
-            try:
-                se = se - np.linalg.solve(J, f)
-            except np.linalg.LinAlgError:
-                return None
-        else:
-            return None
-        nx = state_size(self.n)  # the equilibrium Newton found must be the plant's nearby one
-        if np.max(np.abs(se[:nx] - s[:nx])) > 10 * defaults.PREDICT_RADIUS:
-            return None
-        lam, V = np.linalg.eig(J)  # s(tau) - s_eq = V exp(lam tau) V^-1 (s - s_eq)
-        if np.max(lam.real) >= 0 or np.linalg.cond(V) >= 1e8:  # unstable, or a near-defective basis: simulate on
-            return None
-        # the prediction is linear only if the wings stay off their limit along it: check the applied
-        # input u(s) ~ u(s_eq) + Du (s - s_eq) on a time grid of the remaining horizon (90 % of the limit)
-        Du, u_eq = (np.array(v) for v in self._du(se, t, pp, pc, c, e))
-        lim = 0.9 * float(CONTROLLER_DATA.get(c, "u_limit"))
-        h = max(T - t, 1e-9)
-        taus = np.concatenate([[0.0], np.geomspace(min(0.01, h / 2), h, 60)])  # ends at T - t exactly
-        a = np.linalg.solve(V, (s - se).astype(complex))  # on the whole grid at once
-        ds = (np.exp(np.outer(taus, lam)) * a) @ V.T
-        if np.max(np.abs(u_eq.ravel()[None, :] + ds.real @ Du.T)) > lim:
-            return None
-        # x(T) on the same eigenbasis: the grid's last point is T - t (scipy's expm of J (T - t) cost ~10 ms here)
-        return {"t": float(t), "s_T": se + ds[-1].real, "s_eq": se}
+        """The loop state at T [s] from s at t by the loop's exact linearisation (tuvgen.loop.tail.predict_tail);
+        None when it does not apply (then we simulate on)."""
+        return predict_tail(self._jac, self._du, self.n, s, t, (pp, pc, c, e), T)
 
     def run_many(self, jobs, T, stop_on_failure=True, workers: int | None = None, post=None, progress=None,
                  stop_on_slack=True):
@@ -500,4 +397,5 @@ class Simulator:
                 gc.enable()
 
 
-__all__ = ["Simulator", "default_steps", "engine_text", "steps_text", "rk4_step"]
+__all__ = ["MAX_RK4_STEPS", "Simulator", "check_rk4_step", "default_steps", "engine_text", "rk4_step",
+           "steps_text"]
