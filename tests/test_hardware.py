@@ -122,7 +122,7 @@ def test_smallest_stable_rate(controller, disc, lo, hi, request):
 
 
 def test_unstable_rate_is_refused_naming_the_smallest_stable_rate(ls_a):
-    with pytest.raises(ParameterError, match=r"--rate 35 Hz: .*rk4:1.* unstable .*smallest stable rate is 40\.\d Hz"):
+    with pytest.raises(ParameterError, match=r"rate 35 Hz: .*rk4:1.* unstable .*smallest stable rate is 40\.\d Hz"):
         D.check_rate(ls_a, Hardware(rate=35.0, discretisation=parse_discretisation("rk4:1")))
     with pytest.raises(ParameterError, match="smallest stable rate"):
         simulate_sampled(C2, 1, "lqi-hgo", W0, hardware=hardware(rate=20), T=1)

@@ -39,7 +39,7 @@ def test_a_negative_tolerance_is_refused_before_a_run():
 
 def test_eps_and_weights_beyond_double_precision_are_named():
     eq = tuvgen.find_equilibrium(C2, 1)
-    with pytest.raises(DesignError, match="--eps 1e-300"):
+    with pytest.raises(DesignError, match="eps 1e-300"):
         tuvgen.design(eq, eps=1e-300)
     import numpy as np
     with pytest.raises(DesignError, match="weight Q .*1e\\+308"):

@@ -141,15 +141,18 @@ def read_sections(path, what: str, sections) -> tuple[Path, dict]:
 
 def check_output_dir(path, option: str) -> Path:
     """An output folder: created later if its parent exists, refused now otherwise (a file in its place, a
-    missing parent, no write permission), naming the option."""
+    missing parent, no write permission), naming the field `option` (a tool's own option text, e.g. "--out",
+    is named as it is)."""
     p = Path(path)
+    field = None if option.startswith("-") else option
     if p.exists() and not p.is_dir():
-        raise ParameterError(f"{option} {p} exists and is not a directory")
+        raise ParameterError(f"{option} {p} exists and is not a directory", field=field)
     parent = p.parent if str(p.parent) else Path(".")
     if not p.exists() and not parent.is_dir():
-        raise ParameterError(f"{option} {p}: the directory {parent} does not exist; create it or choose another path")
+        raise ParameterError(f"{option} {p}: the directory {parent} does not exist; create it or choose another path",
+                             field=field)
     if not os.access(p if p.exists() else parent, os.W_OK):
-        raise ParameterError(f"{option} {p}: cannot write there; choose another path")
+        raise ParameterError(f"{option} {p}: cannot write there; choose another path", field=field)
     return p
 
 

@@ -348,7 +348,7 @@ def dump_json(obj) -> None:
 
 # a library field whose option is named otherwise (the field -> the option's dest); every other field is the
 # option of its own name (T -> --T, on_slack -> --on-slack, build_up -> --build-up)
-FIELD_OPTIONS = {"sigma": "noise", "noise_seed": "noise_seed", "window_s": "window", "path": "store"}
+FIELD_OPTIONS = {"kind": "patterns", "amplitude": "design_amplitude"}
 
 
 def option_for(ap, field: str) -> str | None:
@@ -362,13 +362,14 @@ def option_for(ap, field: str) -> str | None:
 
 def error_line(exc: Exception, ap=None) -> str:
     """The message of an expected error as a tool prints it: each library field it names (exc.fields, e.g. T,
-    build_up) written as the tool's option (--T, --build-up), so that the line names what the user typed."""
+    build_up) written as the tool's option (--T, --build-up), so that the line names what the user typed. Its
+    first mention, as a whole word: a message names the field first where it speaks of the option."""
     import re
     msg = str(exc)
     for field in getattr(exc, "fields", ()):
         flag = option_for(ap, field)
         if flag:
-            msg = re.sub(rf"(?<![\w.-]){re.escape(field)}(?![\w-])", flag, msg)
+            msg = re.sub(rf"(?<![\w.-]){re.escape(field)}(?![\w-])", flag, msg, count=1)
     return msg
 
 

@@ -346,8 +346,9 @@ def check_rate(ls, hw: Hardware) -> float:
         parts.append(f"servos of {hw.servo.tau:g} s")
     if hw.delay:
         parts.append(f"a {hw.delay}-sample delay")
-    raise ParameterError(f"--rate {hw.rate:g} Hz: the sampled {ls.controller.name} loop with {', '.join(parts)} is "
-                         f"unstable there (spectral radius {rho:.3f} of its linearisation at the design point); {where}")
+    raise ParameterError(f"rate {hw.rate:g} Hz: the sampled {ls.controller.name} loop with {', '.join(parts)} is "
+                         f"unstable there (spectral radius {rho:.3f} of its linearisation at the design point); {where}",
+                         field="rate")
 
 
 __all__ = [

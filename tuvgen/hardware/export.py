@@ -56,10 +56,10 @@ def _compiler() -> str:
 def check_out_dir(out, force: bool = False) -> Path:
     """The export's folder (tuvgen.datafile.check_output_dir); an existing, non-empty one is refused unless force."""
     from tuvgen.datafile import check_output_dir
-    p = check_output_dir(out, "--out")
+    p = check_output_dir(out, "out")
     if p.is_dir() and any(p.iterdir()) and not force:
-        raise ParameterError(f"--out {p} exists and is not empty; choose another folder or add --force "
-                             f"(which overwrites {BASENAME}.c and {BASENAME}.h there)")
+        raise ParameterError(f"out {p} exists and is not empty; choose another folder or add force "
+                             f"(which overwrites {BASENAME}.c and {BASENAME}.h there)", field=("out", "force"))
     return p
 
 

@@ -128,8 +128,8 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
     if heave is not None and not heave.is_still:
         heave.nodes(T)  # validates: a record shorter than the run is a one-line refusal
     if getattr(heave, "surge", None) is not None and not heave.surge.is_still:
-        raise ParameterError("the sampled loop (--hardware) does not take the ship's surge yet: drop [ship] surge_rao "
-                             "or run the continuous loop")
+        raise ParameterError("the sampled loop (the vehicle's computer) does not take the ship's surge yet: drop "
+                             "[ship] surge_rao or run the continuous loop")
     pp, pc, c, e = ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e
     hwv = hardware_vector(hw, float(CONTROLLER_DATA.get(c, "u_limit")))
     d = segs[0][4]

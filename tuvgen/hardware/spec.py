@@ -76,8 +76,8 @@ def parse_discretisation(text: str) -> Discretisation:
     parts = str(text).strip().lower().split(":")
     method = parts[0]
     if method not in DISCRETISATIONS or len(parts) > 2:
-        raise ParameterError(f"--discretisation must be zoh[:M], rk4[:M] or euler[:M] (M sub-steps per sample), "
-                             f"got {text!r}")
+        raise ParameterError(f"discretisation must be zoh[:M], rk4[:M] or euler[:M] (M sub-steps per sample), "
+                             f"got {text!r}", field="discretisation")
     m = 0
     if len(parts) == 2:
         try:
@@ -85,8 +85,8 @@ def parse_discretisation(text: str) -> Discretisation:
         except ValueError:
             m = 0
         if not 1 <= m <= 1000:
-            raise ParameterError(f"--discretisation {text!r}: the number of sub-steps M must be an integer in "
-                                 f"[1, 1000]")
+            raise ParameterError(f"discretisation {text!r}: the number of sub-steps M must be an integer in "
+                                 f"[1, 1000]", field="discretisation")
     return Discretisation(method, m)
 
 
@@ -160,10 +160,10 @@ class Hardware:
 
 
 def validate(hw: Hardware) -> Hardware:
-    """Raise ParameterError naming the first bad value (with its unit and the option that sets it)."""
+    """Raise ParameterError naming the first bad value (with its unit and the field that holds it)."""
     if not (math.isfinite(hw.rate) and 0 < hw.rate <= 1e5):
-        raise ParameterError(f"--rate must be a sample rate in (0, 1e5] Hz, got {hw.rate:g} Hz")
-    for name, vals, unit in (("sigma (--noise)", hw.sigma, "m, deg"), ("bias", hw.bias, "m, deg"),
+        raise ParameterError(f"rate must be a sample rate in (0, 1e5] Hz, got {hw.rate:g} Hz", field="rate")
+    for name, vals, unit in (("noise sigma", hw.sigma, "m, deg"), ("bias", hw.bias, "m, deg"),
                              ("quantum", hw.quantum, "m, deg")):
         if len(vals) != 2 or not all(isinstance(v, (int, float)) and math.isfinite(v) for v in vals):
             raise ParameterError(f"sensor {name} needs two finite numbers ({unit}), got {vals!r}")
@@ -175,14 +175,16 @@ def validate(hw: Hardware) -> Hardware:
     if not (isinstance(hw.delay, int) and 0 <= hw.delay <= 1000):
         raise ParameterError(f"sensor delay must be an integer number of samples in [0, 1000], got {hw.delay!r}")
     if not isinstance(hw.seed, (int, np.integer)) or hw.seed < 0:
-        raise ParameterError(f"--seed must be an integer >= 0, got {hw.seed!r}")
+        raise ParameterError(f"the sensor noise's seed (noise_seed) must be an integer >= 0, got {hw.seed!r}",
+                             field="noise_seed")
     s = hw.servo
     if s is not None:
         if not (math.isfinite(s.tau) and s.tau > 0):
             raise ParameterError(f"servo time constant tau must be > 0 s, got {s.tau:g} s")
         if s.tau < PLANT_STEP_MAX:  # the plant's RK4 sub-step: a faster lag is unresolved (and unstable in RK4)
-            raise ParameterError(f"servo time constant tau = {s.tau:g} s is shorter than the plant's {PLANT_STEP_MAX:g} s "
-                                 f"step: give tau >= {PLANT_STEP_MAX:g} s, or --servo none for ideal wings")
+            raise ParameterError(f"the servos' time constant tau = {s.tau:g} s is shorter than the plant's "
+                                 f"{PLANT_STEP_MAX:g} s step: give tau >= {PLANT_STEP_MAX:g} s, or servo none for ideal "
+                                 f"wings", field="servo")
         if not (s.rate_limit > 0):
             raise ParameterError(f"servo rate limit must be > 0 deg/s, got {math.degrees(s.rate_limit):g} deg/s")
         if s.limit is not None and not (math.isfinite(s.limit) and 0 < s.limit < math.pi / 2):
@@ -259,9 +261,10 @@ def parse_noise(text: str) -> tuple[float, float]:
     except ValueError:
         vals = []
     if len(vals) != 2 or not all(math.isfinite(s) for s in vals):
-        raise ParameterError(f"--noise must be SIGMA_DEPTH,SIGMA_ATTITUDE ([m], [deg]), e.g. 0.05,0.2; got {text!r}")
+        raise ParameterError(f"noise must be SIGMA_DEPTH,SIGMA_ATTITUDE ([m], [deg]), e.g. 0.05,0.2; got {text!r}",
+                             field="noise")
     if min(vals) < 0:
-        raise ParameterError(f"--noise: a noise sigma must be >= 0, got {text!r} (m, deg)")
+        raise ParameterError(f"noise: each sigma must be >= 0, got {text!r} (m, deg)", field="noise")
     return vals[0], math.radians(vals[1])
 
 
@@ -275,23 +278,24 @@ def parse_servo(text: str) -> Servo | None:
     except ValueError:
         vals = []
     if len(vals) not in (1, 2) or not math.isfinite(vals[0]):
-        raise ParameterError(f"--servo must be TAU[:RATE_LIMIT] ([s], [deg/s]), e.g. 0.1:60, or none; got {text!r}")
+        raise ParameterError(f"servo must be TAU[:RATE_LIMIT] ([s], [deg/s]), e.g. 0.1:60, or none; got {text!r}",
+                             field="servo")
     if vals[0] <= 0:
-        raise ParameterError(f"--servo {text}: the servo time constant must be > 0 s, got {vals[0]:g} s")
+        raise ParameterError(f"servo {text}: the time constant must be > 0 s, got {vals[0]:g} s", field="servo")
     rate = vals[1] if len(vals) == 2 else math.inf
     if not rate > 0:
-        raise ParameterError(f"--servo {text}: the servo rate limit must be > 0 deg/s, got {rate:g} deg/s")
+        raise ParameterError(f"servo {text}: the rate limit must be > 0 deg/s, got {rate:g} deg/s", field="servo")
     return Servo(vals[0], math.radians(rate))
 
 
-def _count(v, option: str) -> int:
-    """An integer >= 0 from an int or an option's text."""
+def _count(v, name: str) -> int:
+    """An integer >= 0 from an int or an option's text (name: the field's)."""
     try:
         n = int(v) if not isinstance(v, float) or v == int(v) else None
     except (TypeError, ValueError):
         n = None
     if n is None or n < 0 or isinstance(v, bool):
-        raise ParameterError(f"{option} must be an integer >= 0, got {v!r}")
+        raise ParameterError(f"{name} must be an integer >= 0, got {v!r}", field=name)
     return n
 
 
@@ -301,8 +305,8 @@ def hardware(base: Hardware | str | Path | None = None, *, rate=None, noise=None
 
     rate [Hz]; noise: (sigma_depth [m], sigma_attitude [rad]) or the --noise text; servo: a Servo, None
     (ideal) or the --servo text ("keep": the file's); discretisation: text or Discretisation; delay
-    [samples] and seed: integers >= 0 (or their option text). Every value is validated (ParameterError,
-    naming the option)."""
+    [samples] and seed (the noise's): integers >= 0 (or their option text). Every value is validated
+    (ParameterError, naming the field)."""
     hw = (load_hardware_file(base) if isinstance(base, (str, Path)) else base) or Hardware()
     kw: dict = {}
     if rate is not None:
@@ -314,9 +318,9 @@ def hardware(base: Hardware | str | Path | None = None, *, rate=None, noise=None
     if discretisation is not None:
         kw["discretisation"] = parse_discretisation(discretisation)
     if delay is not None:
-        kw["delay"] = _count(delay, "--delay")
+        kw["delay"] = _count(delay, "delay")
     if seed is not None:
-        kw["seed"] = _count(seed, "--seed")
+        kw["seed"] = _count(seed, "noise_seed")
     return validate(dataclasses.replace(hw, **kw))
 
 

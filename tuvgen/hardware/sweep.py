@@ -41,13 +41,13 @@ def parse_noise_levels(text: str) -> list[tuple[float, float]]:
         except ValueError:
             vals = []
         if len(vals) not in (1, 2) or not all(math.isfinite(v) for v in vals):
-            raise ParameterError(f"--noise levels are SIGMA_DEPTH[:SIGMA_ATTITUDE] ([m], [deg]) separated by commas, "
-                                 f"got {item!r}")
+            raise ParameterError(f"noise levels are SIGMA_DEPTH[:SIGMA_ATTITUDE] ([m], [deg]) separated by commas, "
+                                 f"got {item!r}", field="noise")
         if min(vals) < 0:
-            raise ParameterError(f"--noise: a noise sigma must be >= 0, got {item!r} (m, deg)")
+            raise ParameterError(f"noise: each sigma must be >= 0, got {item!r} (m, deg)", field="noise")
         out.append((vals[0], math.radians(vals[1]) if len(vals) == 2 else vals[0] * ATTITUDE_NOISE_PER_DEPTH))
     if not out:
-        raise ParameterError(f"--noise needs at least one level, got {text!r}")
+        raise ParameterError(f"noise needs at least one level, got {text!r}", field="noise")
     return out
 
 
@@ -56,10 +56,10 @@ def parse_rates(text: str) -> list[float]:
     try:
         rates = [float(v) for v in str(text).split(",") if v.strip()]
     except ValueError:
-        raise ParameterError(f"--rates must be comma-separated sample rates [Hz], got {text!r}") from None
+        raise ParameterError(f"rates must be comma-separated sample rates [Hz], got {text!r}", field="rates") from None
     bad = [r for r in rates if not (math.isfinite(r) and RATE_SCAN[0] <= r <= 1e4)]
     if bad or not rates:  # below RATE_SCAN[0] a sample outlasts the loop's response (and expm(A h) overflows)
-        raise ParameterError(f"--rates must be sample rates in [{RATE_SCAN[0]:g}, 1e4] Hz, got {text!r}")
+        raise ParameterError(f"rates must be sample rates in [{RATE_SCAN[0]:g}, 1e4] Hz, got {text!r}", field="rates")
     return rates
 
 

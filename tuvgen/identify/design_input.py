@@ -141,6 +141,7 @@ def design_input(params, n: int, names, *, T: float = 60.0, amplitude: float = D
             best = (worst, band, t, d, pred, rec)
     if best is None:
         from tuvgen.errors import ParameterError
-        raise ParameterError("no band holds the vehicle within +-45 deg at this --design-amplitude; give a smaller one")
+        raise ParameterError("no band holds the vehicle within +-45 deg at this amplitude; give a smaller one",
+                             field="amplitude")
     _, band, t, d, pred, rec = best
     return InputDesign(t, d, band, amplitude, pred, tried, rec)

@@ -20,7 +20,7 @@ from tuvgen.identify.result import IdentResult, Validation
 from tuvgen.identify.shooting import ENV_NAMES
 from tuvgen.model import params as _params
 
-# named groups for --fit (the hydrodynamic force coefficients of the vehicle and the cable, the added masses,
+# named groups of parameters to fit (the hydrodynamic force coefficients of the vehicle and the cable, the added masses,
 # the centres and lever arms, the current)
 GROUPS = {
     "hydro": [k for k in _params.HYDRO_FORCE if k not in ("Cd_n", "Cd_t")],
@@ -40,25 +40,27 @@ def parse_fit(text: str):
             names += [k for k in GROUPS[parts[0]] if k not in names]
             continue
         if parts[0] not in _params.INDEX:
-            raise ParameterError(f"--fit: unknown parameter or group {parts[0]!r}; parameters: "
-                                 f"{', '.join(_params.NAMES)}; groups: {', '.join(GROUPS)}")
+            raise ParameterError(f"fit: unknown parameter or group {parts[0]!r}; parameters: "
+                                 f"{', '.join(_params.NAMES)}; groups: {', '.join(GROUPS)}", field="fit")
         if parts[0] in ENV_NAMES:
-            raise ParameterError(f"--fit {parts[0]}: the towing speed and the heave are the run's conditions (the "
-                                 f"record's v0_m_s and z0_m columns), not vehicle parameters; leave it out")
+            raise ParameterError(f"fit {parts[0]}: the towing speed and the heave are the run's conditions (the "
+                                 f"record's v0_m_s and z0_m columns), not vehicle parameters; leave it out",
+                                 field="fit")
         if len(parts) not in (1, 3):
-            raise ParameterError(f"--fit item {item!r}: give NAME or NAME:LOW:HIGH (SI units)")
+            raise ParameterError(f"fit item {item!r}: give NAME or NAME:LOW:HIGH (SI units)", field="fit")
         if len(parts) == 3:
             try:
                 lo, hi = float(parts[1]), float(parts[2])
             except ValueError:
-                raise ParameterError(f"--fit item {item!r}: the bounds must be numbers (SI units)") from None
+                raise ParameterError(f"fit item {item!r}: the bounds must be numbers (SI units)", field="fit") from None
             if not lo < hi:
-                raise ParameterError(f"--fit item {item!r}: the low bound must be below the high one")
+                raise ParameterError(f"fit item {item!r}: the low bound must be below the high one", field="fit")
             bounds[parts[0]] = (lo, hi)
         if parts[0] not in names:
             names.append(parts[0])
     if not names:
-        raise ParameterError("--fit names no parameter; e.g. --fit CL_m1,CL_t1,x_g or a group: " + ", ".join(GROUPS))
+        raise ParameterError("fit names no parameter; give e.g. CL_m1,CL_t1,x_g or a group: " + ", ".join(GROUPS),
+                             field="fit")
     return names, bounds
 
 
@@ -105,7 +107,7 @@ def identify(params, n: int, records, fit, *, bounds=None, shooting: Shooting = 
     params : tuvgen.Params, the starting values (every parameter not fitted stays at its value).
     n : the model's cable segments.
     records : a Record, a record CSV path, or a list of them (fitted together, one theta).
-    fit : parameter names (or a --fit text: names, NAME:LOW:HIGH, groups of GROUPS).
+    fit : parameter names (or a text: names, NAME:LOW:HIGH, groups of GROUPS, as parse_fit reads it).
     bounds : {name: (low, high)} in SI (default: fit.default_bounds).
     shooting : how the records are explained (Shooting: the window [s], the cable option, the RK4 steps per
         sample, the tension channel).

@@ -93,7 +93,8 @@ def make_problem(params, n: int, records, names, *, bounds=None, window_s: float
                                  f"resample them to one interval")
     K = round(window_s / h)
     if K < 5:
-        raise ParameterError(f"--window {window_s:g} s is {K} sample(s) of {h:g} s; give a window of at least 5 samples")
+        raise ParameterError(f"window {window_s:g} s is {K} sample(s) of {h:g} s; give a window of at least 5 samples",
+                             field="window")
     p0 = params.vector()
     fit = tuple(_params.INDEX[k] for k in names)
     th0 = p0[list(fit)]
@@ -114,8 +115,8 @@ def make_problem(params, n: int, records, names, *, bounds=None, window_s: float
         E = r.env(p0)
         M = (r.t.size - 1) // (K + 1) + (1 if (r.t.size - 1) % (K + 1) >= K else 0)
         if M < 1:
-            raise ParameterError(f"record {r.name} ({r.duration:g} s) is shorter than one window ({K * h:g} s); "
-                                 f"give a shorter --window or a longer record")
+            raise ParameterError(f"window {K * h:g} s is longer than record {r.name} ({r.duration:g} s); "
+                                 f"give a shorter window or a longer record", field="window")
         for j in range(M):
             k0 = j * (K + 1)
             sl = slice(k0, k0 + K + 1)

@@ -32,10 +32,11 @@ def check_animation_path(path) -> Path:
     """path as a Path, or a ParameterError naming what is wrong with it (format, or mp4 without ffmpeg)."""
     p = Path(path)
     if p.suffix.lower() not in FORMATS:
-        raise ParameterError(f"--animate {path}: the animation is written as .gif or .mp4, by its suffix")
+        raise ParameterError(f"animate {path}: the animation is written as .gif or .mp4, by its suffix",
+                             field="animate")
     if p.suffix.lower() == ".mp4" and ffmpeg() is None:
-        raise ParameterError(f"--animate {path}: mp4 needs ffmpeg (on the PATH, or pip install imageio-ffmpeg); "
-                             "or write a .gif")
+        raise ParameterError(f"animate {path}: mp4 needs ffmpeg (on the PATH, or pip install imageio-ffmpeg); "
+                             "or write a .gif", field="animate")
     return p
 
 

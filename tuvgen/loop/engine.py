@@ -8,9 +8,10 @@ not accuracy; Rodas4 takes a few hundred to a few thousand steps for a 431 s run
 (BENCHMARKS_SIM.md). DP5 and Tsit5 (explicit pairs, same driver) and RK4 (method "rk4", below) stay for
 comparison.
 
-RK4 (its step, default_steps and one step of the loop: tuvgen.loop.rk4): RK4 steps, samples (20 ms) and chunks (1 s) are one CasADi function generated as
-C, compiled once (cached by hash) and called through ctypes (tuvgen.loop.cfunc); Python only loops over
-chunks, which gives early exit, gain / reference schedules and progress.
+RK4 (its step, default_steps and one step of the loop: tuvgen.loop.rk4): RK4 steps, samples (20 ms) and chunks
+(1 s) are one CasADi function generated as C, compiled once (cached by hash) and called through ctypes
+(tuvgen.loop.cfunc); Python only loops over chunks, which gives early exit, gain / reference schedules and
+progress.
 
 Near the end equilibrium a study's run may end by the loop's linearisation (tuvgen.loop.tail.predict_tail).
 Either way a batch of runs goes to a thread pool: the compiled call releases the GIL, so both cores work.
@@ -63,11 +64,13 @@ class Simulator:
             method = "rk4" if (h is not None or h_start is not None) else defaults.METHOD
         method = str(method)
         if method not in (*METHODS, "rk4"):
-            raise ParameterError(f"method must be one of {', '.join([*METHODS, 'rk4'])}, got {method!r}", field="method")
+            raise ParameterError(f"method must be one of {', '.join([*METHODS, 'rk4'])}, got {method!r}",
+                                 field="method")
         if method != "rk4":
             if h is not None or h_start is not None or t_start is not None:
                 raise ParameterError(f"h = {h} s is the step of method rk4; the {method} engine chooses its own "
-                                     f"steps (set its accuracy with rtol / atol)", field=("h", "method", "rtol", "atol"))
+                                     f"steps (set its accuracy with rtol / atol)",
+                                     field=("h", "method", "rtol", "atol"))
             rtol = defaults.RTOL if rtol is None else float(rtol)
             atol = defaults.ATOL if atol is None else float(atol)
             if not (math.isfinite(rtol) and 0 < rtol < 1):
@@ -218,7 +221,7 @@ class Simulator:
             return self._run_adaptive(acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack,
                                       signal)
         if signal is not None:
-            raise ParameterError("a heaving tow point (heave) or gusts of the current (gusts) need an error-controlled "
+            raise ParameterError("a heaving tow point (heave) or a gusting current (gusts) need an error-controlled "
                                  "method (rodas4, dp5, tsit5): the RK4 engine's compiled chunks take a constant "
                                  "environment", field=("heave", "gusts", "method"))
         chunk_segments = []

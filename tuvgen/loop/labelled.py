@@ -14,7 +14,8 @@ def _xarray():
     try:
         import xarray as xr
     except ImportError:
-        raise ParameterError("--netcdf needs xarray: pip install 'tuvgen[xarray]' (or pip install xarray)") from None
+        raise ParameterError("netcdf needs xarray: pip install 'tuvgen[xarray]' (or pip install xarray)",
+                             field="netcdf") from None
     return xr
 
 

@@ -230,7 +230,7 @@ def classify(rec: RunRecord) -> Verdict:
     elif info.get("status") in ("step size underflow", "too many steps"):
         status, t_fail = Status.INTEGRATOR_FAILURE, info["t_stop"]
         reason = (f"integrator failure: {info['status']} at t = {info['t_stop']:.3f} s after {info['steps']} steps "
-                  f"({rec.steps}; try --method rk4 or looser --rtol / --atol)")
+                  f"({rec.steps}; try the rk4 method or looser tolerances rtol, atol)")
     elif peak > defaults.ATTITUDE_LIMIT:
         status, t_fail = Status.ATTITUDE_LIMIT, t_over
         reason = f"attitude beyond +-{lim_deg:g} deg (peak {math.degrees(peak):.2f} deg, first at t = {t_over:.2f} s)"

@@ -208,7 +208,7 @@ def _check_derive_size(n: int, cable: str, groups) -> float:
         raise ModelError(f"n = {n}{_cable_text(cable)} is not generated, and deriving it on first use is refused "
                          f"above n = {MAX_DERIVE_N[kind]} for the {kind} (about {est:.0f} s here, growing as n^2.4): "
                          f"derive it ahead with {derive_command(n, cable)} and point TUVGEN_GENERATED at it, or "
-                         f"choose a smaller --n")
+                         f"choose fewer segments")
     return est
 
 

@@ -138,11 +138,11 @@ class Params:
         payload_scale multiplies the vehicle mass m_v; v0 sets the towing speed [m/s]; current (a
         tuvgen.sea.Current, or None) sets the steady current c0 [m/s], c1 [1/s] of the water.
         """
-        for name, val in (("--hydro-scale", hydro_scale), ("--payload-scale", payload_scale)):
+        for name, val in (("hydro_scale", hydro_scale), ("payload_scale", payload_scale)):
             if not (math.isfinite(val) and val > 0):
-                raise ParameterError(f"{name} must be a positive finite number, got {val!r}")
+                raise ParameterError(f"{name} must be a positive finite number, got {val!r}", field=name)
         if v0 is not None and not (math.isfinite(v0) and v0 > 0):
-            raise ParameterError(f"--v0 must be a positive towing speed [m/s], got {v0!r}")
+            raise ParameterError(f"v0 must be a positive towing speed [m/s], got {v0!r}", field="v0")
         v = dict(self.values)
         for k in HYDRO_FORCE:
             v[k] *= hydro_scale

@@ -155,20 +155,22 @@ class Executor:
         try:
             from dask.distributed import Client, LocalCluster
         except ImportError:
-            raise SchedulerError("--scheduler needs Dask, which is not installed: pip install 'tuvgen[dask]' "
-                                 "(or run without --scheduler, on threads in this process)") from None
+            raise SchedulerError("scheduler needs Dask, which is not installed: pip install 'tuvgen[dask]' "
+                                 "(or run without a scheduler, on threads in this process)", field="scheduler") from None
         if scheduler == "local":
             self.cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
                                         dashboard_address=None)
             self.client = Client(self.cluster)
         else:
             if not scheduler.startswith(("tcp://", "tls://", "inproc://", "ws://", "wss://", "ucx://")):
-                raise SchedulerError(f"--scheduler must be 'local' or an address like tcp://HOST:PORT, got {scheduler!r}")
+                raise SchedulerError(f"scheduler must be 'local' or an address like tcp://HOST:PORT, got {scheduler!r}",
+                                     field="scheduler")
             try:
                 self.client = Client(scheduler, timeout="10s")
             except (OSError, TimeoutError, ValueError) as exc:
-                raise SchedulerError(f"cannot reach the Dask scheduler at {scheduler!r} ({type(exc).__name__}); check the "
-                                     f"address, or use --scheduler local for a cluster on this machine") from None
+                raise SchedulerError(f"scheduler {scheduler!r}: cannot reach the Dask scheduler there "
+                                     f"({type(exc).__name__}); check the address, or use scheduler local for a cluster "
+                                     f"on this machine", field="scheduler") from None
 
     @property
     def batch_size(self) -> int:

@@ -32,7 +32,7 @@ def patterns(id1: float, id2: float, kind: str = "16") -> list[tuple]:
         return [(a * id1, b * id1, c * id2, d * id2) for a, b, c, d in product((1, -1), repeat=4)]
     if kind == "4":
         return [(-a * id1, a * id1, b * id2, b * id2) for a, b in product((1, -1), repeat=2)]
-    raise ParameterError(f"--patterns must be 16 or 4, got {kind!r}")
+    raise ParameterError(f"kind must be 16 or 4 (the deviation patterns), got {kind!r}", field="kind")
 
 
 def _search(ok, start: int, how: str, k_max: int) -> int:
@@ -76,7 +76,7 @@ def id_max(ex, params="C2", n=1, controller="lq-state", *, step=0.1, search="lin
     spec_kw = {**spec_kw, **at_sea(sea)}
     _controllers.get(controller)
     if search not in ("linear", "bisect"):
-        raise ParameterError(f"--search must be linear or bisect, got {search!r}")
+        raise ParameterError(f"search must be linear or bisect, got {search!r}", field="search")
     runs = {"n": 0, "invalid": 0}
     first = {}  # (criterion, level) -> the first failing run
     k_max = int(round(max_level / step))

@@ -72,16 +72,16 @@ class Store:
         self.pid = os.getpid()
         self._warned = False
         if self.path.is_dir():
-            raise StoreError(f"results store {self.path} is a directory; give a file path to --store, e.g. "
+            raise StoreError(f"results store {self.path} is a directory; give a file path for the results store, e.g. "
                              f"{self.path / 'results.sqlite'}")
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise StoreError(f"cannot write the results store {self.path} ({exc.strerror or exc}); choose a "
-                             f"writable --store") from None
+                             f"writable results store") from None
         existed = self.path.exists() and self.path.stat().st_size > 0
         if not os.access(self.path if existed else self.path.parent, os.W_OK):
-            raise StoreError(f"cannot write the results store {self.path} (permission denied); choose a writable --store")
+            raise StoreError(f"cannot write the results store {self.path} (permission denied); choose a writable results store")
         try:
             # one connection shared by the study's threads, serialised by self.lock
             self.db = sqlite3.connect(str(self.path), timeout=30, check_same_thread=False, isolation_level=None)
@@ -94,10 +94,10 @@ class Store:
                 self._create()
         except sqlite3.OperationalError as exc:
             raise self._write_error(exc) if _is_write_error(exc) else StoreError(
-                f"{self.path} is not a usable results store ({exc}); choose another --store") from None
+                f"{self.path} is not a usable results store ({exc}); choose another results store") from None
         except sqlite3.DatabaseError as exc:
             raise StoreError(f"{self.path} is not a tuvgen results store (corrupt or another kind of file: {exc}); "
-                             f"choose another --store or move the file away") from None
+                             f"choose another results store or move the file away") from None
 
     # ---- opening
     def _tables(self) -> set:
@@ -122,22 +122,22 @@ class Store:
         tables = {r[0] for r in self.db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
         if "meta" not in tables or "results" not in tables:
             raise StoreError(f"{self.path} is not a tuvgen results store (tables: {sorted(tables) or 'none'}); "
-                             f"choose another --store or move the file away")
+                             f"choose another results store or move the file away")
         if self._columns("meta") != META_COLUMNS:
             raise StoreError(f"{self.path}: its table meta has columns {self._columns('meta')}, a tuvgen results "
-                             f"store's has {META_COLUMNS}; choose another --store or move the file away")
+                             f"store's has {META_COLUMNS}; choose another results store or move the file away")
         fmt = dict(self.db.execute("SELECT k, v FROM meta").fetchall()).get("format")
         if fmt not in (STORE_FORMAT, *OLD_FORMATS):
             raise StoreError(f"{self.path} is a results store of format {fmt!r}, this tuvgen writes "
-                             f"{STORE_FORMAT!r}; choose another --store")
+                             f"{STORE_FORMAT!r}; choose another results store")
         cols = self._columns("results")
         want = RESULT_COLUMNS if fmt == STORE_FORMAT else RESULT_COLUMNS[:-1]
         if cols != want:
             raise StoreError(f"{self.path}: its table results has columns {cols}, a tuvgen results store "
-                             f"({fmt}) has {want}; choose another --store or move the file away")
+                             f"({fmt}) has {want}; choose another results store or move the file away")
         if "claims" in tables and self._columns("claims") != CLAIM_COLUMNS:
             raise StoreError(f"{self.path}: its table claims has columns {self._columns('claims')}, a tuvgen "
-                             f"results store's has {CLAIM_COLUMNS}; choose another --store or move the file away")
+                             f"results store's has {CLAIM_COLUMNS}; choose another results store or move the file away")
         self.db.execute("PRAGMA quick_check").fetchall()
         if fmt != STORE_FORMAT:  # upgrade: checksum the rows as they are, in one transaction
             with self._tx():
@@ -157,7 +157,7 @@ class Store:
 
     def _write_error(self, exc) -> StoreError:
         return StoreError(f"cannot write the results store {self.path} ({exc}): free disk space or choose a "
-                          f"writable --store; every result stored before is kept")
+                          f"writable results store; every result stored before is kept")
 
     # ---- reading
     def get_many(self, keys) -> dict:
@@ -168,7 +168,7 @@ class Store:
                 return self._get_many(keys)
             except sqlite3.DatabaseError as exc:
                 raise StoreError(f"cannot read the results store {self.path} ({exc}); move it away or choose "
-                                 f"another --store") from None
+                                 f"another results store") from None
 
     def _get_many(self, keys) -> dict:
         out, bad = {}, []
