@@ -5,7 +5,8 @@ actuator models, and the deployable C export.
   discrete.py  one sample of observer + feedback law as a CasADi function; the sampled loop's stability
   sensors.py   noise (numpy, seeded), bias, quantisation, delay
   servo.py     the wing servos: first-order lag, rate limit, position limit
-  sampled.py   the sampled-data closed loop, compiled (simulate_sampled)
+  sampled_loop.py  the sampled-data closed loop, compiled (SampledSimulator)
+  sampled.py   its runs (run_sampled, simulate_sampled)
   export.py    the controller as one C99 file and header, and its verification against the simulation
   measure.py   the observer discretisations measured (python -m tuvgen.hardware.measure)
   sweep.py     the (rate x noise) map (python -m tuvgen.hardware)
