@@ -49,7 +49,8 @@ def heave_setup(params: Params, n: int, cable: str = STUDY_CABLE, *, depth: floa
     eq = find_equilibrium(params, n, ls.depth, cable=cable, generate=True)  # the equilibrium setup started from
     if not eq.success or np.max(np.abs(eq.x - ls.plant_eq)) > 1e-9:
         raise ModelError(f"no equilibrium of the n = {n} plant ({cable}) at depth {ls.depth:g} m: {eq.message}")
-    return dataclasses.replace(ls, c=CONTROLLER_DATA.replace(ls.c, u_star=eq.u), u_star=np.asarray(eq.u, float))
+    # the trim is the controller data's u* (what the loop adds the law's v to); ls.u_star stays the n = 1 design's
+    return dataclasses.replace(ls, c=CONTROLLER_DATA.replace(ls.c, u_star=eq.u))
 
 
 def tuvgen_heave_response(params: Params, n: int = 20, cable: str = STUDY_CABLE, *,
@@ -108,9 +109,9 @@ def tuvgen_heave_response(params: Params, n: int = 20, cable: str = STUDY_CABLE,
     F_tow = np.array(tension.map(ks.size)(X[:, ks], res.u[ks].T, ca.DM(P))[1])
     return {"t": grid, "tow": np.column_stack([np.zeros_like(z), z]), "hinge": hinge, "hinge_velocity": hinge_v,
             "t_sample": grid[ks], "tow_tension": np.linalg.norm(F_tow, axis=0), "F_tow": F_tow.T, "u": res.u[ks],
-            "depth": res.y[ks, 0], "attitude": X[n, ks], "x_eq": ls.plant_eq, "u_eq": ls.u_star,
-            "K": ls.design.K, "period": period, "amplitude": amplitude, "build_up": build_up,
-            "controller": CONTROLLER, "status": res.status.value, "integration": dict(res.integration),
+            "depth": res.y[ks, 0], "attitude": X[n, ks], "x_eq": ls.plant_eq,
+            "u_eq": np.array(ls.data["u_star"], float).ravel(), "K": ls.design.K, "period": period,
+            "amplitude": amplitude, "build_up": build_up, "controller": CONTROLLER, "status": res.status.value, "integration": dict(res.integration),
             "wall_s": time.perf_counter() - t0}
 
 
