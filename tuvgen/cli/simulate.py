@@ -277,7 +277,8 @@ def _batch(a, sim, ls, W0, T, schedule, csv_path, nominal, n, ctrl, heave=None, 
     from tuvgen.loop.simulate import simulate_batch
     results = simulate_batch(sim, ls, np.radians(W0), T, schedule=schedule, stop_on_failure=a.stop_on_failure,
                              on_slack=a.on_slack, heave=None if heave is None else [heave] * len(W0),
-                             gusts=None if gusts is None else [gusts] * len(W0))
+                             gusts=None if gusts is None else [gusts] * len(W0),
+                             series=bool(csv_path or a.netcdf))  # JSON / text: the summaries, not ~3.6 MB a run
     paths = []
     if csv_path:
         from pathlib import Path

@@ -265,17 +265,23 @@ def _rates(nx: int) -> slice:
     return slice(nx // 2, nx)  # the plant state is (angles (n + 1), rates (n + 1)): tuvgen.model.state
 
 
-def result(rec: RunRecord, cls=SimResult, **extra) -> SimResult:
+def result(rec: RunRecord, cls=SimResult, *, series: bool = True, criterion: str | None = None, **extra) -> SimResult:
     """The SimResult of a record (cls a SimResult subclass with extra fields given by name): its series up to the
     last finite sample within [0, T] (views of the record, no copies), W, the running extremes, metrics() and
-    classify()."""
+    classify(). series False: each series keeps only that last sample (copies: the record's ~3.6 MB a run of
+    431 s go back at once; what a JSON summary or a study reads: every number of to_dict is the same).
+    criterion: criterion_text of the record's options, when the caller has it (a batch makes it once)."""
     o, W = rec.scan()
     v = classify(rec)
     A, L, tr, sm, k = rec.acc, rec.layout, rec.traj, rec.samples, o.last + 1
     col = lambda name: float(tr[A.slice(name).start, o.last])
-    t = tr[A.slice("t").start, :k]
-    S, smp = tr[A.slice("s"), :k].T, sm[:, :k].T
-    crit = criterion_text(rec.tol, rec.T, rec.steps, rec.inputs.get("on_slack", "stop"), rec.at_sea)
+    k0 = 0 if series else o.last  # the first sample kept
+    t = tr[A.slice("t").start, k0:k]
+    S, smp = tr[A.slice("s"), k0:k].T, sm[:, k0:k].T
+    if not series:
+        t, S, smp, W = t.copy(), S.copy(), smp.copy(), W[k0:].copy()
+    crit = criterion if criterion is not None else criterion_text(rec.tol, rec.T, rec.steps,
+                                                                  rec.inputs.get("on_slack", "stop"), rec.at_sea)
     if rec.predicted is not None:
         crit += (f"; simulated to t = {rec.predicted['t']:g} s, then x(T) from the loop's linearisation "
                  f"(within {defaults.PREDICT_RADIUS:g} of the equilibrium)")

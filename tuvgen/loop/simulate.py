@@ -12,7 +12,7 @@ from tuvgen.loop.engine import Simulator
 from tuvgen.loop.record import (
     RunRecord,
     Segments,
-    criterion_text,  # noqa: F401 (re-exported: its home was here)
+    criterion_text,  # (re-exported too: its home was here)
     result,
     segment_data,
 )
@@ -61,10 +61,12 @@ def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: 
 def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
                    schedule=(), workers: int | None = None, finish: str = "simulate",
                    stop_on_failure: bool = False, x_plant=None, progress=None,
-                   on_slack: str = "stop", heave=None, gusts=None) -> list[SimResult]:
+                   on_slack: str = "stop", heave=None, gusts=None, series: bool = True) -> list[SimResult]:
     """Many runs of one loop on both cores: initial deviations W0 (B, 4) [rad, rad/s]; heave: None or one
     tuvgen.sea.Heave per run (a list of B; None entries: a steady tow point); gusts: None or one
-    tuvgen.sea.Gusts per run (a list of B; None entries: a steady current)."""
+    tuvgen.sea.Gusts per run (a list of B; None entries: a steady current). series False: each result keeps
+    only the last sample of its time series (every summary number the same: status, metrics, to_dict), so that
+    a large batch does not hold ~3.6 MB a 431 s run; the series are what a CSV, a plot or a data set needs."""
     if finish not in ("simulate", "predict"):
         raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
     if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not (math.isfinite(tol) and tol > 0):
@@ -103,8 +105,15 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": pp, "pc": pc, "e": ls.e, "segments": run_segs, "finish": fin,
              "signal": signal(h, g)} for w, h, g in zip(W0, heaves, gustss)]
     seg_data, template, described = segment_data(segs), inputs_template(ls, T, schedule, finish, x_plant, on_slack), {}
-    post = lambda i, traj, samp, pred, info: result(run_record(
-        sim, seg_data, traj, samp, T, tol, pred, run_inputs(template, W0[i], heaves[i], gustss[i], described), info))
+    crits = {}  # the criterion in words, made once per batch (it depends on the run only through at_sea)
+
+    def post(i, traj, samp, pred, info):
+        rec = run_record(sim, seg_data, traj, samp, T, tol, pred,
+                         run_inputs(template, W0[i], heaves[i], gustss[i], described), info)
+        sea = rec.at_sea
+        if sea not in crits:
+            crits[sea] = criterion_text(tol, T, sim.steps, on_slack, sea)
+        return result(rec, series=series, criterion=crits[sea])
     return sim.run_many(jobs, T, stop_on_failure=stop_on_failure, workers=workers, post=post, progress=progress,
                         stop_on_slack=on_slack == "stop")
 
