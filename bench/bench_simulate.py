@@ -164,7 +164,7 @@ def per_run_cpu(runs: int = 100) -> dict:
         for _ in range(3):
             spent.update(engine=0.0, record=0.0)
             t = time.thread_time()
-            res = simulate_batch(sim, ls, W, T, on_slack="continue", workers=1)
+            res = simulate_batch(sim, ls, W, T, on_slack="continue", workers=1, **SERIES)
             tot = time.thread_time() - t
             t = time.thread_time()
             del res  # the series (3.6 MB a run) go back to the system: timed apart

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sla
 
 from tuvgen import defaults
 from tuvgen.control.lq import check_weight
@@ -16,6 +15,7 @@ def kalman(A, B, C, Q_l=None, R_l=None):
     Q_l (2, 2) and R_l (2, 2) default I."""
     Q_l = check_weight(defaults.Q_L() if Q_l is None else Q_l, "Q_l", definite=False)
     R_l = check_weight(defaults.R_L() if R_l is None else R_l, "R_l")
+    import scipy.linalg as sla  # on first use (a cached design never imports it)
     try:
         P_l = sla.solve_continuous_are(A.T, C.T, B @ Q_l @ B.T, R_l)
     except (np.linalg.LinAlgError, ValueError) as exc:

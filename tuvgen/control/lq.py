@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sla
 
 from tuvgen import defaults
 from tuvgen.errors import DesignError
@@ -37,6 +36,7 @@ def lq(A, B, Q=None, R=None):
     R = check_weight(np.eye(m) if R is None else R, "R")
     if Q.shape[0] != n or R.shape[0] != m:
         raise DesignError(f"weights must be Q {n}x{n} and R {m}x{m}, got {Q.shape} and {R.shape}")
+    import scipy.linalg as sla  # on first use: its import is ~0.2 s of a cached run's start (the design cache)
     try:
         S = sla.solve_continuous_are(A, B, Q, R)
     except (np.linalg.LinAlgError, ValueError) as exc:
@@ -47,6 +47,7 @@ def lq(A, B, Q=None, R=None):
 
 def lyapunov_P(A_cl):
     """P with P A_cl + A_cl^T P = -I (the Lyapunov matrix of the closed loop)."""
+    import scipy.linalg as sla
     return sla.solve_continuous_lyapunov(A_cl.T, -np.eye(A_cl.shape[0]))
 
 

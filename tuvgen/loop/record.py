@@ -24,14 +24,17 @@ _dp = ctypes.POINTER(ctypes.c_double)
 _ll = ctypes.c_longlong
 
 
+_vp = ctypes.c_void_p  # the series' and segments' addresses (ints: cheaper per run than data_as pointers)
+
+
 class _In(ctypes.Structure):
-    _fields_ = [("N", _ll), ("tr", _dp), ("tr_k", _ll), ("tr_j", _ll), ("sm", _dp), ("sm_k", _ll), ("sm_j", _ll),
+    _fields_ = [("N", _ll), ("tr", _vp), ("tr_k", _ll), ("tr_j", _ll), ("sm", _vp), ("sm_k", _ll), ("sm_j", _ll),
                 ("i_s", ctypes.c_int), ("n_s", ctypes.c_int), ("i_t", ctypes.c_int), ("i_peak", ctypes.c_int),
                 ("i_minten", ctypes.c_int), ("i_u", ctypes.c_int), ("i_y", ctypes.c_int), ("i_xhat", ctypes.c_int),
                 ("i_minvx", ctypes.c_int), ("i_ten", ctypes.c_int), ("n_ten", ctypes.c_int), ("nseg", ctypes.c_int),
-                ("seg_t", _dp), ("seg_x", _dp), ("seg_P", _dp), ("seg_depth", _dp), ("T", ctypes.c_double),
+                ("seg_t", _vp), ("seg_x", _vp), ("seg_P", _vp), ("seg_depth", _vp), ("T", ctypes.c_double),
                 ("u_limit", ctypes.c_double), ("t_from", ctypes.c_double), ("att_limit", ctypes.c_double),
-                ("W", _dp)]
+                ("W", _vp)]
 
 
 class _Out(ctypes.Structure):
@@ -129,22 +132,51 @@ class RunRecord:
         return self._pass
 
 
+@dataclass(frozen=True)
+class _Index:
+    """Where the record pass and the result read a record: positions in the accumulator (acc) and sample (layout)
+    layouts, looked up once per pair of layouts (an engine's, for all its runs)."""
+
+    s: slice
+    t: int
+    peak: int
+    min_vx: int
+    min_ten: int
+    max_ten: int
+    max_tow: int
+    u: slice
+    y: slice
+    x_hat: slice
+    s_min_vx: int
+    ten: slice
+
+
+_INDEX: dict = {}
+
+
+def _index(A, L) -> _Index:
+    got = _INDEX.get((id(A), id(L)))
+    if got is None or got[0] is not A or got[1] is not L:
+        ix = _Index(A.slice("s"), A.slice("t").start, A.slice("peak_attitude").start, A.slice("min_vx").start,
+                    A.slice("min_tension").start, A.slice("max_tension").start, A.slice("max_tow_tension").start,
+                    L.slice("u"), L.slice("y"), L.slice("x_hat"), L.slice("min_vx").start, L.slice("tension"))
+        got = _INDEX[(id(A), id(L))] = (A, L, ix)
+    return got[2]
+
+
 def _scan(rec: RunRecord):
     tr = np.asarray(rec.traj, float)
     sm = np.asarray(rec.samples, float)
     N = tr.shape[1]
     if sm.shape[1] < N:
         raise ValueError(f"the record has {N} accumulator columns but {sm.shape[1]} sample columns")
-    A, L, S = rec.acc, rec.layout, rec.segments
-    ten = L.slice("tension")
+    ix, S = _index(rec.acc, rec.layout), rec.segments
     W = np.empty(N)
-    a = _In(N, tr.ctypes.data_as(_dp), tr.strides[1] // 8, tr.strides[0] // 8, sm.ctypes.data_as(_dp),
-            sm.strides[1] // 8, sm.strides[0] // 8, A.slice("s").start, A.slice("s").stop - A.slice("s").start,
-            A.slice("t").start, A.slice("peak_attitude").start, A.slice("min_tension").start, L.slice("u").start,
-            L.slice("y").start, L.slice("x_hat").start, L.slice("min_vx").start, ten.start, ten.stop - ten.start,
-            S.t.size, S.t.ctypes.data_as(_dp), S.x.ctypes.data_as(_dp), S.P.ctypes.data_as(_dp),
-            S.depth.ctypes.data_as(_dp), float(rec.T), float(rec.u_limit), float(rec.t_from),
-            float(defaults.ATTITUDE_LIMIT), W.ctypes.data_as(_dp))
+    a = _In(N, tr.ctypes.data, tr.strides[1] // 8, tr.strides[0] // 8, sm.ctypes.data, sm.strides[1] // 8,
+            sm.strides[0] // 8, ix.s.start, ix.s.stop - ix.s.start, ix.t, ix.peak, ix.min_ten, ix.u.start, ix.y.start,
+            ix.x_hat.start, ix.s_min_vx, ix.ten.start, ix.ten.stop - ix.ten.start, S.t.size, S.t.ctypes.data,
+            S.x.ctypes.data, S.P.ctypes.data, S.depth.ctypes.data, float(rec.T), float(rec.u_limit),
+            float(rec.t_from), float(defaults.ATTITUDE_LIMIT), W.ctypes.data)
     o = _Out()
     if _lib().tuv_record(ctypes.byref(a), ctypes.byref(o)):
         raise ValueError("the record has no finite sample (not even at t = 0)")
@@ -181,18 +213,18 @@ class Verdict:
 def classify(rec: RunRecord) -> Verdict:
     """The one judgement of a run record, whichever engine made it (README, "JSON output"; criterion_text)."""
     o, _ = rec.scan()
-    A, L, info, T = rec.acc, rec.layout, rec.info, float(rec.T)
+    ix, info, T = _index(rec.acc, rec.layout), rec.info, float(rec.T)
     tr, sm, last = rec.traj, rec.samples, o.last
-    it = A.slice("t").start
+    it = ix.t
     t_at = lambda k: float(tr[it, k])
-    peak = float(tr[A.slice("peak_attitude").start, last])
-    min_ten = float(tr[A.slice("min_tension").start, last])
+    peak = float(tr[ix.peak, last])
+    min_ten = float(tr[ix.min_ten, last])
     t_rev = t_at(o.k_rev) if o.k_rev >= 0 else None
     final_ls = rec.segments.final
-    x_T = tr[A.slice("s"), last][:rec.nx] if rec.predicted is None else rec.predicted["s_T"][:rec.nx]
+    x_T = tr[ix.s, last][:rec.nx] if rec.predicted is None else rec.predicted["s_T"][:rec.nx]
     diverged = bool(o.diverged)
     x_end = final_ls.end_equilibrium
-    final_err = float(np.max(np.abs(x_T - x_end))) if np.all(np.isfinite(x_T)) and not diverged else float("inf")
+    final_err = float(np.abs(x_T - x_end).max()) if not diverged and np.isfinite(x_T).all() else float("inf")
     t_last = t_at(last)
     reached_T = rec.predicted is not None or t_last >= T - rec.t_tol
     t_over = t_at(o.k_over) if o.k_over >= 0 else None
@@ -201,7 +233,7 @@ def classify(rec: RunRecord) -> Verdict:
     if o.k_slack >= 0:
         t_fail_slack = t_at(o.k_slack)
         if o.k_slack_sample >= 0:  # which link and when: the first stored sample with a link at or below zero
-            u1, u2 = np.degrees(sm[L.slice("u"), o.k_slack_sample])
+            u1, u2 = np.degrees(sm[ix.u, o.k_slack_sample])
             slack_text = (f"cable segment {o.slack_link} slack (tension {o.slack_sample_tension:.0f} N) at t = "
                           f"{t_at(o.k_slack_sample):.2f} s, wings at ({u1:.1f}, {u2:.1f}) deg")
         else:  # else the step-level running minimum (slack between two samples)
@@ -247,7 +279,7 @@ def classify(rec: RunRecord) -> Verdict:
         # a steady state, but not the plant's equilibrium: LQ without integral action on a plant that
         # differs from the design (n > 1, perturbed coefficients) keeps an offset
         status, t_fail = Status.SETTLED_WITH_OFFSET, None
-        depth_end = float(sm[L.slice("y").start, last])
+        depth_end = float(sm[ix.y.start, last])
         reason = (f"not converged to the plant's equilibrium: settled with an offset (max|w(T)| = "
                   f"{final_err:.2e} rad, depth {depth_end - final_ls.depth:+.3f} m from the target; "
                   f"rates ~ 0) at T = {T:g} s")
@@ -273,11 +305,11 @@ def result(rec: RunRecord, cls=SimResult, *, series: bool = True, criterion: str
     criterion: criterion_text of the record's options, when the caller has it (a batch makes it once)."""
     o, W = rec.scan()
     v = classify(rec)
-    A, L, tr, sm, k = rec.acc, rec.layout, rec.traj, rec.samples, o.last + 1
-    col = lambda name: float(tr[A.slice(name).start, o.last])
+    ix, tr, sm, k = _index(rec.acc, rec.layout), rec.traj, rec.samples, o.last + 1
+    col = lambda i: float(tr[i, o.last])
     k0 = 0 if series else o.last  # the first sample kept
-    t = tr[A.slice("t").start, k0:k]
-    S, smp = tr[A.slice("s"), k0:k].T, sm[:, k0:k].T
+    t = tr[ix.t, k0:k]
+    S, smp = tr[ix.s, k0:k].T, sm[:, k0:k].T
     if not series:
         t, S, smp, W = t.copy(), S.copy(), smp.copy(), W[k0:].copy()
     crit = criterion if criterion is not None else criterion_text(rec.tol, rec.T, rec.steps,
@@ -286,10 +318,10 @@ def result(rec: RunRecord, cls=SimResult, *, series: bool = True, criterion: str
         crit += (f"; simulated to t = {rec.predicted['t']:g} s, then x(T) from the loop's linearisation "
                  f"(within {defaults.PREDICT_RADIUS:g} of the equilibrium)")
     t_end = float(rec.T) if rec.predicted is not None else float(t[-1])
-    return cls(v.status, v.reason, float(rec.T), t_end, t, S[:, :rec.nx], smp[:, L.slice("x_hat")],
-               smp[:, L.slice("u")], smp[:, L.slice("y")], W, col("peak_attitude"), v.final_error, col("min_vx"), crit,
-               v.t_fail, rec.inputs, smp[:, L.slice("tension")], col("min_tension"), col("max_tension"),
-               col("max_tow_tension"), v.validity, v.t_reversed_flow, dict(rec.info), metrics(rec), **extra)
+    return cls(v.status, v.reason, float(rec.T), t_end, t, S[:, :rec.nx], smp[:, ix.x_hat], smp[:, ix.u],
+               smp[:, ix.y], W, col(ix.peak), v.final_error, col(ix.min_vx), crit, v.t_fail, rec.inputs,
+               smp[:, ix.ten], col(ix.min_ten), col(ix.max_ten), col(ix.max_tow), v.validity, v.t_reversed_flow,
+               dict(rec.info), metrics(rec), **extra)
 
 
 def criterion_text(tol=defaults.CONVERGENCE_TOL, T=None, steps="", on_slack="continue", at_sea=False) -> str:
