@@ -164,7 +164,7 @@ def per_run_cpu(runs: int = 100) -> dict:
         for _ in range(3):
             spent.update(engine=0.0, record=0.0)
             t = time.thread_time()
-            res = simulate_batch(sim, ls, W, T, on_slack="continue", workers=1, **SERIES)
+            res = simulate_batch(sim, ls, W, T, on_slack="continue", workers=1, series=False)  # as the CLI batch runs them
             tot = time.thread_time() - t
             t = time.thread_time()
             del res  # the series (3.6 MB a run) go back to the system: timed apart
@@ -182,6 +182,9 @@ def whole_process(repeat: int) -> list[str]:
     """The issue-21 comparison, whole processes interleaved (median of `repeat`): Markdown lines."""
     py, root = sys.executable, str(ROOT)
     env = dict(os.environ, PYTHONPATH=root + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    # like an installed package: Python keeps the modules' bytecode (a shell with PYTHONDONTWRITEBYTECODE set
+    # would recompile tuvgen's ~100 modules in every process, 0.1-0.3 s, while NumPy and CasADi have theirs)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     cv = str(ROOT / "bench" / "cvodes_loop.py")
     with tempfile.TemporaryDirectory() as d:
         w0 = Path(d) / "w400.csv"

@@ -32,7 +32,10 @@ class CFunction:
         self.name = name
         self._f = getattr(self._dll, name)
         self._f.restype = ctypes.c_int
-        self._f.argtypes = [ctypes.POINTER(_dp), ctypes.POINTER(_dp), ctypes.POINTER(_int), _dp, ctypes.c_int]
+        # arg and res as arrays of addresses (void*: the same layout as double*, and an int address is assigned
+        # ~10x faster than a ctypes pointer object: this call is on the studies' per-run path, predict_tail)
+        self._f.argtypes = [ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(_int), _dp,
+                            ctypes.c_int]
         work = getattr(self._dll, f"{name}_work")
         work.restype = ctypes.c_int
         work.argtypes = [ctypes.POINTER(_int)] * 4
@@ -54,7 +57,7 @@ class CFunction:
         b = getattr(self._local, "b", None)
         if b is None:
             n_arg, n_res, n_iw, n_w = self._sz
-            b = ((_dp * n_arg)(), (_dp * n_res)(), (_int * n_iw)(), (ctypes.c_double * n_w)())
+            b = ((ctypes.c_void_p * n_arg)(), (ctypes.c_void_p * n_res)(), (_int * n_iw)(), (ctypes.c_double * n_w)())
             self._local.b = b
         return b
 
@@ -64,17 +67,18 @@ class CFunction:
         arg, res, iw, w = self._buffers()
         keep = []
         for i, (a, k) in enumerate(zip(args, self.in_sizes)):
-            a = np.asarray(a, dtype=np.float64)
-            a = np.ascontiguousarray(a.T).ravel() if a.ndim == 2 else np.ascontiguousarray(a).ravel()
+            if not (type(a) is np.ndarray and a.dtype == np.float64 and a.ndim == 1 and a.flags.c_contiguous):
+                a = np.asarray(a, dtype=np.float64)
+                a = np.ascontiguousarray(a.T).ravel() if a.ndim == 2 else np.ascontiguousarray(a).ravel()
             if a.size != k:
                 raise ValueError(f"{self.name}: input {i} has {a.size} elements, expected {k}")
             keep.append(a)
-            arg[i] = a.ctypes.data_as(_dp)
+            arg[i] = a.ctypes.data
         outs = []
         for j, (r, c) in enumerate(self.out_shapes):
             o = np.empty((c, r))  # column-major storage = transposed C order
             outs.append(o)
-            res[j] = o.ctypes.data_as(_dp)
+            res[j] = o.ctypes.data
         if self._f(arg, res, iw, w, 0) != 0:
             raise RuntimeError(f"{self.name} returned an error")
         return [o.T for o in outs]

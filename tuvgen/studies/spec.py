@@ -249,10 +249,28 @@ def _canonical(spec: dict) -> str:
     d = dict(compact(spec))
     for k in ("params", "plant"):
         if isinstance(d.get(k), dict):
-            d[k] = Params.from_spec(d[k]).digest()
+            d[k] = _params_digest(d[k])
     if isinstance(d.get("design"), dict):  # a design by its digest (checked against its content when read)
         d["design"] = d["design"]["design_digest"]
     return json.dumps(d, sort_keys=True, separators=(",", ":"))
+
+
+_DIGESTS: dict = {}
+
+
+def _params_digest(d: dict) -> str:
+    """Params.from_spec(d).digest() (which validates the values), remembered by the values' content: a study keys
+    every run by its spec, whose two parameter sets are validated and hashed once instead of ~0.15 ms a run."""
+    values = d["values"]
+    if not all(type(v) is float for v in values.values()):  # (exactly floats: what Params.to_spec writes)
+        return Params.from_spec(d).digest()
+    key = tuple(values.items())
+    got = _DIGESTS.get(key)
+    if got is None:
+        if len(_DIGESTS) > 4096:  # a sweep of many vehicles: forget the old ones
+            _DIGESTS.clear()
+        got = _DIGESTS[key] = Params.from_spec(d).digest()
+    return got
 
 
 _SIGNATURE: dict = {}
@@ -262,6 +280,9 @@ def code_signature() -> str:
     """Hash of everything that shapes a result: the tuvgen version, every runtime source file and data
     table of the package, and the model hash of every generated order in use (TUVGEN_GENERATED
     included). Any change to the code makes every stored result stale."""
+    env = ("env", os.environ.get("TUVGEN_GENERATED"))  # the folder generated_dir() resolves from (a run's hot path)
+    if env in _SIGNATURE:
+        return _SIGNATURE[env]
     from tuvgen import __version__
     from tuvgen.model.loader import generated_dir
     gen = generated_dir()
@@ -277,6 +298,7 @@ def code_signature() -> str:
             h.update(json.loads(man.read_text())["model_hash"].encode())
         h.update(os.environ.get("TUVGEN_BACKEND", "c").encode())
         _SIGNATURE[key] = h.hexdigest()[:16]
+    _SIGNATURE[env] = _SIGNATURE[key]
     return _SIGNATURE[key]
 
 

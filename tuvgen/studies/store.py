@@ -86,6 +86,10 @@ class Store:
             # one connection shared by the study's threads, serialised by self.lock
             self.db = sqlite3.connect(str(self.path), timeout=30, check_same_thread=False, isolation_level=None)
             self.db.execute("PRAGMA journal_mode=WAL")
+            # WAL's commits without an fsync each (it syncs at checkpoints): a killed process loses nothing
+            # committed and the file stays consistent; a power cut may lose the last batches, which a resumed
+            # study recomputes (~1.5 ms a transaction saved, two a level of an id_max search)
+            self.db.execute("PRAGMA synchronous=NORMAL")
             # an existing file without any table is an empty database (another process creating the store has
             # opened it but not yet made its tables): made a store here too, never refused as a foreign file
             if existed and self._tables():
