@@ -4,6 +4,8 @@ the full tuvgen.reproduce, serial (threads in one process) vs a Dask LocalCluste
 fresh results store (so nothing is reused).
 
 Usage: python bench/bench_studies.py [--reproduce-args=--quick] [--out BENCHMARKS_STUDIES.md]
+       python bench/bench_studies.py --table-only [--repeat 3]   (Table 5.1 against one plain CVODES id_max study,
+                                                                  bench/cvodes_idmax.py, whole processes side by side)
 """
 from __future__ import annotations
 
@@ -26,11 +28,71 @@ def timed(cmd):
     return time.perf_counter() - t, r.stdout
 
 
+TABLE_SECTION = "## Table 5.1 against a plain CVODES id_max study (issues 21, 24)"
+
+
+def table_vs_cvodes(repeat: int) -> list[str]:
+    """Table 5.1 (12 linear id_max searches, a fresh store each time, whole process) and one plain CVODES id_max
+    study (bench/cvodes_idmax.py: C2 lq-state), interleaved, median of `repeat`, wall and CPU time: Markdown lines."""
+    import os
+    import resource
+    import statistics
+    env = dict(os.environ)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)  # like an installed package (bench_simulate.py: the same)
+
+    def child(cmd):
+        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t = time.perf_counter()
+        r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=env)
+        if r.returncode != 0:
+            raise SystemExit(f"{' '.join(cmd)} failed: {r.stderr[-500:]}")
+        wall = time.perf_counter() - t
+        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime), r.stdout
+    cv = str(ROOT / "bench" / "cvodes_idmax.py")
+    got = {"t51": [], "cv": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run([sys.executable, cv, "--prepare", f"{tmp}/cv"], check=True, cwd=ROOT, env=env,
+                       capture_output=True)
+        for i in range(repeat + 1):  # the first of each warms the caches (compiled code, the OS's files)
+            t51 = [sys.executable, "-m", "tuvgen.idmax", "--case", "all", "--controller", "lq-state,lq-hgo",
+                   "--format", "json", "--no-progress", "--search", "linear", "--store", f"{tmp}/t51-{i}.sqlite"]
+            a, b = child(t51), child([sys.executable, cv, f"{tmp}/cv"])
+            if i:
+                got["t51"].append(a)
+                got["cv"].append(b)
+    med = {k: (statistics.median(w for w, _, _ in v), statistics.median(c for _, c, _ in v)) for k, v in got.items()}
+    t51_out, cv_out = json.loads(got["t51"][-1][2]), json.loads(got["cv"][-1][2])
+    c2 = next(r for r in t51_out if r["params"] == "C2" and r["controller"] == "lq-state")
+    return ["", TABLE_SECTION, "",
+            f"Produced by `python bench/bench_studies.py --table-only` (interleaved, median of {repeat}, fresh stores). "
+            "Table 5.1: `python -m tuvgen.idmax --case all --controller lq-state,lq-hgo --search linear` (12 searches, "
+            f"{sum(r['runs'] for r in t51_out)} runs, two side by side on the 2 cores). CVODES: bench/cvodes_idmax.py, the "
+            f"same two-step linear search for C2 lq-state on casadi.integrator('cvodes') over the same SX loop to the "
+            f"design's T, states on the 20 ms grid, one thread ({cv_out['runs']} runs, id_max {tuple(cv_out['id_max_deg'])}; "
+            f"tuvgen's {tuple(c2['id_max_deg'])}). CPU = user + sys of the process.", "",
+            "| process | wall [s] | CPU [s] |", "|---|---|---|",
+            f"| Table 5.1, 12 studies, tuvgen | {med['t51'][0]:.2f} | {med['t51'][1]:.2f} |",
+            f"| one plain CVODES id_max study (C2 lq-state) | {med['cv'][0]:.2f} | {med['cv'][1]:.2f} |", "",
+            f"- Table 5.1 takes {med['t51'][0] / med['cv'][0]:.2f}x the CVODES study's wall time "
+            f"({med['t51'][1] / med['cv'][1]:.2f}x its CPU time); targets: <= 2.5x and <= 15 s"]
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--reproduce-args", default="", help="extra arguments of tuvgen.reproduce, e.g. '--quick'")
     ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_STUDIES.md"))
+    ap.add_argument("--table-only", action="store_true", help="only Table 5.1 against the CVODES study (replaced in "
+                    "--out)")
+    ap.add_argument("--repeat", type=int, default=3)
     a = ap.parse_args(argv)
+    if a.table_only:
+        lines = table_vs_cvodes(a.repeat)
+        old = Path(a.out).read_text() if Path(a.out).exists() else ""
+        text = old.split("\n" + TABLE_SECTION)[0].rstrip("\n") + "\n" + "\n".join(lines) + "\n"
+        print("\n".join(lines))
+        Path(a.out).write_text(text)
+        return
     rows, tables = [], {}
     execs = (("serial (2 threads, one process)", []), ("Dask LocalCluster, 2 workers", ["--scheduler", "local"]))
     with tempfile.TemporaryDirectory() as tmp:
@@ -70,7 +132,9 @@ def main(argv=None):
     lines += [f"| {r['params']} | {r['controller']} | ({r['id_max_deg'][0]:.1f}, {r['id_max_deg'][1]:.1f}) | {r['runs']} | "
               f"({b['id_max_deg'][0]:.1f}, {b['id_max_deg'][1]:.1f}) | {b['runs']} | "
               f"({k['id_max_deg'][0]:.1f}, {k['id_max_deg'][1]:.1f}) |" for r, b, k in zip(first, bis, rk4_tab)]
-    text = "\n".join(lines) + "\n"
+    old = Path(a.out).read_text() if Path(a.out).exists() else ""
+    kept = ("\n" + TABLE_SECTION + old.split("\n" + TABLE_SECTION, 1)[1]) if TABLE_SECTION in old else ""
+    text = "\n".join(lines) + "\n" + kept
     print(text)
     Path(a.out).write_text(text)
 

@@ -69,3 +69,16 @@ def test_a_cached_single_run_does_not_import_scipy(c2):
             "assert rc == 0, rc\nassert 'scipy' not in sys.modules, 'scipy imported by a cached run'\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=dict(os.environ))
     assert r.returncode == 0, r.stderr[-2000:]
+
+
+def test_provenance_versions_are_the_installed_distributions():
+    from importlib.metadata import PackageNotFoundError, version
+
+    from tuvgen.provenance import _version
+    for name in ("casadi", "numpy", "scipy", "control"):
+        try:
+            expected = version(name)
+        except PackageNotFoundError:
+            expected = None
+        assert _version(name) == expected, name
+    assert _version("no_such_package_tuvgen") is None

@@ -28,17 +28,38 @@ def git_commit() -> str | None:
 
 @lru_cache(maxsize=1)
 def versions() -> dict:
-    """Versions of tuvgen and the packages its numbers depend on."""
-    from importlib.metadata import PackageNotFoundError, version
-
+    """Versions of tuvgen and the packages its numbers depend on (_version: without importing a package that a
+    run did not need, and without importlib.metadata's scan of every installed distribution, ~0.06 s)."""
     from tuvgen import __version__
     out = {"tuvgen": __version__}
     for name in ("casadi", "numpy", "scipy", "control"):
-        try:
-            out[name] = version(name)
-        except PackageNotFoundError:
-            out[name] = None
+        out[name] = _version(name)
     return out
+
+
+def _version(name: str) -> str | None:
+    """The installed version of the distribution `name` (None when it is not installed): an imported module's
+    __version__, else the name-version.dist-info folder beside the package, else importlib.metadata."""
+    import sys
+    mod = sys.modules.get(name)
+    if isinstance(getattr(mod, "__version__", None), str):
+        return mod.__version__
+    from importlib.util import find_spec
+    try:
+        spec = find_spec(name)
+    except (ImportError, ValueError):
+        spec = None
+    if spec is None:
+        return None
+    if spec.origin:
+        found = sorted(Path(spec.origin).parent.parent.glob(f"{name}-*.dist-info"))
+        if len(found) == 1:
+            return found[0].name[len(name) + 1:-len(".dist-info")]
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version(name)
+    except PackageNotFoundError:
+        return None
 
 
 def provenance(**digests) -> dict:

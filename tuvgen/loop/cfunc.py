@@ -54,31 +54,37 @@ class CFunction:
         self._local = threading.local()
 
     def _buffers(self):
+        """This thread's work arrays, and its input and output arrays, whose addresses are set in arg and res
+        once (taking an array's address, .ctypes.data, costs ~2 us: ten of them were most of a small call)."""
         b = getattr(self._local, "b", None)
         if b is None:
             n_arg, n_res, n_iw, n_w = self._sz
-            b = ((ctypes.c_void_p * n_arg)(), (ctypes.c_void_p * n_res)(), (_int * n_iw)(), (ctypes.c_double * n_w)())
+            arg, res = (ctypes.c_void_p * n_arg)(), (ctypes.c_void_p * n_res)()
+            ins = [np.empty(k) for k in self.in_sizes]
+            outs = [np.empty((c, r)) for r, c in self.out_shapes]  # column-major storage = transposed C order
+            for i, a in enumerate(ins):
+                arg[i] = a.ctypes.data
+            for j, o in enumerate(outs):
+                res[j] = o.ctypes.data
+            b = (arg, res, (_int * n_iw)(), (ctypes.c_double * n_w)(), ins, outs)
             self._local.b = b
         return b
 
     def __call__(self, *args):
         """Dense float arrays in (each of nnz_in(i) elements, any shape, taken in column-major
-        order as CasADi stores them); list of (size1, size2) arrays out."""
-        arg, res, iw, w = self._buffers()
-        keep = []
+        order as CasADi stores them); list of (size1, size2) arrays out (new arrays: the caller keeps them)."""
+        arg, res, iw, w, ins, outs = self._buffers()
         for i, (a, k) in enumerate(zip(args, self.in_sizes)):
-            if not (type(a) is np.ndarray and a.dtype == np.float64 and a.ndim == 1 and a.flags.c_contiguous):
+            buf = ins[i]
+            if type(a) is float and k == 1:
+                buf[0] = a
+                continue
+            if not (type(a) is np.ndarray and a.dtype == np.float64 and a.ndim == 1):
                 a = np.asarray(a, dtype=np.float64)
                 a = np.ascontiguousarray(a.T).ravel() if a.ndim == 2 else np.ascontiguousarray(a).ravel()
             if a.size != k:
                 raise ValueError(f"{self.name}: input {i} has {a.size} elements, expected {k}")
-            keep.append(a)
-            arg[i] = a.ctypes.data
-        outs = []
-        for j, (r, c) in enumerate(self.out_shapes):
-            o = np.empty((c, r))  # column-major storage = transposed C order
-            outs.append(o)
-            res[j] = o.ctypes.data
+            buf[:] = a
         if self._f(arg, res, iw, w, 0) != 0:
             raise RuntimeError(f"{self.name} returned an error")
-        return [o.T for o in outs]
+        return [o.copy().T for o in outs]

@@ -121,20 +121,28 @@ def check_profile(profile):
     return v
 
 
+DESIGN_OPTIONS = ("Q", "R", "Q_I", "R_I", "Q_l", "R_l", "eps", "a1", "a2")  # setup's options for tuvgen.design
+
+
 def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | None = None,
-          depth: float | None = None, profile=None, u_limit: float | None = None, eps: float | None = None,
-          a1: float | None = None, a2: float | None = None, initial: str = "equilibrium", cable: str | None = None,
-          design=None, **weights) -> LoopSetup:
+          depth: float | None = None, profile=None, u_limit: float | None = None, initial: str = "equilibrium",
+          cable: str | None = None, design=None, **options) -> LoopSetup:
     """Design the nominal n = 1 controller for `params` at `depth` [m] (default: the CEP) and find the
     order-n plant's equilibrium there. plant: the plant's own parameters (default: params; e.g.
     perturbed); profile = (v0a [m/s], v0b [m/s], t1 [s], t2 [s]) or None; u_limit [rad] on the
-    total wing angle; eps, a1, a2 and weights (Q, R, Q_I, R_I, Q_l, R_l) go to tuvgen.design;
+    total wing angle; options (DESIGN_OPTIONS, by name; None: the default) go to tuvgen.design: the weights Q, R,
+    Q_I, R_I, Q_l, R_l and the high-gain observer's eps, a1, a2; another name is refused;
     initial: the plant's starting state before w0, one of INITIAL_STATES; cable: the plant's cable model
     (default the dissertation's; the controller's n = 1 design model is always the dissertation's).
     design: a design file's tuvgen.control.design_file.SavedDesign (Design.load(path)): its gains are used as
     given at its depth, its inputs (weights, eps, a1, a2, wing limit) for a bank member designed at another
     depth (depth=...); it must have been made for `params` and serve `controller`; eps, a1, a2, u_limit and
     weights other than the design's are refused. Raises EquilibriumError when the depth is out of reach."""
+    unknown = sorted(set(options) - set(DESIGN_OPTIONS))
+    if unknown:
+        raise ParameterError(f"setup: unknown option(s) {', '.join(unknown)}; known: {', '.join(DESIGN_OPTIONS)}")
+    eps, a1, a2 = (options.pop(k, None) for k in ("eps", "a1", "a2"))
+    weights = options
     ctrl = _controllers.get(controller)
     cable = parse_cable(cable)
     gen = derive_on_first_use(cable)

@@ -122,14 +122,19 @@ def id_max(ex, params="C2", n=1, controller="lq-state", *, step=0.1, search="lin
     return out
 
 
+SIDE_BY_SIDE = 2  # in-process searches at a time (measured on 2 cores: 2 beat 1 by 30-40 % in wall time, 4 no more)
+
+
 def id_max_many(ex, jobs, n=1, **kw) -> list[dict]:
-    """id_max for several (case, controller) jobs. On Dask the searches run side by side (each is
-    sequential in its levels, so that keeps every worker busy); in-process one after the other
-    (side by side was no faster there: one level's threads already share the cores)."""
+    """id_max for several (case, controller) jobs, in the jobs' order. The searches run side by side: each is
+    sequential in its levels, and one level (16 runs) leaves the cores idle while its main thread keys, stores
+    and predicts tails, which another search's level fills (in-process SIDE_BY_SIDE at a time; on Dask all, to
+    keep every worker busy). The store computes each run once whichever search asks first: the results are the
+    one-after-the-other ones."""
     f = lambda j: id_max(ex, j[0], n, j[1], **kw)
-    if len(jobs) == 1 or ex.client is None:
+    if len(jobs) == 1:
         return [f(j) for j in jobs]
-    with ThreadPoolExecutor(len(jobs)) as pool:
+    with ThreadPoolExecutor(len(jobs) if ex.client is not None else min(SIDE_BY_SIDE, len(jobs))) as pool:
         return list(pool.map(f, jobs))
 
 
