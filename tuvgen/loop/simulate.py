@@ -34,18 +34,33 @@ def check_horizon(T: float) -> float:
     return T
 
 
-def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
-             schedule=(), finish: str = "simulate", stop_on_failure: bool = False, x_plant=None,
-             progress=None, on_slack: str = "stop", heave=None, gusts=None) -> SimResult:
+RULES = {"tol": defaults.CONVERGENCE_TOL, "finish": "simulate", "stop_on_failure": False, "on_slack": "stop"}
+
+
+def _rules(given: dict) -> tuple:
+    """(tol, finish, stop_on_failure, on_slack) from simulate's keyword rules (RULES: their defaults), an unknown
+    name refused."""
+    unknown = sorted(set(given) - set(RULES))
+    if unknown:
+        raise ParameterError(f"simulate: unknown option(s) {', '.join(unknown)}; known: schedule, workers, x_plant, "
+                             f"progress, heave, gusts, series, {', '.join(RULES)}")
+    r = {**RULES, **given}
+    return r["tol"], r["finish"], r["stop_on_failure"], r["on_slack"]
+
+
+def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, schedule=(), x_plant=None,
+             progress=None, heave=None, gusts=None, **rules) -> SimResult:
     """Run one closed loop from w0 (4,) [rad, rad/s] to T [s] (default ls.T_default); schedule: Switch
     events. Never raises for a diverging run (it is a failed result with its reason).
+    rules (keywords, RULES their defaults): tol, the convergence tolerance on max|x(T) - x_eq| (rad, rad/s);
     finish: "simulate" integrates to T; "predict" ends the integration near the end equilibrium and
     predicts the state at T linearly (studies). stop_on_failure: end the run once the attitude limit
-    is passed (the outcome is the same, the series shorter). x_plant: the plant's starting state
-    before w0 (default the setup's). progress: callable(seconds integrated). on_slack: "stop" ends the
+    is passed (the outcome is the same, the series shorter). on_slack: "stop" ends the
     run at the first slack cable link (status "invalid physics": a rigid-link cable cannot represent
     it); "continue" integrates the rigid-link equations on (the dissertation's model, which ignores
-    tension) and flags the result invalid (valid False, the slack in `validity`). heave: None (a steady
+    tension) and flags the result invalid (valid False, the slack in `validity`).
+    x_plant: the plant's starting state before w0 (default the setup's). progress: callable(seconds integrated).
+    heave: None (a steady
     tow point) or a tuvgen.sea.Heave, the tow point's vertical motion (a steady current is the plant's:
     its parameters c0, c1, e.g. Params.perturbed(current=...)). gusts: None (a steady current) or a
     tuvgen.sea.Gusts, slow fluctuations g(t) added to the plant's surface current c0 (quasi-steadily: no
@@ -53,20 +68,21 @@ def simulate(sim: Simulator, ls: LoopSetup, w0, T: float | None = None, *, tol: 
     heave or gusts (even of zero amplitude) make it a run at sea: success is holding on to T ("held at sea"),
     the metrics are taken after the longer build-up, and it needs finish "simulate" and an error-controlled
     method (the adaptive engine drives them as its time signal)."""
-    return simulate_batch(sim, ls, [w0], T, tol=tol, schedule=schedule, finish=finish,
-                          stop_on_failure=stop_on_failure, x_plant=x_plant, progress=progress, on_slack=on_slack,
-                          heave=None if heave is None else [heave], gusts=None if gusts is None else [gusts])[0]
+    return simulate_batch(sim, ls, [w0], T, schedule=schedule, x_plant=x_plant, progress=progress,
+                          heave=None if heave is None else [heave], gusts=None if gusts is None else [gusts],
+                          **rules)[0]
 
 
-def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *, tol: float = defaults.CONVERGENCE_TOL,
-                   schedule=(), workers: int | None = None, finish: str = "simulate",
-                   stop_on_failure: bool = False, x_plant=None, progress=None,
-                   on_slack: str = "stop", heave=None, gusts=None, series: bool = True) -> list[SimResult]:
+def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *, schedule=(),
+                   workers: int | None = None, x_plant=None, progress=None, heave=None, gusts=None,
+                   series: bool = True, **rules) -> list[SimResult]:
     """Many runs of one loop on both cores: initial deviations W0 (B, 4) [rad, rad/s]; heave: None or one
     tuvgen.sea.Heave per run (a list of B; None entries: a steady tow point); gusts: None or one
     tuvgen.sea.Gusts per run (a list of B; None entries: a steady current). series False: each result keeps
     only the last sample of its time series (every summary number the same: status, metrics, to_dict), so that
-    a large batch does not hold ~3.6 MB a 431 s run; the series are what a CSV, a plot or a data set needs."""
+    a large batch does not hold ~3.6 MB a 431 s run; the series are what a CSV, a plot or a data set needs.
+    rules: simulate's (tol, finish, stop_on_failure, on_slack; RULES); workers: threads (default all cores)."""
+    tol, finish, stop_on_failure, on_slack = _rules(rules)
     if finish not in ("simulate", "predict"):
         raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
     if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not (math.isfinite(tol) and tol > 0):
