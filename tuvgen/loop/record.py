@@ -57,7 +57,9 @@ def _lib():
 
         from tuvgen.model.loader import cache_source, compile_library
         src = resources.files("tuvgen.loop.native").joinpath("record.c").read_text()
-        lib = ctypes.CDLL(str(compile_library(cache_source("tuv_record", src), "-O2")))
+        # -O3: 14 % faster than -O2 on a 431 s record (872 -> 750 us), the same bits (no reassociation, no FMA
+        # contraction without -march; tests/test_record.py compares with numpy)
+        lib = ctypes.CDLL(str(compile_library(cache_source("tuv_record", src), "-O3")))
         lib.tuv_record.restype = ctypes.c_int
         lib.tuv_record.argtypes = [ctypes.POINTER(_In), ctypes.POINTER(_Out)]
         _LIB = lib
