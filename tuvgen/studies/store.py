@@ -20,11 +20,9 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import socket
 import sqlite3
 import threading
 import time
-import uuid
 import warnings
 from pathlib import Path
 
@@ -67,6 +65,8 @@ class Store:
     def __init__(self, path):
         self.path = Path(path)
         self.lock = threading.RLock()
+        import socket  # here, not at import: every tool imports this module for its --store default (~9 ms)
+        import uuid
         self.owner = uuid.uuid4().hex
         self.host = socket.gethostname()
         self.pid = os.getpid()
