@@ -82,3 +82,11 @@ def test_provenance_versions_are_the_installed_distributions():
             expected = None
         assert _version(name) == expected, name
     assert _version("no_such_package_tuvgen") is None
+
+
+def test_simulate_refuses_an_unknown_option(c2):
+    ls, sim = c2
+    with pytest.raises(tuvgen.ParameterError, match="unknown option.*on_slak"):
+        tuvgen.simulate(sim, ls, np.zeros(4), 5.0, on_slak="stop")
+    with pytest.raises(tuvgen.ParameterError, match="unknown option"):
+        tuvgen.setup(tuvgen.case("C2"), 1, "lq-state", Qi=np.eye(6))
