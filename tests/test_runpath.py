@@ -67,7 +67,7 @@ def test_a_cached_single_run_does_not_import_scipy(c2):
     code = ("import sys\nfrom tuvgen.cli.simulate import main\n"
             "rc = main(['--controller', 'lq-state', '--T', '30', '--w0', '1,1,1,1', '--format', 'json'])\n"
             "assert rc == 0, rc\nassert 'scipy' not in sys.modules, 'scipy imported by a cached run'\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=dict(os.environ))
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=dict(os.environ), check=False)
     assert r.returncode == 0, r.stderr[-2000:]
 
 

@@ -6,7 +6,6 @@ import numpy as np
 from tuvgen import defaults
 from tuvgen.errors import DesignError
 
-
 MAX_WEIGHT = 1e12  # the largest entry of a design weight
 
 
