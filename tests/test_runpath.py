@@ -51,10 +51,14 @@ def test_the_cached_design_is_the_solved_one_bit_for_bit(tmp_path, monkeypatch):
             assert np.array_equal(getattr(d, k), getattr(solved, k)), k
         assert d.digest == solved.digest
     assert not np.array_equal(other.K, solved.K)
-    # a damaged file (wrong size) is not read: the design is solved again and the file rewritten
-    files[0].write_bytes(b"\0" * 24)
-    assert np.array_equal(design(eq).K, solved.K)
-    assert files[0].stat().st_size == 8 * sum(a * b for a, b in design_cache._shapes(4))
+    # a damaged file (wrong size, or one changed byte) is not read: the design is solved again, the file rewritten
+    size = files[0].stat().st_size
+    assert size == 8 * sum(a * b for a, b in design_cache._shapes(4)) + 32
+    for damage in (b"\0" * 24, bytes([files[0].read_bytes()[0] ^ 1]) + files[0].read_bytes()[1:]):
+        files[0].write_bytes(damage)
+        assert np.array_equal(design(eq).K, solved.K)
+        assert files[0].stat().st_size == size and design_cache.read(design_cache.key(
+            solved.lin.A, solved.lin.B, solved.lin.C, solved.weights), 4) is not None
 
 
 def test_design_refuses_an_unknown_option():

@@ -4,8 +4,8 @@ equations again (and so never imports SciPy, ~0.2 s of a process's start).
 One file per content: its key is a hash of the inputs of the solves (A, B, C of the n = 1 linearisation, which the
 vehicle's parameters and the design depth determine, and the six weight matrices, every value's bytes), of the
 solver code (tuvgen/control/lq.py, kalman.py, design.py, this file) and of the NumPy and SciPy versions; the file
-holds K, S, P, K_I and L as float64 bytes, read back bit for bit. A file that is missing, unreadable or of the
-wrong size is solved again and rewritten; the cache folder is tuvgen's ($TUVGEN_CACHE, tuvgen.model.ccache).
+holds K, S, P, K_I and L as float64 bytes, read back bit for bit, and the SHA-256 of its key and values. A file
+that is missing, unreadable, of the wrong size or checksum is solved again and rewritten; the cache folder is tuvgen's ($TUVGEN_CACHE, tuvgen.model.ccache).
 """
 from __future__ import annotations
 
@@ -55,14 +55,22 @@ def _path(k: str) -> Path:
     return cache_dir() / f"design-{k}.bin"
 
 
+def _check(k: str, data: bytes) -> bytes:
+    """The SHA-256 of a file's key and values, stored after them (a truncated or damaged file is not read)."""
+    return hashlib.sha256(k.encode() + b"|" + data).digest()
+
+
 def read(k: str, nx: int):
-    """(K, S, P, K_I, L) of key k, or None (not cached, or a file of the wrong size)."""
+    """(K, S, P, K_I, L) of key k, or None (not cached, unreadable, or a file of the wrong size or checksum)."""
+    from tuvgen.errors import TuvgenError
     try:
-        data = _path(k).read_bytes()
-    except OSError:
+        raw = _path(k).read_bytes()
+    except (OSError, TuvgenError):
         return None
     shapes = _shapes(nx)
-    if len(data) != 8 * sum(a * b for a, b in shapes):
+    size = 8 * sum(a * b for a, b in shapes)
+    data = raw[:size]
+    if len(raw) != size + 32 or raw[size:] != _check(k, data):
         return None
     flat, out, i = np.frombuffer(data, dtype="<f8"), [], 0
     for a, b in shapes:
@@ -76,7 +84,8 @@ def write(k: str, solved) -> None:
     run solves again)."""
     from tuvgen.errors import TuvgenError
     from tuvgen.model.ccache import atomic_write
+    data = b"".join(np.ascontiguousarray(M, "<f8").tobytes() for M in solved)
     try:
-        atomic_write(_path(k), b"".join(np.ascontiguousarray(M, "<f8").tobytes() for M in solved))
+        atomic_write(_path(k), data + _check(k, data))
     except (OSError, TuvgenError):
         pass
