@@ -20,11 +20,9 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import socket
 import sqlite3
 import threading
 import time
-import uuid
 import warnings
 from pathlib import Path
 
@@ -67,6 +65,8 @@ class Store:
     def __init__(self, path):
         self.path = Path(path)
         self.lock = threading.RLock()
+        import socket  # here, not at import: every tool imports this module for its --store default (~9 ms)
+        import uuid
         self.owner = uuid.uuid4().hex
         self.host = socket.gethostname()
         self.pid = os.getpid()
@@ -86,6 +86,10 @@ class Store:
             # one connection shared by the study's threads, serialised by self.lock
             self.db = sqlite3.connect(str(self.path), timeout=30, check_same_thread=False, isolation_level=None)
             self.db.execute("PRAGMA journal_mode=WAL")
+            # WAL's commits without an fsync each (it syncs at checkpoints): a killed process loses nothing
+            # committed and the file stays consistent; a power cut may lose the last batches, which a resumed
+            # study recomputes (~1.5 ms a transaction saved, two a level of an id_max search)
+            self.db.execute("PRAGMA synchronous=NORMAL")
             # an existing file without any table is an empty database (another process creating the store has
             # opened it but not yet made its tables): made a store here too, never refused as a foreign file
             if existed and self._tables():
