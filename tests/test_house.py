@@ -22,10 +22,6 @@ ALLOWED = {
     "studies/spec.py:run_spec": "thin wrapper",
     # owned by another branch this round; lead removes after merge
     "loop/adaptive.py:integrate": "owned by another branch this round (waves); lead removes after merge",
-    "loop/simulate.py:simulate": "owned by another branch this round (runpath); lead removes after merge",
-    "loop/simulate.py:simulate_batch": "owned by another branch this round (runpath); lead removes after merge",
-    "loop/setup.py:setup": "owned by another branch this round (runpath); lead removes after merge",
-    "control/design.py:design": "owned by another branch this round (runpath); lead removes after merge",
     "studies/montecarlo.py:plan": "owned by another branch this round (scale); lead removes after merge",
     "studies/montecarlo.py:specs_for": "owned by another branch this round (scale); lead removes after merge",
 }
@@ -77,7 +73,7 @@ def test_the_scan_sees_what_it_counts():
 
 
 # library modules whose errors still name a flag: owned by another branch this round; lead removes after merge
-FLAGS_ALLOWED = {"loop/setup.py", "loop/simulate.py", "studies/montecarlo.py", "sea/conditions.py", "sea/waves.py"}
+FLAGS_ALLOWED = {"studies/montecarlo.py", "sea/conditions.py", "sea/waves.py"}
 FLAG = re.compile(r"(?<![\w-])--[a-z]")
 
 

@@ -84,7 +84,8 @@ class LoopSetup:
 
 def check_u_limit(u_limit: float) -> float:
     if not (math.isfinite(u_limit) and 0 < u_limit < math.pi / 2):
-        raise ParameterError(f"--u-limit must be a wing angle in (0, 90) deg, got {math.degrees(u_limit):g} deg")
+        raise ParameterError(f"u_limit must be a wing angle in (0, 90) deg, got {math.degrees(u_limit):g} deg",
+                             field="u_limit")
     return float(u_limit)
 
 
@@ -106,7 +107,7 @@ def starting_state(initial: str, n: int, plant_eq: np.ndarray, x_star: np.ndarra
         x[:n] = x_star[0]
         x[n] = x_star[1]
         return x
-    raise ParameterError(f"--initial must be one of {', '.join(INITIAL_STATES)}, got {initial!r}")
+    raise ParameterError(f"initial must be one of {', '.join(INITIAL_STATES)}, got {initial!r}", field="initial")
 
 
 def check_profile(profile):
@@ -150,7 +151,7 @@ def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | 
         check_derivable(n, cable)
     plant = plant or params
     if initial not in INITIAL_STATES:
-        raise ParameterError(f"--initial must be one of {', '.join(INITIAL_STATES)}, got {initial!r}")
+        raise ParameterError(f"initial must be one of {', '.join(INITIAL_STATES)}, got {initial!r}", field="initial")
     profile = check_profile(profile)
     if design is not None:
         d_in = _design_inputs(design, ctrl.name, params, u_limit, eps, a1, a2, weights)

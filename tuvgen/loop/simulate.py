@@ -89,7 +89,7 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
         raise ParameterError(f"tol (the convergence tolerance on max|w(T)| [rad, rad/s]) must be > 0, got {tol!r} "
                              f"(default {defaults.CONVERGENCE_TOL:g})")
     if on_slack not in ON_SLACK:
-        raise ParameterError(f"--on-slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}")
+        raise ParameterError(f"on_slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}", field="on_slack")
     if sim.controller is not ls.controller or sim.n != ls.n or sim.cable != ls.cable:
         raise ParameterError(f"the simulator is for n = {sim.n}, {sim.controller.name}, cable {sim.cable}; the setup for "
                              f"n = {ls.n}, {ls.controller.name}, cable {ls.cable}")
