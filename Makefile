@@ -1,4 +1,4 @@
-# tuvgen: make derive [N=5] [CABLE=crossflow,distributed] [AOA=atan-dir] [ADDED_MASS=local] [WING=stall] | make check-generated | make test | make bench | make docs
+# tuvgen: make derive [N=5] [CABLE=crossflow,distributed] [AOA=atan-dir] [ADDED_MASS=local] [WING=stall] [WATER=moving] | make check-generated | make test | make bench | make docs
 PY ?= python3
 ORDERS := 1 2 3 5
 N ?= $(ORDERS)
@@ -10,6 +10,7 @@ CABLE ?= dissertation,lumped
 AOA ?= atan
 ADDED_MASS ?= depth0
 WING ?= linear
+WATER ?= still
 # SymPy's internal ordering must not depend on the hash seed: regeneration is byte-identical.
 export PYTHONHASHSEED = 0
 
@@ -19,7 +20,7 @@ setup:
 	$(PY) -m pip install -e '.[derive,test]'
 
 derive:
-	$(PY) -m derive.emit $(foreach n,$(N),--n $(n)) --cable $(CABLE) --aoa $(AOA) --added-mass $(ADDED_MASS) --wing $(WING)
+	$(PY) -m derive.emit $(foreach n,$(N),--n $(n)) --cable $(CABLE) --aoa $(AOA) --added-mass $(ADDED_MASS) --wing $(WING) --water $(WATER)
 
 check-generated:
 	$(PY) -m derive.emit --check $(foreach n,$(ORDERS),--n $(n))

@@ -1,7 +1,7 @@
 """Build the named CasADi functions of the order-n model and write them into generated/.
 
 Usage (through the Makefile):  python -m derive.emit --n 5 [--aoa atan] [--cable crossflow,distributed]
-                               [--added-mass local] [--wing stall] [--out generated]
+                               [--added-mass local] [--wing stall] [--water moving] [--out generated]
 
 For each n it writes generated/n{n}/ (another model option: generated/n{n}_{words}/, tuvgen/model/options.py):
   tuv_n{n}.c          C source of the model functions (ode, eom, output, lie, T, energy, flow, tension[, Tinv])
@@ -42,10 +42,7 @@ MODEL_SOURCES = ["derive/lagrange.py", "derive/to_casadi.py", "derive/emit.py", 
 
 def param_names() -> list[str]:
     """Names of p in order: read from parameters.toml by tuvgen's parameter module (the one reader)."""
-    try:
-        from tuvgen.model import NAMES  # runtime package layout with tuvgen/model/
-    except ImportError:
-        from tuvgen.params import NAMES
+    from tuvgen.model import NAMES
 
     return list(NAMES)
 
@@ -124,6 +121,10 @@ def build_functions(n: int, aoa: str | None = None, cable: str = DEFAULT_CABLE,
     symmap[m.u[0]], symmap[m.u[1]] = u[0], u[1]
     for i, s in enumerate(m.p):
         symmap[s] = p[i]
+    # water=moving: the water's motion w at the force points (4 per point), zero in the standard functions
+    w = ca.SX.sym("w", 4 * len(m.water))
+    wsyms = [s_ for point in m.water.values() for s_ in point]
+    symmap.update({s_: ca.SX(0) for s_ in wsyms})
     conv = SympyToCasadi(symmap)
     pre = f"tuv_n{n}"
     out: dict[str, list[ca.Function]] = {g: [] for g in groups}
@@ -197,6 +198,9 @@ def build_functions(n: int, aoa: str | None = None, cable: str = DEFAULT_CABLE,
     F_("lie_jac", [x, u, p], [ca.jacobian(phi, x), ca.jacobian(phi, u)],
        ["x", "u", "p"], ["dphi_dx", "dphi_du"], jac)
     F_("T_jac", [x, p], [ca.jacobian(Tz, x)], ["x", "p"], ["dz_dx"], jac)
+    if m.water and fun in out:
+        _water_functions(F_, m, conv, SympyToCasadi({**symmap, **{s_: w[i] for i, s_ in enumerate(wsyms)}}),
+                         (x, u, p, w), (E, F, tau_bg))
     if n == 1 and (fun in out or jac in out):
         # inverse transform, arccos argument clipped to [-1, 1] (an observer estimate may
         # leave the physical set); the depth and its rate relative to the heaving tow point
@@ -212,6 +216,27 @@ def build_functions(n: int, aoa: str | None = None, cable: str = DEFAULT_CABLE,
         F_("Tinv_jac", [z, p], [ca.jacobian(Tinv, z)], ["z", "p"], ["dx_dz"], jac)
     info = {"derive_s": t_derive, "convert_s": t_convert}
     return out, info
+
+
+def _water_functions(F_, m, conv, conv_w, args, eom) -> None:
+    """The functions of a model with the water's motion as input (water=moving), beside its still-water ones:
+    ode_w, eom_w, tension_w (x, u, p, w), flow_w (x, p, w) with w = (u_x, u_z, a_x, a_z) [m/s, m/s^2] (X0 Z0) of
+    every force point in m.water's order, and water_points (x, p) -> r (2, P): each point's position relative to
+    the tow point (X0 Z0, z0 not included) [m], where the caller evaluates the water's motion."""
+    x, u, p, w = args
+    E, F, tau_bg = eom
+    N = len(m.q)
+    tau_h = conv_w.matrix(m.tau_h)
+    sol = ldl_solve(E, ca.horzcat(tau_bg - F, tau_h))
+    qdd = sol[:, 0] + sol[:, 1]
+    F_("ode_w", [x, u, p, w], [ca.vertcat(x[N:], qdd)], ["x", "u", "p", "w"], ["xdot"], "model")
+    F_("eom_w", [x, u, p, w], [E, F, tau_bg, tau_h], ["x", "u", "p", "w"], ["E", "F", "tau_bg", "tau_h"], "model")
+    F_("flow_w", [x, p, w], [ca.vertcat(*[conv_w(e) for e in m.vx])], ["x", "p", "w"], ["vx"], "model")
+    conv_w.bind({m.qdd[i]: qdd[i] for i in range(N)})
+    F_("tension_w", [x, u, p, w], [conv_w.matrix(m.tension), conv_w.matrix(m.F_tow), conv_w.matrix(m.F_vehicle)],
+       ["x", "u", "p", "w"], ["T", "F_tow", "F_vehicle"], "model")
+    r = ca.horzcat(*[conv.matrix(r_) for r_ in m.points.values()])
+    F_("water_points", [x, p], [r], ["x", "p"], ["r"], "model")
 
 
 def _header(n: int, aoa: str, what: str, cable: str = DEFAULT_CABLE) -> str:
@@ -333,6 +358,8 @@ def main(argv=None) -> int:
                     help="the vehicle's added mass: " + option_choices("added-mass") + " (default depth0)")
     ap.add_argument("--wing", default=None, help="the wings' lift and drag: " + option_choices("wing")
                     + " (default linear)")
+    ap.add_argument("--water", default=None, help="the water's motion: " + option_choices("water")
+                    + " (default still)")
     ap.add_argument("--cable", default=DEFAULT_CABLE,
                     help="cable model: drag law dissertation | crossflow, force placement lumped | distributed, "
                          f"comma-separated (default {DEFAULT_CABLE}, the dissertation's)")
@@ -345,9 +372,9 @@ def main(argv=None) -> int:
         return 2
     from tuvgen.errors import ParameterError
     try:
-        cable = combine(parse_cable(a.cable), aoa=a.aoa, added_mass=a.added_mass, wing=a.wing)
+        cable = combine(parse_cable(a.cable), aoa=a.aoa, added_mass=a.added_mass, wing=a.wing, water=a.water)
     except ParameterError as exc:
-        print(f"error: --cable/--aoa/--added-mass/--wing: {exc}", file=sys.stderr)
+        print(f"error: --cable/--aoa/--added-mass/--wing/--water: {exc}", file=sys.stderr)
         return 2
     ns = []
     for tok in ",".join(a.n).split(","):

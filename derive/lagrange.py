@@ -84,6 +84,10 @@ default, so the default is the model above and its code):
       mass relative to a uniform stream of the current at O_{n+1}, s = c1 (z0 + z_v) - the current there less
       c0 - held frozen while Lagrange's equations are formed (a steady uniform stream) and substituted after:
       the Munk terms of a uniform current c(z_v); in a uniform current (c1 = 0) the default model exactly;
+  ``water=moving``: every force point's velocity relative to the water less the water's own motion u_w there
+      (the waves' orbital velocity, X0 Z0), and the inertia force of the water's acceleration a_w
+      (``_water_inertia``: Froude-Krylov plus added mass); u_w and a_w are symbols (``_water_symbols``), the
+      input w of emit's *_w functions, zero in its standard functions (the still-water model);
   ``wing=stall``: the main- and tail-wing lift angle a (a_m, a_t) replaced by the stall curve ``_stall_lift``
       (linear to stall_alpha, C2 there, peak stall_lift_ratio x the lift at stall_alpha; derive-time constants
       of parameters.toml [foil]); the drag keeps its quadratic law.
@@ -127,6 +131,9 @@ class TUVModel:
     F_vehicle: sp.Matrix = None  # (2) force of node n on the vehicle at the hinge (X0, Z0) [N]
     vx: list = field(default_factory=list)  # local x-velocity of each force point (reversed flow check)
     cable: str = DEFAULT_CABLE  # the model option string (tuvgen/model/options.py), "drag,placement[,key=value...]"
+    # water=moving: {force point: (u_x, u_z, a_x, a_z) symbols} in the order of w, and each point's position
+    water: dict = field(default_factory=dict)
+    points: dict = field(default_factory=dict)
 
     @property
     def x(self):
@@ -293,6 +300,38 @@ def _hydrodynamic_forces(q, v_cable, nu, v_t, u, P, n, aoa, drag="dissertation",
     h_tL = P["CL_t1"] * (at if stall is None else _stall_lift(at, *stall["tail"])) * v2_t
     forces.append(("O_t", h_tD * dd_t + h_tL * ll_t))
     return forces, vx_list
+
+
+def _water_symbols(cable_points) -> dict:
+    """{force point: [u_x, u_z, a_x, a_z]} (water=moving): the water's velocity [m/s] and acceleration [m/s^2] in
+    X0 Z0 at every force point, the cable's load points (``_cable_loads`` order) then O_v (main wing, body lift,
+    the vehicle's inertia) and O_t (tail wing): the order of the input w of the *_w functions, 4 per point."""
+    names = list(cable_points) + ["O_v", "O_t"]
+    return {nm: [sp.Symbol(f"w_{nm}_{k}", real=True) for k in ("ux", "uz", "ax", "az")] for nm in names}
+
+
+def _water_inertia(water, loads, th, P):
+    """The inertia forces of the water's acceleration a_w (water=moving): [(point, 2x1 force X0 Z0)] and the
+    vehicle's pitch couple [N m]. The form (Morison's inertia term, a body small against the wavelength):
+
+      cable load point: (B_c / g + a_c) share a_w at the point (Froude-Krylov of the displaced water plus the
+          added mass, the cable's isotropic a_c as in its inertia);
+      vehicle: Froude-Krylov (B_v / g) a_w at the centre of buoyancy B, and the added mass M_a (body axes, about
+          O_{n+1}) times the water's acceleration there, alpha = (a_w.X_b, a_w.Z_b, 0): the force
+          (a_v11 alpha_u) X_b + (a_v22 alpha_w) Z_b at O_{n+1} and the couple a_v13 alpha_u + a_v23 alpha_w.
+
+    With the added mass already on the vehicle's own acceleration (its kinetic energy), the total is
+    (m_displaced + M_a) a_w - M_a a_body, the added mass acting on the relative acceleration. The Munk
+    (velocity) terms of the added mass keep the velocity relative to W0 (the current's frame), as in still water."""
+    g = P["g"]
+    aw = lambda name: sp.Matrix(water[name][2:])
+    out = [(name, (P["B_c"] / g + P["a_c"]) * share * aw(name)) for name, _, share in loads]
+    Xb, Zb = _Xv(th), _Zv(th)
+    a_v = aw("O_v")
+    al_u, al_w = (a_v.T * Xb)[0, 0], (a_v.T * Zb)[0, 0]
+    out.append(("B", P["B_v"] / g * a_v))
+    out.append(("O_v", P["a_v11"] * al_u * Xb + P["a_v22"] * al_w * Zb))
+    return out, P["a_v13"] * al_u + P["a_v23"] * al_w
 
 
 def _sum_matrices(mats, rows, cols) -> sp.Matrix:
@@ -496,10 +535,19 @@ def derive(n: int, param_names: list[str], aoa: str | None = None, cable: str = 
     def shear(name):
         return sp.Matrix([c1 * (z0 + pts[name][1]), 0])
 
+    # water=moving: each force point's water velocity u_w and acceleration a_w (X0 Z0, relative to the current's
+    # frame) are symbols, inputs of the *_w functions (emit), zero in the standard ones (_water_symbols)
+    water = _water_symbols([name for name, _, _ in loads]) if opts["water"] == "moving" else None
+    if water:  # the local water's velocity less its own motion there
+        shear0 = shear
+        shear = lambda name: shear0(name) + sp.Matrix(water[name][:2])  # noqa: E731
     v_t = w0 + pts["O_t"].jacobian(q) * sp.Matrix(qd) - shear("O_t")
     v_cable = {name: vk - shear(name) for (name, _, _), vk in zip(loads, v_nodes)}
     nu_h = _body_velocity(v_v - shear("O_v"), th, qd[n])  # main wing and body lift: the flow at O_{n+1}
     forces, vx_list = _hydrodynamic_forces(q, v_cable, nu_h, v_t, u, P, n, aoa, drag, placement, opts["wing"])
+    if water:
+        more, couple = _water_inertia(water, loads, th, P)
+        forces += more
     if placement == "lumped":
         tau_h = sp.zeros(N, 1)
         for name, Fvec in forces:
@@ -508,6 +556,8 @@ def derive(n: int, param_names: list[str], aoa: str | None = None, cable: str = 
         J_of = {name: Jk for (name, _, _), Jk in zip(loads, J_nodes)}
         tau_h = _sum_matrices([(J_of[name] if name in J_of else pts[name].jacobian(q)).T * Fvec
                                for name, Fvec in forces], N, 1)
+    if water:
+        tau_h[n] += couple  # the added mass's pitch couple of the water's acceleration
 
     # --- constraint forces (link tensions, hinge force, force on the ship) ---
     lam = _constraint_forces(
@@ -528,7 +578,8 @@ def derive(n: int, param_names: list[str], aoa: str | None = None, cable: str = 
     V_earth = V - weight * z0
     return TUVModel(n=n, aoa=aoa, q=q, qd=qd, u=u, p=[P[k] for k in param_names],
                     E=E, F=F, tau_bg=tau_bg, tau_h=tau_h, y=y, kinetic=T, potential=V_earth,
-                    qdd=qdd, tension=tension, F_tow=F_tow, F_vehicle=F_vehicle, vx=vx_list, cable=cable)
+                    qdd=qdd, tension=tension, F_tow=F_tow, F_vehicle=F_vehicle, vx=vx_list, cable=cable,
+                    water=water or {}, points={k: pts[k] for k in water} if water else {})
 
 
 def _constraint_forces(q, qd, qdd, P, n, *, forces, J_nodes, a0_nodes, A_nu, parts, ddt0,

@@ -7,6 +7,8 @@ the non-default physics options as ``key=value``, in a fixed order::
     crossflow,distributed                                the improved cable
     dissertation,lumped,aoa=atan-dir,added-mass=local    the dissertation's cable, drag against the true flow,
                                                          the vehicle's added mass in the local water
+    dissertation,lumped,water=moving                     the dissertation's model with the water's motion as
+                                                         inputs (the waves' kinematics, --wave-kinematics)
 
 Every option is default-off: the default string is the dissertation's model and its generated code. Another
 option's code lives in generated/n{n}_{words}/ (or is derived on first use into the cache) and is keyed by the
@@ -51,9 +53,17 @@ MODEL_OPTIONS = {
         "stall": "a smooth static stall curve per foil: lift and drag blend to the flat plate's beyond "
                  "alpha_stall (parameters CL_max and alpha_stall of each wing, tuvgen/data/parameters.toml)",
     },
+    "water": {
+        "still": "the water at rest apart from the current (the default)",
+        "moving": "every force point's water velocity and acceleration (the waves' orbital motion, X0 Z0) are "
+                  "inputs w of extra functions ode_w, tension_w, flow_w, eom_w (tuvgen.sea.kinematics fills them "
+                  "in the closed loop: --wave-kinematics); the standard functions are the still water's",
+    },
 }
 # the make variable of each option (make derive N=1 AOA=atan-dir ADDED_MASS=local WING=stall)
-MAKE_VARIABLES = {"aoa": "AOA", "added-mass": "ADDED_MASS", "wing": "WING"}
+MAKE_VARIABLES = {"aoa": "AOA", "added-mass": "ADDED_MASS", "wing": "WING", "water": "WATER"}
+# the physics of the sea rather than of the vehicle: not shared by the controller's design model (design_option)
+SEA_OPTIONS = ("water",)
 
 
 def defaults() -> dict:
@@ -185,4 +195,9 @@ def design_option(cable: str | None) -> str:
     flow, the wing law are the one vehicle's physics, which its designer's model shares; the cable's
     discretisation is the plant's alone)."""
     _, opts = split(cable)
-    return combine(DEFAULT_CABLE, **{k.replace("-", "_"): v for k, v in opts.items()})
+    return combine(DEFAULT_CABLE, **{k.replace("-", "_"): v for k, v in opts.items() if k not in SEA_OPTIONS})
+
+
+def has_water_inputs(cable: str | None) -> bool:
+    """Whether the model option's generated code takes the water's motion as inputs (water=moving)."""
+    return split(cable)[1]["water"] == "moving"
