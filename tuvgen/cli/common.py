@@ -115,7 +115,8 @@ def sea_state(a):
             raise ParameterError(f"--conditions FILE replaces {', '.join(given)}: give one or the other")
         st = load_sea_state(a.conditions)
         seed = getattr(a, "seed", None)  # --seed given: it replaces the file's
-        return dataclasses.replace(st, build_up=build_up, **({} if seed is None else {"seed": int(seed)}))
+        return dataclasses.replace(st, build_up=build_up, kinematics=bool(getattr(a, "wave_kinematics", False)),
+                                   **({} if seed is None else {"seed": int(seed)}))
     current = Current()
     if a.current is not None:
         c = numbers(a.current, None, "--current C0[,C1] ([m/s], [1/s])")
@@ -143,7 +144,7 @@ def sea_state(a):
                                               ("--sea", getattr(a, "sea", None)), ("--gusts", getattr(a, "gusts", None)))
                       if v is not None) or "calm"
     return SeaState(current, regular, irregular, int(getattr(a, "seed", None) or 0), build_up, source, record=record,
-                    gusts=gusts)
+                    gusts=gusts, kinematics=bool(getattr(a, "wave_kinematics", False)))
 
 
 def study_sea(a, vehicles=(), v0_min=None, horizon=None):

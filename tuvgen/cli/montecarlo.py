@@ -41,8 +41,8 @@ PROG = "python -m tuvgen.montecarlo"
 def build_parser(prog: str = PROG):
     return parser(prog, DESCRIPTION, [
         "case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "mc-controllers", "runs", "seed", "sea", "gusts",
-        "heave", "current", "build-up", "conditions", "w0-range", "current-range", "mc-T", "mc-method", "mc-rtol",
-        "mc-atol", "initial", "cable", "plot", "netcdf", "store", "scheduler", "no-progress", "design"],
+        "heave", "current", "build-up", "conditions", "wave-kinematics", "w0-range", "current-range", "mc-T", "mc-method",
+        "mc-rtol", "mc-atol", "initial", "cable", "plot", "netcdf", "store", "scheduler", "no-progress", "design"],
         epilog="examples:\n" + __doc__.split("Examples::")[1], raw=True,
         plot={"help": "write histograms of the main metrics and a box plot per controller to this PNG"})
 

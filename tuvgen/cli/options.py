@@ -150,7 +150,9 @@ def _fold_model_options(ap) -> None:
         ns, rest = parse(args, namespace)
         try:
             ns.cable = combine(ns.cable, **{k.replace("-", "_"): getattr(ns, k.replace("-", "_"), None)
-                                            for k in MODEL_FLAGS})
+                                            for k in MODEL_FLAGS},
+                               # the waves' water motion needs the plant's code of it
+                               water="moving" if getattr(ns, "wave_kinematics", False) else None)
         except ParameterError as exc:
             ap.error(f"--cable/--aoa/--added-mass/--wing: {exc}")
         return ns, rest

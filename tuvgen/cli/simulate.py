@@ -115,8 +115,8 @@ def build_parser(prog: str = PROG):
         ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controller", "w0", "T", "v0-profile",
          "u-limit", "eps", "method", "rtol", "atol", "h", "initial", "cable", "on-slack", "stop-on-failure", "csv",
          "plot", "animate", "netcdf", "switch", "reference", "w0-file", "current", "heave", "sea", "gusts", "seed",
-         "build-up", "conditions", "hardware", "rate", "discretisation", "noise", "servo", "delay", "noise-seed",
-         "design"],
+         "build-up", "conditions", "wave-kinematics", "hardware", "rate", "discretisation", "noise", "servo", "delay",
+         "noise-seed", "design"],
         epilog=__doc__.split("Examples::")[1], raw=True,
         plot={"help": "write the run's figure (depth, attitude, wings, errors, W, v0, tension) to this PNG"},
         noise_seed={"flags": ["--noise-seed"]})

@@ -14,6 +14,17 @@ derivation has no dc0/dt term, the added mass and pressure force of accelerating
 tuvgen.sea.Gusts are slow, periods of minutes against the vehicle's seconds). The controller's model sees
 still water and a steady tow point. u = sat(u* + v) clips the total wing angle
 to +-u_limit; the observer is fed the input actually applied.
+
+The waves' own water motion (a plant of model option water=moving, --wave-kinematics): the loop's pp is the
+plant's parameters followed by the sea's harmonics (tuvgen.sea.kinematics.pack), and the water's velocity and
+acceleration at every force point are a CasADi expression of the state's point positions (the model's
+water_points), the tow point's heave and surge (e) and t (tuvgen.sea.kinematics.water_expression), composed into
+the plant's ode_w, tension_w and flow_w. Why this way: the integrator then evaluates the exact Airy field at the
+points' instantaneous depths in the loop's generated C at every right-hand side (no per-point time signals to
+tabulate, no reference positions to linearise about), and the loop's exact Jacobian carries the field's
+gradient (the state moves the points), which Rodas4 needs; the time factors of the harmonics are shared by all
+points (common subexpressions). The cost is one exponential and a cos, sin per harmonic and force point
+(BENCHMARKS_SEA.md). One realisation drives the heave (its e signal) and the water (its harmonics in pp).
 """
 from __future__ import annotations
 
@@ -22,8 +33,10 @@ import casadi as ca
 from tuvgen.loop import controllers as _controllers
 from tuvgen.loop.observers.base import LoopContext
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, with_parameters
-from tuvgen.model.loader import DEFAULT_CABLE, FUNCTION_GROUPS, derive_on_first_use, load_model, parse_cable
-from tuvgen.model.options import design_option, option_tag
+from tuvgen.model.loader import (DEFAULT_CABLE, FUNCTION_GROUPS, WATER_FUNCTIONS, derive_on_first_use, load_model,
+                                 parse_cable)
+from tuvgen.model.options import design_option, has_water_inputs, option_tag
+from tuvgen.sea.kinematics import packed_size, water_expression
 from tuvgen.model.params import INDEX
 from tuvgen.model.state import attitude_index, state_size
 
@@ -67,32 +80,40 @@ def build(n: int, controller, cable: str = DEFAULT_CABLE) -> ca.Function:
     # SX functions: calling them on SX inlines the expressions; another cable option is derived on demand
     # the model's functions only (not its Jacobians: derived on demand, those of n = 20 are ~3x the model's code;
     # T^-1 exists for n = 1 only, and the loop takes it from the controller's model)
-    plant = load_model(n, backend="vm", cable=cable, functions=[f for f in FUNCTION_GROUPS["model"] if f != "Tinv"],
-                       generate=derive_on_first_use(cable)).f
+    water = has_water_inputs(cable)
+    plant = load_model(n, backend="vm", cable=cable, functions=[f for f in FUNCTION_GROUPS["model"] if f != "Tinv"]
+                       + (list(WATER_FUNCTIONS) if water else []), generate=derive_on_first_use(cable)).f
     design = design_option(cable)  # the observer's n = 1 model shares the plant's physics options
     ctrl = load_model(1, backend="vm", cable=design, generate=derive_on_first_use(design)).f
     nx = state_size(n)
     ns = nx + ctrl_def.extra_states
     s = ca.SX.sym("s", ns)
     t = ca.SX.sym("t")
-    pp = ca.SX.sym("pp", plant["ode"].size1_in(2))
-    pc = ca.SX.sym("pc", plant["ode"].size1_in(2))
+    n_p = plant["ode"].size1_in(2)
+    # water=moving: the sea's harmonics (tuvgen.sea.kinematics.pack) follow the plant's parameters in pp
+    pp = ca.SX.sym("pp", n_p + (packed_size() if water else 0))
+    pc = ca.SX.sym("pc", n_p)
     c, C = CONTROLLER_DATA.sym("c")
     e, E = ENVIRONMENT.sym("e")
     x = s[:nx]
     xo = s[nx:nx + ctrl_def.observer.size]
     xl = s[nx + ctrl_def.observer.size:]
-    pp_t = plant_params_at(pp, t, E)
+    pp_t = plant_params_at(pp[:n_p], t, E)
     y = plant["output"](x, pp_t)
     ctx = LoopContext(n, x, y, t, pp_t, pc, C, plant, ctrl)
     x_hat = ctrl_def.observer.estimate(xo, ctx)
     ctx.x_hat = x_hat
     lim = C["u_limit"]
     u = ca.fmin(ca.fmax(C["u_star"] + ctrl_def.law.input(x_hat, xl, ctx), -lim), lim)
-    sdot = ca.vertcat(plant["ode"](x, u, pp_t), ctrl_def.observer.derivative(xo, x_hat, u, ctx),
-                      ctrl_def.law.derivative(xl, ctx))
-    tension = plant["tension"](x, u, pp_t)[0]
-    aux = ca.vertcat(x[attitude_index(n)], ca.mmin(plant["flow"](x, pp_t)), x_hat, tension)
+    if water:  # the water's motion at every force point, from the state's point positions and t (module docstring)
+        w = water_expression(plant["water_points"](x, pp_t), E["z0"], E["surge"], t, pp[n_p:])
+        ode, ten, flow = (plant["ode_w"](x, u, pp_t, w), plant["tension_w"](x, u, pp_t, w)[0],
+                          plant["flow_w"](x, pp_t, w))
+    else:
+        ode, ten, flow = plant["ode"](x, u, pp_t), plant["tension"](x, u, pp_t)[0], plant["flow"](x, pp_t)
+    sdot = ca.vertcat(ode, ctrl_def.observer.derivative(xo, x_hat, u, ctx), ctrl_def.law.derivative(xl, ctx))
+    tension = ten
+    aux = ca.vertcat(x[attitude_index(n)], ca.mmin(flow), x_hat, tension)
     tag = ctrl_def.name.replace("-", "_") + option_tag(cable)
     return ca.Function(f"cl_n{n}_{tag}_rhs", [s, t, pp, pc, c, e], [sdot, u, y, aux],
                        ["s", "t", "pp", "pc", "c", "e"], ["sdot", "u", "y", "aux"])

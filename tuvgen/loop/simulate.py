@@ -100,13 +100,41 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
             signals[key] = environment_signal(T, h, g)
         return signals[key]
     run_segs = [(t, c, r) for t, c, r, _ in segs]  # one list for the batch: the engine derives its events once
-    jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": pp, "pc": pc, "e": ls.e, "segments": run_segs, "finish": fin,
-             "signal": signal(h, g)} for w, h, g in zip(W0, heaves, gustss)]
+    jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": plant_vector(sim, ls, pp, h), "pc": pc, "e": ls.e,
+             "segments": run_segs, "finish": fin, "signal": signal(h, g)} for w, h, g in zip(W0, heaves, gustss)]
     seg_data, template, described = segment_data(segs), inputs_template(ls, T, schedule, finish, x_plant, on_slack), {}
     post = lambda i, traj, samp, pred, info: result(run_record(
         sim, seg_data, traj, samp, T, tol, pred, run_inputs(template, W0[i], heaves[i], gustss[i], described), info))
     return sim.run_many(jobs, T, stop_on_failure=stop_on_failure, workers=workers, post=post, progress=progress,
                         stop_on_slack=on_slack == "stop")
+
+
+def plant_vector(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave) -> np.ndarray:
+    """The loop's plant vector of one run: the plant's parameters pp, and for a loop of the water's motion
+    (model option water=moving) the run's sea harmonics after them (tuvgen.sea.kinematics.pack: the same
+    realisation as its heave; still water without one). A heave asking for its kinematics on a loop without them
+    is refused (its water would silently stay at rest)."""
+    from tuvgen.model.options import has_water_inputs
+    from tuvgen.sea.kinematics import field_of, still_water
+    if not has_water_inputs(sim.cable):
+        if getattr(heave, "kinematics", None) is not None:
+            raise ParameterError("the sea's wave kinematics need a plant of the water's motion (model option "
+                                 "water=moving, which --wave-kinematics adds to --cable)")
+        return pp
+    field = field_of(heave, float(ls.plant_params.values["g"]))
+    if field is None:
+        return np.concatenate([pp, still_water()])
+    return np.concatenate([pp, field.select(shallowest_point(ls))[0].pack()])
+
+
+def shallowest_point(ls: LoopSetup, margin: float = 2.0) -> float:
+    """The depth [m] of the plant's shallowest force point at its starting state, less margin [m] (the wave
+    kinematics' harmonics are chosen for it: tuvgen.sea.kinematics.WaveField.select)."""
+    from tuvgen.model.loader import load_model
+    m = load_model(ls.n, cable=ls.cable, functions=["water_points"], generate=True)
+    x = ls.x_start if ls.x_start is not None else ls.plant_eq
+    r = m.call("water_points", np.asarray(x, float), ls.plant_params.vector())[0]
+    return float(np.min(r[1])) - margin
 
 
 def check_schedule(ls: LoopSetup, schedule, T: float) -> None:

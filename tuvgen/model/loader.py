@@ -150,6 +150,8 @@ FUNCTION_GROUPS = {
     "jacobians": ("ode_jac", "output_jac", "lie_jac", "T_jac", "Tinv_jac"),
     "statics": ("statics", "statics_jac"),
 }
+# the model group's functions of the water's motion, in the code of a water=moving option only (derive/emit.py)
+WATER_FUNCTIONS = ("ode_w", "eom_w", "flow_w", "tension_w", "water_points")
 
 
 def groups_for(functions) -> tuple:
@@ -158,7 +160,7 @@ def groups_for(functions) -> tuple:
         return tuple(FUNCTION_GROUPS)
     out = []
     for f in functions:
-        g = [k for k, names in FUNCTION_GROUPS.items() if f in names]
+        g = [k for k, names in FUNCTION_GROUPS.items() if f in names] or (["model"] if f in WATER_FUNCTIONS else [])
         if not g:
             raise ModelError(f"no generated function {f!r}; known: "
                              + ", ".join(n for names in FUNCTION_GROUPS.values() for n in names))

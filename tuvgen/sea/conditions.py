@@ -13,6 +13,8 @@
     Tp = { value = 8.0, unit = "s" }
     gamma = { value = 3.3, unit = "-" }
     seed = 1
+    depth = { value = 200, unit = "m" }      # optional: the water depth of --wave-kinematics (default deep)
+    heading = "head"                          # optional: the waves against the tow (head) or with it (following)
     [ship]                                    # the ship's heave RAO at the tow point (default: |RAO| 1, phase 0)
     omega = { value = [0.2, 0.6, 1.0, 1.5], unit = "rad/s" }
     rao = { value = [1.0, 0.9, 0.4, 0.1], unit = "-" }
@@ -28,6 +30,8 @@ import math
 from dataclasses import dataclass, field
 from functools import lru_cache
 
+import numpy as np
+
 from tuvgen.errors import ParameterError
 from tuvgen.sea.current import Current, fit_current
 from tuvgen.sea.gusts import DEFAULT_PERIOD, Gusts
@@ -35,7 +39,7 @@ from tuvgen.sea.waves import Heave, HeaveRecord, read_heave_record, realise_sea,
 
 _UNITS = {"current": {"c0": "m/s", "c1": "1/s", "depths": "m", "speeds": "m/s", "gust_rms": "m/s",
                      "gust_period": "s"},
-          "sea": {"Hs": "m", "Tp": "s", "gamma": "-"}, "heave": {"amplitude": "m", "period": "s"},
+          "sea": {"Hs": "m", "Tp": "s", "gamma": "-", "depth": "m"}, "heave": {"amplitude": "m", "period": "s"},
           "ship": {"omega": "rad/s", "rao": "-", "phase": "deg", "surge_rao": "m/m", "surge_phase": "deg"}}
 _TABLES = {("current", "depths"), ("current", "speeds"), ("ship", "omega"), ("ship", "rao"), ("ship", "phase"),
            ("ship", "surge_rao"), ("ship", "surge_phase")}
@@ -73,6 +77,10 @@ class SeaState:
     record: tuple | None = None
     gusts: tuple | None = None
     surge_rao: tuple | None = None
+    # the waves' own water motion (--wave-kinematics, tuvgen.sea.kinematics): on or off, and the water depth [m]
+    # (inf: deep water; a conditions file's [sea] depth) and the waves' heading ([sea] heading: head | following)
+    kinematics: bool = False
+    waves: tuple = (math.inf, "head")
 
     def __post_init__(self):
         given = [k for k, v in (("a regular swell (--heave A:T)", self.regular),
@@ -94,6 +102,11 @@ class SeaState:
             self._record()  # validates (and caches the spline)
         if self.build_up is not None and not (math.isfinite(self.build_up) and self.build_up >= 0):
             raise ParameterError(f"--build-up must be >= 0 s, got {self.build_up!r}")
+        if self.kinematics and self.regular is None and self.irregular is None:
+            raise ParameterError("--wave-kinematics moves the water with the sea's harmonics: give --sea HS:TP, a "
+                                 "regular --heave A:T or a conditions file with [sea] or [heave] amplitude, period")
+        from tuvgen.sea.kinematics import WaveField
+        WaveField(np.zeros(1), np.ones(1), np.zeros(1), float(self.waves[0]), self.waves[1])  # validates
         if self.gusts is not None:
             if len(self.gusts) != 2:
                 raise ParameterError(f"gusts need (RMS [m/s], period [s]), got {self.gusts!r}")
@@ -141,9 +154,11 @@ class SeaState:
         if self.record is not None:
             return self._record(B)
         if self.regular is not None:
-            return regular_heave(*self.regular).with_build_up(B)
-        return realise_sea(*self.irregular, seed=self.seed if seed is None else seed, rao=self.rao,
-                           surge_rao=self.surge_rao).with_build_up(B)
+            h = regular_heave(*self.regular).with_build_up(B)
+        else:
+            h = realise_sea(*self.irregular, seed=self.seed if seed is None else seed, rao=self.rao,
+                            surge_rao=self.surge_rao).with_build_up(B)
+        return h.with_kinematics(*self.waves) if self.kinematics else h
 
     def spec_sea(self, seed: int | None = None) -> dict | None:
         """The run spec's "sea" entry (tuvgen.studies.spec.run_spec) realised from seed (None: the state's):
@@ -162,6 +177,9 @@ class SeaState:
             out["gusts"] = [float(v) for v in self.gusts]
         if self.surge_rao is not None:  # likewise
             out["surge_rao"] = [list(map(float, v)) for v in self.surge_rao]
+        if self.kinematics:  # likewise: the water's own motion
+            out["kinematics"] = {"depth": None if math.isinf(self.waves[0]) else float(self.waves[0]),
+                                 "heading": self.waves[1]}
         return out
 
     def spec_current(self, c0: float | None = None):
@@ -183,6 +201,8 @@ class SeaState:
                 "ship_surge_rao": None if self.surge_rao is None else {
                     "omega_rad_s": list(self.surge_rao[0]), "rao_m_m": list(self.surge_rao[1]),
                     "phase_deg": [math.degrees(v) for v in self.surge_rao[2]]},
+                "wave_kinematics": None if not self.kinematics else {
+                    "water_depth_m": None if math.isinf(self.waves[0]) else self.waves[0], "heading": self.waves[1]},
                 "seed": self.seed, "build_up_s": self._build_up() if self.moving else self.build_up,
                 "source": self.source}
 
@@ -197,6 +217,9 @@ class SeaState:
                          f"{self.irregular[2]:g} (seed {self.seed})"
                          + (f" through the ship's RAO ({len(self.rao[0])} points)" if self.rao else "")
                          + (", with the ship's surge" if self.surge_rao else ""))
+        if self.kinematics:
+            parts.append("with the waves' water motion (" + ("deep water" if math.isinf(self.waves[0]) else
+                                                           f"water {self.waves[0]:g} m deep") + f", {self.waves[1]} seas)")
         if self.gusts:
             parts.append(f"gusts of the current RMS {self.gusts[0]:g} m/s, period {self.gusts[1]:g} s")
         if self.record:
@@ -232,6 +255,13 @@ def load_sea_state(path) -> SeaState:
             if sec == "sea" and k == "seed":
                 if not isinstance(entry, int) or isinstance(entry, bool) or not 0 <= entry < 2 ** 63:
                     raise ParameterError(f"{path}: [sea] seed must be an integer in 0 .. 2^63 - 1, got {entry!r}"[:300])
+                vals[(sec, k)] = entry
+                continue
+            if sec == "sea" and k == "heading":
+                from tuvgen.sea.kinematics import HEADINGS
+                if entry not in HEADINGS:
+                    raise ParameterError(f"{path}: [sea] heading must be one of {', '.join(HEADINGS)} (the waves "
+                                         f"against or with the tow), got {entry!r}"[:300])
                 vals[(sec, k)] = entry
                 continue
             if sec == "heave" and k == "file":
@@ -309,7 +339,10 @@ def load_sea_state(path) -> SeaState:
     elif has(("current", "gust_period")):
         raise ParameterError(f"{path}: [current] gust_period needs gust_rms [m/s]")
     try:
+        depth = vals.get(("sea", "depth"), math.inf)
+        if not depth > 0:
+            raise ParameterError(f"[sea] depth (the water's, for --wave-kinematics) must be > 0 m, got {depth!r}")
         return SeaState(current, regular, irregular, int(vals.get(("sea", "seed"), 0)), None, source, rao, record,
-                        gusts, surge_rao)
+                        gusts, surge_rao, waves=(depth, vals.get(("sea", "heading"), "head")))
     except ParameterError as exc:
         raise ParameterError(f"{path}: {exc}") from None

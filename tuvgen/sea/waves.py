@@ -139,11 +139,23 @@ class Heave(HarmonicSignal):
     phi: np.ndarray  # phases [rad]
     build_up: float = 0.0  # [s]: the motion grows from rest over this time (a C2 ramp r(t)), 0: none
     surge: "Heave | None" = None
+    # the surface elevation at the tow point before the ship's RAO, (a [m], phi [rad]) at the frequencies w
+    # (eta = sum a cos(w t + phi)), and the water's motion asked for (depth [m] | inf, heading) or None: the
+    # wave kinematics (tuvgen.sea.kinematics), one realisation with the heave
+    surface: tuple | None = None
+    kinematics: tuple | None = None
 
     def with_build_up(self, seconds: float) -> "Heave":
         _check_build_up(seconds)
         return Heave(self.a, self.w, self.phi, float(seconds),
-                     None if self.surge is None else self.surge.with_build_up(seconds))
+                     None if self.surge is None else self.surge.with_build_up(seconds), self.surface, self.kinematics)
+
+    def with_kinematics(self, depth: float = math.inf, heading: str = "head") -> "Heave":
+        """The same heave with the water's own motion asked for: its wave kinematics in water of `depth` [m]
+        (inf: deep water) for waves of `heading` (tuvgen.sea.kinematics.HEADINGS)."""
+        from tuvgen.sea.kinematics import WaveField
+        WaveField(np.zeros(1), np.ones(1), np.zeros(1), float(depth), heading)  # validates
+        return Heave(self.a, self.w, self.phi, self.build_up, self.surge, self.surface, (float(depth), heading))
 
     def describe(self) -> dict:
         """The realisation in a few numbers (what a result's JSON echoes)."""
@@ -151,6 +163,9 @@ class Heave(HarmonicSignal):
         out = {"harmonics": int(self.a.size), "significant_height_m": self.significant_height,
                "peak_period_s": float(2 * math.pi / self.w[i]), "max_amplitude_m": float(np.max(np.abs(self.a))),
                "build_up_s": self.build_up}
+        if self.kinematics is not None:  # the water's own motion (tuvgen.sea.kinematics)
+            out["wave_kinematics"] = {"water_depth_m": None if math.isinf(self.kinematics[0]) else self.kinematics[0],
+                                      "heading": self.kinematics[1]}
         if self.surge is not None:  # the towing speed's fluctuation: RMS of dx_s/dt
             out["surge_speed_rms_m_s"] = float(math.sqrt(0.5 * np.sum((self.surge.a * self.surge.w) ** 2)))
         return out
@@ -309,7 +324,9 @@ def regular_heave(amplitude: float, period: float, phase: float = 0.0) -> Heave:
         raise ParameterError(f"--heave: a period of {period:g} s needs nodes {0.6 * period / (2 * math.pi):.3g} s apart, "
                              f"finer than {MIN_SIGNAL_DT:g} s: the period must be at least "
                              f"{MIN_SIGNAL_DT * 2 * math.pi / 0.6:.3g} s")
-    return Heave(np.array([float(amplitude)]), np.array([2 * math.pi / period]), np.array([float(phase)]))
+    # z0 = A cos(.) down is the surface eta = A cos(. + pi) (the tow point follows the surface)
+    return Heave(np.array([float(amplitude)]), np.array([2 * math.pi / period]), np.array([float(phase)]),
+                 surface=(np.array([float(amplitude)]), np.array([float(phase) + math.pi])))
 
 
 def _rao_table(rao, what="an RAO table"):
@@ -338,6 +355,7 @@ def realise_sea(Hs: float, Tp: float, gamma: float = 3.3, *, seed: int = 0, n: i
     w = edges[:-1] + rng.uniform(0, 1, n) * dw
     phi = rng.uniform(0, 2 * math.pi, n)
     a = np.sqrt(2 * jonswap(w, Hs, Tp, gamma) * dw)
+    surface = (a, phi)
     surge = None
     if surge_rao is not None:
         sw, samp, sph = _rao_table(surge_rao, "a surge RAO table")
@@ -347,4 +365,4 @@ def realise_sea(Hs: float, Tp: float, gamma: float = 3.3, *, seed: int = 0, n: i
         a = a * np.interp(w, rw, ramp)
         phi = phi + np.interp(w, rw, rph)
     # z0 is positive down: the surface elevation eta = sum a cos(...) lifts the tow point
-    return Heave(-a, w, phi, 0.0, surge)
+    return Heave(-a, w, phi, 0.0, surge, surface)

@@ -96,6 +96,9 @@ def spec_dict(cfg) -> dict:
         extra["current"] = [current[0], current[1]]
     if sea is not None:
         extra["sea"] = sea  # (Environment made it the validated field: _sea_field)
+        if sea.get("kinematics"):  # the waves' water motion needs the plant's code of it (water=moving)
+            from tuvgen.model.options import combine
+            cable = combine(cable, water="moving")
     if method is not None or rtol is not None or atol is not None:
         if sea is not None and env.moving and method == "rk4":
             raise ParameterError("a heaving tow point needs an error-controlled method (rodas4, dp5, tsit5), not rk4")
@@ -118,10 +121,10 @@ def _sea_field(sea: dict) -> dict:
     """The spec's "sea" entry, validated: {"regular" | "irregular": [...], "seed": int, "build_up": s | None}."""
     if not isinstance(sea, dict):
         raise ParameterError(f"sea must be a dict like {{'irregular': [Hs, Tp, gamma], 'seed': 1}}, got {sea!r}")
-    unknown = set(sea) - {*_SEA_KEYS, "seed", "build_up", "rao", "record", "gusts", "surge_rao"}
+    unknown = set(sea) - {*_SEA_KEYS, "seed", "build_up", "rao", "record", "gusts", "surge_rao", "kinematics"}
     if unknown:
         raise ParameterError(f"sea: unknown key(s) {sorted(unknown)}; known: regular, irregular, seed, build_up, rao, "
-                             "record, gusts, surge_rao")
+                             "record, gusts, surge_rao, kinematics")
     out = {}
     for k, size in _SEA_KEYS.items():
         if sea.get(k) is not None:
@@ -152,6 +155,13 @@ def _sea_field(sea: dict) -> dict:
         if len(sea["gusts"]) != 2:
             raise ParameterError("sea gusts needs [RMS [m/s], period [s]]")
         out["gusts"] = [float(v) for v in sea["gusts"]]
+    if sea.get("kinematics") is not None:  # the waves' water motion: {"depth": m | None (deep), "heading": str}
+        k = sea["kinematics"]
+        if not isinstance(k, dict) or set(k) - {"depth", "heading"}:
+            raise ParameterError(f"sea kinematics must be {{'depth': m or None (deep water), 'heading': 'head' | "
+                                 f"'following'}}, got {k!r}")
+        out["kinematics"] = {"depth": None if k.get("depth") is None else float(k["depth"]),
+                             "heading": str(k.get("heading", "head"))}
     sea_state({"sea": out})  # validates the values (Hs > 0, Tp in 2-30 s, ...)
     return out
 
@@ -168,7 +178,16 @@ def sea_state(spec: dict):
                     sea.get("build_up"), "spec", tuple(tuple(v) for v in sea["rao"]) if sea.get("rao") else None,
                     (tuple(rec["t"]), tuple(rec["z0"]), rec["name"]) if rec else None,
                     tuple(sea["gusts"]) if sea.get("gusts") else None,
-                    tuple(tuple(v) for v in sea["surge_rao"]) if sea.get("surge_rao") else None)
+                    tuple(tuple(v) for v in sea["surge_rao"]) if sea.get("surge_rao") else None,
+                    **_kinematics(sea.get("kinematics")))
+
+
+def _kinematics(k) -> dict:
+    """SeaState's kinematics fields of a spec's sea "kinematics" entry (none: the water at rest)."""
+    if not k:
+        return {}
+    return {"kinematics": True, "waves": (math.inf if k.get("depth") is None else float(k["depth"]),
+                                          k.get("heading", "head"))}
 
 
 def at_sea(state) -> dict:
