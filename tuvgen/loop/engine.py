@@ -35,6 +35,7 @@ from tuvgen.loop.closedloop import build
 from tuvgen.loop.vectors import (CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, Layout, accumulator, aux_layout,
                                  sample_layout)
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
+from tuvgen.model.options import has_water_inputs
 from tuvgen.model.state import attitude_index, state_size
 
 MAX_RK4_STEPS = 2000  # RK4 steps per sample (each is unrolled into the compiled chunk: memory and compile time)
@@ -181,7 +182,10 @@ class Simulator:
         if method != "rk4":
             try:
                 self.native = NativeLoop(self.rhs, self.ns, attitude_index(n), state_size(n), self.samples,
-                                         "-O2" if n <= 3 else "-O1")
+                                         # -O1 for large code: the long cable's, and the sea harmonics' sums of
+                                         # the water's motion (its -O2 build takes twice as long, for no gain
+                                         # measured in the call: BENCHMARKS_SEA.md)
+                                         "-O2" if n <= 3 and not has_water_inputs(self.cable) else "-O1")
             except OSError as exc:
                 raise ParameterError(f"{exc}; the {method} engine needs a C compiler (or use --method rk4, which "
                                      f"falls back to CasADi's virtual machine)") from None
