@@ -67,9 +67,11 @@ def engine_only(sim, ls, outputs):
     s0 = initial_state(ls, W0)
     pp, pc = ls.plant_params.vector(), ls.design_params.vector()
     seg_t, seg_c, seg_r = sim.events([(0.0, ls.c, False)], ls.e, T)
-    return lambda: sim.native.integrate(s0, 0.0, T, pp, pc, ls.e, seg_t, seg_c, seg_r, (0, 0), method=sim.method,
-                                        rtol=sim.rtol, atol=sim.atol, dt=DT, hmin=defaults.HMIN, emit_start=True,
-                                        outputs=outputs)
+    from tuvgen.config import Integration
+    from tuvgen.loop.adaptive import Call, Events, Steps
+    it = Integration(method=sim.method, rtol=sim.rtol, atol=sim.atol)
+    return lambda: sim.native.integrate(s0, 0.0, T, pp, pc, ls.e, Events(seg_t, seg_c, seg_r), integration=it,
+                                        steps=Steps(DT, defaults.HMIN), call=Call(emit_start=True, outputs=outputs))
 
 
 def cvodes(sim, ls, rtol, atol):

@@ -14,7 +14,9 @@ from __future__ import annotations
 
 import ctypes
 import math
+from dataclasses import dataclass
 from importlib import resources
+from typing import NamedTuple
 
 import casadi as ca
 import numpy as np
@@ -209,28 +211,34 @@ class NativeLoop:
                                     a[0].ctypes.data_as(_dp), float(t), *[v.ctypes.data_as(_dp) for v in a[1:]],
                                     int(reps))
 
-    def integrate(self, s0, t0: float, T: float, pp, pc, e, seg_t, seg_c, seg_reset, reset_range, *, method: str,
-                  rtol: float, atol, dt: float, hmin: float, hmax: float = 0.0, h0: float = 0.0,
-                  att_limit: float = math.inf, stop_attitude: bool = False, stop_slack: bool = False,
-                  max_steps: int = 10_000_000, quiet=None, extremes=None, emit_start: bool = False,
-                  outputs: bool = True, signal=None, watch=None, jac_every: int | None = None):
-        """One call of the integrator from s0 (ns,) at t0 [s] (a sample time) to T [s]. watch: None or
-        callable(t [s]) told the simulated time about every PROGRESS_POLL seconds of wall time while the call
-        runs (it runs on a thread, which the C call lets go: the integration is exactly the unwatched one).
+    def integrate(self, s0, t0: float, T: float, pp, pc, e, events: "Events", *, integration, steps: "Steps",
+                  call: "Call | None" = None, signal=None):
+        """One call of the integrator from s0 (ns,) at t0 [s] (a sample time) to T [s].
 
-        seg_t (k,) segment start times [s] (sorted; the first <= t0), seg_c (k, nc) their controller data,
-        seg_reset (k,) bool: zero the states reset_range = (lo, hi) when that segment starts. quiet: None or
-        (every [samples], t_quiet [s], t_try [s], radius, x_end (nx,)): stop at the first such sample within
-        radius of x_end (status 7). extremes: None or the running extremes to continue ({EXTREMES: value},
-        e.g. Stats.extremes() of the previous call).
-        emit_start: the first row is at t0. outputs False: no sample rows (rows is empty; the output function
-        still runs at every step end for the extremes and the slack check). signal: None or (t0 [s], dt [s],
-        nodes (K, 3 m): each of m channels' value and two time derivatives, index in e) (environment_signal):
-        a time signal the integrator interpolates (quintic Hermite) and writes into e[index:index + 3 m] before
-        every call of the loop functions, within vectors.SIGNAL_SLOTS. jac_every: ros34pw2's accepted steps between
-        evaluations of the Jacobian (default JAC_EVERY; Rodas4 needs it exact at every step).
+        pp, pc, e: the loop's plant vector (the plant's parameters, then a water loop's sea harmonics), the
+        controller's parameters and the environment (vectors.ENVIRONMENT). events: the realised schedule (Events:
+        segment start times, their controller data, which reset the integrator states). integration: the run's
+        tuvgen.config.Integration: its method (an adaptive one), rtol and atol (None: defaults.RTOL, ATOL),
+        stop_on_failure (stop at the attitude limit, steps.att_limit) and on_slack ("stop": at a slack link).
+        steps: the step control (Steps). call: what this call continues and reports (Call; default a fresh run
+        with sample rows). signal: None or (t0 [s], dt [s], nodes (K, 3 m): each of m channels' value and two
+        time derivatives, index in e) (environment_signal): a time signal the integrator interpolates (quintic
+        Hermite) and writes into e[index:index + 3 m] before every call of the loop functions, within
+        vectors.SIGNAL_SLOTS.
         Returns (traj (K, ns + 6), rows (K, nout), Stats): one row per sample in (t0, T], T itself, and a
         final one where the run stopped."""
+        from tuvgen import defaults
+        call = Call() if call is None else call
+        method = integration.method
+        if method not in METHODS:
+            raise ValueError(f"the adaptive integrator's method is one of {', '.join(METHODS)}, got {method!r}")
+        rtol = defaults.RTOL if integration.rtol is None else integration.rtol
+        atol = defaults.ATOL if integration.atol is None else integration.atol
+        seg_t, seg_c, seg_reset, reset_range = events
+        dt, hmin, hmax, h0, max_steps, jac_every, att_limit = (steps.dt, steps.hmin, steps.hmax, steps.h0,
+                                                               steps.max_steps, steps.jac_every, steps.att_limit)
+        quiet, extremes, emit_start, outputs, watch = call.quiet, call.extremes, call.emit_start, call.outputs, call.watch
+        stop_attitude, stop_slack = integration.stop_on_failure, integration.on_slack == "stop"
         ns = self.ns
         s0 = np.ascontiguousarray(s0, float)
         atol_v = np.ascontiguousarray(np.broadcast_to(np.asarray(atol, float), (ns,)))
@@ -262,16 +270,16 @@ class NativeLoop:
         else:
             for k in EXTREMES:
                 setattr(st, k, float(extremes[k]))
-        call = lambda: self.drv.tuv_integrate(
+        run = lambda: self.drv.tuv_integrate(
             ctypes.byref(self.model), ctypes.byref(o), s0.ctypes.data_as(_dp), float(t0), float(T),
             pp.ctypes.data_as(_dp), pc.ctypes.data_as(_dp), e.ctypes.data_as(_dp), len(seg_t),
             seg_t.ctypes.data_as(_dp), seg_c.ctypes.data_as(_dp), seg_c.shape[1], reset, int(reset_range[0]),
             int(reset_range[1]), traj.ctypes.data_as(_dp), rows.ctypes.data_as(_dp), K, ctypes.byref(st))
         if watch is None:
-            call()
+            run()
         else:  # the rows written so far (every dt of simulated time) tell where the integration is
             import threading
-            runner = threading.Thread(target=call)
+            runner = threading.Thread(target=run)
             runner.start()
             while runner.is_alive():
                 runner.join(PROGRESS_POLL)
@@ -280,8 +288,50 @@ class NativeLoop:
         return traj[:k], (rows[:k] if outputs else rows[:0]), st
 
 
+class Events(NamedTuple):
+    """The realised schedule of one call: segment start times t (k,) [s] (sorted; the first <= t0), their
+    controller data c (k, nc), reset (k,) bool: zero the states reset_range = (lo, hi) when that segment starts."""
+
+    t: np.ndarray
+    c: np.ndarray
+    reset: np.ndarray
+    reset_range: tuple = (0, 0)
+
+
+@dataclass(frozen=True)
+class Steps:
+    """The step control of one call: dt [s] the sample spacing, hmin, hmax (0: none), h0 (0: the integrator's
+    choice) [s], max_steps, jac_every (ros34pw2's accepted steps between Jacobians; None: JAC_EVERY; Rodas4
+    needs it exact at every step), att_limit [rad] the attitude limit (Integration.stop_on_failure)."""
+
+    dt: float
+    hmin: float
+    hmax: float = 0.0
+    h0: float = 0.0
+    max_steps: int = 10_000_000
+    jac_every: int | None = None
+    att_limit: float = math.inf
+
+
+@dataclass(frozen=True)
+class Call:
+    """What one call continues and reports. quiet: None or (every [samples], t_quiet [s], t_try [s], radius,
+    x_end (nx,)): stop at the first such sample within radius of x_end (status 7). extremes: None or the running
+    extremes to continue ({EXTREMES: value}, e.g. Stats.extremes() of the previous call). emit_start: the first
+    row is at t0. outputs False: no sample rows (rows is empty; the output function still runs at every step end
+    for the extremes and the slack check). watch: None or callable(t [s]) told the simulated time about every
+    PROGRESS_POLL seconds of wall time while the call runs (it runs on a thread, which the C call lets go: the
+    integration is exactly the unwatched one)."""
+
+    quiet: object = None
+    extremes: dict | None = None
+    emit_start: bool = False
+    outputs: bool = True
+    watch: object = None
+
+
 PROGRESS_POLL = 0.2  # [s] of wall time between progress reports of a watched call
 JAC_EVERY = 1  # ros34pw2: accepted steps between evaluations of the loop's Jacobian (BENCHMARKS_STIFF.md)
 
-__all__ = ["NativeLoop", "Stats", "METHODS", "STATUS", "driver", "environment_signal", "harmonic_nodes",
+__all__ = ["Call", "Events", "NativeLoop", "Stats", "Steps", "METHODS", "STATUS", "driver", "environment_signal", "harmonic_nodes",
            "loop_functions", "node_spacing", "ramped_nodes"]

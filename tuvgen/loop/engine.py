@@ -29,7 +29,8 @@ import numpy as np
 from tuvgen import defaults
 from tuvgen.errors import ParameterError
 from tuvgen.loop import controllers as _controllers
-from tuvgen.loop.adaptive import METHODS, STATUS, NativeLoop
+from tuvgen.config.integration import Integration
+from tuvgen.loop.adaptive import METHODS, STATUS, Call, Events, NativeLoop, Steps
 from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
 from tuvgen.loop.vectors import (CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, Layout, accumulator, aux_layout,
@@ -392,6 +393,8 @@ class Simulator:
         if finish is not None:
             quiet = [self.samples_per_chunk, float(finish[1]), 0.0, defaults.PREDICT_RADIUS,
                      np.asarray(finish[0], float)]
+        integration = Integration(method=self.method, rtol=self.rtol, atol=self.atol, stop_on_failure=stop_on_failure,
+                                  on_slack="stop" if stop_on_slack else "continue")
         trajs, rows, predicted, h0 = [], [], None, 0.0
         info = {"method": self.method, "steps": 0, "rejected": 0, "forced": 0, "f_evals": 0, "jacobians": 0,
                 "status": "reached T", "t_stop": None}
@@ -402,11 +405,10 @@ class Simulator:
             if t > 0 and at.size:
                 s[reset_range[0]:reset_range[1]] = 0.0
             traj, row, st = self.native.integrate(
-                s, t, t_to, pp, pc, e, seg_t, seg_c, seg_r, reset_range, method=self.method, rtol=self.rtol,
-                atol=self.atol, dt=self.sample, hmin=defaults.HMIN, h0=h0, att_limit=defaults.ATTITUDE_LIMIT,
-                stop_attitude=stop_on_failure, stop_slack=stop_on_slack, max_steps=defaults.MAX_STEPS - info["steps"],
-                quiet=quiet, extremes=ext, emit_start=not trajs,
-                signal=signal, watch=progress)
+                s, t, t_to, pp, pc, e, Events(seg_t, seg_c, seg_r, reset_range), integration=integration,
+                steps=Steps(self.sample, defaults.HMIN, h0=h0, max_steps=defaults.MAX_STEPS - info["steps"],
+                            att_limit=defaults.ATTITUDE_LIMIT),
+                call=Call(quiet, ext, not trajs, watch=progress), signal=signal)
             trajs.append(traj)
             rows.append(row)
             info["steps"] += st.nsteps
