@@ -37,6 +37,7 @@ bench:
 	$(PY) bench/bench_simulate.py
 	$(PY) bench/bench_studies.py
 	$(PY) bench/bench_sea.py
+	$(PY) bench/bench_waves.py
 
 linearize:
 	$(PY) -m tuvgen.linearize --case C2

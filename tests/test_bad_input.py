@@ -167,6 +167,10 @@ def write_inputs(tmp: Path, template: str, argv=()) -> None:
         "hw_unknown_key.toml": '[sensors]\nsigma_depth = { value = 0.05, unit = "m" }\nbogus = 1\n',
         "hw_no_unit.toml": '[sensors]\nsigma_attitude = { value = 0.2 }\n',
         "hw_tau_zero.toml": '[servo]\ntau = { value = 0.0, unit = "s" }\nrate_limit = { value = 60.0, unit = "deg/s" }\n',
+        # conditions files of the waves' water motion (--wave-kinematics): a heading that is none, a depth <= 0
+        "sea_heading.toml": '[sea]\nHs = { value = 2.0, unit = "m" }\nTp = { value = 8.0, unit = "s" }\nheading = "beam"\n',
+        "sea_depth.toml": '[sea]\nHs = { value = 2.0, unit = "m" }\nTp = { value = 8.0, unit = "s" }\n'
+                          'depth = { value = -5.0, unit = "m" }\n',
     }
     files.update(_design_and_config_files(template))
     files.update(_hostile_files(template))

@@ -38,7 +38,10 @@ import numpy as np
 from tuvgen.errors import ParameterError
 
 WAVE_SLOTS = 64  # harmonics a compiled loop takes (the ones that matter at the run's depth: select)
-DROP_TOL = 1e-3  # the largest RMS water acceleration the dropped harmonics may carry, relative to the whole
+# the largest RMS water acceleration the dropped harmonics may carry at the shallowest force point, relative to the
+# whole: C2, n = 1, Hs 2 m, Tp 8 s, seed 1 (0.08 % dropped at 48 m) moves the at-sea depth error RMS by 4e-5 of
+# itself against all 200 harmonics (0.0080359 m against 0.0080362 m, lqi-hgo, 300 s)
+DROP_TOL = 1e-2
 HEADINGS = {"head": -1.0, "following": 1.0}
 PER_HARMONIC = 5  # packed per harmonic: velocity amplitude c a w, w, k, phi, d
 
@@ -110,8 +113,9 @@ class WaveField:
     def select(self, z_min: float, slots: int = WAVE_SLOTS, tol: float = DROP_TOL) -> tuple["WaveField", float]:
         """(the field of the `slots` harmonics that move the water most at depth z_min [m] (the shallowest force
         point's), the RMS water acceleration the others carry there relative to the whole). The deep water's
-        e^(-k z) leaves few harmonics that matter at a vehicle's depth (Hs 2 m, Tp 8 s at 50 m: 63 of 200 carry all
-        but 1e-3); more than tol dropped is refused (ParameterError naming the depth and the fraction)."""
+        e^(-k z) leaves few harmonics that matter at a vehicle's depth (Hs 2 m, Tp 8 s at 50 m: 49 of 200 carry all
+        but 1e-2, 63 all but 1e-3); more than tol dropped is refused (ParameterError naming the depth and the
+        fraction)."""
         s, k, d, c = self.coefficients()
         z = max(float(z_min), 0.0)
         E = np.exp(-k * z)
