@@ -64,7 +64,7 @@ def main(argv=None):
                     args = (s0, 20.0, pp, ls.design_params.vector(), ls.c, ls.e)
                     t[(water, "f")] = sim.native.call_ns("f", *args, reps=20000)
                     t[(water, "jac")] = sim.native.call_ns("jac", *args, reps=5000)
-                t[(water, "steps")] = res.steps_taken if hasattr(res, "steps_taken") else None
+                t[(water, "steps")] = res.steps
             rows.append((key, ctrl, acc, t))
             print(key, acc, {k: v for k, v in t.items()}, flush=True)
     lines = ["# The waves' water motion: benchmark", "",
@@ -72,12 +72,13 @@ def main(argv=None):
              "sea (Hs 2 m, Tp 8 s, seed 1, build-up 16 s), Rodas4, without and with `--wave-kinematics` (deep water, "
              "the 64 harmonics that move the water most at the vehicle's depth, tuvgen.sea.kinematics), loops compiled "
              "beforehand; median of 3.", "",
-             "| controller | accuracy | still water [s] | with the waves' motion [s] | ratio | f call still / waves [ns] "
-             "| jac call still / waves [ns] |", "|---|---|---|---|---|---|---|"]
+             "| controller | accuracy | still water [s] | with the waves' motion [s] | ratio | steps still / waves "
+             "| f call still / waves [ns] | jac call still / waves [ns] |", "|---|---|---|---|---|---|---|---|"]
     calls = {k: t for k, _, acc, t in rows if acc == "study"}
     for key, ctrl, acc, t in rows:
         c = calls[key]
         lines.append(f"| {key} ({ctrl}) | {acc} | {t[False]:.2f} | {t[True]:.2f} | {t[True] / t[False]:.1f} | "
+                     f"{t[(False, 'steps')]} / {t[(True, 'steps')]} | "
                      f"{c[(False, 'f')]:.0f} / {c[(True, 'f')]:.0f} | {c[(False, 'jac')]:.0f} / {c[(True, 'jac')]:.0f} |")
     Path(a.out).write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
