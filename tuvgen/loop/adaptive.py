@@ -237,7 +237,8 @@ class NativeLoop:
         seg_t, seg_c, seg_reset, reset_range = events
         dt, hmin, hmax, h0, max_steps, jac_every, att_limit = (steps.dt, steps.hmin, steps.hmax, steps.h0,
                                                                steps.max_steps, steps.jac_every, steps.att_limit)
-        quiet, extremes, emit_start, outputs, watch = call.quiet, call.extremes, call.emit_start, call.outputs, call.watch
+        quiet, extremes, emit_start = call.quiet, call.extremes, call.emit_start
+        outputs, watch = call.outputs, call.watch
         stop_attitude, stop_slack = integration.stop_on_failure, integration.on_slack == "stop"
         ns = self.ns
         s0 = np.ascontiguousarray(s0, float)
@@ -333,5 +334,5 @@ class Call:
 PROGRESS_POLL = 0.2  # [s] of wall time between progress reports of a watched call
 JAC_EVERY = 1  # ros34pw2: accepted steps between evaluations of the loop's Jacobian (BENCHMARKS_STIFF.md)
 
-__all__ = ["Call", "Events", "NativeLoop", "Stats", "Steps", "METHODS", "STATUS", "driver", "environment_signal", "harmonic_nodes",
-           "loop_functions", "node_spacing", "ramped_nodes"]
+__all__ = ["Call", "Events", "NativeLoop", "Stats", "Steps", "METHODS", "STATUS", "driver", "environment_signal",
+           "harmonic_nodes", "loop_functions", "node_spacing", "ramped_nodes"]

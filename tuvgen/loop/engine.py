@@ -393,8 +393,8 @@ class Simulator:
         if finish is not None:
             quiet = [self.samples_per_chunk, float(finish[1]), 0.0, defaults.PREDICT_RADIUS,
                      np.asarray(finish[0], float)]
-        integration = Integration(method=self.method, rtol=self.rtol, atol=self.atol, stop_on_failure=stop_on_failure,
-                                  on_slack="stop" if stop_on_slack else "continue")
+        integration = Integration(method=self.method, rtol=self.rtol, atol=self.atol,
+                                  stop_on_failure=bool(stop_on_failure), on_slack="stop" if stop_on_slack else "continue")
         trajs, rows, predicted, h0 = [], [], None, 0.0
         info = {"method": self.method, "steps": 0, "rejected": 0, "forced": 0, "f_evals": 0, "jacobians": 0,
                 "status": "reached T", "t_stop": None}
