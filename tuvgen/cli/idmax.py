@@ -16,7 +16,7 @@ PROG = "python -m tuvgen.idmax"
 
 def build_parser(prog: str = PROG):
     return parser(prog, DESCRIPTION, ["cases", "params", "n", "hydro-scale", "payload-scale", "v0", "current", "heave", "sea", "gusts", "seed", "build-up",
-                                      "conditions", "format",
+                                      "conditions", "wave-kinematics", "format",
                                       "controllers", "search", "patterns", "step", "initial", "cable", "store",
                                       "scheduler", "no-progress", "design"])
 

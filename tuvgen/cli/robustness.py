@@ -20,7 +20,8 @@ PROG = "python -m tuvgen.robustness"
 
 def build_parser(prog: str = PROG):
     return parser(prog, DESCRIPTION, ["case", "params", "ns", "initial", "cable", "current", "heave", "sea", "gusts", "seed",
-                                      "build-up", "conditions", "format", "store", "scheduler", "no-progress", "design"],
+                                      "build-up", "conditions", "wave-kinematics", "format", "store", "scheduler", "no-progress",
+                                      "design"],
                   ns={"default": "1,2,3,5"}, raw=True)
 
 

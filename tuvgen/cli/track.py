@@ -21,7 +21,8 @@ PROG = "python -m tuvgen.track"
 
 def build_parser(prog: str = PROG):
     return parser(prog, DESCRIPTION, ["case", "params", "study", "ns", "perturbation", "no-refinements", "initial", "cable", "current",
-                                      "heave", "sea", "gusts", "seed", "build-up", "conditions", "format", "store", "scheduler",
+                                      "heave", "sea", "gusts", "seed", "build-up", "conditions", "wave-kinematics", "format", "store",
+                                      "scheduler",
                                       "no-progress", "design"],
                   ns={"help": "plant orders for ramp tracking, comma list of integers >= 1"}, raw=True)
 
