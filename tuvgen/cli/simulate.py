@@ -167,6 +167,9 @@ def body(a, prog: str = PROG) -> int:
     if any(v is not None for v in (a.hardware, a.rate, a.discretisation, a.noise, a.servo, a.delay, a.noise_seed)):
         from tuvgen.cli.export import hardware_from_args
         hw = hardware_from_args(a)
+        if sea.kinematics:  # before the compile: the sampled loop's plant has no water motion
+            raise ParameterError("the sampled loop (--hardware, --rate, ...) does not take the waves' water motion yet: "
+                                 "drop --wave-kinematics, or simulate the continuous loop")
         for opt, given in (("--w0-file", a.w0_file is not None),
                            ("--method", a.method is not None), ("--h", a.h is not None)):
             if given:

@@ -379,6 +379,10 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
     check_build_up(T, [heave], [gusts])
     if heave is not None and not heave.is_still:
         heave.nodes(T)  # validates: a record shorter than the run is a one-line refusal
+    from tuvgen.model.options import has_water_inputs
+    if getattr(heave, "kinematics", None) is not None or has_water_inputs(ls.cable):  # its plant: still water only
+        raise ParameterError("the sampled loop (--hardware) does not take the waves' water motion yet: drop "
+                             "--wave-kinematics, or simulate the continuous loop")
     if getattr(heave, "surge", None) is not None and not heave.surge.is_still:
         raise ParameterError("the sampled loop (--hardware) does not take the ship's surge yet: drop [ship] surge_rao "
                              "or run the continuous loop")
