@@ -23,8 +23,10 @@ the plant's ode_w, tension_w and flow_w. Why this way: the integrator then evalu
 points' instantaneous depths in the loop's generated C at every right-hand side (no per-point time signals to
 tabulate, no reference positions to linearise about), and the loop's exact Jacobian carries the field's
 gradient (the state moves the points), which Rodas4 needs; the time factors of the harmonics are shared by all
-points (common subexpressions). The cost is one exponential and a cos, sin per harmonic and force point
-(BENCHMARKS_SEA.md). One realisation drives the heave (its e signal) and the water (its harmonics in pp).
+points (common subexpressions). The cost is one exponential, a cos, sin and a division per harmonic and force
+point in every call: 11-22x a 300 s run of C2, n = 1 at the same step count (BENCHMARKS_WAVES.md); the way to a
+few x is to tabulate the time coefficients of a series about each rigid group of points as engine signals (the
+issue's report). One realisation drives the heave (its e signal) and the water (its harmonics in pp).
 """
 from __future__ import annotations
 

@@ -184,8 +184,8 @@ class Simulator:
             try:
                 self.native = NativeLoop(self.rhs, self.ns, attitude_index(n), state_size(n), self.samples,
                                          # -O1 for large code: the long cable's, and the sea harmonics' sums of
-                                         # the water's motion (its -O2 build takes twice as long, for no gain
-                                         # measured in the call: BENCHMARKS_SEA.md)
+                                         # the water's motion (C2 n = 1: its -O2 build took 48 s against 23 s,
+                                         # the calls alike within a loaded machine's noise)
                                          "-O2" if n <= 3 and not has_water_inputs(self.cable) else "-O1")
             except OSError as exc:
                 raise ParameterError(f"{exc}; the {method} engine needs a C compiler (or use --method rk4, which "
