@@ -55,7 +55,8 @@ def test_option_strings():
     assert (parse_cable("added_mass=local,distributed,aoa=atan-dir,crossflow")
             == "crossflow,distributed,aoa=atan-dir,added-mass=local")
     assert combine("crossflow", aoa="atan-dir", added_mass=None) == "crossflow,lumped,aoa=atan-dir"
-    assert split("atan2") == ("dissertation,lumped", {"aoa": "atan2", "added-mass": "depth0", "wing": "linear"})
+    assert split("atan2") == ("dissertation,lumped", {"aoa": "atan2", "added-mass": "depth0", "wing": "linear",
+                                                     "water": "still"})
     assert cable_dirname(1, "atan-dir") == "n1_dissertation_lumped_aoa-atan-dir"
     assert cable_dirname(2, DEFAULT_CABLE) == "n2"
     assert derive_command(1, "atan-dir,added-mass=local") == "make derive N=1 AOA=atan-dir ADDED_MASS=local"
