@@ -23,7 +23,7 @@ sys.path.insert(0, str(ROOT))
 from tuvgen import defaults  # noqa: E402
 from tuvgen.loop.engine import Simulator  # noqa: E402
 from tuvgen.loop.setup import initial_state, setup  # noqa: E402
-from tuvgen.loop.simulate import plant_vector, simulate  # noqa: E402
+from tuvgen.loop.simulate import simulate, water_inputs  # noqa: E402
 from tuvgen.model.options import combine  # noqa: E402
 from tuvgen.model.params import case  # noqa: E402
 from tuvgen.sea.waves import realise_sea  # noqa: E402
@@ -59,9 +59,10 @@ def main(argv=None):
                 h = heave.with_kinematics() if water else heave
                 t[water], res = timed(lambda: simulate(sim, ls, np.zeros(4), T_RUN, heave=h))
                 if acc == "study":
-                    pp = plant_vector(sim, ls, ls.plant_params.vector(), h)
+                    pp, waves = water_inputs(sim, ls, ls.plant_params.vector(), h, T_RUN)
+                    e = ls.e if waves is None else np.concatenate([ls.e, waves[1][int(20.0 / waves[0])]])
                     s0 = initial_state(ls, np.zeros(4))
-                    args = (s0, 20.0, pp, ls.design_params.vector(), ls.c, ls.e)
+                    args = (s0, 20.0, pp, ls.design_params.vector(), ls.c, e)
                     t[(water, "f")] = sim.native.call_ns("f", *args, reps=20000)
                     t[(water, "jac")] = sim.native.call_ns("jac", *args, reps=5000)
                 t[(water, "steps")] = res.steps
@@ -70,8 +71,8 @@ def main(argv=None):
     lines = ["# The waves' water motion: benchmark", "",
              f"`python bench/bench_waves.py` ({platform.machine()}, 2 cores). C2, n = 1, one {T_RUN:g} s run in a JONSWAP "
              "sea (Hs 2 m, Tp 8 s, seed 1, build-up 16 s), Rodas4, without and with `--wave-kinematics` (deep water, "
-             "the 64 harmonics that move the water most at the vehicle's depth, tuvgen.sea.kinematics), loops compiled "
-             "beforehand; median of 3.", "",
+             "all 200 harmonics through the series about the vehicle's reference point, tuvgen.sea.kinematics; the "
+             "series' coefficients computed per run are in the run's time), loops compiled beforehand; median of 3.", "",
              "| controller | accuracy | still water [s] | with the waves' motion [s] | ratio | steps still / waves "
              "| f call still / waves [ns] | jac call still / waves [ns] |", "|---|---|---|---|---|---|---|---|"]
     calls = {k: t for k, _, acc, t in rows if acc == "study"}

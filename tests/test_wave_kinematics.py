@@ -20,7 +20,7 @@ from tuvgen.loop import Simulator, setup, simulate
 from tuvgen.model import load_model, params
 from tuvgen.model.options import combine, design_option
 from tuvgen.sea import SeaState, realise_sea, regular_heave
-from tuvgen.sea.kinematics import WaveField, dispersion, packed_size, water_expression
+from tuvgen.sea.kinematics import WaveField, dispersion
 
 C2 = params.case("C2")
 WATER = combine(None, water="moving")
@@ -74,20 +74,36 @@ def test_airy_closed_form_at_depth():
 def test_the_surface_moves_with_the_heave_of_the_same_realisation():
     """At the tow point (xi = 0, z = 0) the water's vertical velocity is the surface's, which the tow point
     follows without an RAO: u_z = dz0/dt (both down +), for the irregular sea and the regular swell; the
-    compiled expression (CasADi) is the closed form."""
+    heave's RAO-free realisation is the surface's."""
     for heave in (realise_sea(2.0, 8.0, seed=3), regular_heave(1.5, 9.0, 0.3)):
         f = WaveField(np.asarray(heave.surface[0]), heave.w, np.asarray(heave.surface[1]), g=G)
         t = np.linspace(0, 60, 7)
         assert np.allclose(f.kinematics(0.0, 0.0, t)[1], heave.z0dot(t), rtol=1e-12, atol=1e-14)
         assert np.allclose(f.kinematics(0.0, 0.0, t)[3], heave.z0ddot(t), rtol=1e-12, atol=1e-13)
-    f = WaveField(*(np.asarray(v) for v in (heave.surface[0], heave.w, heave.surface[1])), 60.0, "following", 20.0, G)
-    r, z0, xs, tt = ca.SX.sym("r", 2, 2), ca.SX.sym("z0"), ca.SX.sym("xs"), ca.SX.sym("t")
-    d = ca.SX.sym("d", packed_size())
-    fn = ca.Function("w", [r, z0, xs, tt, d], [water_expression(r, z0, xs, tt, d)])
-    R = np.array([[-30.0, -33.0], [45.0, 46.0]])
-    got = np.array(fn(R, 0.2, 0.1, 7.0, f.pack())).ravel().reshape(2, 4)
-    for i in range(2):
-        assert got[i] == pytest.approx(f.kinematics(0.1 + R[0, i], 0.2 + R[1, i], 7.0), rel=1e-12, abs=1e-15)
+
+
+@pytest.mark.parametrize("depth, heading, build_up", [(math.inf, "head", 16.0), (60.0, "following", 0.0)])
+def test_the_engines_series_is_the_closed_form(depth, heading, build_up):
+    """The loop's form: the series about each group's reference point with its time coefficients on the signal's
+    nodes (every harmonic of the realisation) is the closed form at points metres from the reference (the heave
+    and surge in the offset), deep and finite depth, with the build-up; its truncation bound is small."""
+    from tuvgen.sea import kinematics as kin
+    h = realise_sea(2.0, 8.0, seed=1)
+    f = WaveField(np.asarray(h.surface[0]), h.w, np.asarray(h.surface[1]), depth, heading, build_up, G)
+    groups = kin.point_groups(1, True)
+    R0 = np.array([[-99.0, -99.0, -99.7], [49.0, 49.2, 49.2]])  # the hinge node, O_v, O_t at the start
+    refs = kin.group_references(R0, groups)
+    nodes = kin.series_nodes(f, refs, 40.0, 0.1)
+    r, z0, xs, s = ca.SX.sym("r", 2, 3), ca.SX.sym("z0"), ca.SX.sym("xs"), ca.SX.sym("s")
+    rf, ch = ca.SX.sym("rf", refs.size), ca.SX.sym("ch", nodes.shape[1])
+    fn = ca.Function("w", [r, z0, xs, s, rf, ch], [kin.series_expression(r, z0, xs, s, rf, ch, groups)])
+    R = R0 + np.array([[1.5, -2.0, 0.3], [-1.0, 2.5, 0.8]])
+    for i in (0, 150, 200):
+        got = np.array(fn(R, 0.7, 0.3, kin.HEADINGS[heading], refs.ravel(), nodes[i])).reshape(3, 4)
+        for p in range(3):
+            ref = np.array(f.kinematics(0.3 + R[0, p], 0.7 + R[1, p], 0.1 * i))
+            assert np.max(np.abs(got[p] - ref)) <= 1e-9 * max(np.max(np.abs(ref)), 1e-12)
+    assert kin.series_bound(f, refs) < 1e-4
 
 
 @pytest.fixture(scope="module")

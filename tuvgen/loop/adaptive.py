@@ -113,7 +113,7 @@ def ramped_nodes(sig, T, dt):
     return t0, dt, np.ascontiguousarray(nodes)
 
 
-def environment_signal(T: float, heave=None, gusts=None, surge=None):
+def environment_signal(T: float, heave=None, gusts=None, surge=None, waves=None):
     """The adaptive engine's signal of one run on [0, T] [s]: None (a steady tow point in the plant's steady
     current: no channel moves) or (t0, dt, nodes (K, 3 m), first e slot) of the m channels that move, in e's
     order (tuvgen.loop.vectors.SIGNALS: the heave z0, then the gust of the current), on one node grid: the
@@ -125,6 +125,17 @@ def environment_signal(T: float, heave=None, gusts=None, surge=None):
     surge = getattr(heave, "surge", None) if surge is None else surge
     given = {"z0": heave, "gust": gusts, "surge": surge}
     moving = [name for name in SIGNALS if given[name] is not None and not given[name].is_still]
+    if waves is not None:  # a water loop's series channels (tuvgen.sea.kinematics.series_nodes), after surge's
+        dt_w, nodes_w = waves
+        base = environment_signal(T, heave, gusts, surge) if moving else None
+        if base is None:
+            base = (0.0, dt_w, np.zeros((nodes_w.shape[0], 0)), SIGNAL_SLOTS.stop)
+        t0, dt, nodes, start = base
+        if abs(dt - dt_w) > 1e-12 * dt:
+            raise ValueError(f"the wave channels' nodes ({dt_w} s) must share the heave's grid ({dt} s)")
+        K = min(nodes.shape[0], nodes_w.shape[0])
+        pad = np.zeros((K, SIGNAL_SLOTS.stop - start - nodes.shape[1]))  # still channels up to surge's end
+        return t0, dt, np.ascontiguousarray(np.hstack([nodes[:K], pad, nodes_w[:K]])), start
     if not moving:
         return None
     # the channels from the first moving one to the last, in e's order (consecutive slots); a still one
@@ -166,8 +177,10 @@ def loop_functions(rhs: ca.Function) -> tuple[ca.Function, ca.Function, ca.Funct
     tag = rhs.name()
     f = ca.Function(f"ad_f_{tag}", sx, [ca.cse(sdot)], names, ["sdot"])
     out = ca.Function(f"ad_out_{tag}", sx, [ca.cse(ca.vertcat(u, y, aux))], names, ["row"])
-    de = ca.SX.sym("de", SIGNAL_SLOTS.stop - SIGNAL_SLOTS.start)  # d e[SIGNAL_SLOTS] / dt
-    dfdt = ca.jacobian(sdot, sx[1]) + ca.jtimes(sdot, sx[5][SIGNAL_SLOTS], de)
+    # d e[SIGNAL_SLOTS] / dt, and a water loop's series channels after them (e's end: tuvgen.sea.kinematics)
+    sig = slice(SIGNAL_SLOTS.start, rhs.size1_in(5))
+    de = ca.SX.sym("de", sig.stop - sig.start)
+    dfdt = ca.jacobian(sdot, sx[1]) + ca.jtimes(sdot, sx[5][sig], de)
     J_dfdt_f = ca.cse([ca.densify(ca.jacobian(sdot, sx[0])), ca.densify(dfdt), sdot])
     jac = ca.Function(f"ad_jac_{tag}", [*sx, de], J_dfdt_f, [*names, "de"], ["J", "dfdt", "sdot"])
     return f, out, jac
@@ -196,7 +209,7 @@ class NativeLoop:
         ten = sample.slice("tension")
         self.model = _Model(ptr(fns[0]), ptr(fns[1]), ptr(fns[2]), *map(int, sizes), ns, iatt, nx, sample.size,
                             sample.slice("min_vx").start, ten.start, ten.stop - ten.start, SIGNAL_SLOTS.start,
-                            SIGNAL_SLOTS.stop - SIGNAL_SLOTS.start)
+                            rhs.size1_in(5) - SIGNAL_SLOTS.start)
         self.drv = driver()
 
     def compiled(self, which: str = "f"):
@@ -252,7 +265,8 @@ class NativeLoop:
         x_end = np.ascontiguousarray(quiet[4], float) if quiet else None
         sig = np.ascontiguousarray(signal[2], float) if signal is not None else None
         if sig is not None and (sig.ndim != 2 or sig.shape[1] % 3 or sig.shape[1] == 0 or sig.shape[0] < 2
-                                or not SIGNAL_SLOTS.start <= signal[3] <= SIGNAL_SLOTS.stop - sig.shape[1]):
+                                or not SIGNAL_SLOTS.start <= signal[3] <= self.model.e_sig + self.model.n_sig
+                                - sig.shape[1]):
             raise ValueError(f"signal nodes must be (K >= 2, 3 m) and fit the signal slots {SIGNAL_SLOTS} of e at "
                              f"{signal[3]}, got {sig.shape}")
         o = _Opts(METHODS[method], rtol, atol_v.ctypes.data_as(_dp), h0, hmax, hmin, 0.04, dt, att_limit,

@@ -15,18 +15,17 @@ tuvgen.sea.Gusts are slow, periods of minutes against the vehicle's seconds). Th
 still water and a steady tow point. u = sat(u* + v) clips the total wing angle
 to +-u_limit; the observer is fed the input actually applied.
 
-The waves' own water motion (a plant of model option water=moving, --wave-kinematics): the loop's pp is the
-plant's parameters followed by the sea's harmonics (tuvgen.sea.kinematics.pack), and the water's velocity and
-acceleration at every force point are a CasADi expression of the state's point positions (the model's
-water_points), the tow point's heave and surge (e) and t (tuvgen.sea.kinematics.water_expression), composed into
-the plant's ode_w, tension_w and flow_w. Why this way: the integrator then evaluates the exact Airy field at the
-points' instantaneous depths in the loop's generated C at every right-hand side (no per-point time signals to
-tabulate, no reference positions to linearise about), and the loop's exact Jacobian carries the field's
-gradient (the state moves the points), which Rodas4 needs; the time factors of the harmonics are shared by all
-points (common subexpressions). The cost is one exponential, a cos, sin and a division per harmonic and force
-point in every call: 11-22x a 300 s run of C2, n = 1 at the same step count (BENCHMARKS_WAVES.md); the way to a
-few x is to tabulate the time coefficients of a series about each rigid group of points as engine signals (the
-issue's report). One realisation drives the heave (its e signal) and the water (its harmonics in pp).
+The waves' own water motion (a plant of model option water=moving, --wave-kinematics): the water's velocity and
+acceleration at every force point enter the plant's ode_w, tension_w and flow_w, from a series about a reference
+point per rigid group of points (the vehicle's three share one) whose time coefficients are signal channels of
+the adaptive engine after ENVIRONMENT in e (tuvgen.sea.kinematics: series_nodes, series_expression), the
+heading's sign and the references after the plant's parameters in pp. Why this way: the sum over the sea's
+harmonics is done once per run, on the signal's node grid, in numpy (all 200 harmonics), so a right-hand side
+evaluates only the interpolated coefficients and a short polynomial in each point's offset from its reference
+(its depth and position from the state, the heave and surge: an exact Jacobian through the points), instead of
+an exponential, a sine and a cosine per harmonic and point (11-22x a run, measured: BENCHMARKS_WAVES.md); the
+series of the entire function is exact to 1e-10 within metres (tests/test_wave_kinematics.py), its truncation
+bounded (series_bound). One realisation drives the heave and the water, the same signal machinery.
 """
 from __future__ import annotations
 
@@ -38,7 +37,8 @@ from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, with_parameters
 from tuvgen.model.loader import (DEFAULT_CABLE, FUNCTION_GROUPS, WATER_FUNCTIONS, derive_on_first_use, load_model,
                                  parse_cable)
 from tuvgen.model.options import design_option, has_water_inputs, option_tag
-from tuvgen.sea.kinematics import packed_size, water_expression
+from tuvgen.sea.kinematics import loop_sizes as water_sizes
+from tuvgen.sea.kinematics import point_groups, series_expression
 from tuvgen.model.params import INDEX
 from tuvgen.model.state import attitude_index, state_size
 
@@ -92,11 +92,16 @@ def build(n: int, controller, cable: str = DEFAULT_CABLE) -> ca.Function:
     s = ca.SX.sym("s", ns)
     t = ca.SX.sym("t")
     n_p = plant["ode"].size1_in(2)
-    # water=moving: the sea's harmonics (tuvgen.sea.kinematics.pack) follow the plant's parameters in pp
-    pp = ca.SX.sym("pp", n_p + (packed_size() if water else 0))
+    # water=moving: the heading's sign and the groups' reference points follow the plant's parameters in pp, the
+    # groups' series coefficients (signal channels) follow the environment in e (tuvgen.sea.kinematics)
+    n_loads = plant["water_points"].size2_out(0) - 2 if water else 0
+    lumped = cable.split(",")[1] == "lumped"
+    n_pp, n_e = water_sizes(n_loads, lumped) if water else (0, 0)
+    pp = ca.SX.sym("pp", n_p + n_pp)
     pc = ca.SX.sym("pc", n_p)
     c, C = CONTROLLER_DATA.sym("c")
-    e, E = ENVIRONMENT.sym("e")
+    e = ca.SX.sym("e", ENVIRONMENT.size + n_e)
+    E = ENVIRONMENT.unpack(e[:ENVIRONMENT.size])
     x = s[:nx]
     xo = s[nx:nx + ctrl_def.observer.size]
     xl = s[nx + ctrl_def.observer.size:]
@@ -108,7 +113,8 @@ def build(n: int, controller, cable: str = DEFAULT_CABLE) -> ca.Function:
     lim = C["u_limit"]
     u = ca.fmin(ca.fmax(C["u_star"] + ctrl_def.law.input(x_hat, xl, ctx), -lim), lim)
     if water:  # the water's motion at every force point, from the state's point positions and t (module docstring)
-        w = water_expression(plant["water_points"](x, pp_t), E["z0"], E["surge"], t, pp[n_p:])
+        w = series_expression(plant["water_points"](x, pp_t), E["z0"], E["surge"], pp[n_p], pp[n_p + 1:],
+                              e[ENVIRONMENT.size:], point_groups(n_loads, lumped))
         ode, ten, flow = (plant["ode_w"](x, u, pp_t, w), plant["tension_w"](x, u, pp_t, w)[0],
                           plant["flow_w"](x, pp_t, w))
     else:

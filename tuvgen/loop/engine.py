@@ -36,7 +36,6 @@ from tuvgen.loop.closedloop import build
 from tuvgen.loop.vectors import (CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, Layout, accumulator, aux_layout,
                                  sample_layout)
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
-from tuvgen.model.options import has_water_inputs
 from tuvgen.model.state import attitude_index, state_size
 
 MAX_RK4_STEPS = 2000  # RK4 steps per sample (each is unrolled into the compiled chunk: memory and compile time)
@@ -183,10 +182,7 @@ class Simulator:
         if method != "rk4":
             try:
                 self.native = NativeLoop(self.rhs, self.ns, attitude_index(n), state_size(n), self.samples,
-                                         # -O1 for large code: the long cable's, and the sea harmonics' sums of
-                                         # the water's motion (C2 n = 1: its -O2 build took 48 s against 23 s,
-                                         # the calls alike within a loaded machine's noise)
-                                         "-O2" if n <= 3 and not has_water_inputs(self.cable) else "-O1")
+                                         "-O2" if n <= 3 else "-O1")
             except OSError as exc:
                 raise ParameterError(f"{exc}; the {method} engine needs a C compiler (or use --method rk4, which "
                                      f"falls back to CasADi's virtual machine)") from None
@@ -199,7 +195,7 @@ class Simulator:
         du = ca.Function(f"loop_du_{tag}", sx, [ca.densify(ca.jacobian(u_app, sx[0])), u_app])
         if self.native is not None:
             jac, out = self.native.compiled("jac"), self.native.compiled("out")
-            de0 = np.zeros(SIGNAL_SLOTS.stop - SIGNAL_SLOTS.start)  # a steady environment (the tail's)
+            de0 = np.zeros(self.rhs.size1_in(5) - SIGNAL_SLOTS.start)  # a steady environment (the tail's)
             self._jac = lambda *a: (lambda r: (r[0], r[2]))(jac(*a, de0))  # (J, df/dt, sdot) -> (J, sdot)
             self._out = out
             self._du = self._compiled(du, du.name())
@@ -288,6 +284,9 @@ class Simulator:
         or the moving environment (the tow point's heave, a gust of the current) as (t0, dt, nodes (K, 3 m),
         first e slot) (tuvgen.loop.adaptive.environment_signal), written into e's z0, z0dot, z0ddot and / or
         gust, gust_dot, gust_ddot along the run (adaptive methods only)."""
+        n_e = self.rhs.size1_in(5)
+        if len(e) < n_e:  # a water loop's series channels after ENVIRONMENT: zero (the water at rest) unless signalled
+            e = np.concatenate([np.asarray(e, float), np.zeros(n_e - len(e))])
         if self.method != "rk4":
             return self._run_adaptive(acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack,
                                       signal)

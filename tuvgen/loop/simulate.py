@@ -94,14 +94,16 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     fin = _finish(sim, segs) if finish == "predict" else None
     signals = {}  # one node set per distinct (heave, gusts): a batch often shares one (a record, a swell)
 
-    def signal(h, g):
+    water = [water_inputs(sim, ls, pp, h, T) for h in heaves]  # (pp, wave channels' nodes) of each run
+
+    def signal(h, g, waves):
         key = (id(h), id(g))
         if key not in signals:
-            signals[key] = environment_signal(T, h, g)
+            signals[key] = environment_signal(T, h, g, waves=waves)
         return signals[key]
     run_segs = [(t, c, r) for t, c, r, _ in segs]  # one list for the batch: the engine derives its events once
-    jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": plant_vector(sim, ls, pp, h), "pc": pc, "e": ls.e,
-             "segments": run_segs, "finish": fin, "signal": signal(h, g)} for w, h, g in zip(W0, heaves, gustss)]
+    jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": wi[0], "pc": pc, "e": ls.e, "segments": run_segs,
+             "finish": fin, "signal": signal(h, g, wi[1])} for w, h, g, wi in zip(W0, heaves, gustss, water)]
     seg_data, template, described = segment_data(segs), inputs_template(ls, T, schedule, finish, x_plant, on_slack), {}
     post = lambda i, traj, samp, pred, info: result(run_record(
         sim, seg_data, traj, samp, T, tol, pred, run_inputs(template, W0[i], heaves[i], gustss[i], described), info))
@@ -109,32 +111,38 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
                         stop_on_slack=on_slack == "stop")
 
 
-def plant_vector(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave) -> np.ndarray:
-    """The loop's plant vector of one run: the plant's parameters pp, and for a loop of the water's motion
-    (model option water=moving) the run's sea harmonics after them (tuvgen.sea.kinematics.pack: the same
-    realisation as its heave; still water without one). A heave asking for its kinematics on a loop without them
-    is refused (its water would silently stay at rest)."""
+def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float):
+    """(the loop's plant vector, the wave channels' signal or None) of one run: pp itself for a loop without the
+    water's motion; for a water loop (model option water=moving) pp with the heading's sign and the groups'
+    reference points after it (the points at the plant's starting state), and the groups' series coefficients on
+    the heave's node grid (tuvgen.sea.kinematics.series_nodes: the same realisation as the heave; None, the water
+    at rest, without a sea). A heave asking for its kinematics on a loop without them is refused (its water would
+    silently stay at rest), and so is a sea whose series the truncation bound refuses."""
     from tuvgen.model.options import has_water_inputs
-    from tuvgen.sea.kinematics import field_of, still_water
+    from tuvgen.sea import kinematics as kin
     if not has_water_inputs(sim.cable):
         if getattr(heave, "kinematics", None) is not None:
             raise ParameterError("the sea's wave kinematics need a plant of the water's motion (model option "
                                  "water=moving, which --wave-kinematics adds to --cable)")
-        return pp
-    field = field_of(heave, float(ls.plant_params.values["g"]))
-    if field is None:
-        return np.concatenate([pp, still_water()])
-    return np.concatenate([pp, field.select(shallowest_point(ls))[0].pack()])
-
-
-def shallowest_point(ls: LoopSetup, margin: float = 2.0) -> float:
-    """The depth [m] of the plant's shallowest force point at its starting state, less margin [m] (the wave
-    kinematics' harmonics are chosen for it: tuvgen.sea.kinematics.WaveField.select)."""
+        return pp, None
     from tuvgen.model.loader import load_model
     m = load_model(ls.n, cable=ls.cable, functions=["water_points"], generate=True)
     x = ls.x_start if ls.x_start is not None else ls.plant_eq
     r = m.call("water_points", np.asarray(x, float), ls.plant_params.vector())[0]
-    return float(np.min(r[1])) - margin
+    groups = kin.point_groups(r.shape[1] - 2, ls.cable.split(",")[1] == "lumped")
+    refs = kin.group_references(r, groups)
+    field = kin.field_of(heave, float(ls.plant_params.values["g"]))
+    s = kin.HEADINGS[field.heading] if field is not None else -1.0
+    out = np.concatenate([pp, [s], refs.ravel()])
+    if field is None:
+        return out, None
+    bound = kin.series_bound(field, refs)
+    if bound > kin.SERIES_TOL:
+        raise ParameterError(f"--wave-kinematics: the water's series about the force points is bounded by {bound:.2g} "
+                             f"of its motion within {kin.SERIES_RADIUS:g} m (at most {kin.SERIES_TOL:g}): a longer "
+                             f"period (--sea HS:TP) or a deeper vehicle")
+    dt = heave.node_dt()
+    return out, (dt, kin.series_nodes(field, refs, T, dt))
 
 
 def check_schedule(ls: LoopSetup, schedule, T: float) -> None:

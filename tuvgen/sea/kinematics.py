@@ -23,10 +23,19 @@ heave responds to, phase-consistent with it, in the ship's frame. Linear theory:
 each point's instantaneous position (its depth z0 + r_z) without the convective terms (second order in the
 wave slope).
 
-The compiled loop (tuvgen.loop.closedloop) evaluates this as a CasADi expression (water_expression) of the force
-points' positions (the model's water_points), t and the harmonic data packed after the plant's parameters
-(pack: WAVE_SLOTS harmonics, zeros beyond a realisation's own), so the engine computes the kinematics at every
-right-hand-side evaluation in C, with its exact Jacobian (the state moves the points).
+The engine's form (tuvgen.loop.closedloop): each force point belongs to a rigid group (the vehicle's three points
+share one; every other cable load point is its own) with a reference point zeta_g = z_g + i s xi_g (its position at
+the run's start). Per harmonic, Q_j = c_j(t) e^(-k_j zeta) with c_j = c a_j w_j e^(i (w_j t + phi_j)) gives
+u_x = s Re Q, u_z = Im Q (the image term Q'_j = c_j d_j e^(k_j conj(zeta)): u_x += s Re Q', u_z -= Im Q'), an
+entire function of the point's complex offset Delta = zeta - zeta_g, so
+
+    sum_j Q_j = sum_m G_m(t) Delta^m / m!,   G_m(t) = sum_j c_j(t) e^(-k_j zeta_g) (-k_j)^m   (m = 0 .. M)
+
+(and G'_m likewise in conj(Delta)), the acceleration the same series of dG_m/dt. The coefficients are time
+signals computed once per run on the heave's node grid (series_nodes: every harmonic of the realisation) and
+interpolated by the adaptive engine like the heave, so a right-hand side evaluates only a degree-M polynomial per
+point, from the state's point positions, the heave z0 and the surge (an exact Jacobian). The truncation is bounded
+for |Delta| <= SERIES_RADIUS (series_bound); against the closed form it is exact to 1e-10 at offsets of metres.
 """
 from __future__ import annotations
 
@@ -37,13 +46,7 @@ import numpy as np
 
 from tuvgen.errors import ParameterError
 
-WAVE_SLOTS = 64  # harmonics a compiled loop takes (the ones that matter at the run's depth: select)
-# the largest RMS water acceleration the dropped harmonics may carry at the shallowest force point, relative to the
-# whole: C2, n = 1, Hs 2 m, Tp 8 s, seed 1 (0.08 % dropped at 48 m) moves the at-sea depth error RMS by 4e-5 of
-# itself against all 200 harmonics (0.0080359 m against 0.0080362 m, lqi-hgo, 300 s)
-DROP_TOL = 1e-2
 HEADINGS = {"head": -1.0, "following": 1.0}
-PER_HARMONIC = 5  # packed per harmonic: velocity amplitude c a w, w, k, phi, d
 
 
 def dispersion(w, depth: float = math.inf, g: float = 9.80665) -> np.ndarray:
@@ -110,79 +113,106 @@ class WaveField:
         r, r1, _ = build_up_ramp(t[..., 0], self.build_up)
         return r * ux, r * uz, r1 * ux + r * ax, r1 * uz + r * az
 
-    def select(self, z_min: float, slots: int = WAVE_SLOTS, tol: float = DROP_TOL) -> tuple["WaveField", float]:
-        """(the field of the `slots` harmonics that move the water most at depth z_min [m] (the shallowest force
-        point's), the RMS water acceleration the others carry there relative to the whole). The deep water's
-        e^(-k z) leaves few harmonics that matter at a vehicle's depth (Hs 2 m, Tp 8 s at 50 m: 49 of 200 carry all
-        but 1e-2, 63 all but 1e-3); more than tol dropped is refused (ParameterError naming the depth and the
-        fraction)."""
-        s, k, d, c = self.coefficients()
-        z = max(float(z_min), 0.0)
-        E = np.exp(-k * z)
-        amp = np.abs(self.a) * self.w ** 2 * c * (E + d / E)  # the acceleration amplitude at z_min (C >= S)
-        order = np.argsort(amp)[::-1]
-        keep, drop = np.sort(order[:slots]), order[slots:]
-        total = float(np.sqrt(np.sum(amp ** 2)))
-        frac = float(np.sqrt(np.sum(amp[drop] ** 2)) / total) if total > 0 else 0.0
-        if frac > tol:
-            raise ParameterError(f"--wave-kinematics: {self.a.size} harmonics of this sea move the water at "
-                                 f"{z:.3g} m depth (the shallowest force point's) and the loop takes {slots}: the "
-                                 f"others carry {frac:.2g} of its acceleration (at most {tol:g}); a longer period "
-                                 f"(--sea HS:TP), a deeper vehicle, or fewer cable segments (--n)")
-        sub = WaveField(self.a[keep], self.w[keep], self.phi[keep], self.depth, self.heading, self.build_up, self.g)
-        return sub, frac
 
-    def pack(self, slots: int = WAVE_SLOTS) -> np.ndarray:
-        """The vector the compiled loop takes after the plant's parameters: (s, build_up, then per harmonic
-        c a w, w, k, phi, d, each a block of `slots`; zeros beyond the realisation's harmonics, which add nothing).
-        More harmonics than slots are refused."""
-        if self.a.size > slots:
-            raise ParameterError(f"the wave kinematics take at most {slots} harmonics, the sea has {self.a.size}")
-        s, k, d, c = self.coefficients()
-        out = np.zeros(2 + PER_HARMONIC * slots)
-        out[0], out[1] = s, self.build_up
-        for i, v in enumerate((c * self.a * self.w, self.w, k, self.phi, d)):
-            out[2 + i * slots:2 + i * slots + self.a.size] = v
-        return out
+# ---- the engine's form: a series about each rigid group of force points, its time coefficients as signals ----
+SERIES_ORDER = 8  # M: the series' last power of the offset from the group's reference point
+SERIES_RADIUS = 10.0  # [m] the offset from the reference within which the truncation is bounded (series_bound)
+CHANNELS = 4 * (SERIES_ORDER + 1)  # real signal channels per group: Re, Im of G_m and of the image term G'_m
+SERIES_TOL = 1e-3  # the largest truncation bound (series_bound) a run may have: refused beyond
 
 
-def packed_size(slots: int = WAVE_SLOTS) -> int:
-    return 2 + PER_HARMONIC * slots
+def point_groups(n_loads: int, lumped: bool) -> list[int]:
+    """The group of each of the model's force points (its water_points order: the cable's load points, O_v, O_t):
+    the vehicle's points (O_v, O_t and, lumped, the hinge node n, all within L_t of O_v) share the last group,
+    every other cable load point is its own."""
+    own = n_loads - (1 if lumped else 0)
+    return list(range(own)) + [own] * (n_loads - own + 2)
 
 
-def still_water(slots: int = WAVE_SLOTS) -> np.ndarray:
-    """The packed vector of water at rest (every amplitude zero): the still-water run, exactly."""
-    return np.zeros(packed_size(slots))
+def group_references(r: np.ndarray, groups) -> np.ndarray:
+    """(G, 2) reference positions (xi, z relative to the tow point, X0 Z0) [m] of the groups, from the points'
+    positions r (2, P): a cable load point's own, the vehicle group's its O_v (the second last point)."""
+    G = max(groups) + 1
+    out = np.zeros((G, 2))
+    for g in range(G):
+        idx = [i for i, gi in enumerate(groups) if gi == g]
+        i = idx[-2] if g == G - 1 and len(idx) >= 2 else idx[0]  # the vehicle group: O_v
+        out[g] = r[0, i], r[1, i]
+    return out
 
 
-def water_expression(r, z0, surge, t, data, slots: int = WAVE_SLOTS):
-    """The input w (4 P) of the model's *_w functions as a CasADi expression: (u_x, u_z, a_x, a_z) at each of the
-    P force points r (2, P) [m] (X0 Z0 from the tow point, water_points), the tow point's heave z0 [m] (down)
-    and surge [m] (forward) at t [s], for the packed harmonics `data` (pack). The time factors cos, sin of
-    w t + phi are shared by every point; each point adds one exponential and one cos, sin per harmonic."""
+def series_nodes(field: WaveField, refs: np.ndarray, T: float, dt: float) -> np.ndarray:
+    """The time coefficients of every group's series at the nodes t = 0, dt, ... (>= T), (K, 3 CHANNELS G): per
+    group the real and imaginary parts of G_m(t) = r(t) sum_j c_j(t) e^(-k_j zeta) (-k_j)^m and of the image term
+    G'_m(t) = r(t) sum_j c_j(t) d_j e^(k_j conj(zeta)) k_j^m (m = 0 .. M), each with two time derivatives
+    (value, d/dt, d2/dt2, the engine signal's triple); c_j(t) = c a_j w_j e^(i (w_j t + phi_j)), zeta = z + i s xi
+    of the group's reference (module docstring: the field is sum_m G_m Delta^m / m! at an offset Delta)."""
+    from tuvgen.sea.waves import build_up_ramp, ramped, signal_nodes
+    s, k, d, c = field.coefficients()
+    K = signal_nodes(T, dt)
+    t = dt * np.arange(K)
+    A = c * field.a * field.w
+    ph = np.exp(1j * (np.outer(t, field.w) + field.phi))  # (K, J)
+    m = np.arange(SERIES_ORDER + 1)
+    r = tuple(x[:, None] for x in build_up_ramp(t, field.build_up))
+    cols = []
+    for zx in refs:
+        zeta = zx[1] + 1j * s * zx[0]
+        for R in (np.exp(-k * zeta)[:, None] * (-k[:, None]) ** m,
+                  (d * np.exp(k * np.conj(zeta)))[:, None] * k[:, None] ** m):  # (J, M + 1)
+            raw = [(ph * (A * (1j * field.w) ** q)) @ R for q in range(3)]  # (K, M + 1) each: d^q/dt^q
+            v = ramped(r, raw)  # the build-up: (r G)^(q)
+            for part in (np.real, np.imag):
+                for j in range(SERIES_ORDER + 1):
+                    cols += [part(v[0][:, j]), part(v[1][:, j]), part(v[2][:, j])]
+    return np.ascontiguousarray(np.column_stack(cols))
+
+
+def series_bound(field: WaveField, refs: np.ndarray, radius: float = SERIES_RADIUS) -> float:
+    """A bound on the series' truncation within `radius` [m] of every reference, relative to the water's RMS
+    velocity amplitude at the shallowest reference: sum_j |A_j| |e^(-k_j zeta)| (k_j R)^(M+1) / (M+1)! e^(k_j R)."""
+    s, k, d, c = field.coefficients()
+    A = np.abs(c * field.a * field.w)
+    M1 = SERIES_ORDER + 1
+    tail = (k * radius) ** M1 / math.factorial(M1) * np.exp(k * radius)
+    z = refs[:, 1].min()
+    E = np.exp(-k * max(z, 0.0))
+    scale = float(np.sqrt(np.sum((A * E) ** 2))) or 1.0
+    return float(np.sum(A * (E + d / E) * tail)) / scale
+
+
+def series_expression(r, z0, surge, s, refs, chan, groups):
+    """The input w (4 P) of the model's *_w functions from the series (CasADi): point i of group g at the offset
+    Delta = (z0 + r_z - z_g) + i s (surge + r_x - xi_g) from its reference; chan: the e slots of the groups'
+    channels (3 CHANNELS G: value, d/dt, d2/dt2 each), refs (2 G) the references (xi_g, z_g)."""
     import casadi as ca
-    s, B = data[0], data[1]
-    blk = [data[2 + i * slots:2 + (i + 1) * slots] for i in range(PER_HARMONIC)]
-    A, w, k, phi, d = blk
-    wt = w * t + phi
-    ct, st = ca.cos(wt), ca.sin(wt)
-    # the build-up ramp (quintic smoothstep; r = 1, r' = 0 without one)
-    sr = ca.if_else(B > 0, ca.fmin(ca.fmax(t / ca.fmax(B, 1e-300), 0), 1), 1)
-    ramp = 10 * sr ** 3 - 15 * sr ** 4 + 6 * sr ** 5
-    dramp = ca.if_else(B > 0, 30 * sr ** 2 * (1 - sr) ** 2 / ca.fmax(B, 1e-300), 0)
+    M1 = SERIES_ORDER + 1
     out = []
-    for i in range(r.shape[1]):
-        xi, z = surge + r[0, i], z0 + r[1, i]
-        E = ca.exp(-k * z)
-        C, S = E + d / E, E - d / E
-        kx = s * k * xi  # theta = wt - kx: cos, sin by the angle-difference rule (the time part shared)
-        ck, sk = ca.cos(kx), ca.sin(kx)
-        cth, sth = ct * ck + st * sk, st * ck - ct * sk
-        AC, AS = A * C, A * S
-        ux, uz = s * ca.dot(AC, cth), ca.dot(AS, sth)
-        ax, az = -s * ca.dot(AC * w, sth), ca.dot(AS * w, cth)
-        out += [ramp * ux, ramp * uz, dramp * ux + ramp * ax, dramp * uz + ramp * az]
+    for i, g in enumerate(groups):
+        dz = z0 + r[1, i] - refs[2 * g + 1]
+        dx = s * (surge + r[0, i] - refs[2 * g])
+        base = 3 * CHANNELS * g
+
+        def series(block, q, conj):
+            """sum_m (G_m / m!) Delta^m (Horner), G_m's q-th time derivative; conj: in conj(Delta) (the image)."""
+            re = [chan[base + 3 * (2 * block * M1 + j) + q] for j in range(M1)]
+            im = [chan[base + 3 * ((2 * block + 1) * M1 + j) + q] for j in range(M1)]
+            ddx = -dx if conj else dx
+            pr, pi = re[-1] / math.factorial(M1 - 1), im[-1] / math.factorial(M1 - 1)
+            for j in range(M1 - 2, -1, -1):
+                pr, pi = pr * dz - pi * ddx + re[j] / math.factorial(j), pr * ddx + pi * dz + im[j] / math.factorial(j)
+            return pr, pi
+        (vr, vi), (wr, wi) = series(0, 0, False), series(1, 0, True)
+        (ar, ai), (br, bi) = series(0, 1, False), series(1, 1, True)
+        out += [s * (vr + wr), vi - wi, s * (ar + br), ai - bi]
     return ca.vertcat(*out)
+
+
+def loop_sizes(n_loads: int, lumped: bool) -> tuple[int, int]:
+    """(the pp entries after the plant's parameters: s and the references, the e slots after ENVIRONMENT: the
+    groups' channels) of a water loop whose model has n_loads cable load points."""
+    G = max(point_groups(n_loads, lumped)) + 1
+    return 1 + 2 * G, 3 * CHANNELS * G
 
 
 def field_of(heave, g: float) -> WaveField | None:
@@ -200,5 +230,6 @@ def field_of(heave, g: float) -> WaveField | None:
                      float(depth), heading, float(heave.build_up), float(g))
 
 
-__all__ = ["DROP_TOL", "WAVE_SLOTS", "HEADINGS", "WaveField", "dispersion", "field_of", "packed_size", "still_water",
-           "water_expression"]
+__all__ = ["CHANNELS", "HEADINGS", "SERIES_ORDER", "SERIES_RADIUS", "SERIES_TOL", "WaveField", "dispersion",
+           "field_of", "group_references", "loop_sizes", "point_groups", "series_bound", "series_expression",
+           "series_nodes"]
