@@ -138,9 +138,10 @@ def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float)
         return out, None
     bound = kin.series_bound(field, refs)
     if bound > kin.SERIES_TOL:
-        raise ParameterError(f"--wave-kinematics: the water's series about the force points is bounded by {bound:.2g} "
-                             f"of its motion within {kin.SERIES_RADIUS:g} m (at most {kin.SERIES_TOL:g}): a longer "
-                             f"period (--sea HS:TP) or a deeper vehicle")
+        raise ParameterError(f"--wave-kinematics: the water's series about the force points (the shallowest at "
+                             f"{refs[:, 1].min():.3g} m) is bounded by {bound:.2g} of its motion within "
+                             f"{kin.SERIES_RADIUS:g} m, at most {kin.SERIES_TOL:g}: cable nodes near the surface need "
+                             f"fewer segments (--n), a longer period (--sea HS:TP) or a deeper vehicle")
     dt = heave.node_dt()
     return out, (dt, kin.series_nodes(field, refs, T, dt))
 

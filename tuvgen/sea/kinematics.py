@@ -160,6 +160,9 @@ def series_nodes(field: WaveField, refs: np.ndarray, T: float, dt: float) -> np.
         zeta = zx[1] + 1j * s * zx[0]
         for R in (np.exp(-k * zeta)[:, None] * (-k[:, None]) ** m,
                   (d * np.exp(k * np.conj(zeta)))[:, None] * k[:, None] ** m):  # (J, M + 1)
+            if not np.any(R):  # deep water's image term: zero channels, no sums
+                cols += [np.zeros(K)] * (6 * (SERIES_ORDER + 1))
+                continue
             raw = [(ph * (A * (1j * field.w) ** q)) @ R for q in range(3)]  # (K, M + 1) each: d^q/dt^q
             v = ramped(r, raw)  # the build-up: (r G)^(q)
             for part in (np.real, np.imag):
