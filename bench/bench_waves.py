@@ -59,7 +59,7 @@ def main(argv=None):
                 h = heave.with_kinematics() if water else heave
                 t[water], res = timed(lambda: simulate(sim, ls, np.zeros(4), T_RUN, heave=h))
                 if acc == "study":
-                    pp, waves = water_inputs(sim, ls, ls.plant_params.vector(), h, T_RUN)
+                    pp, waves, _ = water_inputs(sim, ls, ls.plant_params.vector(), h, T_RUN)
                     e = ls.e if waves is None else np.concatenate([ls.e, waves[1][int(20.0 / waves[0])]])
                     s0 = initial_state(ls, np.zeros(4))
                     args = (s0, 20.0, pp, ls.design_params.vector(), ls.c, e)

@@ -192,6 +192,19 @@ def test_off_by_default_and_still_water_on_the_water_model(kalman_water):
         simulate(Simulator(1, "lqi-kalman"), ls0, np.zeros(4), 40.0, heave=heave.with_kinematics())
     moving = simulate(sim_w, ls_w, np.zeros(4), 40.0, heave=heave.with_kinematics())
     assert moving.success and np.max(np.abs(moving.y[:, 0] - base.y[:, 0])) > 1e-4  # the water moves the vehicle
+    assert moving.valid
+
+
+def test_a_run_beyond_the_series_radius_leaves_the_models_validity(kalman_water, monkeypatch):
+    """The series is bounded within SERIES_RADIUS of its references: a run whose points go further (here: a radius
+    smaller than the heave) is flagged invalid, naming the distance (a number is never silently outside it)."""
+    from tuvgen.sea import kinematics as kin
+    sim_w, ls_w = kalman_water
+    monkeypatch.setattr(kin, "SERIES_RADIUS", 0.2)
+    monkeypatch.setattr(kin, "SERIES_TOL", 1.0)
+    res = simulate(sim_w, ls_w, np.zeros(4), 30.0, heave=realise_sea(2.0, 8.0, seed=1).with_build_up(16.0)
+                   .with_kinematics())
+    assert not res.valid and "series reference" in res.validity
 
 
 def test_simulate_and_montecarlo_cli_at_sea_with_the_waves_water_motion(kalman_water, tmp_path, capsys):

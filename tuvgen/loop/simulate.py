@@ -94,7 +94,7 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     fin = _finish(sim, segs) if finish == "predict" else None
     signals = {}  # one node set per distinct (heave, gusts): a batch often shares one (a record, a swell)
 
-    water = [water_inputs(sim, ls, pp, h, T) for h in heaves]  # (pp, wave channels' nodes) of each run
+    water = [water_inputs(sim, ls, pp, h, T) for h in heaves]  # (pp, wave channels, radius check) of each run
 
     def signal(h, g, waves):
         key = (id(h), id(g))
@@ -105,14 +105,20 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": wi[0], "pc": pc, "e": ls.e, "segments": run_segs,
              "finish": fin, "signal": signal(h, g, wi[1])} for w, h, g, wi in zip(W0, heaves, gustss, water)]
     seg_data, template, described = segment_data(segs), inputs_template(ls, T, schedule, finish, x_plant, on_slack), {}
-    post = lambda i, traj, samp, pred, info: result(run_record(
-        sim, seg_data, traj, samp, T, tol, pred, run_inputs(template, W0[i], heaves[i], gustss[i], described), info))
+    def post(i, traj, samp, pred, info):
+        res = result(run_record(sim, seg_data, traj, samp, T, tol, pred,
+                                run_inputs(template, W0[i], heaves[i], gustss[i], described), info))
+        note = water[i][2](res) if water[i][2] is not None else None
+        if note:  # the water's series left the radius it is bounded for: outside the model's validity, as a slack link
+            res.validity = note if res.validity is None else f"{res.validity}; {note}"
+        return res
     return sim.run_many(jobs, T, stop_on_failure=stop_on_failure, workers=workers, post=post, progress=progress,
                         stop_on_slack=on_slack == "stop")
 
 
 def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float):
-    """(the loop's plant vector, the wave channels' signal or None) of one run: pp itself for a loop without the
+    """(the loop's plant vector, the wave channels' signal or None, a check of the run's result or None:
+    series_radius_check) of one run: pp itself for a loop without the
     water's motion; for a water loop (model option water=moving) pp with the heading's sign and the groups'
     reference points after it (the points at the plant's starting state), and the groups' series coefficients on
     the heave's node grid (tuvgen.sea.kinematics.series_nodes: the same realisation as the heave; None, the water
@@ -124,7 +130,7 @@ def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float)
         if getattr(heave, "kinematics", None) is not None:
             raise ParameterError("the sea's wave kinematics need a plant of the water's motion (model option "
                                  "water=moving, which --wave-kinematics adds to --cable)")
-        return pp, None
+        return pp, None, None
     from tuvgen.model.loader import load_model
     m = load_model(ls.n, cable=ls.cable, functions=["water_points"], generate=True)
     x = ls.x_start if ls.x_start is not None else ls.plant_eq
@@ -135,7 +141,7 @@ def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float)
     s = kin.HEADINGS[field.heading] if field is not None else -1.0
     out = np.concatenate([pp, [s], refs.ravel()])
     if field is None:
-        return out, None
+        return out, None, None
     bound = kin.series_bound(field, refs)
     if bound > kin.SERIES_TOL:
         raise ParameterError(f"--wave-kinematics: the water's series about the force points (the shallowest at "
@@ -143,7 +149,30 @@ def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float)
                              f"{kin.SERIES_RADIUS:g} m, at most {kin.SERIES_TOL:g}: cable nodes near the surface need "
                              f"fewer segments (--n), a longer period (--sea HS:TP) or a deeper vehicle")
     dt = heave.node_dt()
-    return out, (dt, kin.series_nodes(field, refs, T, dt))
+    return out, (dt, kin.series_nodes(field, refs, T, dt)), lambda res: series_radius_check(m, ls, heave, refs,
+                                                                                          groups, res)
+
+
+def series_radius_check(m, ls: LoopSetup, heave, refs, groups, res) -> str | None:
+    """None, or how a run's force points left the radius about their references within which the water's series
+    is bounded (tuvgen.sea.kinematics.SERIES_RADIUS), at its samples: the offset includes the heave and surge."""
+    from tuvgen.sea import kinematics as kin
+    if res.x is None or len(res.t) == 0:
+        return None
+    fn = m.f["water_points"].map(len(res.t))
+    P = len(groups)
+    r = np.array(fn(np.asarray(res.x, float).T, ls.plant_params.vector())).reshape(2, len(res.t), P)
+    z0 = np.asarray(heave.z0(res.t), float)
+    xs = np.asarray(heave.surge.z0(res.t), float) if getattr(heave, "surge", None) is not None else 0.0 * z0
+    g = np.asarray(groups)
+    dz = z0[:, None] + r[1] - refs[g, 1][None, :]
+    dx = xs[:, None] + r[0] - refs[g, 0][None, :]
+    d = np.hypot(dz, dx)
+    k = np.unravel_index(int(np.argmax(d)), d.shape)
+    if d[k] <= kin.SERIES_RADIUS:
+        return None
+    return (f"the water's motion: a force point moved {d[k]:.3g} m from its series reference at t = {res.t[k[0]]:.4g} "
+            f"s, beyond the {kin.SERIES_RADIUS:g} m within which the wave kinematics' series is bounded")
 
 
 def check_schedule(ls: LoopSetup, schedule, T: float) -> None:
