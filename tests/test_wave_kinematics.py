@@ -103,7 +103,7 @@ def test_the_engines_series_is_the_closed_form(depth, heading, build_up):
         for p in range(3):
             ref = np.array(f.kinematics(0.3 + R[0, p], 0.7 + R[1, p], 0.1 * i))
             assert np.max(np.abs(got[p] - ref)) <= 1e-9 * max(np.max(np.abs(ref)), 1e-12)
-    assert kin.series_bound(f, refs) < 1e-4
+    assert kin.series_bound(f, refs, kin.series_radius(h, 40.0)) < 1e-6
 
 
 @pytest.fixture(scope="module")
@@ -196,12 +196,11 @@ def test_off_by_default_and_still_water_on_the_water_model(kalman_water):
 
 
 def test_a_run_beyond_the_series_radius_leaves_the_models_validity(kalman_water, monkeypatch):
-    """The series is bounded within SERIES_RADIUS of its references: a run whose points go further (here: a radius
+    """The series is bounded within series_radius of its references: a run whose points go further (here: a radius
     smaller than the heave) is flagged invalid, naming the distance (a number is never silently outside it)."""
     from tuvgen.sea import kinematics as kin
     sim_w, ls_w = kalman_water
-    monkeypatch.setattr(kin, "SERIES_RADIUS", 0.2)
-    monkeypatch.setattr(kin, "SERIES_TOL", 1.0)
+    monkeypatch.setattr(kin, "series_radius", lambda heave, T: 0.2)
     res = simulate(sim_w, ls_w, np.zeros(4), 30.0, heave=realise_sea(2.0, 8.0, seed=1).with_build_up(16.0)
                    .with_kinematics())
     assert not res.valid and "series reference" in res.validity

@@ -142,21 +142,22 @@ def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float)
     out = np.concatenate([pp, [s], refs.ravel()])
     if field is None:
         return out, None, None
-    bound = kin.series_bound(field, refs)
+    radius = kin.series_radius(heave, T)
+    bound = kin.series_bound(field, refs, radius)
     if bound > kin.SERIES_TOL:
         raise ParameterError(f"--wave-kinematics: the water's series about the force points (the shallowest at "
-                             f"{refs[:, 1].min():.3g} m) is bounded by {bound:.2g} of its motion within "
-                             f"{kin.SERIES_RADIUS:g} m, at most {kin.SERIES_TOL:g}: cable nodes near the surface need "
-                             f"fewer segments (--n), a longer period (--sea HS:TP) or a deeper vehicle")
+                             f"{refs[:, 1].min():.3g} m) is bounded by {bound:.2g} of its motion within {radius:.3g} m "
+                             f"(the heave, surge and {kin.SERIES_MARGIN:g} m), at most {kin.SERIES_TOL:g}: cable nodes "
+                             f"near the surface need fewer segments (--n), a longer period (--sea HS:TP) or a deeper "
+                             f"vehicle")
     dt = heave.node_dt()
     return out, (dt, kin.series_nodes(field, refs, T, dt)), lambda res: series_radius_check(m, ls, heave, refs,
-                                                                                          groups, res)
+                                                                                          groups, res, radius)
 
 
-def series_radius_check(m, ls: LoopSetup, heave, refs, groups, res) -> str | None:
-    """None, or how a run's force points left the radius about their references within which the water's series
-    is bounded (tuvgen.sea.kinematics.SERIES_RADIUS), at its samples: the offset includes the heave and surge."""
-    from tuvgen.sea import kinematics as kin
+def series_radius_check(m, ls: LoopSetup, heave, refs, groups, res, radius: float) -> str | None:
+    """None, or how a run's force points left the radius [m] about their references within which the water's series
+    is bounded (tuvgen.sea.kinematics.series_radius), at its samples: the offset includes the heave and surge."""
     if res.x is None or len(res.t) == 0:
         return None
     fn = m.f["water_points"].map(len(res.t))
@@ -169,10 +170,10 @@ def series_radius_check(m, ls: LoopSetup, heave, refs, groups, res) -> str | Non
     dx = xs[:, None] + r[0] - refs[g, 0][None, :]
     d = np.hypot(dz, dx)
     k = np.unravel_index(int(np.argmax(d)), d.shape)
-    if d[k] <= kin.SERIES_RADIUS:
+    if d[k] <= radius:
         return None
     return (f"the water's motion: a force point moved {d[k]:.3g} m from its series reference at t = {res.t[k[0]]:.4g} "
-            f"s, beyond the {kin.SERIES_RADIUS:g} m within which the wave kinematics' series is bounded")
+            f"s, beyond the {radius:.3g} m within which the wave kinematics' series is bounded")
 
 
 def check_schedule(ls: LoopSetup, schedule, T: float) -> None:

@@ -35,7 +35,8 @@ entire function of the point's complex offset Delta = zeta - zeta_g, so
 signals computed once per run on the heave's node grid (series_nodes: every harmonic of the realisation) and
 interpolated by the adaptive engine like the heave, so a right-hand side evaluates only a degree-M polynomial per
 point, from the state's point positions, the heave z0 and the surge (an exact Jacobian). The truncation is bounded
-for |Delta| <= SERIES_RADIUS (series_bound); against the closed form it is exact to 1e-10 at offsets of metres.
+for |Delta| <= series_radius (the run's heave and surge and SERIES_MARGIN: series_bound); against the closed form
+it is exact to 1e-10 at offsets of metres.
 """
 from __future__ import annotations
 
@@ -115,8 +116,8 @@ class WaveField:
 
 
 # ---- the engine's form: a series about each rigid group of force points, its time coefficients as signals ----
-SERIES_ORDER = 8  # M: the series' last power of the offset from the group's reference point
-SERIES_RADIUS = 10.0  # [m] the offset from the reference within which the truncation is bounded (series_bound)
+SERIES_ORDER = 12  # M: the series' last power of the offset from the group's reference point
+SERIES_MARGIN = 3.0  # [m] a force point's own motion from its start allowed beside the heave and surge (series_radius)
 CHANNELS = 4 * (SERIES_ORDER + 1)  # real signal channels per group: Re, Im of G_m and of the image term G'_m
 SERIES_TOL = 1e-3  # the largest truncation bound (series_bound) a run may have: refused beyond
 
@@ -171,7 +172,17 @@ def series_nodes(field: WaveField, refs: np.ndarray, T: float, dt: float) -> np.
     return np.ascontiguousarray(np.column_stack(cols))
 
 
-def series_bound(field: WaveField, refs: np.ndarray, radius: float = SERIES_RADIUS) -> float:
+def series_radius(heave, T: float) -> float:
+    """The radius [m] about the references within which a run's series must hold: the largest heave and surge of
+    the run (on a 0.05 s grid over [0, T]) plus SERIES_MARGIN (the points' own motion; series_radius_check in
+    tuvgen.loop.simulate flags a run that goes further)."""
+    t = np.arange(0.0, T + 0.05, 0.05)
+    z = float(np.max(np.abs(heave.z0(t))))
+    x = float(np.max(np.abs(heave.surge.z0(t)))) if getattr(heave, "surge", None) is not None else 0.0
+    return z + x + SERIES_MARGIN
+
+
+def series_bound(field: WaveField, refs: np.ndarray, radius: float) -> float:
     """A bound on the series' truncation within `radius` [m] of every reference, relative to the water's RMS
     velocity amplitude at the shallowest reference: sum_j |A_j| |e^(-k_j zeta)| (k_j R)^(M+1) / (M+1)! e^(k_j R)."""
     s, k, d, c = field.coefficients()
@@ -233,6 +244,6 @@ def field_of(heave, g: float) -> WaveField | None:
                      float(depth), heading, float(heave.build_up), float(g))
 
 
-__all__ = ["CHANNELS", "HEADINGS", "SERIES_ORDER", "SERIES_RADIUS", "SERIES_TOL", "WaveField", "dispersion",
+__all__ = ["CHANNELS", "HEADINGS", "SERIES_MARGIN", "SERIES_ORDER", "SERIES_TOL", "WaveField", "dispersion",
            "field_of", "group_references", "loop_sizes", "point_groups", "series_bound", "series_expression",
-           "series_nodes"]
+           "series_nodes", "series_radius"]
