@@ -104,6 +104,17 @@ def test_the_engines_series_is_the_closed_form(depth, heading, build_up):
             ref = np.array(f.kinematics(0.3 + R[0, p], 0.7 + R[1, p], 0.1 * i))
             assert np.max(np.abs(got[p] - ref)) <= 1e-9 * max(np.max(np.abs(ref)), 1e-12)
     assert kin.series_bound(f, refs, kin.series_radius(h, 40.0)) < 1e-6
+    # a cable node near the surface (n = 5's first, 10 m down), its own group, 3.5 m from its reference
+    groups5 = kin.point_groups(5, True)
+    R5 = np.array([[-20.0, -40.0, -60.0, -80.0, -99.0, -99.0, -99.7], [10.0, 20.0, 30.0, 40.0, 49.0, 49.2, 49.2]])
+    refs5 = kin.group_references(R5, groups5)
+    nodes5 = kin.series_nodes(f, refs5, 20.0, 0.1)
+    r7, rf5, ch5 = ca.SX.sym("r", 2, 7), ca.SX.sym("rf", refs5.size), ca.SX.sym("ch", nodes5.shape[1])
+    fn5 = ca.Function("w", [r7, z0, xs, s, rf5, ch5], [kin.series_expression(r7, z0, xs, s, rf5, ch5, groups5)])
+    got = np.array(fn5(R5 + np.array([[1.0] * 7, [1.5] * 7]), 1.2, 0.3, kin.HEADINGS[heading], refs5.ravel(),
+                       nodes5[150])).reshape(7, 4)
+    ref = np.array(f.kinematics(0.3 + R5[0, 0] + 1.0, 1.2 + R5[1, 0] + 1.5, 15.0))
+    assert np.max(np.abs(got[0] - ref)) <= 1e-7 * np.max(np.abs(ref))
 
 
 @pytest.fixture(scope="module")
