@@ -207,11 +207,12 @@ def test_off_by_default_and_still_water_on_the_water_model(kalman_water):
 
 
 def test_a_run_beyond_the_series_radius_leaves_the_models_validity(kalman_water, monkeypatch):
-    """The series is bounded within series_radius of its references: a run whose points go further (here: a radius
-    smaller than the heave) is flagged invalid, naming the distance (a number is never silently outside it)."""
+    """The series is bounded within series_radius of its references (the heave, surge and SERIES_MARGIN of the
+    points' own motion): a run whose points move further (here: a margin of 2 mm) is flagged invalid, naming the
+    distance (a number is never silently outside it)."""
     from tuvgen.sea import kinematics as kin
     sim_w, ls_w = kalman_water
-    monkeypatch.setattr(kin, "series_radius", lambda heave, T: 0.2)
+    monkeypatch.setattr(kin, "SERIES_MARGIN", 0.002)  # the points' own motion at sea is more
     res = simulate(sim_w, ls_w, np.zeros(4), 30.0, heave=realise_sea(2.0, 8.0, seed=1).with_build_up(16.0)
                    .with_kinematics())
     assert not res.valid and "series reference" in res.validity

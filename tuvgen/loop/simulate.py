@@ -151,29 +151,26 @@ def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float)
                              f"near the surface need fewer segments (--n), a longer period (--sea HS:TP) or a deeper "
                              f"vehicle")
     dt = heave.node_dt()
-    return out, (dt, kin.series_nodes(field, refs, T, dt)), lambda res: series_radius_check(m, ls, heave, refs,
-                                                                                          groups, res, radius)
+    return out, (dt, kin.series_nodes(field, refs, T, dt)), lambda res: series_radius_check(m, ls, refs, groups,
+                                                                                          res)
 
 
-def series_radius_check(m, ls: LoopSetup, heave, refs, groups, res, radius: float) -> str | None:
-    """None, or how a run's force points left the radius [m] about their references within which the water's series
-    is bounded (tuvgen.sea.kinematics.series_radius), at its samples: the offset includes the heave and surge."""
+def series_radius_check(m, ls: LoopSetup, refs, groups, res) -> str | None:
+    """None, or how a run's force points moved further from their references than SERIES_MARGIN (at its samples),
+    beyond which the water's series is not bounded (tuvgen.sea.kinematics.series_radius: the heave and surge are
+    within it already)."""
+    from tuvgen.sea.kinematics import SERIES_MARGIN
     if res.x is None or len(res.t) == 0:
         return None
     fn = m.f["water_points"].map(len(res.t))
-    P = len(groups)
-    r = np.array(fn(np.asarray(res.x, float).T, ls.plant_params.vector())).reshape(2, len(res.t), P)
-    z0 = np.asarray(heave.z0(res.t), float)
-    xs = np.asarray(heave.surge.z0(res.t), float) if getattr(heave, "surge", None) is not None else 0.0 * z0
+    r = np.array(fn(np.asarray(res.x, float).T, ls.plant_params.vector())).reshape(2, len(res.t), len(groups))
     g = np.asarray(groups)
-    dz = z0[:, None] + r[1] - refs[g, 1][None, :]
-    dx = xs[:, None] + r[0] - refs[g, 0][None, :]
-    d = np.hypot(dz, dx)
+    d = np.hypot(r[0] - refs[g, 0][None, :], r[1] - refs[g, 1][None, :])
     k = np.unravel_index(int(np.argmax(d)), d.shape)
-    if d[k] <= radius:
+    if d[k] <= SERIES_MARGIN:
         return None
     return (f"the water's motion: a force point moved {d[k]:.3g} m from its series reference at t = {res.t[k[0]]:.4g} "
-            f"s, beyond the {radius:.3g} m within which the wave kinematics' series is bounded")
+            f"s, beyond the {SERIES_MARGIN:g} m within which the wave kinematics' series is bounded")
 
 
 def check_schedule(ls: LoopSetup, schedule, T: float) -> None:

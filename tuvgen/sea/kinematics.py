@@ -174,12 +174,13 @@ def series_nodes(field: WaveField, refs: np.ndarray, T: float, dt: float) -> np.
 
 def series_radius(heave, T: float) -> float:
     """The radius [m] about the references within which a run's series must hold: the largest heave and surge of
-    the run (on a 0.05 s grid over [0, T]) plus SERIES_MARGIN (the points' own motion; series_radius_check in
-    tuvgen.loop.simulate flags a run that goes further)."""
-    t = np.arange(0.0, T + 0.05, 0.05)
+    the run plus SERIES_MARGIN (the points' own motion from their start: series_radius_check in tuvgen.loop.simulate
+    flags a run whose points go further). The largest values on the signal's node grid (0.6 / w_max apart: within
+    (w dt)^2 / 8 = 4.5 % of the peak), times 1.05."""
+    t = np.arange(0.0, T + heave.node_dt(), heave.node_dt())
     z = float(np.max(np.abs(heave.z0(t))))
     x = float(np.max(np.abs(heave.surge.z0(t)))) if getattr(heave, "surge", None) is not None else 0.0
-    return z + x + SERIES_MARGIN
+    return 1.05 * (z + x) + SERIES_MARGIN
 
 
 def series_bound(field: WaveField, refs: np.ndarray, radius: float) -> float:
