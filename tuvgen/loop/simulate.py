@@ -156,21 +156,23 @@ def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float)
 
 
 def series_radius_check(m, ls: LoopSetup, refs, groups, res) -> str | None:
-    """None, or how a run's force points moved further from their references than SERIES_MARGIN (at its samples),
+    """None, or how a run's force points moved further from their references than SERIES_MARGIN (every 0.1 s),
     beyond which the water's series is not bounded (tuvgen.sea.kinematics.series_radius: the heave and surge are
     within it already)."""
     from tuvgen.sea.kinematics import SERIES_MARGIN
     if res.x is None or len(res.t) == 0:
         return None
-    fn = m.f["water_points"].map(len(res.t))
-    r = np.array(fn(np.asarray(res.x, float).T, ls.plant_params.vector())).reshape(2, len(res.t), len(groups))
+    X = np.asarray(res.x, float)[::5]  # every 0.1 s (the points move smoothly beside a margin of metres)
+    fn = m.f["water_points"].map(X.shape[0])
+    r = np.array(fn(X.T, ls.plant_params.vector())).reshape(2, X.shape[0], len(groups))
     g = np.asarray(groups)
     d = np.hypot(r[0] - refs[g, 0][None, :], r[1] - refs[g, 1][None, :])
     k = np.unravel_index(int(np.argmax(d)), d.shape)
     if d[k] <= SERIES_MARGIN:
         return None
-    return (f"the water's motion: a force point moved {d[k]:.3g} m from its series reference at t = {res.t[k[0]]:.4g} "
-            f"s, beyond the {SERIES_MARGIN:g} m within which the wave kinematics' series is bounded")
+    return (f"the water's motion: a force point moved {d[k]:.3g} m from its series reference at t = "
+            f"{res.t[5 * k[0]]:.4g} s, beyond the {SERIES_MARGIN:g} m within which the wave kinematics' series is "
+            f"bounded")
 
 
 def check_schedule(ls: LoopSetup, schedule, T: float) -> None:

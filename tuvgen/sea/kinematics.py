@@ -164,7 +164,7 @@ def series_nodes(field: WaveField, refs: np.ndarray, T: float, dt: float) -> np.
             if not np.any(R):  # deep water's image term: zero channels, no sums
                 cols += [np.zeros(K)] * (6 * (SERIES_ORDER + 1))
                 continue
-            raw = [(ph * (A * (1j * field.w) ** q)) @ R for q in range(3)]  # (K, M + 1) each: d^q/dt^q
+            raw = [ph @ ((A * (1j * field.w) ** q)[:, None] * R) for q in range(3)]  # (K, M + 1): d^q/dt^q
             v = ramped(r, raw)  # the build-up: (r G)^(q)
             for part in (np.real, np.imag):
                 for j in range(SERIES_ORDER + 1):
