@@ -23,8 +23,8 @@ heading's sign and the references after the plant's parameters in pp. Why this w
 harmonics is done once per run, on the signal's node grid, in numpy (all 200 harmonics), so a right-hand side
 evaluates only the interpolated coefficients and a short polynomial in each point's offset from its reference
 (its depth and position from the state, the heave and surge: an exact Jacobian through the points), instead of
-an exponential, a sine and a cosine per harmonic and point (that direct sum cost 11-22x a 300 s run, the series
-1.9-3.7x: BENCHMARKS_WAVES.md); the
+an exponential, a sine and a cosine per harmonic and point (that direct sum cost 11-22x a 300 s run of C2, the
+series about 2x: BENCHMARKS_WAVES.md); the
 series of the entire function is exact to 1e-10 within metres (tests/test_wave_kinematics.py), its truncation
 bounded (series_bound). One realisation drives the heave and the water, the same signal machinery.
 """
