@@ -115,8 +115,8 @@ def build_parser(prog: str = PROG):
         ["case", "params", "n", "hydro-scale", "payload-scale", "v0", "format", "controller", "w0", "T", "v0-profile",
          "u-limit", "eps", "method", "rtol", "atol", "h", "initial", "cable", "on-slack", "stop-on-failure", "csv",
          "plot", "animate", "netcdf", "switch", "reference", "w0-file", "current", "heave", "sea", "gusts", "seed",
-         "build-up", "conditions", "hardware", "rate", "discretisation", "noise", "servo", "delay", "noise-seed",
-         "design"],
+         "build-up", "conditions", "wave-kinematics", "hardware", "rate", "discretisation", "noise", "servo", "delay",
+         "noise-seed", "design"],
         epilog=__doc__.split("Examples::")[1], raw=True,
         plot={"help": "write the run's figure (depth, attitude, wings, errors, W, v0, tension) to this PNG"},
         noise_seed={"flags": ["--noise-seed"]})
@@ -167,6 +167,9 @@ def body(a, prog: str = PROG) -> int:
     if any(v is not None for v in (a.hardware, a.rate, a.discretisation, a.noise, a.servo, a.delay, a.noise_seed)):
         from tuvgen.cli.export import hardware_from_args
         hw = hardware_from_args(a)
+        if sea.kinematics:  # before the compile: the sampled loop's plant has no water motion
+            raise ParameterError("the sampled loop (--hardware, --rate, ...) does not take the waves' water motion yet: "
+                                 "drop --wave-kinematics, or simulate the continuous loop")
         for opt, given in (("--w0-file", a.w0_file is not None),
                            ("--method", a.method is not None), ("--h", a.h is not None)):
             if given:

@@ -29,7 +29,8 @@ import numpy as np
 from tuvgen import defaults
 from tuvgen.errors import ParameterError
 from tuvgen.loop import controllers as _controllers
-from tuvgen.loop.adaptive import METHODS, STATUS, NativeLoop
+from tuvgen.config.integration import Integration
+from tuvgen.loop.adaptive import METHODS, STATUS, Call, Events, NativeLoop, Steps
 from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
 # the RK4 pieces' home was here: their names are this module's too (__all__)
@@ -128,7 +129,7 @@ class Simulator:
         du = ca.Function(f"loop_du_{tag}", sx, [ca.densify(ca.jacobian(u_app, sx[0])), u_app])
         if self.native is not None:
             jac, out = self.native.compiled("jac"), self.native.compiled("out")
-            de0 = np.zeros(SIGNAL_SLOTS.stop - SIGNAL_SLOTS.start)  # a steady environment (the tail's)
+            de0 = np.zeros(self.rhs.size1_in(5) - SIGNAL_SLOTS.start)  # a steady environment (the tail's)
             self._jac = lambda *a: (lambda r: (r[0], r[2]))(jac(*a, de0))  # (J, df/dt, sdot) -> (J, sdot)
             self._out = out
             self._du = self._compiled(du, du.name())
@@ -217,6 +218,9 @@ class Simulator:
         or the moving environment (the tow point's heave, a gust of the current) as (t0, dt, nodes (K, 3 m),
         first e slot) (tuvgen.loop.adaptive.environment_signal), written into e's z0, z0dot, z0ddot and / or
         gust, gust_dot, gust_ddot along the run (adaptive methods only)."""
+        n_e = self.rhs.size1_in(5)
+        if len(e) < n_e:  # a water loop's series channels after ENVIRONMENT: zero (the water at rest) unless signalled
+            e = np.concatenate([np.asarray(e, float), np.zeros(n_e - len(e))])
         if self.method != "rk4":
             return self._run_adaptive(acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack,
                                       signal)
@@ -322,6 +326,8 @@ class Simulator:
         if finish is not None:
             quiet = [self.samples_per_chunk, float(finish[1]), 0.0, defaults.PREDICT_RADIUS,
                      np.asarray(finish[0], float)]
+        integration = Integration(method=self.method, rtol=self.rtol, atol=self.atol,
+                                  stop_on_failure=bool(stop_on_failure), on_slack="stop" if stop_on_slack else "continue")
         trajs, rows, predicted, h0 = [], [], None, 0.0
         info = {"method": self.method, "steps": 0, "rejected": 0, "forced": 0, "f_evals": 0, "jacobians": 0,
                 "status": "reached T", "t_stop": None}
@@ -332,11 +338,10 @@ class Simulator:
             if t > 0 and at.size:
                 s[reset_range[0]:reset_range[1]] = 0.0
             traj, row, st = self.native.integrate(
-                s, t, t_to, pp, pc, e, seg_t, seg_c, seg_r, reset_range, method=self.method, rtol=self.rtol,
-                atol=self.atol, dt=self.sample, hmin=defaults.HMIN, h0=h0, att_limit=defaults.ATTITUDE_LIMIT,
-                stop_attitude=stop_on_failure, stop_slack=stop_on_slack, max_steps=defaults.MAX_STEPS - info["steps"],
-                quiet=quiet, extremes=ext, emit_start=not trajs,
-                signal=signal, watch=progress)
+                s, t, t_to, pp, pc, e, Events(seg_t, seg_c, seg_r, reset_range), integration=integration,
+                steps=Steps(self.sample, defaults.HMIN, h0=h0, max_steps=defaults.MAX_STEPS - info["steps"],
+                            att_limit=defaults.ATTITUDE_LIMIT),
+                call=Call(quiet, ext, not trajs, watch=progress), signal=signal)
             trajs.append(traj)
             rows.append(row)
             info["steps"] += st.nsteps

@@ -112,14 +112,16 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     fin = _finish(sim, segs) if finish == "predict" else None
     signals = {}  # one node set per distinct (heave, gusts): a batch often shares one (a record, a swell)
 
-    def signal(h, g):
+    water = [water_inputs(sim, ls, pp, h, T) for h in heaves]  # (pp, wave channels, radius check) of each run
+
+    def signal(h, g, waves):
         key = (id(h), id(g))
         if key not in signals:
-            signals[key] = environment_signal(T, h, g)
+            signals[key] = environment_signal(T, h, g, waves=waves)
         return signals[key]
     run_segs = [(t, c, r) for t, c, r, _ in segs]  # one list for the batch: the engine derives its events once
-    jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": pp, "pc": pc, "e": ls.e, "segments": run_segs, "finish": fin,
-             "signal": signal(h, g)} for w, h, g in zip(W0, heaves, gustss)]
+    jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": wi[0], "pc": pc, "e": ls.e, "segments": run_segs,
+             "finish": fin, "signal": signal(h, g, wi[1])} for w, h, g, wi in zip(W0, heaves, gustss, water)]
     seg_data, template, described = segment_data(segs), inputs_template(ls, T, schedule, finish, x_plant, on_slack), {}
     crits = {}  # the criterion in words, made once per batch (it depends on the run only through at_sea)
 
@@ -129,9 +131,76 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
         sea = rec.at_sea
         if sea not in crits:
             crits[sea] = criterion_text(tol, T, sim.steps, on_slack, sea)
-        return result(rec, series=series, criterion=crits[sea])
+        check = water[i][2]
+        if check is None:
+            return result(rec, series=series, criterion=crits[sea])
+        # the water's series radius is checked on the whole run, also when the batch keeps its last sample only
+        note = check(result(rec, criterion=crits[sea]))
+        res = result(rec, series=series, criterion=crits[sea])
+        if note:  # the water's series left the radius it is bounded for: outside the model's validity, as a slack link
+            res.validity = note if res.validity is None else f"{res.validity}; {note}"
+        return res
     return sim.run_many(jobs, T, stop_on_failure=stop_on_failure, workers=workers, post=post, progress=progress,
                         stop_on_slack=on_slack == "stop")
+
+
+def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float):
+    """(the loop's plant vector, the wave channels' signal or None, a check of the run's result or None:
+    series_radius_check) of one run: pp itself for a loop without the
+    water's motion; for a water loop (model option water=moving) pp with the heading's sign and the groups'
+    reference points after it (the points at the plant's starting state), and the groups' series coefficients on
+    the heave's node grid (tuvgen.sea.kinematics.series_nodes: the same realisation as the heave; None, the water
+    at rest, without a sea). A heave asking for its kinematics on a loop without them is refused (its water would
+    silently stay at rest), and so is a sea whose series the truncation bound refuses."""
+    from tuvgen.model.options import has_water_inputs
+    from tuvgen.sea import kinematics as kin
+    if not has_water_inputs(sim.cable):
+        if getattr(heave, "kinematics", None) is not None:
+            raise ParameterError("the sea's wave kinematics need a plant of the water's motion (model option "
+                                 "water=moving, which --wave-kinematics adds to --cable)")
+        return pp, None, None
+    from tuvgen.model.loader import load_model
+    m = load_model(ls.n, cable=ls.cable, functions=["water_points"], generate=True)
+    x = ls.x_start if ls.x_start is not None else ls.plant_eq
+    r = m.call("water_points", np.asarray(x, float), ls.plant_params.vector())[0]
+    groups = kin.point_groups(r.shape[1] - 2, ls.cable.split(",")[1] == "lumped")
+    refs = kin.group_references(r, groups)
+    field = kin.field_of(heave, float(ls.plant_params.values["g"]))
+    s = kin.HEADINGS[field.heading] if field is not None else -1.0
+    out = np.concatenate([pp, [s], refs.ravel()])
+    if field is None:
+        return out, None, None
+    radius = kin.series_radius(heave, T)
+    bound = kin.series_bound(field, refs, radius)
+    if bound > kin.SERIES_TOL:
+        raise ParameterError(f"--wave-kinematics: the water's series about the force points (the shallowest at "
+                             f"{refs[:, 1].min():.3g} m) is bounded by {bound:.2g} of its motion within {radius:.3g} m "
+                             f"(the heave, surge and {kin.SERIES_MARGIN:g} m), at most {kin.SERIES_TOL:g}: cable nodes "
+                             f"near the surface need fewer segments (--n), a longer period (--sea HS:TP) or a deeper "
+                             f"vehicle")
+    dt = heave.node_dt()
+    return out, (dt, kin.series_nodes(field, refs, T, dt)), lambda res: series_radius_check(m, ls, refs, groups,
+                                                                                          res)
+
+
+def series_radius_check(m, ls: LoopSetup, refs, groups, res) -> str | None:
+    """None, or how a run's force points moved further from their references than SERIES_MARGIN (every 0.1 s),
+    beyond which the water's series is not bounded (tuvgen.sea.kinematics.series_radius: the heave and surge are
+    within it already)."""
+    from tuvgen.sea.kinematics import SERIES_MARGIN
+    if res.x is None or len(res.t) == 0:
+        return None
+    X = np.asarray(res.x, float)[::5]  # every 0.1 s (the points move smoothly beside a margin of metres)
+    fn = m.f["water_points"].map(X.shape[0])
+    r = np.array(fn(X.T, ls.plant_params.vector())).reshape(2, X.shape[0], len(groups))
+    g = np.asarray(groups)
+    d = np.hypot(r[0] - refs[g, 0][None, :], r[1] - refs[g, 1][None, :])
+    k = np.unravel_index(int(np.argmax(d)), d.shape)
+    if d[k] <= SERIES_MARGIN:
+        return None
+    return (f"the water's motion: a force point moved {d[k]:.3g} m from its series reference at t = "
+            f"{res.t[5 * k[0]]:.4g} s, beyond the {SERIES_MARGIN:g} m within which the wave kinematics' series is "
+            f"bounded")
 
 
 def check_schedule(ls: LoopSetup, schedule, T: float) -> None:
