@@ -359,7 +359,9 @@ def one_line_warnings(prog: str) -> None:
 
 # a library field whose option is named otherwise (the field -> the option's dest); every other field is the
 # option of its own name (T -> --T, on_slack -> --on-slack, build_up -> --build-up)
-FIELD_OPTIONS = {"kind": "patterns", "amplitude": "design_amplitude"}
+FIELD_OPTIONS = {"kind": "patterns", "amplitude": "design_amplitude",
+                 # a SeaState's fields: the irregular sea, the regular swell, the waves' water motion
+                 "irregular": "sea", "regular": "heave", "kinematics": "wave_kinematics"}
 
 
 def option_for(ap, field: str) -> str | None:

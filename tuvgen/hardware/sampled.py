@@ -129,8 +129,8 @@ def run_sampled(ssim: SampledSimulator, ls, hw: Hardware, w0, T: float | None = 
         heave.nodes(T)  # validates: a record shorter than the run is a one-line refusal
     from tuvgen.model.options import has_water_inputs
     if getattr(heave, "kinematics", None) is not None or has_water_inputs(ls.cable):  # its plant: still water only
-        raise ParameterError("the sampled loop (--hardware) does not take the waves' water motion yet: drop "
-                             "--wave-kinematics, or simulate the continuous loop")
+        raise ParameterError("the sampled loop (hardware) does not take the waves' water motion yet: drop "
+                             "kinematics, or simulate the continuous loop", field=("hardware", "kinematics"))
     if getattr(heave, "surge", None) is not None and not heave.surge.is_still:
         raise ParameterError("the sampled loop (the vehicle's computer) does not take the ship's surge yet: drop "
                              "[ship] surge_rao or run the continuous loop")

@@ -156,8 +156,8 @@ def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float)
     from tuvgen.sea import kinematics as kin
     if not has_water_inputs(sim.cable):
         if getattr(heave, "kinematics", None) is not None:
-            raise ParameterError("the sea's wave kinematics need a plant of the water's motion (model option "
-                                 "water=moving, which --wave-kinematics adds to --cable)")
+            raise ParameterError("the sea's water motion needs a plant of the water's motion (model option "
+                                 "water=moving, which kinematics adds to cable)", field=("kinematics", "cable"))
         return pp, None, None
     from tuvgen.model.loader import load_model
     m = load_model(ls.n, cable=ls.cable, functions=["water_points"], generate=True)
@@ -173,11 +173,11 @@ def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float)
     radius = kin.series_radius(heave, T)
     bound = kin.series_bound(field, refs, radius)
     if bound > kin.SERIES_TOL:
-        raise ParameterError(f"--wave-kinematics: the water's series about the force points (the shallowest at "
+        raise ParameterError(f"kinematics: the water's series about the force points (the shallowest at "
                              f"{refs[:, 1].min():.3g} m) is bounded by {bound:.2g} of its motion within {radius:.3g} m "
                              f"(the heave, surge and {kin.SERIES_MARGIN:g} m), at most {kin.SERIES_TOL:g}: cable nodes "
-                             f"near the surface need fewer segments (--n), a longer period (--sea HS:TP) or a deeper "
-                             f"vehicle")
+                             f"near the surface need fewer segments (n), a longer period (irregular HS:TP) or a deeper "
+                             f"vehicle", field=("kinematics", "n", "irregular"))
     dt = heave.node_dt()
     return out, (dt, kin.series_nodes(field, refs, T, dt)), lambda res: series_radius_check(m, ls, refs, groups,
                                                                                           res)

@@ -89,8 +89,8 @@ class SeaState:
         if len(given) > 1:
             raise ParameterError(f"give one tow-point motion, not both {' and '.join(given)}")
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or not 0 <= self.seed < 2 ** 63:
-            raise ParameterError(f"--seed must be an integer in 0 .. 2^63 - 1 (numpy's generator takes no negative "
-                                 f"seed), got {self.seed!r}")
+            raise ParameterError(f"seed must be an integer in 0 .. 2^63 - 1 (numpy's generator takes no negative "
+                                 f"seed), got {self.seed!r}", field="seed")
         if self.regular is not None:
             regular_heave(*self.regular)  # validates
         if self.irregular is not None:
@@ -101,10 +101,11 @@ class SeaState:
         if self.record is not None:
             self._record()  # validates (and caches the spline)
         if self.build_up is not None and not (math.isfinite(self.build_up) and self.build_up >= 0):
-            raise ParameterError(f"--build-up must be >= 0 s, got {self.build_up!r}")
+            raise ParameterError(f"build_up must be >= 0 s, got {self.build_up!r}", field="build_up")
         if self.kinematics and self.regular is None and self.irregular is None:
-            raise ParameterError("--wave-kinematics moves the water with the sea's harmonics: give --sea HS:TP, a "
-                                 "regular --heave A:T or a conditions file with [sea] or [heave] amplitude, period")
+            raise ParameterError("kinematics moves the water with the sea's harmonics: give irregular HS:TP, "
+                                 "regular A:T or a conditions file with [sea] or [heave] amplitude, period",
+                                 field=("kinematics", "irregular", "regular"))
         from tuvgen.sea.kinematics import WaveField
         WaveField(np.zeros(1), np.ones(1), np.zeros(1), float(self.waves[0]), self.waves[1])  # validates
         if self.gusts is not None:
@@ -246,7 +247,7 @@ def load_sea_state(path) -> SeaState:
     path, data = read_sections(path, "conditions", _UNITS)
     if not data:
         raise ParameterError(f"conditions file {path} is empty: give at least one of [current], [sea], [heave], "
-                             f"[ship] (leave out --conditions for still water and a steady tow point)")
+                             f"[ship] (still water and a steady tow point need no conditions file)")
     if "sea" in data and "heave" in data:
         raise ParameterError(f"{path}: give either [sea] (irregular) or [heave] (regular or a record), not both")
     vals = {}
@@ -341,7 +342,7 @@ def load_sea_state(path) -> SeaState:
     try:
         depth = vals.get(("sea", "depth"), math.inf)
         if not depth > 0:
-            raise ParameterError(f"[sea] depth (the water's, for --wave-kinematics) must be > 0 m, got {depth!r}")
+            raise ParameterError(f"[sea] depth (the water's, for the wave kinematics) must be > 0 m, got {depth!r}")
         return SeaState(current, regular, irregular, int(vals.get(("sea", "seed"), 0)), None, source, rao, record,
                         gusts, surge_rao, waves=(depth, vals.get(("sea", "heading"), "head")))
     except ParameterError as exc:

@@ -238,8 +238,9 @@ def field_of(heave, g: float) -> WaveField | None:
         return None
     surf = getattr(heave, "surface", None)
     if surf is None:
-        raise ParameterError("--wave-kinematics needs the sea's harmonics (--sea, a regular --heave or a conditions "
-                             "file's [sea] / [heave] amplitude, period): a measured heave record has none")
+        raise ParameterError("kinematics needs the sea's harmonics (irregular, regular or a conditions "
+                             "file's [sea] / [heave] amplitude, period): a measured heave record has none",
+                             field=("kinematics", "irregular", "regular"))
     depth, heading = getattr(heave, "kinematics", None) or (math.inf, "head")
     return WaveField(np.asarray(surf[0], float), np.asarray(heave.w, float), np.asarray(surf[1], float),
                      float(depth), heading, float(heave.build_up), float(g))

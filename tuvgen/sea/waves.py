@@ -62,12 +62,12 @@ def _shape_m0(Tp: float, gamma: float) -> float:
 
 def _check_sea(Hs, Tp, gamma):
     if not (math.isfinite(Hs) and 0 < Hs <= MAX_HS):
-        raise ParameterError(f"--sea: the significant height Hs must be > 0 m and at most {MAX_HS:g} m (the highest "
-                             f"seas measured are below 20 m), got {Hs!r}")
+        raise ParameterError(f"irregular: the significant height Hs must be > 0 m and at most {MAX_HS:g} m (the "
+                             f"highest seas measured are below 20 m), got {Hs!r}", field="irregular")
     if not (math.isfinite(Tp) and 2 <= Tp <= 30):
-        raise ParameterError(f"--sea: the peak period Tp must be within 2-30 s, got {Tp!r}")
+        raise ParameterError(f"irregular: the peak period Tp must be within 2-30 s, got {Tp!r}", field="irregular")
     if not (math.isfinite(gamma) and 1 <= gamma <= 10):
-        raise ParameterError(f"--sea: the peak enhancement gamma must be within 1-10, got {gamma!r}")
+        raise ParameterError(f"irregular: the peak enhancement gamma must be within 1-10, got {gamma!r}", field="irregular")
 
 
 def ramped(r, z):
@@ -317,13 +317,13 @@ def read_heave_record(path) -> HeaveRecord:
 def regular_heave(amplitude: float, period: float, phase: float = 0.0) -> Heave:
     """A regular swell at the tow point: z0 = A cos(2 pi t / T + phase), A [m], T [s]."""
     if not (math.isfinite(amplitude) and amplitude >= 0):
-        raise ParameterError(f"--heave: the amplitude must be >= 0 m, got {amplitude!r}")
+        raise ParameterError(f"regular: the amplitude must be >= 0 m, got {amplitude!r}", field="regular")
     if not (math.isfinite(period) and period > 0):
-        raise ParameterError(f"--heave: the period must be > 0 s, got {period!r}")
+        raise ParameterError(f"regular: the period must be > 0 s, got {period!r}", field="regular")
     if 0.6 * period / (2 * math.pi) < MIN_SIGNAL_DT:  # node_spacing's 0.6 / w
-        raise ParameterError(f"--heave: a period of {period:g} s needs nodes {0.6 * period / (2 * math.pi):.3g} s apart, "
-                             f"finer than {MIN_SIGNAL_DT:g} s: the period must be at least "
-                             f"{MIN_SIGNAL_DT * 2 * math.pi / 0.6:.3g} s")
+        raise ParameterError(f"regular: a period of {period:g} s needs nodes {0.6 * period / (2 * math.pi):.3g} s "
+                             f"apart, finer than {MIN_SIGNAL_DT:g} s: the period must be at least "
+                             f"{MIN_SIGNAL_DT * 2 * math.pi / 0.6:.3g} s", field="regular")
     # z0 = A cos(.) down is the surface eta = A cos(. + pi) (the tow point follows the surface)
     return Heave(np.array([float(amplitude)]), np.array([2 * math.pi / period]), np.array([float(phase)]),
                  surface=(np.array([float(amplitude)]), np.array([float(phase) + math.pi])))
