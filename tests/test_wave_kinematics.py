@@ -199,6 +199,9 @@ def test_off_by_default_and_still_water_on_the_water_model(kalman_water):
     at_rest = dataclasses.replace(heave, surface=(0 * heave.surface[0], heave.surface[1]))  # the heave alone moves
     calm = simulate(sim_w, ls_w, np.zeros(4), 40.0, heave=at_rest)
     assert np.max(np.abs(calm.y - base.y)) < 1e-9
+    # the water model given a sea that does not ask for its kinematics keeps the water at rest, as its inputs say
+    unasked = simulate(sim_w, ls_w, np.zeros(4), 40.0, heave=heave)
+    assert np.max(np.abs(unasked.y - base.y)) < 1e-9 and unasked.inputs["heave"].get("wave_kinematics") is None
     with pytest.raises(ParameterError, match="water=moving"):
         simulate(Simulator(1, "lqi-kalman"), ls0, np.zeros(4), 40.0, heave=heave.with_kinematics())
     moving = simulate(sim_w, ls_w, np.zeros(4), 40.0, heave=heave.with_kinematics())
@@ -213,9 +216,38 @@ def test_a_run_beyond_the_series_radius_leaves_the_models_validity(kalman_water,
     from tuvgen.sea import kinematics as kin
     sim_w, ls_w = kalman_water
     monkeypatch.setattr(kin, "SERIES_MARGIN", 0.002)  # the points' own motion at sea is more
-    res = simulate(sim_w, ls_w, np.zeros(4), 30.0, heave=realise_sea(2.0, 8.0, seed=1).with_build_up(16.0)
-                   .with_kinematics())
+    heave = realise_sea(2.0, 8.0, seed=1).with_build_up(16.0).with_kinematics()
+    # beyond the margin the bound is taken again at the offset reached: it holds there, so the run stays valid
+    assert simulate(sim_w, ls_w, np.zeros(4), 30.0, heave=heave).valid
+    real, first = kin.series_bound, {}
+
+    def bound(field, refs, radius):  # the series bounded within the margin only, as a short wave near a node
+        return real(field, refs, radius) if radius <= first.setdefault("radius", radius) else 1.0
+    monkeypatch.setattr(kin, "series_bound", bound)
+    res = simulate(sim_w, ls_w, np.zeros(4), 30.0, heave=heave)
     assert not res.valid and "series reference" in res.validity
+
+
+def test_the_seabed_and_deep_short_waves():
+    """A finite water depth above the run's deepest force point is refused (below the seabed the cosh/sinh law
+    mirrors the field); in deep water a short wave far down is zero, not NaN (its image term in one exponent)."""
+    from tuvgen.sea import kinematics as kin
+    ls = setup(C2, 1, "lqi-kalman", cable=WATER)
+    heave = realise_sea(2.0, 8.0, seed=1).with_build_up(16.0)
+    with pytest.raises(ParameterError, match="seabed"):
+        simulate(Simulator(1, "lqi-kalman", cable=WATER), ls, np.zeros(4), 30.0, heave=heave.with_kinematics(30.0))
+    short = WaveField(np.array([0.5]), np.array([2 * math.pi / 2.0]), np.array([0.3]))  # k z = 50 at 50 m
+    deep = np.array(short.kinematics(0.0, [50.0, 800.0], 1.0))
+    assert np.all(np.isfinite(deep)) and np.max(np.abs(deep[:, 1])) < 1e-300
+    assert math.isfinite(kin.series_bound(short, np.array([[0.0, 800.0]]), 4.0))
+
+
+def test_gusts_beside_a_still_heave_with_the_waves_water_motion(capsys):
+    """The gusts' coarser grid beside the water's channels (an internal error before)."""
+    from tuvgen.cli.simulate import main as sim
+    assert sim(["--case", "C2", "--controller", "lqi-kalman", "--T", "30", "--heave", "0:8", "--gusts", "0.05",
+                "--wave-kinematics"]) == 0
+    assert "SUCCESS" in capsys.readouterr().out
 
 
 def test_simulate_and_montecarlo_cli_at_sea_with_the_waves_water_motion(kalman_water, tmp_path, capsys):

@@ -113,21 +113,22 @@ def ramped_nodes(sig, T, dt):
     return t0, dt, np.ascontiguousarray(nodes)
 
 
-def environment_signal(T: float, heave=None, gusts=None, surge=None, waves=None):
+def environment_signal(T: float, heave=None, gusts=None, surge=None, waves=None, dt_max: float = math.inf):
     """The adaptive engine's signal of one run on [0, T] [s]: None (a steady tow point in the plant's steady
     current: no channel moves) or (t0, dt, nodes (K, 3 m), first e slot) of the m channels that move, in e's
     order (tuvgen.loop.vectors.SIGNALS: the heave z0, then the gust of the current), on one node grid: the
     finer of the channels' own (their node_dt(); the heave's, where both move, the gusts being slow). heave a
     tuvgen.sea.Heave or HeaveRecord, gusts a tuvgen.sea.Gusts (each: is_still, node_dt(), nodes(T, dt)); either
     None or still: that channel stays still. surge: the ship's surge at the tow point (a tuvgen.sea.Heave of the
-    surge x_s [m], forward; default the heave's own, heave.surge), the towing speed's fluctuation."""
+    surge x_s [m], forward; default the heave's own, heave.surge), the towing speed's fluctuation. waves: a water
+    loop's (dt [s], series nodes) after them, on its grid (dt_max: the other channels' grid at most that fine)."""
     from tuvgen.loop.vectors import SIGNALS, signal_slot
     surge = getattr(heave, "surge", None) if surge is None else surge
     given = {"z0": heave, "gust": gusts, "surge": surge}
     moving = [name for name in SIGNALS if given[name] is not None and not given[name].is_still]
     if waves is not None:  # a water loop's series channels (tuvgen.sea.kinematics.series_nodes), after surge's
         dt_w, nodes_w = waves
-        base = environment_signal(T, heave, gusts, surge) if moving else None
+        base = environment_signal(T, heave, gusts, surge, dt_max=dt_w) if moving else None  # on the waves' grid
         if base is None:
             base = (0.0, dt_w, np.zeros((nodes_w.shape[0], 0)), SIGNAL_SLOTS.stop)
         t0, dt, nodes, start = base
@@ -141,7 +142,7 @@ def environment_signal(T: float, heave=None, gusts=None, surge=None, waves=None)
     # the channels from the first moving one to the last, in e's order (consecutive slots); a still one
     # between two moving ones is written as zeros
     names = list(SIGNALS)[list(SIGNALS).index(moving[0]):list(SIGNALS).index(moving[-1]) + 1]
-    dt = min(given[name].node_dt() for name in moving)
+    dt = min(min(given[name].node_dt() for name in moving), dt_max)
     parts = {name: given[name].nodes(T, dt)[2] for name in moving}
     K = min(p.shape[0] for p in parts.values())
     start = signal_slot(names[0])  # the channels' slots are consecutive in e (vectors.SIGNAL_SLOTS)

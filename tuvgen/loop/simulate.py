@@ -112,7 +112,12 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     fin = _finish(sim, segs) if finish == "predict" else None
     signals = {}  # one node set per distinct (heave, gusts): a batch often shares one (a record, a swell)
 
-    water = [water_inputs(sim, ls, pp, h, T) for h in heaves]  # (pp, wave channels, radius check) of each run
+    waters = {}  # (pp, wave channels, radius check) per distinct heave: a batch often shares one (2.8 MB a 431 s run)
+
+    def water(h):
+        if id(h) not in waters:
+            waters[id(h)] = water_inputs(sim, ls, pp, h, T)
+        return waters[id(h)]
 
     def signal(h, g, waves):
         key = (id(h), id(g))
@@ -121,7 +126,8 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
         return signals[key]
     run_segs = [(t, c, r) for t, c, r, _ in segs]  # one list for the batch: the engine derives its events once
     jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": wi[0], "pc": pc, "e": ls.e, "segments": run_segs,
-             "finish": fin, "signal": signal(h, g, wi[1])} for w, h, g, wi in zip(W0, heaves, gustss, water)]
+             "finish": fin, "signal": signal(h, g, wi[1])}
+            for w, h, g, wi in ((w, h, g, water(h)) for w, h, g in zip(W0, heaves, gustss))]
     seg_data, template, described = segment_data(segs), inputs_template(ls, T, schedule, finish, x_plant, on_slack), {}
     crits = {}  # the criterion in words, made once per batch (it depends on the run only through at_sea)
 
@@ -131,7 +137,7 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
         sea = rec.at_sea
         if sea not in crits:
             crits[sea] = criterion_text(tol, T, sim.steps, on_slack, sea)
-        check = water[i][2]
+        check = water(heaves[i])[2]
         if check is None:
             return result(rec, series=series, criterion=crits[sea])
         # the water's series radius is checked on the whole run, also when the batch keeps its last sample only
@@ -171,23 +177,30 @@ def water_inputs(sim: Simulator, ls: LoopSetup, pp: np.ndarray, heave, T: float)
     if field is None:
         return out, None, None
     radius = kin.series_radius(heave, T)
+    deepest = float(refs[:, 1].max()) + radius
+    if deepest >= field.depth:  # below the seabed the cosh/sinh law mirrors the field: no water there
+        raise ParameterError(f"[sea] depth {field.depth:g} m: the run's force points reach {deepest:.3g} m (the deepest "
+                             f"at {refs[:, 1].max():.3g} m and the run's radius {radius:.3g} m), at or below the "
+                             f"seabed; give the water's depth, deeper than the cable and vehicle, or leave it out "
+                             f"for deep water")
     bound = kin.series_bound(field, refs, radius)
-    if bound > kin.SERIES_TOL:
+    if not bound <= kin.SERIES_TOL:  # NaN refused too
         raise ParameterError(f"kinematics: the water's series about the force points (the shallowest at "
                              f"{refs[:, 1].min():.3g} m) is bounded by {bound:.2g} of its motion within {radius:.3g} m "
                              f"(the heave, surge and {kin.SERIES_MARGIN:g} m), at most {kin.SERIES_TOL:g}: cable nodes "
-                             f"near the surface need fewer segments (n), a longer period (irregular HS:TP) or a deeper "
-                             f"vehicle", field=("kinematics", "n", "irregular"))
+                             f"near the surface need fewer segments (n), a longer period (irregular HS:TP or regular A:T) or "
+                             f"a deeper vehicle", field=("kinematics", "n", "irregular", "regular"))
     dt = heave.node_dt()
-    return out, (dt, kin.series_nodes(field, refs, T, dt)), lambda res: series_radius_check(m, ls, refs, groups,
-                                                                                          res)
+    return out, (dt, kin.series_nodes(field, refs, T, dt)), lambda res: series_radius_check(
+        m, ls, refs, groups, res, lambda offset: kin.series_bound(field, refs, radius - kin.SERIES_MARGIN + offset))
 
 
-def series_radius_check(m, ls: LoopSetup, refs, groups, res) -> str | None:
-    """None, or how a run's force points moved further from their references than SERIES_MARGIN (every 0.1 s),
-    beyond which the water's series is not bounded (tuvgen.sea.kinematics.series_radius: the heave and surge are
-    within it already)."""
-    from tuvgen.sea.kinematics import SERIES_MARGIN
+def series_radius_check(m, ls: LoopSetup, refs, groups, res, bound_at) -> str | None:
+    """None, or how a run's force points moved further from their references (every 0.1 s) than the water's series
+    is bounded for: beyond SERIES_MARGIN (checked before the run) the bound is taken again at the offset they
+    reached, bound_at(offset [m]) (the heave and surge beside it), against SERIES_TOL: a depth change of metres
+    keeps a bounded series, which the margin alone would flag."""
+    from tuvgen.sea.kinematics import SERIES_MARGIN, SERIES_TOL
     if res.x is None or len(res.t) == 0:
         return None
     X = np.asarray(res.x, float)[::5]  # every 0.1 s (the points move smoothly beside a margin of metres)
@@ -198,9 +211,12 @@ def series_radius_check(m, ls: LoopSetup, refs, groups, res) -> str | None:
     k = np.unravel_index(int(np.argmax(d)), d.shape)
     if d[k] <= SERIES_MARGIN:
         return None
+    bound = bound_at(float(d[k]))
+    if bound <= SERIES_TOL:
+        return None
     return (f"the water's motion: a force point moved {d[k]:.3g} m from its series reference at t = "
-            f"{res.t[5 * k[0]]:.4g} s, beyond the {SERIES_MARGIN:g} m within which the wave kinematics' series is "
-            f"bounded")
+            f"{res.t[5 * k[0]]:.4g} s, where the wave kinematics' series is bounded by {bound:.2g} of the motion "
+            f"only (at most {SERIES_TOL:g})")
 
 
 def check_schedule(ls: LoopSetup, schedule, T: float) -> None:

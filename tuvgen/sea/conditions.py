@@ -345,5 +345,9 @@ def load_sea_state(path) -> SeaState:
             raise ParameterError(f"[sea] depth (the water's, for the wave kinematics) must be > 0 m, got {depth!r}")
         return SeaState(current, regular, irregular, int(vals.get(("sea", "seed"), 0)), None, source, rao, record,
                         gusts, surge_rao, waves=(depth, vals.get(("sea", "heading"), "head")))
-    except ParameterError as exc:
-        raise ParameterError(f"{path}: {exc}") from None
+    except ParameterError as exc:  # the SeaState's fields as the file's sections (irregular: -> [sea])
+        msg = str(exc)
+        for field, section in (("irregular", "[sea]"), ("regular", "[heave]")):
+            if field in getattr(exc, "fields", ()) and msg.startswith(f"{field}: "):
+                msg = f"{section} {msg[len(field) + 2:]}"
+        raise ParameterError(f"{path}: {msg}") from None

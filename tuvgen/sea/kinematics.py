@@ -107,7 +107,8 @@ class WaveField:
         xi, z, t = (np.asarray(v, float)[..., None] for v in (xi, z, t))
         th = self.w * t + self.phi - s * k * xi
         E = np.exp(-k * z)
-        C, S = c * (E + d / E), c * (E - d / E)
+        Ei = _image(k, z, self.depth)  # d / E, without its 0 / 0 once E underflows
+        C, S = c * (E + Ei), c * (E - Ei)
         A = self.a * self.w
         ux, uz = s * np.sum(A * C * np.cos(th), -1), np.sum(A * S * np.sin(th), -1)
         ax, az = -s * np.sum(A * self.w * C * np.sin(th), -1), np.sum(A * self.w * S * np.cos(th), -1)
@@ -160,7 +161,7 @@ def series_nodes(field: WaveField, refs: np.ndarray, T: float, dt: float) -> np.
     for zx in refs:
         zeta = zx[1] + 1j * s * zx[0]
         for R in (np.exp(-k * zeta)[:, None] * (-k[:, None]) ** m,
-                  (d * np.exp(k * np.conj(zeta)))[:, None] * k[:, None] ** m):  # (J, M + 1)
+                  _image(k, np.conj(zeta), field.depth)[:, None] * k[:, None] ** m):  # (J, M + 1)
             if not np.any(R):  # deep water's image term: zero channels, no sums
                 cols += [np.zeros(K)] * (6 * (SERIES_ORDER + 1))
                 continue
@@ -193,7 +194,7 @@ def series_bound(field: WaveField, refs: np.ndarray, radius: float) -> float:
     z = refs[:, 1].min()
     E = np.exp(-k * max(z, 0.0))
     scale = float(np.sqrt(np.sum((A * E) ** 2))) or 1.0
-    return float(np.sum(A * (E + d / E) * tail)) / scale
+    return float(np.sum(A * (E + _image(k, max(z, 0.0), field.depth)) * tail)) / scale
 
 
 def series_expression(r, z0, surge, s, refs, chan, groups):
@@ -230,18 +231,28 @@ def loop_sizes(n_loads: int, lumped: bool) -> tuple[int, int]:
     return 1 + 2 * G, 3 * CHANNELS * G
 
 
+def _image(k, z, depth: float):
+    """e^(-2 k h) / e^(-k z) = e^(k (z - 2 h)) [-] (z may be complex: the image's conj(zeta)), the seabed's image
+    term, in one exponent: as a quotient it is 0 / 0 (NaN) in deep water once e^(-k z) underflows (k z > 745, e.g.
+    a 2 s wave at 50 m) and 0 * inf in the series' e^(k conj(zeta)); zero in deep water."""
+    if not math.isfinite(depth):
+        return np.zeros(np.broadcast(k, z).shape)
+    return np.exp(k * (z - 2 * depth))
+
+
 def field_of(heave, g: float) -> WaveField | None:
     """The WaveField of a tuvgen.sea.Heave that carries its surface (heave.surface: (a, phi) of the elevation
     before the ship's RAO) and its kinematics settings (heave.kinematics: (depth [m] | inf, heading)); None for
-    None. A heave without a surface (a measured record) is refused."""
-    if heave is None:
+    None, or for a heave that does not ask for its kinematics (the water then stays at rest, as the run's inputs
+    say: a water loop is no request to move it). A heave without a surface (a measured record) is refused."""
+    if heave is None or getattr(heave, "kinematics", None) is None:
         return None
     surf = getattr(heave, "surface", None)
     if surf is None:
         raise ParameterError("kinematics needs the sea's harmonics (irregular, regular or a conditions "
                              "file's [sea] / [heave] amplitude, period): a measured heave record has none",
                              field=("kinematics", "irregular", "regular"))
-    depth, heading = getattr(heave, "kinematics", None) or (math.inf, "head")
+    depth, heading = heave.kinematics
     return WaveField(np.asarray(surf[0], float), np.asarray(heave.w, float), np.asarray(surf[1], float),
                      float(depth), heading, float(heave.build_up), float(g))
 

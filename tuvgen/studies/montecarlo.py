@@ -312,7 +312,7 @@ def table(entries: list[dict]) -> list[str]:
                   f"{percent_text(e['success_probability'], e['ci95'])}",
                   "  success with the cable in tension: "
                   f"{percent_text(e['success_valid_probability'], e['ci95_valid'])}",
-                  f"  runs valid (no slack link) {100 * e['valid_fraction']:.3g} %; with reversed flow "
+                  f"  runs valid (no slack link, within the model) {100 * e['valid_fraction']:.3g} %; with reversed flow "
                   f"{100 * e['reversed_flow_fraction']:.3g} %; status: "
                   + ", ".join(f"{k} {v}" for k, v in e["status_counts"].items()),
                   f"  {'metric':24} {'median':>14} {'95th pct':>14} {'5th pct':>14} {'max':>14}"]
