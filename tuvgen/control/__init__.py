@@ -1,22 +1,13 @@
 """Linearisation and the linear designs: LQ, Lyapunov P, LQI, Kalman filter, high-gain observer gain.
 
-The names below load on first use (``from tuvgen.control import design`` works as before): importing a submodule
-such as tuvgen.control.linearising then costs only that module, not SciPy's solvers."""
-from importlib import import_module
-
-_API = {"Design": "design", "design": "design", "hgo_gain": "hgo", "kalman": "kalman", "Linearization": "linearization",
-        "linearize": "linearization", "lq": "lq", "lqi": "lq", "lyapunov_P": "lq"}
+The names are imported here, not on first use: three of them (design, lq, kalman) are also submodules' names, and
+a lazy package attribute is replaced by the submodule as soon as anything imports tuvgen.control.design (or .lq,
+.kalman), after which ``from tuvgen.control import design`` gave the module (found by the whole suite, in one
+order of tests). SciPy stays unimported until a design is solved (lq.py, kalman.py import it on first use)."""
+from tuvgen.control.design import Design, design
+from tuvgen.control.hgo import hgo_gain
+from tuvgen.control.kalman import kalman
+from tuvgen.control.linearization import Linearization, linearize
+from tuvgen.control.lq import lq, lqi, lyapunov_P
 
 __all__ = ["Design", "design", "Linearization", "linearize", "lq", "lqi", "lyapunov_P", "kalman", "hgo_gain"]
-
-
-def __getattr__(name):
-    if name in _API:
-        value = getattr(import_module(f"tuvgen.control.{_API[name]}"), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module 'tuvgen.control' has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(__all__)
