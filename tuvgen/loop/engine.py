@@ -21,6 +21,7 @@ from __future__ import annotations
 import gc
 import math
 import os
+import threading
 from concurrent.futures import ThreadPoolExecutor
 
 import casadi as ca
@@ -34,9 +35,11 @@ from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
 from tuvgen.loop.vectors import (CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, Layout, accumulator, aux_layout,
                                  sample_layout)
+from tuvgen.model.ccache import upgraded
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
 from tuvgen.model.state import attitude_index, state_size
 
+_UPGRADE = threading.Lock()
 MAX_RK4_STEPS = 2000  # RK4 steps per sample (each is unrolled into the compiled chunk: memory and compile time)
 
 
@@ -364,10 +367,20 @@ class Simulator:
         out.sort(key=lambda v: (v[0], v[3]))
         return (np.array([v[0] for v in out]), np.array([v[1] for v in out]), np.array([v[2] for v in out]))
 
+    def _upgrade_native(self) -> None:
+        """Use the optimised build of the loop once its background build is done, when the first build was the
+        quick one (tuvgen.model.ccache.compile_library: the same arithmetic, ~5x faster a call)."""
+        if self.native is not None and upgraded(self.native.lib_path) is not None:
+            with _UPGRADE:
+                if upgraded(self.native.lib_path) is not None:
+                    self.native = NativeLoop(self.rhs, self.ns, attitude_index(self.n), state_size(self.n),
+                                             self.samples, "-O2" if self.n <= 3 else "-O1")
+
     def _run_adaptive(self, acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack, signal):
         """run_one for the error-controlled methods: one C call per run (progress watches it from Python without
         cutting it, so a watched run is the unwatched one bit for bit; a second call only after a failed tail
         prediction)."""
+        self._upgrade_native()
         A, ns = self.acc, self.ns
         last = self._last_events  # a batch's runs share their segments and e: their events are derived once
         if last is not None and last[0] is segments and last[2] == T and np.array_equal(last[1], e):

@@ -249,16 +249,66 @@ def library_path(src: Path, opt: str, cc: str | None = None) -> Path:
     return cache_dir() / f"{Path(src).stem}-{key}.so"
 
 
+QUICK_BYTES = 1_000_000  # a C source this large is built at -O0 first (below) when its optimised build is not cached
+QUICK_LEVEL = "-O0"
+
+
+def _quick(src: Path, opt: str) -> bool:
+    """Whether src's first build is the quick one: a large source (the closed loop of n >= 10, the statics and
+    model of n >= 20) asked at another level than QUICK_LEVEL, unless TUVGEN_QUICK_BUILD=0."""
+    if opt == QUICK_LEVEL or os.environ.get("TUVGEN_QUICK_BUILD", "1") == "0":
+        return False
+    try:
+        return src.stat().st_size >= QUICK_BYTES
+    except OSError:
+        return False
+
+
 def compile_library(src: Path, opt: str) -> Path:
     """The cached shared library of one C file (keyed by its content, the compiler, the flags and CasADi's
     version), built once and verified against its recorded SHA-256 and loaded before it is returned; a
     library that fails the check or does not load is rebuilt once (CacheWarning). OSError: no compiler, or
-    the compiler failed."""
+    the compiler failed.
+
+    A large source (QUICK_BYTES) whose library at `opt` is not built yet is first built at QUICK_LEVEL and that
+    library returned, while the `opt` build runs in a background process (niced; it outlives this one and
+    installs the library atomically under the build lock) for the next runs. Why (issue 24): gcc's -O1 spends
+    ~80 % of its time allocating registers in the generated straight-line code, ~10x its -O0 time (the n = 20
+    closed loop: minutes against seconds), while a first run needs a few hundred steps, for which the -O0 code
+    (~5x slower a call) costs a fraction of a second. The arithmetic is the same IEEE operations in the same
+    order at every level (no -ffast-math), so the results are the same (tests/test_quick_build.py);
+    BENCHMARKS_COMPILE.md has the figures. TUVGEN_QUICK_BUILD=0 builds at `opt` in the foreground."""
     cc = compiler()
     if cc is None:
         raise OSError(f"no C compiler found (looked for {os.environ.get('CC', 'cc')!r}; install gcc or set CC)")
     src = Path(src).absolute()
     lib = library_path(src, opt, cc)
+    with _lock:
+        if str(lib) in _pinned:
+            return lib
+    if _quick(src, opt) and _verify_absent(lib):
+        quick = _compile(cc, src, QUICK_LEVEL, library_path(src, QUICK_LEVEL, cc))
+        _build_behind(src, opt, lib)
+        with _lock:
+            _upgrades[str(quick)] = lib
+        return quick
+    return _compile(cc, src, opt, lib)
+
+
+_upgrades: dict[str, Path] = {}  # a quick library of this process -> the optimised library being built behind it
+
+
+def _verify_absent(lib: Path) -> bool:
+    """True when lib is not built (no file at its name); a library there (good or damaged) takes the normal path."""
+    ok = _verify(lib)
+    if isinstance(ok, tuple):
+        os.close(ok[0])
+        return False
+    return ok == ""
+
+
+def _compile(cc: str, src: Path, opt: str, lib: Path) -> Path:
+    """compile_library's build at one level: under the library's lock, verified, pinned."""
     with _lock:
         if str(lib) in _pinned:
             return lib
@@ -275,17 +325,81 @@ def compile_library(src: Path, opt: str) -> Path:
                 ok = f"does not load ({str(exc).splitlines()[0][:160]})"
         if ok:
             _say(f"cached library {lib} {ok}: rebuilding it")
-        fd, digest = _build(cc, src, opt, lib)
+        big = src.stat().st_size >= QUICK_BYTES
+        if big:  # a large build takes seconds to minutes: say so on a terminal (the seconds it has taken)
+            from tuvgen.progress import ticking
+            with ticking(f"compiling {src.name[:40]} ({src.stat().st_size / 1e6:.1f} MB of C, {opt})"):
+                fd, digest = _build(cc, src, opt, lib)
+        else:
+            fd, digest = _build(cc, src, opt, lib)
         _pin(lib, fd, digest)  # a library we just built that does not load is an OSError (no second rebuild)
     return lib
+
+
+def _build_behind(src: Path, opt: str, lib: Path) -> None:
+    """Start the build of lib (src at opt) in a background process, unless one holds its lock (building it now)."""
+    if fcntl is not None:
+        with _build_lock(lib, block=False) as held:
+            if not held.locked:
+                return
+    import sys
+    root = str(Path(__file__).resolve().parents[2])  # the folder holding the tuvgen package
+    env = dict(os.environ, TUVGEN_QUICK_BUILD="0", TUVGEN_CACHE=str(cache_dir()),
+               PYTHONPATH=os.pathsep.join([root, *filter(None, [os.environ.get("PYTHONPATH")])]))
+    code = "import sys; from tuvgen.model.ccache import build_behind_main as m; m(sys.argv[1], sys.argv[2])"
+    try:
+        subprocess.Popen([sys.executable, "-c", code, str(src), opt], env=env, stdin=subprocess.DEVNULL,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, close_fds=True)
+    except OSError:
+        pass  # no background build: the next run builds it (in the foreground or behind again)
+
+
+def build_behind_main(src: str, opt: str) -> None:
+    """The background process of _build_behind: build src at opt into the cache (niced: the run in front has
+    the other core), under the library's lock, unless it is there by then."""
+    try:
+        os.nice(10)
+    except OSError:
+        pass
+    cc = compiler()
+    lib = library_path(Path(src), opt, cc)
+    with _build_lock(lib):
+        if isinstance(ok := _verify(lib), tuple):
+            os.close(ok[0])
+            return
+        fd, _ = _build(cc, Path(src), opt, lib)
+        os.close(fd)
+
+
+def upgraded(lib) -> Path | None:
+    """The optimised library of a quick one (compile_library) once its background build is done and verified
+    (pinned, ready to load), else None (not a quick library, or still building)."""
+    with _lock:
+        best = _upgrades.get(str(Path(lib).absolute()))
+    if best is None:
+        return None
+    ok = _verify(best)
+    if not isinstance(ok, tuple):
+        return None
+    with _lock:
+        if str(best) in _pinned:
+            os.close(ok[0])
+            return best
+    try:
+        _pin(best, *ok)
+    except OSError:
+        return None
+    return best
 
 
 class _build_lock:
     """An exclusive flock on {lib}.lock while one library is checked and built (threads and processes)."""
 
-    def __init__(self, lib: Path):
+    def __init__(self, lib: Path, block: bool = True):
         self.path = lib.with_name(lib.name + ".lock")
         self.fd = None
+        self.block = block
+        self.locked = False
 
     def __enter__(self):
         try:
@@ -294,11 +408,17 @@ class _build_lock:
             raise CacheError(f"cannot lock {self.path} in the compiled-code cache ({exc.strerror}): "
                              f"{_fix(self.path.parent)}") from None
         if fcntl is not None:
-            fcntl.flock(self.fd, fcntl.LOCK_EX)
+            try:
+                fcntl.flock(self.fd, fcntl.LOCK_EX | (0 if self.block else fcntl.LOCK_NB))
+                self.locked = True
+            except BlockingIOError:  # block=False and another holds it: locked stays False
+                pass
+        else:
+            self.locked = True
         return self
 
     def __exit__(self, *exc):
-        if fcntl is not None:
+        if fcntl is not None and self.locked:
             fcntl.flock(self.fd, fcntl.LOCK_UN)
         os.close(self.fd)
 
