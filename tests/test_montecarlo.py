@@ -12,7 +12,9 @@ import numpy as np
 import pytest
 
 from tests.conftest import kill_once_stored
+from tuvgen.config import Integration, Plant
 from tuvgen.errors import ParameterError
+from tuvgen.model.params import case
 from tuvgen.sea import Current, SeaState
 from tuvgen.studies.executor import Executor
 from tuvgen.studies.montecarlo import Z95, draws, montecarlo, specs_for, wilson
@@ -62,13 +64,14 @@ def test_draws_are_reproducible_and_independent_of_the_other_option():
 
 
 def test_sea_specs_hold_their_conditions_and_batch_together():
-    specs = specs_for("C2", 1, "lqi-kalman", MODERATE, 3, 5, w0_range_deg=1.0, T=50.0)
+    specs = specs_for("C2", "lqi-kalman", MODERATE, 3, 5, w0_range_deg=1.0, integration=Integration(T=50.0))
     assert [s["sea"]["seed"] for s in specs] == [5, 6, 7]
     assert specs[0]["sea"]["irregular"] == [2.0, 8.0, 3.3] and specs[0]["current"] == [0.3, 0.0]
     assert specs[0]["plant"]["values"]["c0"] == 0.3 and specs[0]["finish"] == "simulate"
     assert len({run_key(s) for s in specs}) == 3                 # the seed and w0 are content
     assert len({loop_key(s) for s in specs}) == 1                # ... but one design, one batch
-    other = specs_for("C2", 1, "lqi-kalman", SeaState(Current(0.2), None, (2.0, 8.0, 3.3), 1), 1, 5, T=50.0)
+    other = specs_for(Plant(case("C2")), "lqi-kalman", SeaState(Current(0.2), None, (2.0, 8.0, 3.3), 1), 1, 5,
+                      integration=Integration(T=50.0))
     assert loop_key(other[0]) != loop_key(specs[0])               # the current is the plant's
     assert sea_state(specs[1]).heave().a.tolist() == MODERATE.heave(6).a.tolist()
     # a still-water spec is what it always was: no sea field, no engine field
@@ -233,7 +236,7 @@ def test_report_section_at_sea(tmp_path):
 def test_a_random_current_gives_each_run_its_plant(tmp_path):
     with Executor(tmp_path / "c.sqlite", progress=False) as ex:
         e = montecarlo(ex, "C2", 1, ["lqi-kalman"], sea=MODERATE, runs=3, seed=4, T=20.0, current_range=(0.1, 0.5))[0]
-    specs = specs_for("C2", 1, "lqi-kalman", MODERATE, 3, 4, current_range=(0.1, 0.5), T=20.0)
+    specs = specs_for("C2", "lqi-kalman", MODERATE, 3, 4, current_range=(0.1, 0.5), integration=Integration(T=20.0))
     c0 = [s["current"][0] for s in specs]
     assert c0 == [draws(4, k, 0.0, (0.1, 0.5))[1] for k in range(3)] and all(0.1 <= c <= 0.5 for c in c0)
     assert [s["plant"]["values"]["c0"] for s in specs] == c0 and len({loop_key(s) for s in specs}) == 3

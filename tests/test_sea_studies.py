@@ -159,7 +159,7 @@ def test_a_heave_record_is_keyed_and_stored_by_its_digest(tmp_path):
     assert len(stored) < 5000 and small["digest"] in stored
     short = SeaState(seed=1, record=(tuple(t[:100]), tuple(z[:100]), "short.csv"))
     with pytest.raises(ParameterError, match="lasts 49.5 s, shorter than the run's T = 300 s"):
-        plan("C2", 1, ["lqi-kalman"], sea=short, runs=1, seed=1)
+        plan("C2", ["lqi-kalman"], sea=short, runs=1, seed=1)
 
 
 def json_roundtrip(spec):
@@ -170,7 +170,7 @@ def test_gusts_that_could_reverse_the_flow_are_refused_before_a_monte_carlo_stud
     from tuvgen.errors import ParameterError
     from tuvgen.studies.montecarlo import plan
     with pytest.raises(ParameterError, match="reach the towing speed"):
-        plan("C2", 1, ["lqi-kalman"], sea=SeaState(Current(0.3), gusts=(3.0, 190.0)), runs=2, seed=1)
+        plan("C2", ["lqi-kalman"], sea=SeaState(Current(0.3), gusts=(3.0, 190.0)), runs=2, seed=1)
 
 
 def test_the_hardware_map_honours_gusts():

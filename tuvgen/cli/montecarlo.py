@@ -89,9 +89,10 @@ def body(a, prog: str = PROG) -> int:
         _xarray()  # refused before the study if xarray is missing
     nominal = nominal_params(a)
     # the whole study is validated and every design set up before a cluster starts or a run is made
-    p = plan(nominal, n, ctrls, sea=sea, runs=a.runs, seed=sea.seed, w0_range_deg=a.w0_range,
-             current_range=current_range, T=a.T, method=a.method, rtol=a.rtol, atol=a.atol,
-             hydro_scale=a.hydro_scale, payload_scale=a.payload_scale, v0=a.v0, initial=a.initial, cable=a.cable,
+    from tuvgen.config import Integration, Plant
+    p = plan(Plant(nominal, n, a.cable, a.hydro_scale, a.payload_scale, a.v0, a.initial), ctrls, sea=sea, runs=a.runs,
+             seed=sea.seed, w0_range_deg=a.w0_range, current_range=current_range,
+             integration=Integration(a.T, a.method, *((None, None) if a.method == "rk4" else (a.rtol, a.atol))),
              design=saved_design(a))
     with executor_from_args(a) as ex:  # opens the store (and a cluster) first: a bad --store is the only line
         print(f"{prog}: {p.runs} runs ({', '.join(ctrls)}: {a.runs} each; {sea.text()}) ...", file=sys.stderr,

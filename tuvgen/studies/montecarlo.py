@@ -109,23 +109,39 @@ def check_inputs(runs, seed, w0_range_deg, current_range, sea) -> None:
                              "new realisation per run), --w0-range DEG or --current-range LO:HI")
 
 
-def specs_for(params, n, controller, sea, runs, seed, *, w0_range_deg=0.0, current_range=None, T=None, method=None,
-              rtol=None, atol=None, **spec_kw) -> list[dict]:
-    """The study's run specs for one controller (run k at index k). sea: a tuvgen.sea.SeaState (its current's
-    c1 kept under a current range); T [s] the horizon (None: the design's); spec_kw: hydro_scale,
-    payload_scale, v0, initial, cable."""
+def specs_for(plant, controller, sea, runs, seed, *, w0_range_deg=0.0, current_range=None, integration=None,
+              design=None) -> list[dict]:
+    """The study's run specs for one controller (run k at index k). plant: a tuvgen.config.Plant (the vehicle,
+    order, cable, perturbations, towing speed, initial state; its w0_deg is the draws'); sea: a tuvgen.sea.SeaState
+    (its current's c1 kept under a current range); integration: a tuvgen.config.Integration whose T [s] (None: the
+    design's), method, rtol and atol are taken (None: the engine's); every run integrates to T, on through a slack
+    link; design: a SavedDesign or None."""
+    plant, integration = as_plant(plant), integration or _config().Integration()
     out = []
     for k in range(runs):
         w0, c0 = draws(seed, k, w0_range_deg, current_range)
-        out.append(_spec(params, n, controller, sea, int(seed) + k, w0, c0, T, method, rtol, atol, spec_kw))
+        out.append(_spec(plant, controller, sea, int(seed) + k, w0, c0, integration, design))
     return out
 
 
-def _spec(params, n, controller, sea, sea_seed, w0, c0, T, method, rtol, atol, spec_kw) -> dict:
+def _config():
+    import tuvgen.config
+    return tuvgen.config
+
+
+def as_plant(plant):
+    """A tuvgen.config.Plant from a Plant, a Params or a case name (n = 1, the dissertation's cable)."""
+    Plant = _config().Plant
+    return plant if isinstance(plant, Plant) else Plant(as_params(plant))
+
+
+def _spec(plant, controller, sea, sea_seed, w0, c0, integration, design) -> dict:
     """One run: the sea realised from sea_seed, the surface current c0 [m/s] (None: the sea state's)."""
-    return run_spec(params, n, controller, w0, T=T, finish="simulate", on_slack="continue", current=sea.spec_current(c0),
-                    sea=sea.spec_sea(sea_seed),
-                    method=method, rtol=rtol, atol=atol, **spec_kw)
+    i = integration
+    return run_spec(plant.params, plant.n, controller, w0, T=i.T, finish="simulate", on_slack="continue",
+                    current=sea.spec_current(c0), sea=sea.spec_sea(sea_seed), method=i.method, rtol=i.rtol,
+                    atol=i.atol, hydro_scale=plant.hydro_scale, payload_scale=plant.payload_scale, v0=plant.v0,
+                    initial=plant.initial, cable=plant.cable, design=design)
 
 
 def _check_signals(sea, runs, seed, T, plant, current_range) -> None:
@@ -155,15 +171,23 @@ class Plan:
         return sum(len(v) for v in self.specs.values())
 
 
-def plan(params="C2", n=1, controllers=("lqi-hgo", "lqi-kalman"), *, sea, runs=100, seed=None, w0_range_deg=0.0,
-         current_range=None, T=None, method=defaults.MC_METHOD, rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL,
-         hydro_scale=1.0, payload_scale=1.0, v0=None, initial="equilibrium", cable=None, design=None) -> Plan:
+def plan(plant="C2", controllers=("lqi-hgo", "lqi-kalman"), *, sea, runs=100, seed=None, w0_range_deg=0.0,
+         current_range=None, integration=None, design=None) -> Plan:
     """Validate a study and build its specs (see montecarlo); every design, and the plant at the ends of
     the current range, is set up here, before any run or cluster: a current that reaches the towing
     speed or a depth out of reach is a one-line error, not a study of "setup failed" results (in-process
-    the setups are cached for the runs: run 0's loop_key under a fixed current)."""
+    the setups are cached for the runs: run 0's loop_key under a fixed current).
+
+    plant: a tuvgen.config.Plant (or a Params / case name: n = 1); integration: a tuvgen.config.Integration (its
+    T, method, rtol, atol; None each: the design's horizon and the study's engine, defaults.MC_*)."""
     from tuvgen.studies.executor import _setup_for
-    params = as_params(params)
+    plant = as_plant(plant)
+    i = integration or _config().Integration()
+    method = defaults.MC_METHOD if i.method is None else i.method
+    if method != "rk4":
+        i = _config().Integration(i.T, method, defaults.MC_RTOL if i.rtol is None else i.rtol,
+                                  defaults.MC_ATOL if i.atol is None else i.atol)
+    params, n, T = plant.params, plant.n, i.T
     seed = sea.seed if seed is None else seed
     check_inputs(runs, seed, w0_range_deg, current_range, sea)
     ctrls = [_controllers.get(c).name for c in controllers]
@@ -171,23 +195,21 @@ def plan(params="C2", n=1, controllers=("lqi-hgo", "lqi-kalman"), *, sea, runs=1
         raise ParameterError(f"--controller needs distinct controllers, got {', '.join(ctrls) or 'none'}")
     if sea.moving and method == "rk4":
         raise ParameterError("a heaving tow point needs an error-controlled --method (rodas4, dp5, tsit5), not rk4")
-    spec_kw = dict(hydro_scale=hydro_scale, payload_scale=payload_scale, v0=v0, initial=initial, cable=cable,
-                   design=design)
     ends = [None] if current_range is None else sorted(set(current_range))
     specs, meta = {}, {}
     horizons = []
     for c in ctrls:
         for c0 in ends:
-            ls, _ = _setup_for(_spec(params, n, c, sea, seed, [0.0] * 4, c0, T, method, rtol, atol, spec_kw))
+            ls, _ = _setup_for(_spec(plant, c, sea, seed, [0.0] * 4, c0, i, design))
         horizons.append(float(ls.T_default if T is None else T))
-        specs[c] = specs_for(params, n, c, sea, runs, seed, w0_range_deg=w0_range_deg, current_range=current_range,
-                             T=T, method=method, rtol=rtol, atol=atol, **spec_kw)
+        specs[c] = specs_for(plant, c, sea, runs, seed, w0_range_deg=w0_range_deg, current_range=current_range,
+                             integration=i, design=design)
         meta[c] = {"params": params.label, "params_digest": params.digest(), "case": params.case, "n": int(n),
                    "design_digest": ls.design_digest,
                    "T": float(ls.T_default if T is None else T), "seed": int(seed),
                    "seeds": [int(seed), int(seed) + runs - 1], "w0_range_deg": float(w0_range_deg),
                    "current_range": None if current_range is None else [float(v) for v in current_range],
-                   "method": method, "rtol": rtol, "atol": atol, "initial": initial,
+                   "method": method, "rtol": i.rtol, "atol": i.atol, "initial": plant.initial,
                    "cable": specs[c][0]["cable"], "plant_notes": specs[c][0]["plant"]["notes"],
                    "sea": {**sea.describe(), "seed": int(seed), "run_seeds": "run k uses seed + k",
                            "text": sea.text().replace(f" (seed {sea.seed})", "")}}
@@ -203,10 +225,15 @@ def montecarlo(ex, params="C2", n=1, controllers=("lqi-hgo", "lqi-kalman"), *, s
                desc="Monte-Carlo at sea", **kw) -> list[dict]:
     """The study on executor `ex`: one JSON-able summary per controller (summarise), the runs' metrics
     beside it under "per_run" (lists in run order, for figures). sea: a tuvgen.sea.SeaState (the current
-    and the regular or irregular sea); seed: the first run's (default sea.seed); kw (plan): w0_range_deg
-    [deg, deg/s], current_range (lo, hi) [m/s], T [s] (default the design's horizon, LoopSetup.T_default),
-    method / rtol / atol (default the study's, defaults.MC_*), hydro_scale, payload_scale, v0, initial, cable."""
-    return run_plan(ex, plan(params, n, controllers, sea=sea, runs=runs, seed=seed, **kw), desc)
+    and the regular or irregular sea); seed: the first run's (default sea.seed); kw: w0_range_deg [deg, deg/s],
+    current_range (lo, hi) [m/s], design (plan's); T [s] (default the design's horizon, LoopSetup.T_default),
+    method / rtol / atol (default the study's, defaults.MC_*) (a tuvgen.config.Integration); hydro_scale,
+    payload_scale, v0, initial, cable (a tuvgen.config.Plant)."""
+    cfg = _config()
+    part = lambda names: {k: kw.pop(k) for k in names if k in kw}
+    plant = cfg.Plant(as_params(params), int(n), **part(("cable", "hydro_scale", "payload_scale", "v0", "initial")))
+    integration = cfg.Integration(**part(("T", "method", "rtol", "atol")))
+    return run_plan(ex, plan(plant, controllers, sea=sea, runs=runs, seed=seed, integration=integration, **kw), desc)
 
 
 def run_plan(ex, p: Plan, desc: str = "Monte-Carlo at sea") -> list[dict]:
