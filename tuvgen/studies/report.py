@@ -105,14 +105,15 @@ def roa_results(cases, quick) -> list[dict]:
 
 
 @contextmanager
-def roa_beside(cases, quick):
-    """A future of roa_results(cases, quick), computed in a fresh process (spawned: CasADi's symbolic graphs are
-    not thread-safe, and the engine's sections build theirs meanwhile) while the block runs; leaving the block
-    early (an error, an interruption) ends that process."""
+def beside(fn, *args):
+    """A future of fn(*args) (a module-level function), computed in a fresh process (spawned: CasADi's symbolic
+    graphs are not thread-safe, and the engine's sections build theirs meanwhile) while the block runs, so a
+    section that needs neither the engine's store nor its threads takes the other core when they leave it idle;
+    leaving the block early (an error, an interruption) ends that process."""
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
     pool = ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn"))
-    fut = pool.submit(roa_results, list(cases), bool(quick))
+    fut = pool.submit(fn, *args)
     try:
         yield fut
     finally:
@@ -120,6 +121,18 @@ def roa_beside(cases, quick):
             for proc in list((getattr(pool, "_processes", None) or {}).values()):
                 proc.kill()
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+def roa_beside(cases, quick):
+    """beside(roa_results, cases, quick): Table 4.2's analyses in a process of their own."""
+    return beside(roa_results, list(cases), bool(quick))
+
+
+def hardware_lines(out_dir, quick) -> tuple[list, dict]:
+    """(the report's lines, the result) of hardware_section, for a process beside the engine's sections (it runs
+    the sampled-data loop of its own, not the store's runs)."""
+    lines: list = []
+    return lines, hardware_section(out_dir, lines, quick)
 
 
 def roa_section(cases, out_dir, lines, quick, results=None):
