@@ -146,13 +146,14 @@ def test_serial_and_dask_are_bit_identical(tmp_path, serial_study):
 
 def test_a_killed_study_resumes_without_recomputing(tmp_path):
     store = tmp_path / "k.sqlite"
+    # runs of 100 s (not the design's 300 s): what is tested is the kill and the resume, which the horizon does not
+    # change; 300 runs take ~1 s on 2 cores: poll often enough to catch the study midway
     args = ["--controller", "lqi-kalman", "--sea", "2:8", "--current", "0.3", "--runs", "300", "--seed", "1",
-            "--store", str(store), "--no-progress", "--format", "json"]
-    # 300 runs of 300 s take ~3 s on 2 cores: poll often enough to catch the study midway
+            "--T", "100", "--store", str(store), "--no-progress", "--format", "json"]
     done_before = kill_once_stored(["tuvgen.montecarlo", *args], store, poll=0.05)
     assert 0 < done_before < 300, f"{done_before} of 300 runs stored when the study was killed: the test proves nothing"
     with Executor(store, progress=False) as ex:
-        e = montecarlo(ex, "C2", 1, ["lqi-kalman"], sea=MODERATE, runs=300, seed=1)[0]
+        e = montecarlo(ex, "C2", 1, ["lqi-kalman"], sea=MODERATE, runs=300, seed=1, T=100.0)[0]
         assert ex.computed == 300 - done_before and ex.reused == done_before
     assert e["runs"] == 300 and Store(store).count() == 300
 
