@@ -283,8 +283,13 @@ def switching_section(ex, lines):
 def ramp_section(ex, ns, perts, lines):
     """Ramp tracking for n = 1 (from the equilibrium) and n > 1 (from the straight cable, reading 11)."""
     from tuvgen.studies.track import ramp_tracking
-    parts = [ramp_tracking(ex, "C2", ns=[n], perturbations=perts, refinements=(n == 1),
-                           initial="equilibrium" if n == 1 else "cep") for n in ns]
+    from concurrent.futures import ThreadPoolExecutor
+    # n = 1 (from the equilibrium, with the refinements) beside the longer cables (from the straight cable): two
+    # studies side by side on the one executor (its run() takes calls from several threads), rows in order of n
+    groups = [g for g in ([n for n in ns if n == 1], [n for n in ns if n != 1]) if g]
+    with ThreadPoolExecutor(len(groups)) as pool:
+        parts = list(pool.map(lambda g: ramp_tracking(ex, "C2", ns=g, perturbations=perts, refinements=(g == [1]),
+                                                      initial="equilibrium" if g == [1] else "cep"), groups))
     r = dict(parts[0])
     r["rows"] = [row for p in parts for row in p["rows"]]
     diffs = []

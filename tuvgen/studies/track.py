@@ -90,23 +90,23 @@ def ramp_tracking(ex, params="C2", controllers=("lqi-hgo", "lqi-kalman"), ns=(1,
     design file's SavedDesign (None: the default weights)."""
     params = as_params(params)
     CEP = round(design_depth(params), 6)
-    rows = []
+    rows, asc, desc = [], list(range(5, asc_max + 1, 5)), list(range(2, desc_max + 1, 2))
+    specs = []  # every staircase of every row, run in one call: the batches of all rows share the cores
     for n in ns:
         for pert in perturbations:
             hydro, payload = PERTURBATIONS[pert]
             for ctrl in controllers:
                 kw = dict(hydro_scale=hydro, payload_scale=payload, initial=initial, design=design, **at_sea(sea),
                           **({} if cable is None else {"cable": cable}))
-                row = {"n": n, "perturbation": pert, "controller": ctrl}
-                asc = list(range(5, asc_max + 1, 5))
-                specs = [run_spec(params, n, ctrl, references=_staircase(-5, dd // 5, CEP), **kw) for dd in asc]
-                row["ascending_dd_max"], row["ascending_failure"] = _first_failure(
-                    ex.run(specs, desc=f"n={n} {pert} {ctrl} ascending"), asc)
-                desc = list(range(2, desc_max + 1, 2))
-                specs = [run_spec(params, n, ctrl, references=_staircase(2, dd // 2, CEP), **kw) for dd in desc]
-                row["descending_dd_max"], row["descending_failure"] = _first_failure(
-                    ex.run(specs, desc=f"n={n} {pert} {ctrl} descending"), desc)
-                rows.append(row)
+                rows.append({"n": n, "perturbation": pert, "controller": ctrl})
+                specs += [run_spec(params, n, ctrl, references=_staircase(-5, dd // 5, CEP), **kw) for dd in asc]
+                specs += [run_spec(params, n, ctrl, references=_staircase(2, dd // 2, CEP), **kw) for dd in desc]
+    res = ex.run(specs, desc=f"{params.label} ramps")
+    k = len(asc) + len(desc)
+    for i, row in enumerate(rows):
+        r = res[i * k:(i + 1) * k]
+        row["ascending_dd_max"], row["ascending_failure"] = _first_failure(r[:len(asc)], asc)
+        row["descending_dd_max"], row["descending_failure"] = _first_failure(r[len(asc):], desc)
     out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cep_depth": CEP,
            "design_digest": design_digest(params, design), "step_time": 20.0, "ascending_step": 5,
            "descending_step": 2, "initial": initial, "rows": rows}
