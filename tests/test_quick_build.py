@@ -26,22 +26,30 @@ pytestmark = pytest.mark.skipif(shutil.which(os.environ.get("CC", "cc")) is None
 EXACT = platform.machine().lower() in ("x86_64", "amd64")
 
 
-def test_a_run_on_the_quick_build_is_the_optimised_run():
+def test_a_run_on_the_quick_build_is_the_optimised_run(monkeypatch):
     """The C2 lqi-hgo loop (n = 1) compiled at -O0 and at -O2: a 431 s run from a deviation that makes the
-    observer peak takes the same steps to the same states and inputs."""
+    observer peak takes the same steps to the same states and inputs; and the engine moves to the optimised
+    library once it is built."""
     sim, ls = Simulator(1, "lqi-hgo"), setup(params.case("C2"), 1, "lqi-hgo")
     w0 = np.radians([-0.5, 0.5, 0.5, 0.5])  # the CLI default: the observer peaks at 15 deg, the run converges
     a = simulate(sim, ls, w0, 431.0)
     optimised = sim.native
-    sim.native = NativeLoop(sim.rhs, sim.ns, attitude_index(1), state_size(1), sim.samples, "-O0")
+    quick = NativeLoop(sim.rhs, sim.ns, attitude_index(1), state_size(1), sim.samples, "-O0")
+    sim.native = quick
     try:
-        assert sim.native.lib_path != optimised.lib_path
+        assert quick.lib_path != optimised.lib_path
         b = simulate(sim, ls, w0, 431.0)
+        assert sim.native is quick  # no optimised build behind it: the quick one stays
+        # once the optimised build behind a quick one is there, the engine takes it before the next run
+        monkeypatch.setitem(ccache._upgrades, str(quick.lib_path), optimised.lib_path)
+        c = simulate(sim, ls, w0, 431.0)
+        assert sim.native.lib_path == optimised.lib_path
     finally:
         sim.native = optimised
-    assert a.integration["steps"] == b.integration["steps"] > 100
+    assert a.integration["steps"] == b.integration["steps"] == c.integration["steps"] > 100
     if EXACT:
         assert np.array_equal(a.x, b.x) and np.array_equal(a.u, b.u) and a.peak_attitude_deg == b.peak_attitude_deg
+        assert np.array_equal(a.x, c.x)
     else:
         np.testing.assert_allclose(b.x, a.x, rtol=1e-10, atol=1e-13)
 
