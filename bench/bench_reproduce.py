@@ -42,14 +42,18 @@ def main(argv=None):
     ap.add_argument("--baseline", help="a checkout of the code to compare with, run at the same time")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_REPRODUCE.md"))
+    ap.add_argument("--keep", help="a folder to keep the reports in (default: a temporary one)")
     a = ap.parse_args(argv)
     roots = {"this": ROOT, **({"baseline": Path(a.baseline).resolve()} if a.baseline else {})}
     load = os.getloadavg()[0]
-    with tempfile.TemporaryDirectory(prefix="tuvgen-rep-") as d, ThreadPoolExecutor(len(roots)) as pool:
+    with tempfile.TemporaryDirectory(prefix="tuvgen-rep-") as tmp, ThreadPoolExecutor(len(roots)) as pool:
+        d = a.keep or tmp
         work = {k: Path(d) / k for k in roots}
         for w in work.values():
-            w.mkdir()
+            w.mkdir(parents=True, exist_ok=True)
         got = dict(zip(roots, pool.map(lambda k: report(roots[k], a.quick, work[k]), roots)))
+        texts = {k: [ln for ln in (w / "out" / "report.md").read_text().splitlines()
+                     if not ln.startswith(("Provenance:", "Wall time"))] for k, w in work.items()}
     names = list(dict.fromkeys(n for _, s in got.values() for n in s))
     cols = list(roots)
     lines = ["# The full report's time", "",
@@ -63,6 +67,10 @@ def main(argv=None):
         v = [got[c][0] if n == "wall" else got[c][1].get(n, float("nan")) for c in cols]
         lines.append(f"| {n} | " + " | ".join(f"{x:.1f}" for x in v)
                      + (f" | {v[0] / v[1]:.2f} |" if a.baseline and v[1] else " |"))
+    if a.baseline:
+        same = texts["this"] == texts["baseline"]
+        lines += ["", f"The two reports' text (all but the provenance and time lines): "
+                      f"{'identical' if same else 'DIFFERENT'}."]
     Path(a.out).write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

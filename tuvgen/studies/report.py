@@ -135,6 +135,23 @@ def hardware_lines(out_dir, quick) -> tuple[list, dict]:
     return lines, hardware_section(out_dir, lines, quick)
 
 
+def engine_sections(store_path, calls) -> tuple[list, tuple]:
+    """Report sections on an executor of their own (threads) on the results store at store_path, for a process
+    beside the engine's other sections (reproduce): calls [(name in SECTIONS, args before lines, args after)].
+    Returns ([(lines, result, seconds) per call], (runs computed, runs reused)). The store shares the work between
+    the processes (a batch is claimed before it starts), and each run's result depends on its spec alone."""
+    import time
+    from tuvgen.studies.executor import Executor
+    out = []
+    with Executor(store_path, None, progress=False) as ex:
+        for name, before, after in calls:
+            lines: list = []
+            t = time.perf_counter()
+            res = SECTIONS[name](ex, *before, lines, *after)
+            out.append((lines, res, time.perf_counter() - t))
+        return out, (ex.computed, ex.reused)
+
+
 def roa_section(cases, out_dir, lines, quick, results=None):
     """Table 4.2: region-of-attraction estimates per case, with the C2 row against the published one (results:
     roa_results(cases, quick) computed beforehand, or None to compute them here)."""
@@ -436,3 +453,6 @@ def figure(results, path):
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
+
+
+SECTIONS = {"table71": table71, "ramp": ramp_section}  # the sections engine_sections may run
