@@ -376,7 +376,7 @@ def upgraded(lib) -> Path | None:
     (pinned, ready to load), else None (not a quick library, or still building)."""
     with _lock:
         best = _upgrades.get(str(Path(lib).absolute()))
-    if best is None:
+    if best is None or not best.exists():  # still building (it is renamed into place when done): no read, no hash
         return None
     ok = _verify(best)
     if not isinstance(ok, tuple):
