@@ -51,21 +51,26 @@ def gain_switching(ex, params="C2", controllers=("lq-state", "lq-hgo"), dds=rang
     CEP = round(design_depth(params), 6)
     out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cep_depth": CEP,
            "design_digest": design_digest(params, design), "initial": "equilibrium", "controllers": {}}
+    lo, hi = round(CEP - 45, 6), round(CEP + 35, 6)
+    fixed = {f"pattern3 {CEP:g}->{hi:g}->{lo:g}": [(10, hi, False), (200, lo, False)],
+             f"pattern4 {CEP:g}->{lo:g}->{hi:g}": [(10, lo, False), (200, hi, False)],
+             f"pattern4' via {CEP:g} in [200, 320) s": [(10, lo, False), (200, CEP, False), (320, hi, False)]}
+    ways = (("descending", +1), ("ascending", -1))  # deeper / shallower
+    specs = []  # every run of every controller in one call: each schedule is a batch of its own, and they share the cores
+    for ctrl in controllers:
+        for _, sign in ways:
+            specs += [run_spec(params, 1, ctrl, switches=[(10, CEP + sign * dd, False), (200, CEP, False)], **kw)
+                      for dd in dds]
+        specs += [run_spec(params, 1, ctrl, switches=v, **kw) for v in fixed.values()]
+    res = iter(ex.run(specs, desc=f"{params.label} gain switching"))
     for ctrl in controllers:
         row = {}
-        for name, sign in (("descending", +1), ("ascending", -1)):  # deeper / shallower
-            specs = [run_spec(params, 1, ctrl, switches=[(10, CEP + sign * dd, False), (200, CEP, False)], **kw)
-                     for dd in dds]
-            res = ex.run(specs, desc=f"{params.label} {ctrl} switching {name}")
-            dd_max, fail = _first_failure(res, list(dds))
+        for name, _ in ways:
+            dd_max, fail = _first_failure([next(res) for _ in dds], list(dds))
             row[name] = {"dd_max": dd_max, "first_failure": fail}
         row["operating_range"] = [round(CEP - row["ascending"]["dd_max"], 3), round(CEP + row["descending"]["dd_max"], 3)]
-        lo, hi = round(CEP - 45, 6), round(CEP + 35, 6)
-        fixed = {f"pattern3 {CEP:g}->{hi:g}->{lo:g}": [(10, hi, False), (200, lo, False)],
-                 f"pattern4 {CEP:g}->{lo:g}->{hi:g}": [(10, lo, False), (200, hi, False)],
-                 f"pattern4' via {CEP:g} in [200, 320) s": [(10, lo, False), (200, CEP, False), (320, hi, False)]}
-        specs = [run_spec(params, 1, ctrl, switches=v, **kw) for v in fixed.values()]
-        for (k, _), r in zip(fixed.items(), ex.run(specs, desc=f"{params.label} {ctrl} patterns 3-4")):
+        for k in fixed:
+            r = next(res)
             row[k] = {"success": r["success"], "status": r.get("status"), "reason": r["reason"],
                       "peak_attitude_deg": r.get("peak_attitude_deg"), "metrics": r.get("metrics") or {}}
         out["controllers"][ctrl] = row
