@@ -105,8 +105,8 @@ def main(argv=None):
              f"{os.cpu_count()} cores shared with other work: the load average at each start is given): "
              f"`simulate --n N --cable {CABLE} --controller lqi-hgo --T 20` from an empty cache (derivation, every "
              f"compile, the run), wall time to the result.", "",
-             "| n | first build | first run [s] | / n = %d quick | load |" % min(orders), "|---|---|---|---|---|"]
-    lines += [f"| {n} | {'quick (-O0 in front, -O1 behind)' if q else 'optimised in front (before)'} | {dt:.1f} | "
+             "| n | first build | first run [s] | / n = %d | load |" % min(orders), "|---|---|---|---|---|"]
+    lines += [f"| {n} | {'default (sources >= 1 MB: -O0 in front, -O1 behind)' if q else 'TUVGEN_QUICK_BUILD=0 (as before)'} | {dt:.1f} | "
               f"{dt / base:.1f} | {ld:.1f} |" for n, q, dt, ld in rows]
     for n, w in warm.items():
         (to, so, xo), (tq, sq, xq) = w["optimised"], w["quick"]
