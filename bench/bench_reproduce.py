@@ -66,7 +66,7 @@ def main(argv=None):
     for n in names + ["wall"]:
         v = [got[c][0] if n == "wall" else got[c][1].get(n, float("nan")) for c in cols]
         lines.append(f"| {n} | " + " | ".join(f"{x:.1f}" for x in v)
-                     + (f" | {v[0] / v[1]:.2f} |" if a.baseline and v[1] else " |"))
+                     + ((f" | {v[0] / v[1]:.2f} |" if v[1] else " | - |") if a.baseline else " |"))
     if a.baseline:
         same = texts["this"] == texts["baseline"]
         lines += ["", f"The two reports' text (all but the provenance and time lines): "

@@ -49,36 +49,44 @@ def body(a, prog: str = PROG) -> int:
                  "tuvgen/data/published.json (C2; each with its table or chapter).", "",
                  f"Provenance: {provenance_text(provenance())}.", ""]
         res = {}
-        steps = [("matrices", lambda: R.matrices_section(lines)),
-                 ("cases", lambda: R.cases_section(cases, lines)),
-                 ("table51", lambda: R.table51(ex, cases, search, lines)),
-                 ("roa", lambda: R.roa_section(cases, out, lines, a.quick, results=roa.result())),
-                 ("table71", (lambda: _beside_section(eng, 0, lines, own, "table71")) if eng
-                  else (lambda: R.table71(ex, search, lines, ns))),
-                 ("switching", lambda: R.switching_section(ex, lines)),
-                 ("ramp", (lambda: _beside_section(eng, 1, lines, own, "ramp")) if eng
-                  else (lambda: R.ramp_section(ex, ns, perts, lines))),
-                 ("robustness", lambda: R.robustness_section(ex, ns, lines)),
-                 ("scoreboard", lambda: scoreboard_section(ex, lines, a.quick, search)),  # atan, atan2, atan-dir
-                 ("hardware", lambda: _taken(hw.result(), lines)),
+        # each section appends to its own lines (L), spliced in this order; the sections computed beside are taken
+        # last, so that the engine's sections here run while they compute
+        steps = [("matrices", lambda L: R.matrices_section(L)),
+                 ("cases", lambda L: R.cases_section(cases, L)),
+                 ("table51", lambda L: R.table51(ex, cases, search, L)),
+                 ("roa", lambda L: R.roa_section(cases, out, L, a.quick, results=roa.result())),
+                 ("table71", (lambda L: _beside_section(eng, 0, L, own, "table71")) if eng
+                  else (lambda L: R.table71(ex, search, L, ns))),
+                 ("switching", lambda L: R.switching_section(ex, L)),
+                 ("ramp", (lambda L: _beside_section(eng, 1, L, own, "ramp")) if eng
+                  else (lambda L: R.ramp_section(ex, ns, perts, L))),
+                 ("robustness", lambda L: R.robustness_section(ex, ns, L)),
+                 ("scoreboard", lambda L: scoreboard_section(ex, L, a.quick, search)),  # atan, atan2, atan-dir
+                 ("hardware", lambda L: _taken(hw.result(), L)),
                  # beyond the dissertation: controllers A and B at sea (n = 1 and 5 even under --quick, few runs)
-                 ("sea", lambda: R.sea_section(ex, out, lines, a.quick))]
+                 ("sea", lambda L: R.sea_section(ex, out, L, a.quick))]
         if not a.quick:  # beyond the dissertation: the cable model (derives n = 10, 20, 40 on first use)
             from tuvgen.studies.cable import cable_section
-            steps.append(("cable", lambda: cable_section(ex, out, lines)))
-            steps.append(("cable_control", lambda: R.cable_control_section(ex, search, lines)))
-        seconds, own = {}, {}
-        for name, fn in steps:
+            steps.append(("cable", lambda L: cable_section(ex, out, L)))
+            steps.append(("cable_control", lambda L: R.cable_control_section(ex, search, L)))
+        later = {"hardware", *(("table71", "ramp") if eng else ())}
+        seconds, own, parts = {}, {}, {}
+        order = [s for s in steps if s[0] not in later] + [s for s in steps if s[0] in later]
+        for name, fn in order:
             print(f"{prog}: {name} ...", file=sys.stderr, flush=True)
             ts = time.perf_counter()
-            res[name] = fn()
+            parts[name] = []
+            res[name] = fn(parts[name])
             if name == "table51":  # the figure beside its table
                 R.figure(res, out / "table51.png")
-                lines += ["![Table 5.1: ours beside the published](table51.png)", ""]
+                parts[name] += ["![Table 5.1: ours beside the published](table51.png)", ""]
             seconds[name] = own.pop(name, time.perf_counter() - ts)  # a section beside: its own time
             print(f"{prog}: {name} done in {seconds[name]:.1f} s", file=sys.stderr, flush=True)
             # the report so far is written after every section: an interruption keeps it
-            (out / "report.md").write_text("\n".join(lines) + "\n")
+            (out / "report.md").write_text("\n".join(lines + [x for n, _ in steps for x in parts.get(n, [])]) + "\n")
+        lines += [x for n, _ in steps for x in parts[n]]
+        res = {n: res[n] for n, _ in steps}
+        seconds = {n: seconds[n] for n, _ in steps}
         got = eng.result()[1] if eng else (0, 0)  # the runs of the sections beside
         lines += [f"Wall time {time.perf_counter() - t0:.1f} s; {ex.computed + got[0]} runs computed, "
                   f"{ex.reused + got[1]} reused "
