@@ -2,10 +2,11 @@
 gives what the function gives in place, and a section's lines land in their place in the report."""
 from __future__ import annotations
 
-from tuvgen.cli.reproduce import _taken
-from tuvgen.studies import report as R
 import os
 import zlib
+
+from tuvgen.cli.reproduce import _taken
+from tuvgen.studies import report as R
 
 
 def test_a_function_computed_beside_is_the_function():

@@ -141,6 +141,7 @@ def engine_sections(store_path, calls) -> tuple[list, tuple]:
     Returns ([(lines, result, seconds) per call], (runs computed, runs reused)). The store shares the work between
     the processes (a batch is claimed before it starts), and each run's result depends on its spec alone."""
     import time
+
     from tuvgen.studies.executor import Executor
     out = []
     with Executor(store_path, None, progress=False) as ex:
@@ -299,8 +300,9 @@ def switching_section(ex, lines):
 
 def ramp_section(ex, ns, perts, lines):
     """Ramp tracking for n = 1 (from the equilibrium) and n > 1 (from the straight cable, reading 11)."""
-    from tuvgen.studies.track import ramp_tracking
     from concurrent.futures import ThreadPoolExecutor
+
+    from tuvgen.studies.track import ramp_tracking
     # n = 1 (from the equilibrium, with the refinements) beside the longer cables (from the straight cable): two
     # studies side by side on the one executor (its run() takes calls from several threads), rows in order of n
     groups = [g for g in ([n for n in ns if n == 1], [n for n in ns if n != 1]) if g]
