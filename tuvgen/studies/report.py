@@ -105,14 +105,15 @@ def roa_results(cases, quick) -> list[dict]:
 
 
 @contextmanager
-def roa_beside(cases, quick):
-    """A future of roa_results(cases, quick), computed in a fresh process (spawned: CasADi's symbolic graphs are
-    not thread-safe, and the engine's sections build theirs meanwhile) while the block runs; leaving the block
-    early (an error, an interruption) ends that process."""
+def beside(fn, *args):
+    """A future of fn(*args) (a module-level function), computed in a fresh process (spawned: CasADi's symbolic
+    graphs are not thread-safe, and the engine's sections build theirs meanwhile) while the block runs, so a
+    section that needs neither the engine's store nor its threads takes the other core when they leave it idle;
+    leaving the block early (an error, an interruption) ends that process."""
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
     pool = ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn"))
-    fut = pool.submit(roa_results, list(cases), bool(quick))
+    fut = pool.submit(fn, *args)
     try:
         yield fut
     finally:
@@ -120,6 +121,36 @@ def roa_beside(cases, quick):
             for proc in list((getattr(pool, "_processes", None) or {}).values()):
                 proc.kill()
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+def roa_beside(cases, quick):
+    """beside(roa_results, cases, quick): Table 4.2's analyses in a process of their own."""
+    return beside(roa_results, list(cases), bool(quick))
+
+
+def hardware_lines(out_dir, quick) -> tuple[list, dict]:
+    """(the report's lines, the result) of hardware_section, for a process beside the engine's sections (it runs
+    the sampled-data loop of its own, not the store's runs)."""
+    lines: list = []
+    return lines, hardware_section(out_dir, lines, quick)
+
+
+def engine_sections(store_path, calls) -> tuple[list, tuple]:
+    """Report sections on an executor of their own (threads) on the results store at store_path, for a process
+    beside the engine's other sections (reproduce): calls [(name in SECTIONS, args before lines, args after)].
+    Returns ([(lines, result, seconds) per call], (runs computed, runs reused)). The store shares the work between
+    the processes (a batch is claimed before it starts), and each run's result depends on its spec alone."""
+    import time
+
+    from tuvgen.studies.executor import Executor
+    out = []
+    with Executor(store_path, None, progress=False) as ex:
+        for name, before, after in calls:
+            lines: list = []
+            t = time.perf_counter()
+            res = SECTIONS[name](ex, *before, lines, *after)
+            out.append((lines, res, time.perf_counter() - t))
+        return out, (ex.computed, ex.reused)
 
 
 def roa_section(cases, out_dir, lines, quick, results=None):
@@ -269,9 +300,15 @@ def switching_section(ex, lines):
 
 def ramp_section(ex, ns, perts, lines):
     """Ramp tracking for n = 1 (from the equilibrium) and n > 1 (from the straight cable, reading 11)."""
+    from concurrent.futures import ThreadPoolExecutor
+
     from tuvgen.studies.track import ramp_tracking
-    parts = [ramp_tracking(ex, "C2", ns=[n], perturbations=perts, refinements=(n == 1),
-                           initial="equilibrium" if n == 1 else "cep") for n in ns]
+    # n = 1 (from the equilibrium, with the refinements) beside the longer cables (from the straight cable): two
+    # studies side by side on the one executor (its run() takes calls from several threads), rows in order of n
+    groups = [g for g in ([n for n in ns if n == 1], [n for n in ns if n != 1]) if g]
+    with ThreadPoolExecutor(len(groups)) as pool:
+        parts = list(pool.map(lambda g: ramp_tracking(ex, "C2", ns=g, perturbations=perts, refinements=(g == [1]),
+                                                      initial="equilibrium" if g == [1] else "cep"), groups))
     r = dict(parts[0])
     r["rows"] = [row for p in parts for row in p["rows"]]
     diffs = []
@@ -418,3 +455,6 @@ def figure(results, path):
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
+
+
+SECTIONS = {"table71": table71, "ramp": ramp_section}  # the sections engine_sections may run

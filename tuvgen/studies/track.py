@@ -51,21 +51,26 @@ def gain_switching(ex, params="C2", controllers=("lq-state", "lq-hgo"), dds=rang
     CEP = round(design_depth(params), 6)
     out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cep_depth": CEP,
            "design_digest": design_digest(params, design), "initial": "equilibrium", "controllers": {}}
+    lo, hi = round(CEP - 45, 6), round(CEP + 35, 6)
+    fixed = {f"pattern3 {CEP:g}->{hi:g}->{lo:g}": [(10, hi, False), (200, lo, False)],
+             f"pattern4 {CEP:g}->{lo:g}->{hi:g}": [(10, lo, False), (200, hi, False)],
+             f"pattern4' via {CEP:g} in [200, 320) s": [(10, lo, False), (200, CEP, False), (320, hi, False)]}
+    ways = (("descending", +1), ("ascending", -1))  # deeper / shallower
+    specs = []  # every run of every controller in one call: each schedule is a batch of its own, and they share the cores
+    for ctrl in controllers:
+        for _, sign in ways:
+            specs += [run_spec(params, 1, ctrl, switches=[(10, CEP + sign * dd, False), (200, CEP, False)], **kw)
+                      for dd in dds]
+        specs += [run_spec(params, 1, ctrl, switches=v, **kw) for v in fixed.values()]
+    res = iter(ex.run(specs, desc=f"{params.label} gain switching"))
     for ctrl in controllers:
         row = {}
-        for name, sign in (("descending", +1), ("ascending", -1)):  # deeper / shallower
-            specs = [run_spec(params, 1, ctrl, switches=[(10, CEP + sign * dd, False), (200, CEP, False)], **kw)
-                     for dd in dds]
-            res = ex.run(specs, desc=f"{params.label} {ctrl} switching {name}")
-            dd_max, fail = _first_failure(res, list(dds))
+        for name, _ in ways:
+            dd_max, fail = _first_failure([next(res) for _ in dds], list(dds))
             row[name] = {"dd_max": dd_max, "first_failure": fail}
         row["operating_range"] = [round(CEP - row["ascending"]["dd_max"], 3), round(CEP + row["descending"]["dd_max"], 3)]
-        lo, hi = round(CEP - 45, 6), round(CEP + 35, 6)
-        fixed = {f"pattern3 {CEP:g}->{hi:g}->{lo:g}": [(10, hi, False), (200, lo, False)],
-                 f"pattern4 {CEP:g}->{lo:g}->{hi:g}": [(10, lo, False), (200, hi, False)],
-                 f"pattern4' via {CEP:g} in [200, 320) s": [(10, lo, False), (200, CEP, False), (320, hi, False)]}
-        specs = [run_spec(params, 1, ctrl, switches=v, **kw) for v in fixed.values()]
-        for (k, _), r in zip(fixed.items(), ex.run(specs, desc=f"{params.label} {ctrl} patterns 3-4")):
+        for k in fixed:
+            r = next(res)
             row[k] = {"success": r["success"], "status": r.get("status"), "reason": r["reason"],
                       "peak_attitude_deg": r.get("peak_attitude_deg"), "metrics": r.get("metrics") or {}}
         out["controllers"][ctrl] = row
@@ -90,23 +95,23 @@ def ramp_tracking(ex, params="C2", controllers=("lqi-hgo", "lqi-kalman"), ns=(1,
     design file's SavedDesign (None: the default weights)."""
     params = as_params(params)
     CEP = round(design_depth(params), 6)
-    rows = []
+    rows, asc, desc = [], list(range(5, asc_max + 1, 5)), list(range(2, desc_max + 1, 2))
+    specs = []  # every staircase of every row, run in one call: the batches of all rows share the cores
     for n in ns:
         for pert in perturbations:
             hydro, payload = PERTURBATIONS[pert]
             for ctrl in controllers:
                 kw = dict(hydro_scale=hydro, payload_scale=payload, initial=initial, design=design, **at_sea(sea),
                           **({} if cable is None else {"cable": cable}))
-                row = {"n": n, "perturbation": pert, "controller": ctrl}
-                asc = list(range(5, asc_max + 1, 5))
-                specs = [run_spec(params, n, ctrl, references=_staircase(-5, dd // 5, CEP), **kw) for dd in asc]
-                row["ascending_dd_max"], row["ascending_failure"] = _first_failure(
-                    ex.run(specs, desc=f"n={n} {pert} {ctrl} ascending"), asc)
-                desc = list(range(2, desc_max + 1, 2))
-                specs = [run_spec(params, n, ctrl, references=_staircase(2, dd // 2, CEP), **kw) for dd in desc]
-                row["descending_dd_max"], row["descending_failure"] = _first_failure(
-                    ex.run(specs, desc=f"n={n} {pert} {ctrl} descending"), desc)
-                rows.append(row)
+                rows.append({"n": n, "perturbation": pert, "controller": ctrl})
+                specs += [run_spec(params, n, ctrl, references=_staircase(-5, dd // 5, CEP), **kw) for dd in asc]
+                specs += [run_spec(params, n, ctrl, references=_staircase(2, dd // 2, CEP), **kw) for dd in desc]
+    res = ex.run(specs, desc=f"{params.label} ramps")
+    k = len(asc) + len(desc)
+    for i, row in enumerate(rows):
+        r = res[i * k:(i + 1) * k]
+        row["ascending_dd_max"], row["ascending_failure"] = _first_failure(r[:len(asc)], asc)
+        row["descending_dd_max"], row["descending_failure"] = _first_failure(r[len(asc):], desc)
     out = {"params": params.label, "params_digest": params.digest(), "case": params.case, "cep_depth": CEP,
            "design_digest": design_digest(params, design), "step_time": 20.0, "ascending_step": 5,
            "descending_step": 2, "initial": initial, "rows": rows}
