@@ -21,8 +21,6 @@ ALLOWED = {
     # a thin wrapper of the public API: the store's run spec from keywords (RunConfig is the typed form)
     "studies/spec.py:run_spec": "thin wrapper",
     # owned by another branch this round; lead removes after merge
-    "studies/montecarlo.py:plan": "owned by another branch this round (scale); lead removes after merge",
-    "studies/montecarlo.py:specs_for": "owned by another branch this round (scale); lead removes after merge",
 }
 
 
@@ -72,7 +70,7 @@ def test_the_scan_sees_what_it_counts():
 
 
 # library modules whose errors still name a flag: owned by another branch this round; lead removes after merge
-FLAGS_ALLOWED = {"studies/montecarlo.py"}
+FLAGS_ALLOWED: set = set()
 FLAG = re.compile(r"(?<![\w-])--[a-z]")
 
 

@@ -361,7 +361,8 @@ def one_line_warnings(prog: str) -> None:
 # option of its own name (T -> --T, on_slack -> --on-slack, build_up -> --build-up)
 FIELD_OPTIONS = {"kind": "patterns", "amplitude": "design_amplitude",
                  # a SeaState's fields: the irregular sea, the regular swell, the waves' water motion
-                 "irregular": "sea", "regular": "heave", "kinematics": "wave_kinematics"}
+                 "irregular": "sea", "regular": "heave", "kinematics": "wave_kinematics",
+                 "w0_range_deg": "w0_range"}
 
 
 def option_for(ap, field: str) -> str | None:

@@ -90,23 +90,25 @@ MAX_RUNS = 100_000  # runs per controller of one study
 def check_inputs(runs, seed, w0_range_deg, current_range, sea) -> None:
     """One-line errors for a study that cannot run: runs < 1, a negative seed, a bad range, nothing random."""
     if isinstance(runs, bool) or not isinstance(runs, (int, np.integer)) or runs < 1:
-        raise ParameterError(f"--runs must be an integer >= 1, got {runs!r}")
+        raise ParameterError(f"runs must be an integer >= 1, got {runs!r}", field="runs")
     if runs > MAX_RUNS:  # checked before a spec is made: each is a dict in memory and a row in the store
-        raise ParameterError(f"--runs {runs} is more than the {MAX_RUNS} runs a study may have per controller (about "
-                             f"{MAX_RUNS * 0.03 / 3600:.0f} h of CPU each at 30 ms a run); split it by --seed")
+        raise ParameterError(f"runs {runs} is more than the {MAX_RUNS} runs a study may have per controller (about "
+                             f"{MAX_RUNS * 0.03 / 3600:.0f} h of CPU each at 30 ms a run); split it by seed",
+                             field=("runs", "seed"))
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ParameterError(f"--seed must be an integer >= 0 (numpy's seeds are), got {seed!r}")
+        raise ParameterError(f"seed must be an integer >= 0 (numpy's seeds are), got {seed!r}", field="seed")
     if not (math.isfinite(w0_range_deg) and 0 <= w0_range_deg < defaults.ATTITUDE_LIMIT_DEG):
-        raise ParameterError(f"--w0-range must be >= 0 and below the {defaults.ATTITUDE_LIMIT_DEG:g} deg attitude "
-                             f"limit [deg, deg/s], got {w0_range_deg:g}")
+        raise ParameterError(f"w0_range_deg must be >= 0 and below the {defaults.ATTITUDE_LIMIT_DEG:g} deg attitude "
+                             f"limit [deg, deg/s], got {w0_range_deg:g}", field="w0_range_deg")
     if current_range is not None:
         lo, hi = current_range
         if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
-            raise ParameterError(f"--current-range LO:HI needs finite LO <= HI [m/s], got {lo:g}:{hi:g}")
+            raise ParameterError(f"current_range LO:HI needs finite LO <= HI [m/s], got {lo:g}:{hi:g}", field="current_range")
     random_current = current_range is not None and current_range[1] > current_range[0]
     if runs > 1 and not (sea.irregular is not None or sea.gusts is not None or w0_range_deg > 0 or random_current):
-        raise ParameterError("nothing is random: every run would be the same; give an irregular sea (--sea HS:TP, a "
-                             "new realisation per run), --w0-range DEG or --current-range LO:HI")
+        raise ParameterError("nothing is random: every run would be the same; give an irregular sea (irregular HS:TP, "
+                             "a new realisation per run), w0_range_deg DEG or current_range LO:HI",
+                             field=("irregular", "w0_range_deg", "current_range"))
 
 
 def specs_for(plant, controller, sea, runs, seed, *, w0_range_deg=0.0, current_range=None, integration=None,
@@ -192,9 +194,10 @@ def plan(plant="C2", controllers=("lqi-hgo", "lqi-kalman"), *, sea, runs=100, se
     check_inputs(runs, seed, w0_range_deg, current_range, sea)
     ctrls = [_controllers.get(c).name for c in controllers]
     if not ctrls or len(set(ctrls)) != len(ctrls):
-        raise ParameterError(f"--controller needs distinct controllers, got {', '.join(ctrls) or 'none'}")
+        raise ParameterError(f"controller needs distinct controllers, got {', '.join(ctrls) or 'none'}", field="controller")
     if sea.moving and method == "rk4":
-        raise ParameterError("a heaving tow point needs an error-controlled --method (rodas4, dp5, tsit5), not rk4")
+        raise ParameterError("a heaving tow point needs an error-controlled method (rodas4, dp5, tsit5), not rk4",
+                             field="method")
     ends = [None] if current_range is None else sorted(set(current_range))
     specs, meta = {}, {}
     horizons = []

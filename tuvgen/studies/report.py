@@ -9,12 +9,12 @@ so an interrupted report resumes and a repeated one is instant.
 """
 from __future__ import annotations
 
-from contextlib import contextmanager
-
 import numpy as np
 
 from tuvgen.model.params import case
+from tuvgen.studies.beside import beside
 from tuvgen.studies.published import published as _published
+
 # the sections beyond the dissertation (the cable under control, the vehicle's computer, the sea), their own module
 from tuvgen.studies.report_beyond import (  # noqa: F401
     SEA_CURRENT,
@@ -102,25 +102,6 @@ def roa_results(cases, quick) -> list[dict]:
         d1, nb = case_defaults(case(c))
         out.append(analyse(case(c), c, d1, simulate_region=False, optimise=not quick, neighbour_depths=nb))
     return out
-
-
-@contextmanager
-def beside(fn, *args):
-    """A future of fn(*args) (a module-level function), computed in a fresh process (spawned: CasADi's symbolic
-    graphs are not thread-safe, and the engine's sections build theirs meanwhile) while the block runs, so a
-    section that needs neither the engine's store nor its threads takes the other core when they leave it idle;
-    leaving the block early (an error, an interruption) ends that process."""
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-    pool = ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn"))
-    fut = pool.submit(fn, *args)
-    try:
-        yield fut
-    finally:
-        if not fut.done():
-            for proc in list((getattr(pool, "_processes", None) or {}).values()):
-                proc.kill()
-        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def roa_beside(cases, quick):
