@@ -83,25 +83,41 @@ class Store:
         if not os.access(self.path if existed else self.path.parent, os.W_OK):
             raise StoreError(f"cannot write the results store {self.path} (permission denied); choose a writable results store")
         try:
-            # one connection shared by the study's threads, serialised by self.lock
-            self.db = sqlite3.connect(str(self.path), timeout=30, check_same_thread=False, isolation_level=None)
-            self.db.execute("PRAGMA journal_mode=WAL")
-            # WAL's commits without an fsync each (it syncs at checkpoints): a killed process loses nothing
-            # committed and the file stays consistent; a power cut may lose the last batches, which a resumed
-            # study recomputes (~1.5 ms a transaction saved, two a level of an id_max search)
-            self.db.execute("PRAGMA synchronous=NORMAL")
-            # an existing file without any table is an empty database (another process creating the store has
-            # opened it but not yet made its tables): made a store here too, never refused as a foreign file
-            if existed and self._tables():
-                self._check_existing()
-            else:
-                self._create()
+            self._open(existed)
         except sqlite3.OperationalError as exc:
             raise self._write_error(exc) if _is_write_error(exc) else StoreError(
                 f"{self.path} is not a usable results store ({exc}); choose another results store") from None
         except sqlite3.DatabaseError as exc:
             raise StoreError(f"{self.path} is not a tuvgen results store (corrupt or another kind of file: {exc}); "
                              f"choose another results store or move the file away") from None
+
+    def _open(self, existed: bool) -> None:
+        """Connect and make or check the tables. Two connections opening one new store at once can get "database
+        is locked" at once, without SQLite's busy wait (switching a fresh file to WAL while the other one creates
+        its tables: measured, about 1 open in 60 of two threads): retried for up to ~8 s, then refused."""
+        for attempt in range(40):
+            try:
+                return self._open_once(existed or (self.path.exists() and self.path.stat().st_size > 0))
+            except sqlite3.OperationalError as exc:
+                if "locked" not in str(exc) or attempt == 39:
+                    raise
+                self.db.close()
+                time.sleep(0.01 * (attempt + 1))
+
+    def _open_once(self, existed: bool) -> None:
+        # one connection shared by the study's threads, serialised by self.lock
+        self.db = sqlite3.connect(str(self.path), timeout=30, check_same_thread=False, isolation_level=None)
+        self.db.execute("PRAGMA journal_mode=WAL")
+        # WAL's commits without an fsync each (it syncs at checkpoints): a killed process loses nothing
+        # committed and the file stays consistent; a power cut may lose the last batches, which a resumed
+        # study recomputes (~1.5 ms a transaction saved, two a level of an id_max search)
+        self.db.execute("PRAGMA synchronous=NORMAL")
+        # an existing file without any table is an empty database (another process creating the store has
+        # opened it but not yet made its tables): made a store here too, never refused as a foreign file
+        if existed and self._tables():
+            self._check_existing()
+        else:
+            self._create()
 
     # ---- opening
     def _tables(self) -> set:
@@ -213,20 +229,28 @@ class Store:
 
     # ---- claims: each run computed once by the processes sharing a store
     def claim(self, keys) -> tuple[list, list]:
-        """Claim the runs of keys not claimed by a live owner: (claimed now by us, claimed by another live
-        owner or another thread of ours, to be waited for)."""
+        """Claim the runs of keys not claimed by a live owner and not stored yet: (claimed now by us, claimed by
+        another live owner or another thread of ours or stored already, to be waited for / read). A run another
+        process stored after this one listed its work has no claim left (storing ends it): without the look at
+        the results it would be claimed and computed twice."""
         keys = list(dict.fromkeys(keys))
         now = time.time()
         mine, theirs = [], []
         with self.lock:
             try:
                 with self._tx():
-                    held = {}
+                    held, stored = {}, set()
                     for i in range(0, len(keys), 500):
                         part = keys[i:i + 500]
                         q = f"SELECT key, owner, host, pid, t FROM claims WHERE key IN ({','.join('?' * len(part))})"
                         held.update({r[0]: r[1:] for r in self.db.execute(q, part)})
+                        q = f"SELECT key, spec, result, checksum FROM results WHERE key IN ({','.join('?' * len(part))})"
+                        stored.update(k for k, sp, r, c in self.db.execute(q, part)  # a damaged row is recomputed
+                                      if isinstance(sp, str) and isinstance(r, str) and checksum(k, sp, r) == c)
                     for k in keys:
+                        if k in stored:  # computed meanwhile by another process: read, not computed again
+                            theirs.append(k)
+                            continue
                         h = held.get(k)  # held by us: another thread of this process computes it
                         (mine if h is None or (h[0] != self.owner and self._stale(h, now)) else theirs).append(k)
                     self.db.executemany("INSERT OR REPLACE INTO claims VALUES (?, ?, ?, ?, ?)",
