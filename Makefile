@@ -1,5 +1,6 @@
 # tuvgen: make derive [N=5] [CABLE=crossflow,distributed] [AOA=atan-dir] [ADDED_MASS=local] [WING=stall] [WATER=moving] | make check-generated | make test | make bench | make docs
-PY ?= python3
+# the project's environment when there is one (.ci/run makes .venv), else the python3 on PATH
+PY ?= $(if $(wildcard .venv/bin/python),.venv/bin/python,python3)
 ORDERS := 1 2 3 5
 N ?= $(ORDERS)
 # cable model: drag law dissertation | crossflow, force placement lumped | distributed (derive/lagrange.py);

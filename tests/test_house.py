@@ -17,11 +17,7 @@ MAX_LINES = 450
 MAX_PARAMETERS = 12
 
 # module (relative to tuvgen/) or "module:function" -> why it may exceed the limit
-ALLOWED = {
-    # a thin wrapper of the public API: the store's run spec from keywords (RunConfig is the typed form)
-    "studies/spec.py:run_spec": "thin wrapper",
-    # owned by another branch this round; lead removes after merge
-}
+ALLOWED: dict = {}
 
 
 def _parameters(fn: ast.FunctionDef | ast.AsyncFunctionDef) -> int:

@@ -26,20 +26,30 @@ def as_params(params) -> Params:
     return params if isinstance(params, Params) else _case(params)
 
 
-def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), *, T=None, hydro_scale=1.0,
-             payload_scale=1.0, v0=None, profile=None, switches=(), references=(),
-             u_limit_deg=None, eps=None, design_depth=None,
-             finish="predict", initial="equilibrium", on_slack="continue", cable=None, current=None, sea=None,
-             method=None, rtol=None, atol=None, design=None) -> dict:
+# run_spec's options (keywords) and their defaults: the fields of the tuvgen.config parts (spec_dict says each)
+RUN_OPTIONS = {"T": None, "hydro_scale": 1.0, "payload_scale": 1.0, "v0": None, "profile": None, "switches": (),
+               "references": (), "u_limit_deg": None, "eps": None, "design_depth": None, "finish": "predict",
+               "initial": "equilibrium", "on_slack": "continue", "cable": None, "current": None, "sea": None,
+               "method": None, "rtol": None, "atol": None, "design": None}
+
+
+def run_spec(params, n=1, controller="lq-state", w0_deg=(0, 0, 0, 0), **options) -> dict:
     """One closed-loop run, declaratively: the run spec of a tuvgen.config.RunConfig of these values (a thin
-    wrapper: the configuration objects validate each part and RunConfig.to_spec builds the dict)."""
+    wrapper: the configuration objects validate each part and RunConfig.to_spec builds the dict). options: the
+    keywords of RUN_OPTIONS (spec_dict documents each), an unknown one refused."""
     from tuvgen.config import Environment, Integration, Plant, RunConfig, Schedule
+    unknown = sorted(set(options) - set(RUN_OPTIONS))
+    if unknown:
+        raise ParameterError(f"run_spec: unknown option(s) {', '.join(unknown)}; known: {', '.join(RUN_OPTIONS)}")
+    o = {**RUN_OPTIONS, **options}
+    current = o["current"]
     return RunConfig(
-        Plant(as_params(params), int(n), cable, hydro_scale, payload_scale, v0, initial, tuple(w0_deg)), controller,
-        design=design, environment=Environment(profile, None if current is None else tuple(current), sea),
-        schedule=Schedule(tuple(switches), tuple(references)),
-        integration=Integration(T, method, rtol, atol, on_slack=on_slack, finish=finish),
-        u_limit_deg=u_limit_deg, eps=eps, design_depth=design_depth).to_spec()
+        Plant(as_params(params), int(n), o["cable"], o["hydro_scale"], o["payload_scale"], o["v0"], o["initial"],
+              tuple(w0_deg)), controller,
+        design=o["design"], environment=Environment(o["profile"], None if current is None else tuple(current), o["sea"]),
+        schedule=Schedule(tuple(o["switches"]), tuple(o["references"])),
+        integration=Integration(o["T"], o["method"], o["rtol"], o["atol"], on_slack=o["on_slack"], finish=o["finish"]),
+        u_limit_deg=o["u_limit_deg"], eps=o["eps"], design_depth=o["design_depth"]).to_spec()
 
 
 def spec_dict(cfg) -> dict:
