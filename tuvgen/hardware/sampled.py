@@ -1,14 +1,7 @@
 """The sampled-data closed loop: the controller runs at f_c, the plant stays continuous between samples.
 
-One sample k, from t_k to t_{k+1} = t_k + h (h = 1/f_c), compiled to C with no Python inside:
-
-  1. the sensors read the plant: y_read = quantise(y(x) + bias + noise_k) (tuvgen.hardware.sensors); with a
-     delay of D samples the controller gets the reading of D samples ago (a shift register in the state);
-  2. the controller's step (tuvgen.hardware.discrete.controller_step) gives the command u_k from its state
-     and advances that state with the reading and the reference r(t_k);
-  3. the plant (and the wing servos, tuvgen.hardware.servo, as extra continuous states) is integrated
-     over the sample by M RK4 sub-steps of h/M <= 1 ms with u_k held (zero-order hold); the running
-     extremes (attitude, flow, link tensions) are taken at every sub-step, as in tuvgen.loop.engine.
+Each sample (the sensors' reading, the controller's step, the plant's RK4 sub-steps with the command held) is
+compiled to C with no Python inside: tuvgen.hardware.sampled_loop says how.
 
 Samples are grouped into compiled chunks (a CasADi mapaccum of the sample, in turn a mapaccum of the
 plant's sub-step), generated as C, compiled once into the cache and called through ctypes (the path

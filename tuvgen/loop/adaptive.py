@@ -191,10 +191,11 @@ class NativeLoop:
     """The loop's f, out and jac compiled into one library and described for the C integrator.
 
     rhs: the loop (closedloop.build); ns loop state size, iatt attitude index, nx plant state size;
-    sample: vectors.sample_layout(n)."""
+    sample: vectors.sample_layout(n); fns: the loop's (f, out, jac) when already made (loop_functions: the
+    common-subexpression pass takes seconds at n = 20), e.g. by the quick build this one replaces."""
 
-    def __init__(self, rhs: ca.Function, ns: int, iatt: int, nx: int, sample, opt: str = "-O2"):
-        fns = loop_functions(rhs)
+    def __init__(self, rhs: ca.Function, ns: int, iatt: int, nx: int, sample, opt: str = "-O2", fns=None):
+        fns = loop_functions(rhs) if fns is None else fns
         self.lib_path = compile_functions(f"ad_{rhs.name()}", fns, opt)
         self.lib = open_library(self.lib_path)
         self.functions = dict(zip(("f", "out", "jac"), fns))

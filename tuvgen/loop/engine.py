@@ -313,7 +313,8 @@ class Simulator:
             with _UPGRADE:
                 if upgraded(self.native.lib_path) is not None:
                     self.native = NativeLoop(self.rhs, self.ns, attitude_index(self.n), state_size(self.n),
-                                             self.samples, "-O2" if self.n <= 3 else "-O1")
+                                             self.samples, "-O2" if self.n <= 3 else "-O1",
+                                             fns=tuple(self.native.functions.values()))
 
     def _run_adaptive(self, acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack, signal):
         """run_one for the error-controlled methods: one C call per run (progress watches it from Python without
