@@ -1,0 +1,363 @@
+"""Nonlinear model-predictive control on the generated model (beyond the dissertation; issue 23, item 3).
+
+The optimal control problem solved at every sample t_k = k h of the controller (h = 1 / rate):
+
+    min  sum_{j<N} h [dz_j' Q_I dz_j + du_j' R_I du_j] + dz_N' P dz_N + sum_j (w1 s_j + w2 s_j^2)
+    s.t. z_0 = (x_hat_k, w_e,k)                      the observer's estimate and the law's integral of r - y
+         z_{j+1} = F(z_j, u_j, r_j)                  multiple shooting: RK4 (SUBSTEPS sub-steps of h / SUBSTEPS)
+                                                      of x' = ode(x, u, p) (the generated n = 1 model) and
+                                                      w_e' = r_j - output(x)
+         |u_j| <= u_limit                             wing-angle limit [rad]
+         |u_j - u_{j-1}| <= h wing_rate, u_{-1} = u_{k-1}   wing-rate limit [rad/s] (from the command held now)
+         |attitude(x_j)| <= attitude_max + s_j        soft, j = 1..N  [rad]
+         T(x_j, u_{j-1}) >= tension_min - s_j         soft, j = 1..N: the cable's tension [N] (wings held to t_j)
+         s_j >= 0
+
+with dz = (x - x_ref(r_j), w_e), du = u - u_ref(r_j): (x_ref, u_ref)(d) the n = 1 model's equilibrium at
+depth d (a table over depth, interpolated linearly), r_j = r(t_k + j h) the reference's depth (its preview),
+Q_I, R_I the LQI design's weights and P the Riccati solution of the discrete LQI problem of the same horizon
+step (the exact zero-order-hold discretisation of the LQI's augmented linearisation, stage cost h (Q_I, R_I)):
+at the design point, with no constraint active, the problem's linearisation is the discrete LQI problem of
+infinite horizon, so the law approaches -K_d z there for every N (and, without the terminal cost, as N grows;
+tests/test_nmpc.py). The integral w_e makes it offset-free against a plant the model does not match (an
+order-n cable, other coefficients), as the LQI's does.
+
+Solvers: "sqp" the real-time scheme, CasADi's sqpmethod with an active-set QP solver (QP_SOLVERS: DAQP by
+default; CasADi's qrqp fails on this problem away from the equilibrium), sqp_iter
+iteration(s) per sample (real-time iteration: one), warm-started with the previous solution shifted by one
+interval (primal and multipliers); the Gauss-Newton Hessian (the cost's: constant and positive definite).
+"ipopt" the reference: the same problem solved to convergence by IPOPT (slow; for checks).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import casadi as ca
+import numpy as np
+
+from tuvgen.errors import ParameterError
+from tuvgen.model.state import attitude_index
+
+SOLVERS = {"sqp": "sqpmethod + the QP solver qp (daqp), warm-started sqp_iter iterations per sample (real-time)",
+           "ipopt": "IPOPT to convergence (the reference; not real-time)"}
+QP_SOLVERS = {"daqp": "DAQP, a dual active-set solver (strictly convex QPs: the Gauss-Newton Hessian is); CasADi "
+                       "generates its calls and links its bundled static library",
+              "qrqp": "CasADi's own active-set solver: self-contained C, but on this problem it returns steps that "
+                      "leave their bounds away from the equilibrium (a 5 m step: negative slacks, 'Search_Direction_"
+                      "Becomes_Too_Small' at a cost of -821 where IPOPT's optimum is +84.9)"}
+TERMINALS = {"riccati": "the discrete LQI Riccati solution P", "none": "no terminal cost (tests: convergence in N)"}
+
+
+@dataclass(frozen=True)
+class NMPCOptions:
+    """The NMPC's structure and limits (SI, radians).
+
+    rate [Hz] the controller's sample rate (the horizon's interval is its period h); N intervals;
+    substeps RK4 sub-steps per interval; wing_rate [rad/s] the wing-rate limit; attitude_max [rad] the soft
+    attitude limit; tension_ratio the soft minimum cable tension as a fraction of the design equilibrium's;
+    terminal one of TERMINALS; solver one of SOLVERS; sqp_iter SQP iterations per sample; first_iter those of
+    the first (cold) solve; slack (w1, w2) the soft constraints' L1 and L2 weights."""
+
+    rate: float = 10.0
+    N: int = 20
+    substeps: int = 2
+    wing_rate: float = math.radians(60.0)
+    attitude_max: float = math.radians(30.0)
+    tension_ratio: float = 0.25
+    terminal: str = "riccati"
+    solver: str = "sqp"
+    sqp_iter: int = 1
+    first_iter: int = 20
+    slack: tuple = (1e3, 1e4)
+    qp: str = "daqp"
+
+    def __post_init__(self):
+        if not (math.isfinite(self.rate) and 1.0 <= self.rate <= 1000.0):
+            raise ParameterError(f"NMPC rate must be in [1, 1000] Hz, got {self.rate:g} Hz")
+        for name, lo in (("N", 1), ("substeps", 1), ("sqp_iter", 1), ("first_iter", 1)):
+            v = getattr(self, name)
+            if not isinstance(v, int) or v < lo:
+                raise ParameterError(f"NMPC {name} must be an integer >= {lo}, got {v!r}")
+        if self.solver not in SOLVERS:
+            raise ParameterError(f"NMPC solver must be one of {', '.join(SOLVERS)}, got {self.solver!r}")
+        if self.qp not in QP_SOLVERS:
+            raise ParameterError(f"NMPC qp must be one of {', '.join(QP_SOLVERS)}, got {self.qp!r}")
+        if self.terminal not in TERMINALS:
+            raise ParameterError(f"NMPC terminal must be one of {', '.join(TERMINALS)}, got {self.terminal!r}")
+        if not (self.wing_rate > 0 and 0 < self.attitude_max < math.pi / 2 and 0 <= self.tension_ratio < 1):
+            raise ParameterError("NMPC limits: wing_rate > 0 rad/s, attitude_max in (0, 90) deg, "
+                                 f"tension_ratio in [0, 1); got {self.wing_rate:g}, {self.attitude_max:g}, "
+                                 f"{self.tension_ratio:g}")
+
+    @property
+    def h(self) -> float:
+        return 1.0 / self.rate
+
+    def replace(self, **kw) -> NMPCOptions:
+        return replace(self, **kw)
+
+    def text(self) -> str:
+        return (f"NMPC at {self.rate:g} Hz: N = {self.N} intervals x {self.h * 1e3:g} ms ({self.N * self.h:g} s), "
+                f"RK4 {self.substeps} x {self.h / self.substeps * 1e3:g} ms, {self.solver}"
+                + (f" ({self.sqp_iter} iteration(s) per sample)" if self.solver == "sqp" else ""))
+
+
+def discrete_lqi(A, B, C, Q_I, R_I, h: float):
+    """(K_d (2, nx+2), P (nx+2, nx+2)) of the discrete LQI problem: the exact ZOH discretisation over h [s] of
+    z' = [[A, 0], [-C, 0]] z + [[B], [0]] v and stage cost h (z' Q_I z + v' R_I v) (SciPy's DARE)."""
+    from scipy.linalg import expm, solve_discrete_are
+    nx, nu = A.shape[0], B.shape[1]
+    AI = np.block([[A, np.zeros((nx, 2))], [-C, np.zeros((2, 2))]])
+    BI = np.vstack([B, np.zeros((2, nu))])
+    nz = AI.shape[0]
+    M = np.zeros((nz + nu, nz + nu))
+    M[:nz, :nz], M[:nz, nz:] = AI, BI
+    E = expm(M * h)
+    Ad, Bd = E[:nz, :nz], E[:nz, nz:]
+    Qd, Rd = h * np.asarray(Q_I, float), h * np.asarray(R_I, float)
+    P = solve_discrete_are(Ad, Bd, Qd, Rd)
+    K = np.linalg.solve(Rd + Bd.T @ P @ Bd, Bd.T @ P @ Ad)
+    return K, P
+
+
+def equilibrium_table(params, u_star, depth: float, span: float = 60.0, step: float = 1.0):
+    """(depths (m,), X (m, 4), U (m, 2)) of the n = 1 model's equilibria on a grid of `step` [m] around the
+    design depth [m] (+-span, the reachable ones, while the wings stay within 90 deg): the NMPC's targets
+    x_ref(d), u_ref(d), interpolated. At depth d the state is (the cable angle for d, attitude 0, rates 0)
+    (tuvgen.model.equilibrium.cable_angle_for_depth) and u solves the two accelerations ode(x, u)[2:] = 0: Newton
+    on the generated model from the neighbouring depth's u (u_star [rad] at the design depth)."""
+    from tuvgen.errors import TuvgenError
+    from tuvgen.model.equilibrium import cable_angle_for_depth
+    from tuvgen.model.loader import load_model
+    m = load_model(1, backend="vm").f
+    x, u = ca.SX.sym("x", 4), ca.SX.sym("u", 2)
+    acc = m["ode"](x, u, ca.DM(params.vector()))[2:]
+    newton = ca.Function("eq_newton", [x, u], [u - ca.solve(ca.jacobian(acc, u), acc), ca.norm_inf(acc)])
+    rows = {}
+    for sign in (-1, 1):
+        u_k = np.asarray(u_star, float)
+        for i in range(0 if sign < 0 else 1, int(span / step) + 1):
+            d = depth + sign * i * step
+            try:
+                x_k = np.array([cable_angle_for_depth(params, d), 0.0, 0.0, 0.0])
+            except TuvgenError:
+                break
+            for _ in range(30):
+                u_k, res = (np.array(v).ravel() for v in newton(x_k, u_k))
+                if res[0] < 1e-11:
+                    break
+            if not (res[0] < 1e-9 and np.all(np.abs(u_k) < math.pi / 2)):
+                break
+            rows[d] = (x_k, u_k.copy())
+    ds = sorted(rows)
+    return np.array(ds), np.array([rows[d][0] for d in ds]), np.array([rows[d][1] for d in ds])
+
+
+@dataclass
+class Solution:
+    """One NMPC step: u (2,) the command [rad], its solve time [s] (wall clock), SQP iterations, the solver's
+    status text, the cost, and the largest soft-constraint slack [rad or N] the solution needed."""
+
+    u: np.ndarray
+    solve_time: float
+    iterations: int
+    status: str
+    cost: float
+    slack: float
+    extra: dict = field(default_factory=dict)
+
+
+class NMPC:
+    """The NMPC of one n = 1 design (a tuvgen.loop.setup.LoopSetup's): build once, step every sample.
+
+    Decision vector w = (z_0, u_0, s_1, z_1, u_1, s_2, ..., z_{N-1}, u_{N-1}, s_N, z_N) with z (6,) the state
+    and integral, u (2,) the wings [rad], s (2,) the attitude and tension slacks. Parameters
+    p = (z0 (6,), u_prev (2,), r (N+1,) [m], x_ref (4 (N+1),), u_ref (2 N,))."""
+
+    NZ, NU, NS = 6, 2, 2
+
+    def __init__(self, ls, opts: NMPCOptions | None = None, *, jit: bool = False):
+        from tuvgen.model.loader import load_model
+        self.opts = opts = opts or NMPCOptions()
+        self.jit = bool(jit)
+        self.ls = ls
+        d = ls.design
+        self.model = load_model(1, backend="vm").f
+        self.pc = np.asarray(ls.design_params.vector(), float)
+        self.x_star, self.u_star = np.asarray(ls.x_star, float), np.asarray(ls.u_star, float)
+        self.u_limit = float(ls.data["u_limit"])
+        self.Q, self.R = np.asarray(d.weights["Q_I"], float), np.asarray(d.weights["R_I"], float)
+        self.K_d, P = discrete_lqi(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
+        self.P = P if opts.terminal == "riccati" else np.zeros_like(P)
+        self.T_star = float(self.model["tension"](self.x_star, self.u_star, self.pc)[0])
+        self.tension_min = opts.tension_ratio * self.T_star
+        self.table = equilibrium_table(ls.design_params, self.u_star, ls.depth)
+        self._build()
+        self.reset()
+
+    # ------------------------------------------------------------------ the problem
+    def _build(self):
+        o, m, pc = self.opts, self.model, ca.DM(self.pc)
+        N, NZ, NU, NS, h = o.N, self.NZ, self.NU, self.NS, o.h
+        ia = attitude_index(1)
+        z, u, r = ca.SX.sym("z", NZ), ca.SX.sym("u", NU), ca.SX.sym("r")
+        f = lambda zz: ca.vertcat(m["ode"](zz[:4], u, pc), ca.vertcat(r, 0) - m["output"](zz[:4], pc))
+        hs, zz = h / o.substeps, z
+        for _ in range(o.substeps):
+            k1 = f(zz)
+            k2 = f(zz + hs / 2 * k1)
+            k3 = f(zz + hs / 2 * k2)
+            k4 = f(zz + hs * k3)
+            zz = zz + hs / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        self.F = ca.Function("nmpc_interval", [z, u, r], [zz], ["z", "u", "r"], ["z_next"])
+        ten = ca.Function("nmpc_tension", [z, u], [m["tension"](z[:4], u, pc)[0]])
+        W, lbw, ubw, G, lbg, ubg = [], [], [], [], [], []
+        z0p, up = ca.SX.sym("z0", NZ), ca.SX.sym("u_prev", NU)
+        rp, xr, ur = ca.SX.sym("r", N + 1), ca.SX.sym("x_ref", 4, N + 1), ca.SX.sym("u_ref", NU, N)
+        Zs = [ca.SX.sym(f"z_{j}", NZ) for j in range(N + 1)]
+        Us = [ca.SX.sym(f"u_{j}", NU) for j in range(N)]
+        Ss = [ca.SX.sym(f"s_{j + 1}", NS) for j in range(N)]
+        inf, lim, du = ca.inf, self.u_limit, h * o.wing_rate
+        Q, R, P = ca.DM(self.Q), ca.DM(self.R), ca.DM(self.P)
+        w1, w2 = o.slack
+        J = 0
+        G.append(Zs[0] - z0p)
+        lbg += [0] * NZ
+        ubg += [0] * NZ
+        for j in range(N):
+            W += [Zs[j], Us[j], Ss[j]]
+            lbw += [-inf] * NZ + [-lim] * NU + [0] * NS
+            ubw += [inf] * NZ + [lim] * NU + [inf] * NS
+            dz = ca.vertcat(Zs[j][:4] - xr[:, j], Zs[j][4:])
+            dv = Us[j] - ur[:, j]
+            J += h * (ca.bilin(Q, dz, dz) + ca.bilin(R, dv, dv))
+            J += w1 * ca.sum1(Ss[j]) + w2 * ca.sumsqr(Ss[j])
+            G.append(Zs[j + 1] - self.F(Zs[j], Us[j], rp[j]))
+            lbg += [0] * NZ
+            ubg += [0] * NZ
+            G.append(Us[j] - (up if j == 0 else Us[j - 1]))
+            lbg += [-du] * NU
+            ubg += [du] * NU
+            # soft limits on the interval's end state: attitude both ways (one slack), tension (the second)
+            att = Zs[j + 1][ia]
+            G += [att - Ss[j][0], att + Ss[j][0]]
+            lbg += [-inf, -o.attitude_max]
+            ubg += [o.attitude_max, inf]
+            # the tension at the interval's end with its wings (held to t_{j+1}: zero-order hold)
+            # scaled by the design tension T* (the slack's weights are per unit: rad of attitude, T* of tension)
+            G.append((ten(Zs[j + 1], Us[j]) - self.tension_min) / self.T_star + Ss[j][1])
+            lbg.append(0.0)
+            ubg.append(inf)
+        W.append(Zs[N])
+        lbw += [-inf] * NZ
+        ubw += [inf] * NZ
+        dzN = ca.vertcat(Zs[N][:4] - xr[:, N], Zs[N][4:])
+        J += ca.bilin(P, dzN, dzN)
+        w, g = ca.vertcat(*W), ca.vertcat(*G)
+        p = ca.vertcat(z0p, up, rp, ca.vec(xr), ca.vec(ur))
+        self.nw, self.ng, self.np = w.numel(), g.numel(), p.numel()
+        self.lbw, self.ubw = np.array(lbw, float), np.array(ubw, float)
+        self.lbg, self.ubg = np.array(lbg, float), np.array(ubg, float)
+        self.stride = NZ + NU + NS
+        self.stride_g = NZ + NU + 2 + 1  # g: the initial condition (NZ), then per interval shooting, rate, attitude, tension
+        self.cost_fn = ca.Function("nmpc_cost", [w, p], [J])
+        self.nlp = {"x": w, "p": p, "f": J, "g": g}
+        # Gauss-Newton: the cost is quadratic in w, so its Hessian (constant, positive definite: every state,
+        # wing and slack is weighted) is the Lagrangian's without the constraints' curvature, which the exact
+        # Hessian adds and which makes the QP indefinite away from the equilibrium (the real-time iteration's
+        # Hessian: Diehl, Bock and Schloeder, SIAM J. Control Optim. 43, 2005)
+        lam_f, lam_g = ca.SX.sym("lam_f"), ca.SX.sym("lam_g", g.numel())
+        H = ca.hessian(J, w)[0]
+        self.hess_gn = ca.Function("nmpc_hess_gn", [w, p, lam_f, lam_g], [lam_f * H],
+                                   ["x", "p", "lam_f", "lam_g"], ["hess_gamma_x_x"])
+        # one solver (building one takes seconds: the Lagrangian's Hessian): a cold start calls it again from its
+        # own result until first_iter iterations or convergence
+        self.solver = self._solver(o.sqp_iter if o.solver == "sqp" else 0)
+
+    def _solver(self, iters: int):
+        o = self.opts
+        if o.solver == "ipopt":
+            return ca.nlpsol("nmpc_ipopt", "ipopt", self.nlp, {
+                "ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-10,
+                "ipopt.max_iter": 500})
+        qpo = ({"print_iter": False, "print_header": False, "print_info": False} if o.qp == "qrqp" else {})
+        return ca.nlpsol("nmpc_sqp", "sqpmethod", self.nlp, {
+            "qpsol": o.qp, "qpsol_options": {**qpo, "error_on_fail": False},
+            "hessian_approximation": "exact", "hess_lag": self.hess_gn, "max_iter": int(iters),
+            "print_header": False, "print_iteration": False, "print_status": False, "print_time": False,
+            "error_on_fail": False, "tol_pr": 1e-10, "tol_du": 1e-10, **self._jit()})
+
+    def _jit(self) -> dict:
+        """The problem's functions compiled to C for the solver (CasADi's JIT through the system compiler)."""
+        if not self.jit:
+            return {}
+        return {"jit": True, "compiler": "shell", "jit_options": {"flags": ["-O2"], "verbose": False},
+                "jit_cleanup": True}
+
+    # ------------------------------------------------------------------ the step
+    def reset(self):
+        """Forget the warm start (the next step is a cold, first_iter-iteration solve)."""
+        self.w_guess = None
+        self.lam_x = np.zeros(self.nw)
+        self.lam_g = np.zeros(self.ng)
+
+    def references(self, r_depths) -> tuple[np.ndarray, np.ndarray]:
+        """(x_ref (4, N+1), u_ref (2, N)) at the horizon's reference depths r_depths (N+1,) [m]."""
+        depths, X, U = self.table
+        r = np.clip(np.asarray(r_depths, float), depths[0], depths[-1])
+        xr = np.vstack([np.interp(r, depths, X[:, i]) for i in range(4)])
+        ur = np.vstack([np.interp(r[:-1], depths, U[:, i]) for i in range(2)])
+        return xr, ur
+
+    def parameters(self, z0, u_prev, r_depths) -> np.ndarray:
+        xr, ur = self.references(r_depths)
+        return np.concatenate([np.asarray(z0, float), np.asarray(u_prev, float), np.asarray(r_depths, float),
+                               xr.ravel(order="F"), ur.ravel(order="F")])
+
+    def initial_guess(self, z0, u_prev) -> np.ndarray:
+        """A cold start: the state held at z0, the wings at u_prev, no slack."""
+        blk = np.concatenate([z0, u_prev, np.zeros(self.NS)])
+        return np.concatenate([np.tile(blk, self.opts.N), z0])
+
+    def shifted(self, w: np.ndarray) -> np.ndarray:
+        """The previous solution moved one interval on (the last interval repeated): the warm start."""
+        s = self.stride
+        return np.concatenate([w[s:-self.NZ], w[-self.NZ - s:]])
+
+    def _shift_lam_g(self, lam: np.ndarray) -> np.ndarray:
+        # one interval's block on, the last interval's multipliers repeated
+        b, head, body = self.stride_g, lam[:self.NZ], lam[self.NZ:]
+        return np.concatenate([head, body[b:], body[-b:]])
+
+    def step(self, z0, u_prev, r_depths) -> Solution:
+        """The command for the estimate z0 = (x_hat (4,) [rad, rad/s], w_e (2,) [m s, rad s]), the command held
+        now u_prev (2,) [rad] and the reference depths over the horizon r_depths (N+1,) [m]."""
+        import time
+        z0, u_prev = np.asarray(z0, float), np.asarray(u_prev, float)
+        p = self.parameters(z0, u_prev, r_depths)
+        cold = self.w_guess is None
+        w0 = self.initial_guess(z0, u_prev) if cold else self.shifted(self.w_guess)
+        lx = np.zeros(self.nw) if cold else self.shifted(self.lam_x)
+        lg = np.zeros(self.ng) if cold else self._shift_lam_g(self.lam_g)
+        solver, its = self.solver, 0
+        t0 = time.perf_counter()
+        while True:
+            sol = solver(x0=w0, p=p, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg, lam_x0=lx, lam_g0=lg)
+            st = solver.stats()
+            its += int(st.get("iter_count", 0))
+            if not cold or st.get("success") or its >= self.opts.first_iter or self.opts.solver != "sqp":
+                break
+            w0, lx, lg = sol["x"], sol["lam_x"], sol["lam_g"]
+        dt = time.perf_counter() - t0
+        w = np.array(sol["x"]).ravel()
+        self.w_guess, self.lam_x, self.lam_g = w, np.array(sol["lam_x"]).ravel(), np.array(sol["lam_g"]).ravel()
+        u = np.clip(w[self.NZ:self.NZ + self.NU], -self.u_limit, self.u_limit)
+        slack = max(float(np.max(w[self.NZ + self.NU + j * self.stride:self.NZ + self.NU + j * self.stride + 2]))
+                    for j in range(self.opts.N))
+        return Solution(u, dt, its, str(st.get("return_status", "")),
+                        float(sol["f"]), slack)
+
+    def linear_law(self, z) -> np.ndarray:
+        """u* - K_d z (2,) [rad]: the discrete LQI law the NMPC approaches at the design point (tests)."""
+        return self.u_star - self.K_d @ np.asarray(z, float)

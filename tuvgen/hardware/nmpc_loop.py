@@ -1,0 +1,227 @@
+"""The NMPC's own sampled-data loop: Python over samples at the NMPC's rate, compiled code between them.
+
+A solver cannot be inlined in the compiled SX loop, so the sample k (t_k = k h, h = 1 / rate) runs as
+
+  1. the NMPC (tuvgen.control.nmpc.NMPC.step, in this process) solves from the observer's estimate x_hat_k
+     (the compiled sample's stored x_hat at s_k) and its own integral w_e of r - y, the reference's depths over
+     its horizon (the schedule's preview: reference steps and ramps are known in advance) and the command held
+     now; its wall-clock solve time tau_k is measured;
+  2. timing: tau_k <= h: the command applies at t_k (every sampled controller's convention here: the step's own
+     computation is not simulated); tau_k > h, an overrun: the previous command is held, the late command applies
+     at the first sample after t_k + tau_k, and no new solve starts while the solver is busy (the samples in
+     between hold too). timing="ideal" takes every tau as 0 (reproducible runs: tests);
+  3. one compiled sample of tuvgen.hardware.sampled.SampledSimulator (samples_per_chunk 1) with the command
+     written into the law's state (tuvgen.loop.controllers.nmpc.NMPCLaw): the sensors read the plant, the
+     observer advances over the sample with the reading and the command, the plant (and servos) integrate with
+     the command held by RK4 sub-steps of at most 1 ms, the running extremes are taken;
+  4. w_e += h (r_k - y_k) with the reading y_k the observer used.
+
+The run ends in the record every engine produces (tuvgen.loop.record.RunRecord), so classify(), metrics() and
+every study read it; the result (NMPCResult, a SampledResult) carries the solve times and the overruns.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from tuvgen import defaults
+from tuvgen.errors import ParameterError
+from tuvgen.hardware.sampled import SampledResult, hardware_vector, initial_loop_state, plant_substeps, \
+    sampled_simulator
+from tuvgen.hardware.spec import PLANT_STEP_MAX, Hardware
+from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT
+from tuvgen.model.state import attitude_index
+
+TIMINGS = {"measured": "the measured solve time: an overrun holds the previous command (module docstring)",
+           "ideal": "every solve on time (reproducible)"}
+_NMPCS: dict = {}
+
+
+def nmpc_for(ls, opts=None):
+    """The (cached per process) tuvgen.control.nmpc.NMPC of the setup's design with options opts (default the
+    controller's)."""
+    from tuvgen.control.nmpc import NMPC
+    opts = opts or ls.controller.law.opts
+    key = (ls.design_params.digest(), ls.design_digest, float(ls.data["u_limit"]), opts)
+    if key not in _NMPCS:
+        while len(_NMPCS) >= 8:
+            _NMPCS.pop(next(iter(_NMPCS)))
+        _NMPCS[key] = NMPC(ls, opts)
+    return _NMPCS[key]
+
+
+def nmpc_hardware(ls, hw: Hardware | None = None) -> Hardware:
+    """The hardware of an NMPC run: hw, or the ideal sensors and wings at the NMPC's own rate."""
+    return Hardware(rate=ls.controller.law.opts.rate, source="nmpc default") if hw is None else hw
+
+
+@dataclass
+class NMPCResult(SampledResult):
+    """A run of the NMPC's loop: a SampledResult plus solve_time (K,) [s] (NaN where no solve started),
+    iterations (K,), late (K,) bool (the sample held an earlier command because a solve overran) and nmpc: the
+    summary (rate, horizon, solver, solve times' mean / p99 / max [s], overruns)."""
+
+    solve_time: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    late: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
+    nmpc: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        out = super().to_dict()
+        out["nmpc"] = self.nmpc
+        return out
+
+
+class Reference:
+    """The reference depth r(t) [m] of a setup and its schedule (each segment's controller data: r + a ramp)."""
+
+    def __init__(self, ls, schedule=()):
+        self.segs = [(0.0, CONTROLLER_DATA.unpack(ls.c))] + [(float(sw.t), CONTROLLER_DATA.unpack(sw.ls.c))
+                                                              for sw in sorted(schedule, key=lambda s: s.t)]
+        self.starts = np.array([s[0] for s in self.segs])
+
+    def __call__(self, t) -> np.ndarray:
+        t = np.atleast_1d(np.asarray(t, float))
+        out = np.empty_like(t)
+        for i, tt in enumerate(t):
+            C = self.segs[int(np.searchsorted(self.starts, tt, side="right")) - 1][1]
+            ramp = min(max(tt - float(C["t_r0"]), 0.0), max(float(C["t_r1"]) - float(C["t_r0"]), 0.0))
+            out[i] = float(np.asarray(C["r"]).ravel()[0]) + float(C["r_slope"]) * ramp
+        return out
+
+
+def summary(solve_times, late, opts, hw) -> dict:
+    """The run's NMPC figures: rate [Hz], horizon, solver, solve times [s] (mean, p99, max), overruns, held."""
+    st = np.asarray(solve_times, float)
+    st = st[np.isfinite(st)]
+    return {"rate_hz": float(hw.rate), "horizon": opts.text(), "solver": opts.solver,
+            "solves": int(st.size), "solve_time_mean_s": float(st.mean()) if st.size else None,
+            "solve_time_p99_s": float(np.percentile(st, 99)) if st.size else None,
+            "solve_time_max_s": float(st.max()) if st.size else None,
+            "overruns": int(np.sum(st > 1.0 / hw.rate)), "late_samples": int(np.sum(late))}
+
+
+def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=(), heave=None, gusts=None,
+             seed: int | None = None, on_slack: str = "stop", stop_on_failure: bool = False,
+             timing: str = "measured", mpc=None) -> NMPCResult:
+    """One run of the NMPC controller of setup `ls` (an nmpc-* controller) on hardware hw (None: ideal at the
+    NMPC's rate; its rate must be the NMPC's) from w0 (4,) [rad, rad/s] to T [s] (default ls.T_default).
+    schedule: tuvgen.loop.setup.Switch events (reference changes; times on the sample grid); heave, gusts as
+    tuvgen.hardware.sampled.run_sampled; timing one of TIMINGS; mpc an NMPC to use (default nmpc_for(ls)).
+    Never raises for a diverging run."""
+    from tuvgen.hardware import sampled as _sampled
+    from tuvgen.hardware.discrete import discrete_data, resolve
+    from tuvgen.loop.record import RunRecord, result, segment_data
+    from tuvgen.loop.simulate import ON_SLACK, check_build_up, check_horizon, check_schedule, inputs_template, \
+        run_inputs
+    if on_slack not in ON_SLACK:
+        raise ParameterError(f"--on-slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}")
+    if timing not in TIMINGS:
+        raise ParameterError(f"NMPC timing must be one of {', '.join(TIMINGS)}, got {timing!r}")
+    mpc = mpc or nmpc_for(ls)
+    hw = resolve(nmpc_hardware(ls, hw), ls.controller)
+    if abs(hw.rate - mpc.opts.rate) > 1e-9 * mpc.opts.rate:
+        raise ParameterError(f"--rate {hw.rate:g} Hz: the NMPC was built for {mpc.opts.rate:g} Hz (its horizon's "
+                             f"interval is the sample period); give its rate")
+    T = check_horizon(ls.T_default if T is None else T)
+    check_schedule(ls, schedule, T)
+    check_build_up(T, [heave], [gusts])
+    if getattr(heave, "surge", None) is not None and not heave.surge.is_still:
+        raise ParameterError("the NMPC loop does not take the ship's surge yet: drop [ship] surge_rao")
+    ssim = sampled_simulator(ls.n, ls.controller.name, hw.discretisation.text, hw.servo is not None, hw.delay,
+                             plant_substeps(hw.rate, PLANT_STEP_MAX), ls.cable, 1)
+    h = hw.h
+    starts = {}
+    for sw in sorted(schedule, key=lambda s: s.t):
+        k = sw.t / h
+        if abs(k - round(k)) > 1e-6:
+            raise ParameterError(f"switch time {sw.t:g} s must be a multiple of the NMPC's sample period {h:g} s")
+        starts[round(k)] = (sw.ls.c, sw.reset_integrator, discrete_data(sw.ls, hw.rate, hw.discretisation))
+    ref = Reference(ls, schedule)
+    pp, pc, c, e = ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e
+    hwv = hardware_vector(hw, float(CONTROLLER_DATA.get(c, "u_limit")))
+    d = discrete_data(ls, hw.rate, hw.discretisation)
+    s0 = initial_loop_state(ssim, ls, hw, w0)
+    A, L = ssim.acc, ssim.samples
+    acc = A.pack(s=s0, t=0.0, peak_attitude=abs(s0[attitude_index(ls.n)]), min_vx=np.inf, min_tension=np.inf,
+                 max_tension=-np.inf, max_tow_tension=-np.inf)
+    acc0 = acc.copy()
+    n_samples = max(1, math.ceil(T * hw.rate - 1e-9))
+    from tuvgen.hardware.sensors import NoiseStream
+    noise = NoiseStream(hw.sigma, hw.seed if seed is None else seed).take(n_samples)
+    hz = np.vstack([_sampled._signal_samples(heave, h, n_samples), _sampled._signal_samples(gusts, h, n_samples)])
+    zi, gi = ENVIRONMENT.slice("z0").start, ENVIRONMENT.slice("gust").start
+    e0 = e.copy()
+    e0[zi:zi + 3], e0[gi:gi + 3] = hz[0:3, 0], hz[6:9, 0]
+    smp0 = ssim.outputs(s0, 0.0, pp, pc, c, e0, hwv, d)
+    i_s = A.slice("s").start
+    xl = slice(i_s + ssim.ctrl_slice.stop - 2, i_s + ssim.ctrl_slice.stop)  # the law's held command in acc
+    i_peak, i_slack = A.slice("peak_attitude").start, A.slice("min_tension").start
+    u_star = np.asarray(ls.u_star, float)
+    N, opts = mpc.opts.N, mpc.opts
+    mpc.reset()
+    w_e, u_cmd, pending = np.zeros(2), u_star.copy(), None  # pending: (command, the time it is ready [s])
+    solve_t, late = np.full(n_samples, np.nan), np.zeros(n_samples, bool)
+    trajs, samps, x_hat = [], [], np.asarray(smp0[L.slice("x_hat")], float)
+    for k in range(n_samples):
+        t_k = k * h
+        if k in starts:
+            c, reset, d = starts[k]
+            if reset:
+                w_e = np.zeros(2)
+        if pending is not None and t_k >= pending[1] - 1e-12:
+            u_cmd, pending = pending[0], None
+        if pending is None:
+            sol = mpc.step(np.concatenate([x_hat, w_e]), u_cmd, ref(t_k + h * np.arange(N + 1)))
+            tau = 0.0 if timing == "ideal" else sol.solve_time
+            solve_t[k] = sol.solve_time
+            if tau <= h:
+                u_cmd = sol.u
+            else:
+                pending = (sol.u, t_k + tau)
+        late[k] = pending is not None
+        acc = acc.copy()
+        acc[xl] = u_cmd - u_star
+        traj, samp, rd = ssim.chunk(acc, noise[:, k:k + 1], hz[:, k:k + 1], pp, pc, c, e, hwv, d)
+        trajs.append(traj)
+        samps.append(samp)
+        acc = traj[:, -1]
+        x_hat = samp[L.slice("x_hat"), -1]
+        w_e = w_e + h * (np.array([ref(t_k)[0], 0.0]) - rd[:2, -1])
+        if not np.all(np.isfinite(acc[A.slice("s")])) or (on_slack == "stop" and acc[i_slack] <= 0):
+            break
+        if stop_on_failure and acc[i_peak] > defaults.ATTITUDE_LIMIT:
+            break
+    traj, samp = np.concatenate(trajs, axis=1), np.concatenate(samps, axis=1)
+    inputs = run_inputs(inputs_template(ls, T, schedule, "simulate", None, on_slack), w0, heave, gusts)
+    inputs["hardware"] = hw.to_dict()
+    inputs["nmpc"] = {"options": opts.text(), "timing": timing}
+    full_all = np.concatenate([acc0[:, None], traj], axis=1)
+    smp_all = np.concatenate([smp0[:, None], samp], axis=1)
+    steps = int(round(float(full_all[A.slice("t").start, -1]) / h)) * ssim.M
+    seg_list = [(0.0, ls.c, False)] + [(k * h, sc[0], sc[1]) for k, sc in sorted(starts.items())]
+    seg_data = segment_data([(t0, cc, rs, sw_ls) for (t0, cc, rs), sw_ls in
+                             zip(seg_list, [ls] + [sw.ls for sw in sorted(schedule, key=lambda s: s.t)])])
+    text = f"{opts.text()}; {ssim.steps_text(hw)}"
+    rec = RunRecord(full_all, smp_all, A, L, {"method": "nmpc", "steps": steps, "rejected": 0, "status": "fixed step"},
+                    seg_data, T, defaults.CONVERGENCE_TOL, 0.5 * h, text, seg_data.u_limit, ssim.nx, inputs)
+    K_out = rec.scan()[0].last + 1
+    info = summary(solve_t, late, opts, hw)
+    return result(rec, NMPCResult, u_cmd=smp_all[L.slice("u_cmd"), :K_out].T, y_read=np.full((K_out, 2), np.nan),
+                  xc=full_all[A.slice("s"), :K_out][ssim.ctrl_slice].T, hardware=hw.to_dict(),
+                  solve_time=solve_t[:K_out], late=late[:K_out], nmpc=info)
+
+
+def run_nmpc_batch(ls, W0, T=None, *, schedule=(), heave=None, gusts=None, on_slack="stop",
+                   stop_on_failure=False, hw=None) -> list[NMPCResult]:
+    """run_nmpc for each w0 of W0 (B, 4) [rad, rad/s], one after the other (the solve times are measured: runs
+    side by side would measure each other); heave, gusts: None or one per run."""
+    W0 = np.atleast_2d(np.asarray(W0, float))
+    heaves = [None] * len(W0) if heave is None else list(heave)
+    gustss = [None] * len(W0) if gusts is None else list(gusts)
+    return [run_nmpc(ls, hw, w, T, schedule=schedule, heave=hv, gusts=g, on_slack=on_slack,
+                     stop_on_failure=stop_on_failure) for w, hv, g in zip(W0, heaves, gustss)]
+
+
+__all__ = ["NMPCResult", "Reference", "TIMINGS", "nmpc_for", "nmpc_hardware", "run_nmpc", "run_nmpc_batch"]

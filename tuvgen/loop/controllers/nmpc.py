@@ -1,0 +1,64 @@
+"""Nonlinear model-predictive control (beyond the dissertation; issue 23, item 3): nmpc-hgo, nmpc-kalman.
+
+The law is tuvgen.control.nmpc.NMPC (an optimisation solved every sample), which cannot be inlined in the
+compiled SX loops: these controllers run only in their own sampled-data loop, tuvgen.hardware.nmpc_loop
+(Python over samples at the NMPC's rate, the plant and the observer compiled between samples). Inside that
+loop's compiled sample the law is a held command: its two states are the command's deviation from u* [rad],
+written by the loop before each sample (derivative 0), so the observer is fed the command the plant gets.
+The continuous engine refuses them (one line), as do the tools that have no sampled path (see NMPC_TOOLS).
+"""
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+from tuvgen.control.nmpc import NMPCOptions
+from tuvgen.errors import ParameterError
+from tuvgen.loop.controllers.registry import Controller, FeedbackLaw, register
+from tuvgen.loop.observers import HighGainObserver, KalmanObserver
+
+NMPC_TOOLS = ("simulate", "idmax", "track", "robustness", "montecarlo", "compare")
+"""The tools that run an NMPC controller (through tuvgen.hardware.nmpc_loop); the others refuse it."""
+
+
+class NMPCLaw(FeedbackLaw):
+    """The NMPC as seen by the compiled sample: v = xl, the held command's deviation from u* (the loop writes
+    it), xl' = 0. Its real law is NMPC.step (tuvgen.control.nmpc), run by tuvgen.hardware.nmpc_loop."""
+
+    name = "NMPC"
+    size = 2
+    integral = True  # the NMPC integrates r - y itself (in the loop, not in xl): references drive it
+    needs = ("u_star", "u_limit", "r", "r_slope", "t_r0", "t_r1")
+    sampled_only = True
+
+    def __init__(self, opts: NMPCOptions | None = None):
+        self.opts = opts or NMPCOptions()
+
+    def input(self, x_hat, xl, ctx):
+        if ctx.x is not None:  # the continuous loop (its context has the plant's state): no solver inside
+            raise ParameterError(refusal("the continuous engine"))
+        return xl
+
+    def derivative(self, xl, ctx):
+        return ca.SX.zeros(2)
+
+    def closed_loop_eigs(self, design) -> np.ndarray:
+        return design.eig_AI_BKI  # its linearisation at the design point approaches the (discrete) LQI's
+
+
+def is_nmpc(controller) -> bool:
+    """Whether the registered controller is an NMPC (runs only in tuvgen.hardware.nmpc_loop)."""
+    from tuvgen.loop.controllers.registry import get
+    return bool(getattr(get(controller).law, "sampled_only", False))
+
+
+def refusal(where: str) -> str:
+    """The one-line refusal of an NMPC controller by a tool or engine without its sampled loop."""
+    return (f"the NMPC controllers (nmpc-hgo, nmpc-kalman) cannot run in {where} (a solver cannot be inlined in "
+            f"the compiled loop); they run in: {', '.join(NMPC_TOOLS)}")
+
+
+register(Controller("nmpc-hgo", "NMPC (sqpmethod + qrqp, real-time) with the high-gain observer", HighGainObserver(),
+                    NMPCLaw()))
+register(Controller("nmpc-kalman", "NMPC (sqpmethod + qrqp, real-time) with the Kalman filter", KalmanObserver(),
+                    NMPCLaw()))
