@@ -13,9 +13,10 @@ The optimal control problem solved at every sample t_k = k h of the controller (
          T(x_j, u_{j-1}) >= tension_min - s_j         soft, j = 1..N: the cable's tension [N] (wings held to t_j)
          s_j >= 0
 
-with dz = (x - x_ref(r_j), w_e), du = u - u_ref(r_j): (x_ref, u_ref)(d) the n = 1 model's equilibrium at
+with dz = (x - x_ref(r_j), w_e), du = u - u_ref(r_j), Q_I, R_I the LQI design's weights with the integral's
+scaled by integral_weight: (x_ref, u_ref)(d) the n = 1 model's equilibrium at
 depth d (a table over depth, interpolated linearly), r_j = r(t_k + j h) the reference's depth (its preview),
-Q_I, R_I the LQI design's weights and P the Riccati solution of the discrete LQI problem of the same horizon
+and P the Riccati solution of the discrete LQI problem of the same horizon
 step (the exact zero-order-hold discretisation of the LQI's augmented linearisation, stage cost h (Q_I, R_I)):
 at the design point, with no constraint active, the problem's linearisation is the discrete LQI problem of
 infinite horizon, so the law approaches -K_d z there for every N (and, without the terminal cost, as N grows;
@@ -57,13 +58,14 @@ class NMPCOptions:
     substeps RK4 sub-steps per interval; wing_rate [rad/s] the wing-rate limit; attitude_max [rad] the soft
     attitude limit; tension_ratio the soft minimum cable tension as a fraction of the design equilibrium's;
     terminal one of TERMINALS; solver one of SOLVERS; sqp_iter SQP iterations per sample; first_iter those of
-    the first (cold) solve; slack (w1, w2) the soft constraints' L1 and L2 weights."""
+    the first (cold) solve; slack (w1, w2) the soft constraints' L1 and L2 weights; qp one of QP_SOLVERS;
+    integral_weight the factor on the LQI's weight of the integral w_e (Q_I's last 2 x 2 block)."""
 
     rate: float = 10.0
     N: int = 20
     substeps: int = 2
     wing_rate: float = math.radians(60.0)
-    attitude_max: float = math.radians(30.0)
+    attitude_max: float = math.radians(10.0)
     tension_ratio: float = 0.25
     terminal: str = "riccati"
     solver: str = "sqp"
@@ -71,6 +73,7 @@ class NMPCOptions:
     first_iter: int = 20
     slack: tuple = (1e3, 1e4)
     qp: str = "daqp"
+    integral_weight: float = 0.01
 
     def __post_init__(self):
         if not (math.isfinite(self.rate) and 1.0 <= self.rate <= 1000.0):
@@ -187,7 +190,11 @@ class NMPC:
         self.pc = np.asarray(ls.design_params.vector(), float)
         self.x_star, self.u_star = np.asarray(ls.x_star, float), np.asarray(ls.u_star, float)
         self.u_limit = float(ls.data["u_limit"])
-        self.Q, self.R = np.asarray(d.weights["Q_I"], float), np.asarray(d.weights["R_I"], float)
+        self.Q, self.R = np.asarray(d.weights["Q_I"], float).copy(), np.asarray(d.weights["R_I"], float)
+        # the integral's weight scaled down: with the LQI's own (1 per m^2 s^2) the terminal cost on w_e dominates
+        # a reference step and the plan pitches the vehicle beyond the attitude limit (measured: -44 deg at 0.5 s
+        # on a 5 m step); the targets x_ref(r), u_ref(r) track the reference, the integral only removes offsets
+        self.Q[4:, 4:] *= opts.integral_weight
         self.K_d, P = discrete_lqi(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
         self.P = P if opts.terminal == "riccati" else np.zeros_like(P)
         self.T_star = float(self.model["tension"](self.x_star, self.u_star, self.pc)[0])

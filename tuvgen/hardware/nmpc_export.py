@@ -9,8 +9,9 @@ w0 (nw,) the warm start (the previous solution shifted: NMPC.shifted), p (np,) t
 (NMPC.parameters: estimate and integral, held command, reference depths and their equilibria), lam_x0 (nw,),
 lam_g0 (ng,) the multipliers' warm start; w, lam_x, lam_g the new solution, u (2,) the wing command [rad]
 (clipped to the wing limit). The program on the vehicle keeps w, lam_x, lam_g for the next sample, as NMPC.step
-does. CasADi generates self-contained C (the solver's own code, no CasADi library at run time); it is compiled
-here with the system compiler and checked against the in-process solver: the same inputs, u to 1e-9 rad.
+does. CasADi generates the C of the whole step (the SQP, the model's functions, the QP's calls); with DAQP the
+program links DAQP's static library (bundled with CasADi; BSD-licensed C), with qrqp it is self-contained. It is
+compiled here with the system compiler and checked against the in-process solver: the same inputs, u to 1e-9.
 """
 from __future__ import annotations
 
@@ -38,6 +39,18 @@ def step_function(mpc) -> ca.Function:
                        ["w0", "p", "lam_x0", "lam_g0"], ["w", "lam_x", "lam_g", "u"])
 
 
+def qp_link(qp: str) -> list[str]:
+    """The compiler arguments the generated QP calls need: none for qrqp (CasADi writes its code), DAQP's headers
+    and static library as the CasADi wheel bundles them for daqp."""
+    if qp == "qrqp":
+        return []
+    root = Path(ca.__file__).parent
+    lib = root / "libdaqpstat.a"
+    if not lib.exists():
+        raise RuntimeError(f"DAQP's static library {lib} is not in this CasADi installation: export with qp qrqp")
+    return [f"-I{root / 'include'}", str(lib)]
+
+
 def export_nmpc(mpc, out_dir, *, cc: str = "cc", flags=("-O2",)) -> dict:
     """Generate nmpc_step.c / .h in out_dir, compile it to a shared library and return {"c", "h", "so"}
     (paths). Raises RuntimeError when the compiler fails."""
@@ -48,8 +61,8 @@ def export_nmpc(mpc, out_dir, *, cc: str = "cc", flags=("-O2",)) -> dict:
     gen.add(fn)
     gen.generate(str(out) + "/")
     c, hdr, so = out / f"{STEP_NAME}.c", out / f"{STEP_NAME}.h", out / f"{STEP_NAME}.so"
-    r = subprocess.run([cc, *flags, "-shared", "-fPIC", str(c), "-o", str(so), "-lm"], capture_output=True,
-                       text=True)
+    r = subprocess.run([cc, *flags, "-shared", "-fPIC", str(c), *qp_link(mpc.opts.qp), "-o", str(so), "-lm"],
+                       capture_output=True, text=True)
     if r.returncode != 0:
         raise RuntimeError(f"compiling {c} failed: {r.stderr.strip().splitlines()[-1] if r.stderr else r.returncode}")
     return {"c": c, "h": hdr, "so": so}

@@ -22,6 +22,7 @@ every study read it; the result (NMPCResult, a SampledResult) carries the solve 
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -37,6 +38,7 @@ from tuvgen.model.state import attitude_index
 TIMINGS = {"measured": "the measured solve time: an overrun holds the previous command (module docstring)",
            "ideal": "every solve on time (reproducible)"}
 _NMPCS: dict = {}
+_RUN_LOCK = threading.RLock()
 
 
 def nmpc_for(ls, opts=None):
@@ -92,10 +94,12 @@ class Reference:
 
 
 def summary(solve_times, late, opts, hw) -> dict:
-    """The run's NMPC figures: rate [Hz], horizon, solver, solve times [s] (mean, p99, max), overruns, held."""
+    """The run's NMPC figures: rate [Hz], horizon, solver, the warm solve times [s] (mean, p99, max: the first,
+    cold one apart), overruns, held samples."""
     st = np.asarray(solve_times, float)
-    st = st[np.isfinite(st)]
-    return {"rate_hz": float(hw.rate), "horizon": opts.text(), "solver": opts.solver,
+    cold = float(st[0]) if st.size else None
+    st = st[1:][np.isfinite(st[1:])]
+    return {"rate_hz": float(hw.rate), "horizon": opts.text(), "solver": opts.solver, "cold_solve_time_s": cold,
             "solves": int(st.size), "solve_time_mean_s": float(st.mean()) if st.size else None,
             "solve_time_p99_s": float(np.percentile(st, 99)) if st.size else None,
             "solve_time_max_s": float(st.max()) if st.size else None,
@@ -106,7 +110,7 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
              seed: int | None = None, on_slack: str = "stop", stop_on_failure: bool = False,
              timing: str = "measured", mpc=None) -> NMPCResult:
     """One run of the NMPC controller of setup `ls` (an nmpc-* controller) on hardware hw (None: ideal at the
-    NMPC's rate; its rate must be the NMPC's) from w0 (4,) [rad, rad/s] to T [s] (default ls.T_default).
+    NMPC's default rate; otherwise the NMPC is built for hw's rate) from w0 (4,) [rad, rad/s] to T [s] (default ls.T_default).
     schedule: tuvgen.loop.setup.Switch events (reference changes; times on the sample grid); heave, gusts as
     tuvgen.hardware.sampled.run_sampled; timing one of TIMINGS; mpc an NMPC to use (default nmpc_for(ls)).
     Never raises for a diverging run."""
@@ -119,8 +123,8 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
         raise ParameterError(f"--on-slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}")
     if timing not in TIMINGS:
         raise ParameterError(f"NMPC timing must be one of {', '.join(TIMINGS)}, got {timing!r}")
-    mpc = mpc or nmpc_for(ls)
     hw = resolve(nmpc_hardware(ls, hw), ls.controller)
+    mpc = mpc or nmpc_for(ls, ls.controller.law.opts.replace(rate=hw.rate))
     if abs(hw.rate - mpc.opts.rate) > 1e-9 * mpc.opts.rate:
         raise ParameterError(f"--rate {hw.rate:g} Hz: the NMPC was built for {mpc.opts.rate:g} Hz (its horizon's "
                              f"interval is the sample period); give its rate")
@@ -174,7 +178,8 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
             u_cmd, pending = pending[0], None
         if pending is None:
             sol = mpc.step(np.concatenate([x_hat, w_e]), u_cmd, ref(t_k + h * np.arange(N + 1)))
-            tau = 0.0 if timing == "ideal" else sol.solve_time
+            # the first (cold) solve is done before the run starts, as a vehicle would before it closes the loop
+            tau = 0.0 if (timing == "ideal" or k == 0) else sol.solve_time
             solve_t[k] = sol.solve_time
             if tau <= h:
                 u_cmd = sol.u
@@ -218,6 +223,11 @@ def run_nmpc_batch(ls, W0, T=None, *, schedule=(), heave=None, gusts=None, on_sl
     """run_nmpc for each w0 of W0 (B, 4) [rad, rad/s], one after the other (the solve times are measured: runs
     side by side would measure each other); heave, gusts: None or one per run."""
     W0 = np.atleast_2d(np.asarray(W0, float))
+    with _RUN_LOCK:  # one NMPC run at a time per process: its warm start is state, and its solve time is measured
+        return _batch(ls, W0, T, schedule, heave, gusts, on_slack, stop_on_failure, hw)
+
+
+def _batch(ls, W0, T, schedule, heave, gusts, on_slack, stop_on_failure, hw):
     heaves = [None] * len(W0) if heave is None else list(heave)
     gustss = [None] * len(W0) if gusts is None else list(gusts)
     return [run_nmpc(ls, hw, w, T, schedule=schedule, heave=hv, gusts=g, on_slack=on_slack,

@@ -100,8 +100,6 @@ def simulate_specs(specs: list[dict], workers: int | None = None, stop_on_failur
     from tuvgen.studies.spec import sea_state
     spec0 = specs[0]
     ls, events = _setup_for(spec0)
-    sim = _simulator(spec0["n"], spec0["controller"], spec0.get("cable"), spec0.get("method"), spec0.get("rtol"),
-                     spec0.get("atol"))
     W0 = np.radians([s["w0_deg"] for s in specs])
     T = spec0["T"]
     if T is None and events:
@@ -119,6 +117,12 @@ def simulate_specs(specs: list[dict], workers: int | None = None, stop_on_failur
             heave = [st.heave(s["sea"]["seed"]) for s in specs]
         if st.gusts is not None:
             gusts = [st.gust(s["sea"]["seed"]) for s in specs]
+    if getattr(ls.controller.law, "sampled_only", False):  # the NMPC: its own sampled loop (integrates to T)
+        from tuvgen.hardware.nmpc_loop import run_nmpc_batch
+        return ls, run_nmpc_batch(ls, W0, T, schedule=events, heave=heave, gusts=gusts, stop_on_failure=stop_on_failure,
+                                  on_slack=spec0.get("on_slack", "continue"))
+    sim = _simulator(spec0["n"], spec0["controller"], spec0.get("cable"), spec0.get("method"), spec0.get("rtol"),
+                     spec0.get("atol"))
     res = simulate_batch(sim, ls, W0, T, schedule=events, workers=workers, finish=spec0["finish"],
                          stop_on_failure=stop_on_failure, on_slack=spec0.get("on_slack", "continue"), heave=heave,
                          gusts=gusts)
