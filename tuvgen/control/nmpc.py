@@ -47,7 +47,7 @@ QP_SOLVERS = {"daqp": "DAQP, a dual active-set solver (strictly convex QPs: the 
               "qrqp": "CasADi's own active-set solver: self-contained C, but on this problem it returns steps that "
                       "leave their bounds away from the equilibrium (a 5 m step: negative slacks, 'Search_Direction_"
                       "Becomes_Too_Small' at a cost of -821 where IPOPT's optimum is +84.9)"}
-TERMINALS = {"riccati": "the discrete LQI Riccati solution P", "none": "no terminal cost (tests: convergence in N)"}
+TERMINALS = {"riccati": "the discrete LQI Riccati solution P", "none": "only the stage cost h Q_I on z_N (positive definite, as DAQP needs): convergence in N (tests)"}
 
 
 @dataclass(frozen=True)
@@ -196,7 +196,7 @@ class NMPC:
         # on a 5 m step); the targets x_ref(r), u_ref(r) track the reference, the integral only removes offsets
         self.Q[4:, 4:] *= opts.integral_weight
         self.K_d, P = discrete_lqi(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
-        self.P = P if opts.terminal == "riccati" else np.zeros_like(P)
+        self.P = P if opts.terminal == "riccati" else opts.h * self.Q
         self.T_star = float(self.model["tension"](self.x_star, self.u_star, self.pc)[0])
         self.tension_min = opts.tension_ratio * self.T_star
         self.table = equilibrium_table(ls.design_params, self.u_star, ls.depth)
@@ -219,12 +219,14 @@ class NMPC:
             zz = zz + hs / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         self.F = ca.Function("nmpc_interval", [z, u, r], [zz], ["z", "u", "r"], ["z_next"])
         ten = ca.Function("nmpc_tension", [z, u], [m["tension"](z[:4], u, pc)[0]])
+        # the problem as an MX graph calling the interval's SX function (F, tension) N times: its derivatives and
+        # its generated C hold each once (inlined SX: 25 MB of C for N = 20)
         W, lbw, ubw, G, lbg, ubg = [], [], [], [], [], []
-        z0p, up = ca.SX.sym("z0", NZ), ca.SX.sym("u_prev", NU)
-        rp, xr, ur = ca.SX.sym("r", N + 1), ca.SX.sym("x_ref", 4, N + 1), ca.SX.sym("u_ref", NU, N)
-        Zs = [ca.SX.sym(f"z_{j}", NZ) for j in range(N + 1)]
-        Us = [ca.SX.sym(f"u_{j}", NU) for j in range(N)]
-        Ss = [ca.SX.sym(f"s_{j + 1}", NS) for j in range(N)]
+        z0p, up = ca.MX.sym("z0", NZ), ca.MX.sym("u_prev", NU)
+        rp, xr, ur = ca.MX.sym("r", N + 1), ca.MX.sym("x_ref", 4, N + 1), ca.MX.sym("u_ref", NU, N)
+        Zs = [ca.MX.sym(f"z_{j}", NZ) for j in range(N + 1)]
+        Us = [ca.MX.sym(f"u_{j}", NU) for j in range(N)]
+        Ss = [ca.MX.sym(f"s_{j + 1}", NS) for j in range(N)]
         inf, lim, du = ca.inf, self.u_limit, h * o.wing_rate
         Q, R, P = ca.DM(self.Q), ca.DM(self.R), ca.DM(self.P)
         w1, w2 = o.slack
@@ -274,7 +276,7 @@ class NMPC:
         # wing and slack is weighted) is the Lagrangian's without the constraints' curvature, which the exact
         # Hessian adds and which makes the QP indefinite away from the equilibrium (the real-time iteration's
         # Hessian: Diehl, Bock and Schloeder, SIAM J. Control Optim. 43, 2005)
-        lam_f, lam_g = ca.SX.sym("lam_f"), ca.SX.sym("lam_g", g.numel())
+        lam_f, lam_g = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", g.numel())
         H = ca.hessian(J, w)[0]
         self.hess_gn = ca.Function("nmpc_hess_gn", [w, p, lam_f, lam_g], [lam_f * H],
                                    ["x", "p", "lam_f", "lam_g"], ["hess_gamma_x_x"])

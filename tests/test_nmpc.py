@@ -1,0 +1,81 @@
+"""The NMPC (issue 23 item 3) against independent checks.
+
+- near the design point, with no constraint active, its first command equals the discrete LQI law -K_d z of
+  the same weights and sample period, K_d from SciPy's discrete Riccati equation on the exact ZOH
+  discretisation of tuvgen's linearisation (not the NMPC's RK4 shooting): to 1 % with the Riccati terminal cost
+  (a 1 s horizon), and without it converging as the horizon grows;
+- a closed-loop 5 m reference step on C2 (nmpc-kalman at 10 Hz): held (the depth within 5 cm of the target at
+  the end, the attitude within the limit) with every command inside the wing limit and the wing-rate limit;
+- the exported C step (CasADi's code generation of sqpmethod + DAQP) gives the in-process solver's u to 1e-9;
+- the continuous engine refuses the NMPC in one line.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import tuvgen
+from tuvgen.control.nmpc import NMPC, NMPCOptions
+from tuvgen.errors import ParameterError
+from tuvgen.model import params
+
+C2 = params.case("C2")
+
+
+@pytest.fixture(scope="module")
+def ls():
+    return tuvgen.setup(C2, 1, "nmpc-kalman")
+
+
+def _rel_error(mpc, ls, dz):
+    z = np.concatenate([ls.x_star, [0.0, 0.0]]) + dz
+    mpc.reset()
+    u = mpc.step(z, ls.u_star, np.full(mpc.opts.N + 1, ls.depth)).u
+    lin = mpc.linear_law(dz)
+    return np.linalg.norm(u - lin) / np.linalg.norm(lin - ls.u_star)
+
+
+def test_nmpc_approaches_the_discrete_lqi_law(ls):
+    dz = np.array([1e-3, 1e-3, 0.0, 1e-3, 2e-3, 0.0])  # a small deviation: no constraint active
+    assert _rel_error(NMPC(ls, NMPCOptions(N=10)), ls, dz) < 0.01  # measured 0.0021
+    # without the terminal cost the finite horizon's law converges to the infinite-horizon one as N grows, slowly:
+    # the integral's closed-loop pole is slow (measured 1.47, 1.33, 0.083 at N = 5, 20, 60; 0.061, 0.056 at 120, 200)
+    errs = [_rel_error(NMPC(ls, NMPCOptions(N=N, terminal="none")), ls, dz) for N in (5, 20, 60)]
+    assert errs[0] > errs[1] > errs[2]
+    assert errs[2] < 0.1 and errs[0] > 1.0
+
+
+def test_nmpc_holds_a_5_m_step_within_its_limits(ls):
+    from tuvgen.hardware.nmpc_loop import run_nmpc
+    from tuvgen.loop.setup import with_reference
+    target = ls.depth - 5.0
+    res = run_nmpc(with_reference(ls, target), None, np.zeros(4), 40.0, timing="ideal")
+    opts = ls.controller.law.opts
+    assert res.peak_attitude < np.radians(45.0)
+    assert abs(res.y[-1, 0] - target) < 0.05                              # [m]
+    assert res.y[:, 0].min() < target + 1.0                               # it did move the 5 m
+    du = np.abs(np.diff(res.u_cmd, axis=0))
+    assert du.max() <= opts.wing_rate / opts.rate + 1e-9                  # the wing-rate limit [rad per sample]
+    assert du.max() > 0.9 * opts.wing_rate / opts.rate                    # and it was reached (the step is brisk)
+    assert np.abs(res.u_cmd).max() <= ls.data["u_limit"] + 1e-12
+    assert res.nmpc["solves"] == len(res.t) - 2 and res.nmpc["overruns"] == 0
+
+
+def test_exported_nmpc_step_equals_the_in_process_one(ls, tmp_path):
+    from tuvgen.hardware import nmpc_export as X
+    from tuvgen.hardware.nmpc_loop import nmpc_for
+    mpc = nmpc_for(ls)
+    try:
+        paths = X.export_nmpc(mpc, tmp_path, flags=("-O1",))
+    except (RuntimeError, OSError) as exc:
+        pytest.skip(f"no C compiler: {exc}")
+    z = np.concatenate([ls.x_star, [0.0, 0.0]])
+    cases = X.sample_cases(mpc, [z + np.r_[0.01, 0.01, 0, 0.01, 0, 0], z + np.r_[-0.02, 0.03, 0.01, 0, 0.5, 0]],
+                           ls.u_star, np.full(mpc.opts.N + 1, ls.depth - 2.0))
+    assert X.check_export(mpc, X.load_step(paths["so"]), cases) < X.CHECK_TOL
+
+
+def test_continuous_engine_refuses_the_nmpc():
+    from tuvgen.loop.engine import Simulator
+    with pytest.raises(ParameterError, match="cannot run in the continuous engine"):
+        Simulator(1, "nmpc-hgo")
