@@ -58,7 +58,7 @@ def test_nmpc_holds_a_5_m_step_within_its_limits(ls):
     assert du.max() <= opts.wing_rate / opts.rate + 1e-9                  # the wing-rate limit [rad per sample]
     assert du.max() > 0.9 * opts.wing_rate / opts.rate                    # and it was reached (the step is brisk)
     assert np.abs(res.u_cmd).max() <= ls.data["u_limit"] + 1e-12
-    assert res.nmpc["solves"] == len(res.t) - 2 and res.nmpc["overruns"] == 0
+    assert res.nmpc["solves"] == len(res.t) - 2 and res.nmpc["late_samples"] == 0  # ideal timing: none held
 
 
 def test_exported_nmpc_step_equals_the_in_process_one(ls, tmp_path):

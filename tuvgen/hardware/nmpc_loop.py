@@ -103,7 +103,8 @@ def summary(solve_times, late, opts, hw) -> dict:
             "solves": int(st.size), "solve_time_mean_s": float(st.mean()) if st.size else None,
             "solve_time_p99_s": float(np.percentile(st, 99)) if st.size else None,
             "solve_time_max_s": float(st.max()) if st.size else None,
-            "overruns": int(np.sum(st > 1.0 / hw.rate)), "late_samples": int(np.sum(late))}
+            "overruns": int(np.sum(st > 1.0 / hw.rate)), "late_samples": int(np.sum(late))}  # overruns: measured,
+    # whatever the timing; late_samples: those that held an earlier command (none with timing "ideal")
 
 
 def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=(), heave=None, gusts=None,

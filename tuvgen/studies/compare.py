@@ -12,7 +12,8 @@ For each controller, on one vehicle and plant order n:
 - min_stable_rate_hz: the smallest stable sample rate of the sampled controller with the default (ideal)
   sensors and wings (tuvgen.hardware.discrete.smallest_stable_rate); None for a state-feedback law (no sensor
   measures the state);
-- step_time_s: one controller step of the exported C (tuvgen.hardware.export at 50 Hz, cc -O2, best of 3).
+- step_time_s: one controller step of the exported C (tuvgen.hardware.export at 50 Hz, cc -O2, best of 3); for an
+  NMPC (its own rate) the mean solve time in a measured run, with rate_hz and step_time_p99_s (nmpc_timing).
 
 Every simulated run is a spec of the results store, so a repeated comparison only recomputes the rate and the
 step timing (seconds). quick: a small subset of every test for tests and a first look (id_max to 1 deg in
@@ -104,8 +105,25 @@ def compare_one(ex, params, n, controller, *, quick=False, sea=None, runs=None) 
     out.update({"mc_success_probability": mc["success_probability"], "mc_ci95": mc["ci95"], "mc_runs": mc["runs"],
                 "mc_depth_rms_m": med("depth_error_rms_m"), "mc_attitude_rms_deg": med("attitude_rms_deg"),
                 "mc_wing_rate_rms_deg_s": med("wing1_rate_rms_deg_s"), "mc_sea": sea.text()})
-    out["min_stable_rate_hz"], out["step_time_s"] = sampled_rate_and_step(params, n, ctrl.name)
+    if getattr(ctrl.law, "sampled_only", False):  # the NMPC: its own rate, its solve time measured in a run
+        out.update(nmpc_timing(params, n, ctrl.name))
+    else:
+        out["min_stable_rate_hz"], out["step_time_s"] = sampled_rate_and_step(params, n, ctrl.name)
     return out
+
+
+def nmpc_timing(params, n, controller, T: float = 40.0) -> dict:
+    """An NMPC's rate_hz and its measured solve times [s] (step_time_s the mean, step_time_p99_s, max, overruns) in
+    a run of T [s] with a 5 m reference step shallower (the solves work hardest on a step), in this process; its
+    min_stable_rate_hz is None (its rate is a design choice: the horizon's interval is the sample period)."""
+    from tuvgen.hardware.nmpc_loop import run_nmpc
+    from tuvgen.loop.setup import setup, with_reference
+    ls = setup(as_params(params), n, controller)
+    res = run_nmpc(with_reference(ls, ls.depth - 5.0), None, (0.0, 0.0, 0.0, 0.0), T)
+    m = res.nmpc
+    return {"min_stable_rate_hz": None, "rate_hz": m["rate_hz"], "step_time_s": m["solve_time_mean_s"],
+            "step_time_p99_s": m["solve_time_p99_s"], "step_time_max_s": m["solve_time_max_s"],
+            "nmpc_overruns": m["overruns"], "nmpc_horizon": m["horizon"], "nmpc_timing_run": res.status.value}
 
 
 def compare(ex, params="C2", n=1, controllers=None, *, quick=False, sea=None, runs=None) -> list[dict]:
