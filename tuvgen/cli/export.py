@@ -61,6 +61,8 @@ def body(a, prog: str = PROG) -> int:
     nominal = nominal_params(a)
     plant = plant_params(a, nominal)
     ls = setup(nominal, n, ctrl, plant=plant, **design_kw(a))
+    if getattr(ctrl.law, "sampled_only", False):  # the NMPC: CasADi's code generation of its solver step
+        return _nmpc(a, ls, hw, out, prog)
     rho = check_rate(ls, hw)  # a bad rate is one line on stderr, and nothing before it
     print(f"{prog}: exporting {ctrl.name} for {nominal.label} at {hw.rate:g} Hz ...", file=sys.stderr, flush=True)
     f_min = smallest_stable_rate(ls, hw)
@@ -92,6 +94,24 @@ def body(a, prog: str = PROG) -> int:
                   f"sampled-data simulation {report['max_rel_diff']:.3g} (relative; limit {MAX_REL_DIFF:g}): {ok}")
             print(f"one tuv_ctrl_step: {report['step_ns']:.0f} ns (timed in C over 2000000 calls)")
     return 0 if report.get("passed", True) else 1
+
+
+def _nmpc(a, ls, hw, out, prog) -> int:
+    from tuvgen.hardware.nmpc_export import export_report
+    if a.rate is None:
+        hw = hw.replace(rate=ls.controller.law.opts.rate)  # the NMPC's own rate unless one is given
+    print(f"{prog}: exporting {ls.controller.name} at {hw.rate:g} Hz (CasADi code generation, ~30 s) ...",
+          file=sys.stderr, flush=True)
+    report = export_report(ls, hw, out, verify=a.verify)
+    if a.format == "json":
+        dump_json(report)
+    else:
+        print(f"wrote {', '.join(report['files'])}: {report['label']}, {report['horizon']}")
+        if a.verify:
+            print(f"verify: the compiled step against the in-process solver on {report['samples']} samples: max |du| "
+                  f"{report['max_abs_diff_rad']:.3g} rad (limit {report['limit_rad']:g}): "
+                  f"{'PASSED' if report['passed'] else 'FAILED'}")
+    return 0 if report["passed"] in (None, True) else 1
 
 
 main = tool(PROG, build_parser, body)

@@ -43,10 +43,14 @@ def build_parser(prog: str = PROG):
 def body(a, prog: str = PROG) -> int:
     from tuvgen.hardware.discrete import check_output_feedback
     from tuvgen.hardware.spec import hardware
+    from tuvgen.loop import controllers
     from tuvgen.hardware.sweep import a_beats_b, parse_noise_levels, parse_rates, plot_map, sweep
     names = [c.strip() for c in a.controller.split(",") if c.strip()]
     for name in names:
         check_output_feedback(name)
+        if getattr(controllers.get(name).law, "sampled_only", False):
+            from tuvgen.loop.controllers.nmpc import refusal
+            raise ParameterError(refusal(f"{prog}'s rate x noise map (its loop compiles the controller)"))
     rates = parse_rates(a.rates)
     noises = parse_noise_levels(a.noise)
     try:

@@ -101,4 +101,24 @@ def sample_cases(mpc, z0s, u_prev, r_depths) -> list:
     return cases
 
 
-__all__ = ["CHECK_TOL", "STEP_NAME", "check_export", "export_nmpc", "load_step", "sample_cases", "step_function"]
+def export_report(ls, hw, out_dir, *, verify: bool = True) -> dict:
+    """Export the NMPC of setup `ls` at hw's rate into out_dir (nmpc_step.c, .h, .so) and, with verify, check it
+    against the in-process solver on a cold and a warm sample at two states near the design point with a 2 m
+    reference step: {"files", "controller", "rate_hz", "horizon", "qp", "max_abs_diff_rad", "passed", ...}."""
+    from tuvgen.hardware.nmpc_loop import nmpc_for
+    mpc = nmpc_for(ls, ls.controller.law.opts.replace(rate=hw.rate))
+    paths = export_nmpc(mpc, out_dir)
+    out = {"files": [str(paths[k]) for k in ("c", "h", "so")], "controller": ls.controller.name,
+           "label": ls.controller.label, "rate_hz": float(hw.rate), "horizon": mpc.opts.text(), "qp": mpc.opts.qp,
+           "nw": mpc.nw, "ng": mpc.ng, "np": mpc.np, "max_abs_diff_rad": None, "limit_rad": CHECK_TOL, "passed": None}
+    if verify:
+        z = np.concatenate([ls.x_star, [0.0, 0.0]])
+        cases = sample_cases(mpc, [z + np.r_[0.01, 0.01, 0, 0.01, 0, 0], z + np.r_[-0.02, 0.03, 0.01, 0, 0.5, 0]],
+                             ls.u_star, np.full(mpc.opts.N + 1, ls.depth - 2.0))
+        worst = check_export(mpc, load_step(paths["so"]), cases)
+        out.update(max_abs_diff_rad=worst, passed=bool(worst < CHECK_TOL), samples=len(cases))
+    return out
+
+
+__all__ = [
+    "export_report","CHECK_TOL", "STEP_NAME", "check_export", "export_nmpc", "load_step", "sample_cases", "step_function"]

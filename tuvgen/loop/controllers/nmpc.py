@@ -17,7 +17,7 @@ from tuvgen.errors import ParameterError
 from tuvgen.loop.controllers.registry import Controller, FeedbackLaw, register
 from tuvgen.loop.observers import HighGainObserver, KalmanObserver
 
-NMPC_TOOLS = ("simulate", "idmax", "track", "robustness", "montecarlo", "compare")
+NMPC_TOOLS = ("simulate", "idmax", "track", "robustness", "montecarlo", "compare", "export")
 """The tools that run an NMPC controller (through tuvgen.hardware.nmpc_loop); the others refuse it."""
 
 
@@ -58,7 +58,7 @@ def refusal(where: str) -> str:
             f"the compiled loop); they run in: {', '.join(NMPC_TOOLS)}")
 
 
-register(Controller("nmpc-hgo", "NMPC (sqpmethod + qrqp, real-time) with the high-gain observer", HighGainObserver(),
+register(Controller("nmpc-hgo", "NMPC (sqpmethod + DAQP, real-time) with the high-gain observer", HighGainObserver(),
                     NMPCLaw()))
-register(Controller("nmpc-kalman", "NMPC (sqpmethod + qrqp, real-time) with the Kalman filter", KalmanObserver(),
+register(Controller("nmpc-kalman", "NMPC (sqpmethod + DAQP, real-time) with the Kalman filter", KalmanObserver(),
                     NMPCLaw()))
