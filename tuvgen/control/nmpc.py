@@ -106,6 +106,21 @@ class NMPCOptions:
                 + (f" ({self.sqp_iter} iteration(s) per sample)" if self.solver == "sqp" else ""))
 
 
+def discrete_lqi_eigs(A, B, C, Q_I, R_I, h: float) -> np.ndarray:
+    """The continuous-time equivalents log(lambda) / h [1/s] of the discrete LQI loop's eigenvalues lambda (the
+    NMPC's linearisation at the design point): what sets its run horizon."""
+    from scipy.linalg import expm
+    K, _ = discrete_lqi(A, B, C, Q_I, R_I, h)
+    nx, nu = A.shape[0], B.shape[1]
+    AI = np.block([[A, np.zeros((nx, 2))], [-C, np.zeros((2, 2))]])
+    BI = np.vstack([B, np.zeros((2, nu))])
+    M = np.zeros((nx + 2 + nu, nx + 2 + nu))
+    M[:nx + 2, :nx + 2], M[:nx + 2, nx + 2:] = AI, BI
+    E = expm(M * h)
+    lam = np.linalg.eigvals(E[:nx + 2, :nx + 2] - E[:nx + 2, nx + 2:] @ K)
+    return np.log(lam.astype(complex)) / h
+
+
 def discrete_lqi(A, B, C, Q_I, R_I, h: float):
     """(K_d (2, nx+2), P (nx+2, nx+2)) of the discrete LQI problem: the exact ZOH discretisation over h [s] of
     z' = [[A, 0], [-C, 0]] z + [[B], [0]] v and stage cost h (z' Q_I z + v' R_I v) (SciPy's DARE)."""
@@ -157,6 +172,13 @@ def equilibrium_table(params, u_star, depth: float, span: float = 60.0, step: fl
     return np.array(ds), np.array([rows[d][0] for d in ds]), np.array([rows[d][1] for d in ds])
 
 
+def scaled_weights(design, opts) -> tuple[np.ndarray, np.ndarray]:
+    """(Q (6, 6), R (2, 2)): the LQI design's Q_I, R_I with the integral's block scaled by opts.integral_weight."""
+    Q = np.asarray(design.weights["Q_I"], float).copy()
+    Q[4:, 4:] *= opts.integral_weight
+    return Q, np.asarray(design.weights["R_I"], float)
+
+
 @dataclass
 class Solution:
     """One NMPC step: u (2,) the command [rad], its solve time [s] (wall clock), SQP iterations, the solver's
@@ -190,11 +212,13 @@ class NMPC:
         self.pc = np.asarray(ls.design_params.vector(), float)
         self.x_star, self.u_star = np.asarray(ls.x_star, float), np.asarray(ls.u_star, float)
         self.u_limit = float(ls.data["u_limit"])
-        self.Q, self.R = np.asarray(d.weights["Q_I"], float).copy(), np.asarray(d.weights["R_I"], float)
+        self.Q, self.R = scaled_weights(d, opts)
         # the integral's weight scaled down: with the LQI's own (1 per m^2 s^2) the terminal cost on w_e dominates
         # a reference step and the plan pitches the vehicle beyond the attitude limit (measured: -44 deg at 0.5 s
-        # on a 5 m step); the targets x_ref(r), u_ref(r) track the reference, the integral only removes offsets
-        self.Q[4:, 4:] *= opts.integral_weight
+        # on a 5 m step), with 0.1 (integral pole -0.031 1/s) the cable goes slack within 4.1 s of a 5 m step; 0.01
+        # holds it, but its integral pole is -0.0098 1/s: offsets go slowly and the run horizon (20 time constants,
+        # LoopSetup.T_default) is 2050 s. The targets x_ref(r), u_ref(r) track; the integral only removes offsets
+        self.eigs = discrete_lqi_eigs(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
         self.K_d, P = discrete_lqi(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
         self.P = P if opts.terminal == "riccati" else opts.h * self.Q
         self.T_star = float(self.model["tension"](self.x_star, self.u_star, self.pc)[0])

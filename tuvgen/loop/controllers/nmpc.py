@@ -43,7 +43,10 @@ class NMPCLaw(FeedbackLaw):
         return ca.SX.zeros(2)
 
     def closed_loop_eigs(self, design) -> np.ndarray:
-        return design.eig_AI_BKI  # its linearisation at the design point approaches the (discrete) LQI's
+        """The NMPC's linearisation at the design point: the discrete LQI loop of its weights and rate [1/s]."""
+        from tuvgen.control.nmpc import discrete_lqi_eigs, scaled_weights
+        Q, R = scaled_weights(design, self.opts)
+        return discrete_lqi_eigs(design.lin.A, design.lin.B, design.lin.C, Q, R, self.opts.h)
 
 
 def is_nmpc(controller) -> bool:
