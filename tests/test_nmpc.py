@@ -79,3 +79,10 @@ def test_continuous_engine_refuses_the_nmpc():
     from tuvgen.loop.engine import Simulator
     with pytest.raises(ParameterError, match="cannot run in the continuous engine"):
         Simulator(1, "nmpc-hgo")
+
+
+def test_compare_entry_of_the_nmpc_has_its_rate_and_solve_times():
+    from tuvgen.studies.compare import nmpc_timing
+    e = nmpc_timing("C2", 1, "nmpc-kalman", T=3.0)
+    assert e["rate_hz"] == 10.0 and e["min_stable_rate_hz"] is None
+    assert 0 < e["step_time_s"] <= e["step_time_p99_s"] <= e["step_time_max_s"]
