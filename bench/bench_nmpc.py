@@ -23,11 +23,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from tuvgen.control.nmpc import NMPC  # noqa: E402
-from tuvgen.hardware import nmpc_export as X  # noqa: E402
-from tuvgen.hardware.nmpc_loop import nmpc_for, run_nmpc  # noqa: E402
-from tuvgen.loop.setup import setup, with_reference  # noqa: E402
-from tuvgen.model.params import case  # noqa: E402
+from tuvgen.control.nmpc import NMPC
+from tuvgen.hardware import nmpc_export as X
+from tuvgen.hardware.nmpc_loop import nmpc_for, run_nmpc
+from tuvgen.loop.setup import setup, with_reference
+from tuvgen.model.params import case
 
 
 def stats(t) -> tuple[float, float, float]:
@@ -82,10 +82,10 @@ def main(argv=None) -> int:
         paths = X.export_nmpc(mpc, tmp, flags=("-O1",))
         build = time.perf_counter() - t
         step = X.load_step(paths["so"])
-        cc, worst = [], 0.0
+        cc = []
         for c in cases:
             t = time.perf_counter()
-            out = step(*c)
+            step(*c)
             cc.append(time.perf_counter() - t)
         worst = X.check_export(mpc, step, cases[:20])
         rows.append((f"replayed: exported C step (cc -O1, built in {build:.0f} s)", cc))
@@ -97,9 +97,10 @@ def main(argv=None) -> int:
         it.append(time.perf_counter() - t)
     rows.append(("replayed: IPOPT to convergence (reference)", it))
     h = 1.0 / a.rate
-    lines = [f"NMPC solve times on C2, n = 1, nmpc-kalman: {opts.text()}; a {a.T:g} s run with a 5 m step "
-             f"({res.status.value}; {wall:.1f} s wall, {res.nmpc['overruns']} overruns of the {h * 1e3:g} ms period); "
-             f"{platform.processor() or platform.machine()}, Python {platform.python_version()}", "",
+    head = (f"NMPC solve times on C2, n = 1, nmpc-kalman: {opts.text()}; a {a.T:g} s run with a 5 m step "
+            f"({res.status.value}; {wall:.1f} s wall, {res.nmpc['overruns']} overruns of the {h * 1e3:g} ms period); "
+            f"{platform.processor() or platform.machine()}, Python {platform.python_version()}")
+    lines = [head, "",
              "| solver | samples | mean [ms] | p99 [ms] | max [ms] | p99 / (h/2) |", "|---|---|---|---|---|---|"]
     for name, t in rows:
         m, p, x = stats(t)

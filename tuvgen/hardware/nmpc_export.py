@@ -62,7 +62,7 @@ def export_nmpc(mpc, out_dir, *, cc: str = "cc", flags=("-O2",)) -> dict:
     gen.generate(str(out) + "/")
     c, hdr, so = out / f"{STEP_NAME}.c", out / f"{STEP_NAME}.h", out / f"{STEP_NAME}.so"
     r = subprocess.run([cc, *flags, "-shared", "-fPIC", str(c), *qp_link(mpc.opts.qp), "-o", str(so), "-lm"],
-                       capture_output=True, text=True)
+                       capture_output=True, text=True, check=False)
     if r.returncode != 0:
         raise RuntimeError(f"compiling {c} failed: {r.stderr.strip().splitlines()[-1] if r.stderr else r.returncode}")
     return {"c": c, "h": hdr, "so": so}
@@ -121,4 +121,12 @@ def export_report(ls, hw, out_dir, *, verify: bool = True) -> dict:
 
 
 __all__ = [
-    "export_report","CHECK_TOL", "STEP_NAME", "check_export", "export_nmpc", "load_step", "sample_cases", "step_function"]
+    "CHECK_TOL",
+    "STEP_NAME",
+    "check_export",
+    "export_nmpc",
+    "export_report",
+    "load_step",
+    "sample_cases",
+    "step_function",
+]

@@ -29,8 +29,13 @@ import numpy as np
 
 from tuvgen import defaults
 from tuvgen.errors import ParameterError
-from tuvgen.hardware.sampled import SampledResult, hardware_vector, initial_loop_state, plant_substeps, \
-    sampled_simulator
+from tuvgen.hardware.sampled import (
+    SampledResult,
+    hardware_vector,
+    initial_loop_state,
+    plant_substeps,
+    sampled_simulator,
+)
 from tuvgen.hardware.spec import PLANT_STEP_MAX, Hardware
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT
 from tuvgen.model.state import attitude_index
@@ -118,8 +123,14 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     from tuvgen.hardware import sampled as _sampled
     from tuvgen.hardware.discrete import discrete_data, resolve
     from tuvgen.loop.record import RunRecord, result, segment_data
-    from tuvgen.loop.simulate import ON_SLACK, check_build_up, check_horizon, check_schedule, inputs_template, \
-        run_inputs
+    from tuvgen.loop.simulate import (
+        ON_SLACK,
+        check_build_up,
+        check_horizon,
+        check_schedule,
+        inputs_template,
+        run_inputs,
+    )
     if on_slack not in ON_SLACK:
         raise ParameterError(f"--on-slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}")
     if timing not in TIMINGS:
@@ -205,7 +216,7 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     inputs["nmpc"] = {"options": opts.text(), "timing": timing}
     full_all = np.concatenate([acc0[:, None], traj], axis=1)
     smp_all = np.concatenate([smp0[:, None], samp], axis=1)
-    steps = int(round(float(full_all[A.slice("t").start, -1]) / h)) * ssim.M
+    steps = round(float(full_all[A.slice("t").start, -1]) / h) * ssim.M
     seg_list = [(0.0, ls.c, False)] + [(k * h, sc[0], sc[1]) for k, sc in sorted(starts.items())]
     seg_data = segment_data([(t0, cc, rs, sw_ls) for (t0, cc, rs), sw_ls in
                              zip(seg_list, [ls] + [sw.ls for sw in sorted(schedule, key=lambda s: s.t)])])
@@ -235,4 +246,4 @@ def _batch(ls, W0, T, schedule, heave, gusts, on_slack, stop_on_failure, hw):
                      stop_on_failure=stop_on_failure) for w, hv, g in zip(W0, heaves, gustss)]
 
 
-__all__ = ["NMPCResult", "Reference", "TIMINGS", "nmpc_for", "nmpc_hardware", "run_nmpc", "run_nmpc_batch"]
+__all__ = ["TIMINGS", "NMPCResult", "Reference", "nmpc_for", "nmpc_hardware", "run_nmpc", "run_nmpc_batch"]
