@@ -66,7 +66,7 @@ def test_exported_nmpc_step_equals_the_in_process_one(ls, tmp_path):
     from tuvgen.hardware.nmpc_loop import nmpc_for
     mpc = nmpc_for(ls)
     try:
-        paths = X.export_nmpc(mpc, tmp_path, flags=("-O1",))
+        paths = X.export_nmpc(mpc, tmp_path, flags=("-O0",))  # the check is equality: the quickest compile
     except (RuntimeError, OSError) as exc:
         pytest.skip(f"no C compiler: {exc}")
     z = np.concatenate([ls.x_star, [0.0, 0.0]])
