@@ -89,6 +89,12 @@ def main(argv=None) -> int:
             cc.append(time.perf_counter() - t)
         worst = X.check_export(mpc, step, cases[:20])
         rows.append((f"replayed: exported C step (cc -O1, built in {build:.0f} s)", cc))
+        # the loop again with the exported step solving (the program a vehicle would run)
+        mpc_c = NMPC(ls, opts).use_compiled(step)
+        res_c = run_nmpc(with_reference(ls, target), Hardware(rate=a.rate), np.zeros(4), a.T, mpc=mpc_c)
+        loop_c = res_c.solve_time[1:][np.isfinite(res_c.solve_time[1:])]
+        rows.append(("in the loop with the exported C step", loop_c))
+        du = float(np.max(np.abs(res_c.u_cmd - res.u_cmd[:len(res_c.u_cmd)])))
     ip = NMPC(ls, opts.replace(solver="ipopt"))
     it = []
     for c in cases[:a.ipopt]:
@@ -105,7 +111,9 @@ def main(argv=None) -> int:
     for name, t in rows:
         m, p, x = stats(t)
         lines.append(f"| {name} | {len(t)} | {m * 1e3:.2f} | {p * 1e3:.2f} | {x * 1e3:.2f} | {p / (h / 2):.2f} |")
-    lines += ["", f"exported C step against the in-process one: max |u_C - u| = {worst:.1e} rad over 20 samples"]
+    tail = (f"exported C step against the in-process one: max |u_C - u| = {worst:.1e} rad over 20 samples; "
+            f"the two loops' commands differ by at most {du:.1e} rad (late commands differ where the timing did)")
+    lines += ["", tail]
     print("\n".join(lines))
     if a.out:
         Path(a.out).write_text("\n".join(lines) + "\n")

@@ -206,6 +206,7 @@ class NMPC:
         from tuvgen.model.loader import load_model
         self.opts = opts = opts or NMPCOptions()
         self.jit = bool(jit)
+        self.compiled = None  # the exported C step, once use_compiled gives it
         self.ls = ls
         d = ls.design
         self.model = load_model(1, backend="vm").f
@@ -329,6 +330,12 @@ class NMPC:
                 "jit_cleanup": True}
 
     # ------------------------------------------------------------------ the step
+    def use_compiled(self, step) -> NMPC:
+        """Solve the warm samples with `step`, the exported C (tuvgen.hardware.nmpc_export.load_step: the same
+        problem and solver, compiled), instead of the in-process solver; the cold first solve stays in-process."""
+        self.compiled = step
+        return self
+
     def reset(self):
         """Forget the warm start (the next step is a cold, first_iter-iteration solve)."""
         self.w_guess = None
@@ -375,7 +382,11 @@ class NMPC:
         lg = np.zeros(self.ng) if cold else self._shift_lam_g(self.lam_g)
         solver, its = self.solver, 0
         t0 = time.perf_counter()
-        while True:
+        if not cold and self.compiled is not None:
+            w, lam_x, lam_g, _ = self.compiled(w0, p, lx, lg)
+            sol, st = {"x": w, "lam_x": lam_x, "lam_g": lam_g, "f": None}, {"return_status": "compiled step"}
+            its = self.opts.sqp_iter
+        while self.compiled is None or cold:
             sol = solver(x0=w0, p=p, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg, lam_x0=lx, lam_g0=lg)
             st = solver.stats()
             its += int(st.get("iter_count", 0))
@@ -388,8 +399,8 @@ class NMPC:
         u = np.clip(w[self.NZ:self.NZ + self.NU], -self.u_limit, self.u_limit)
         slack = max(float(np.max(w[self.NZ + self.NU + j * self.stride:self.NZ + self.NU + j * self.stride + 2]))
                     for j in range(self.opts.N))
-        return Solution(u, dt, its, str(st.get("return_status", "")),
-                        float(sol["f"]), slack)
+        cost = float(self.cost_fn(w, p)) if sol["f"] is None else float(sol["f"])
+        return Solution(u, dt, its, str(st.get("return_status", "")), cost, slack)
 
     def linear_law(self, z) -> np.ndarray:
         """u* - K_d z (2,) [rad]: the discrete LQI law the NMPC approaches at the design point (tests)."""
