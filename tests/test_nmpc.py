@@ -6,7 +6,8 @@
   (a 1 s horizon), and without it converging as the horizon grows;
 - a closed-loop 5 m reference step on C2 (nmpc-kalman at 10 Hz): held (the depth within 5 cm of the target at
   the end, the attitude within the limit) with every command inside the wing limit and the wing-rate limit;
-- the exported C step (CasADi's code generation of sqpmethod + DAQP) gives the in-process solver's u to 1e-9;
+- the exported C step (CasADi's code generation of sqpmethod + DAQP) gives the in-process solver's u to 1e-9,
+  alone and solving in the loop;
 - the continuous engine refuses the NMPC in one line.
 """
 from __future__ import annotations
@@ -72,7 +73,14 @@ def test_exported_nmpc_step_equals_the_in_process_one(ls, tmp_path):
     z = np.concatenate([ls.x_star, [0.0, 0.0]])
     cases = X.sample_cases(mpc, [z + np.r_[0.01, 0.01, 0, 0.01, 0, 0], z + np.r_[-0.02, 0.03, 0.01, 0, 0.5, 0]],
                            ls.u_star, np.full(mpc.opts.N + 1, ls.depth - 2.0))
-    assert X.check_export(mpc, X.load_step(paths["so"]), cases) < X.CHECK_TOL
+    step = X.load_step(paths["so"])
+    assert X.check_export(mpc, step, cases) < X.CHECK_TOL
+    # and in the loop: the exported step solving gives the in-process loop's commands (3 s of a 5 m step)
+    from tuvgen.hardware.nmpc_loop import run_nmpc
+    from tuvgen.loop.setup import with_reference
+    runs = [run_nmpc(with_reference(ls, ls.depth - 5.0), None, np.zeros(4), 3.0, timing="ideal", mpc=m)
+            for m in (NMPC(ls, mpc.opts), NMPC(ls, mpc.opts).use_compiled(step))]
+    assert np.abs(runs[0].u_cmd - runs[1].u_cmd).max() < X.CHECK_TOL
 
 
 def test_continuous_engine_refuses_the_nmpc():
