@@ -8,6 +8,8 @@
   the end, the attitude within the limit) with every command inside the wing limit and the wing-rate limit;
 - the exported C step (CasADi's code generation of sqpmethod + DAQP) gives the in-process solver's u to 1e-9,
   alone and solving in the loop;
+- from the dissertation's smallest id_max perturbation w0 = (0.5, 0.5, 0, 0) deg nmpc-kalman holds at 10 Hz;
+- a solve whose result is not finite holds the command and cold-starts the next;
 - the continuous engine refuses the NMPC in one line.
 """
 from __future__ import annotations
@@ -50,8 +52,9 @@ def test_nmpc_holds_a_5_m_step_within_its_limits(ls):
     from tuvgen.hardware.nmpc_loop import run_nmpc
     from tuvgen.loop.setup import with_reference
     target = ls.depth - 5.0
-    res = run_nmpc(with_reference(ls, target), None, np.zeros(4), 40.0, timing="ideal")
-    opts = ls.controller.law.opts
+    # a wing-rate limit of 60 deg/s (the servo's of tuvgen.hardware.spec; ideal wings have none): honoured
+    opts = ls.controller.law.opts.replace(wing_rate=np.radians(60.0))
+    res = run_nmpc(with_reference(ls, target), None, np.zeros(4), 40.0, timing="ideal", mpc=NMPC(ls, opts))
     assert res.peak_attitude < np.radians(45.0)
     assert abs(res.y[-1, 0] - target) < 0.05                              # [m]
     assert res.y[:, 0].min() < target + 1.0                               # it did move the 5 m
@@ -60,6 +63,35 @@ def test_nmpc_holds_a_5_m_step_within_its_limits(ls):
     assert du.max() > 0.9 * opts.wing_rate / opts.rate                    # and it was reached (the step is brisk)
     assert np.abs(res.u_cmd).max() <= ls.data["u_limit"] + 1e-12
     assert res.nmpc["solves"] == len(res.t) - 2 and res.nmpc["late_samples"] == 0  # ideal timing: none held
+
+
+def test_nmpc_kalman_holds_the_smallest_idmax_perturbation(ls):
+    # the dissertation's smallest id_max perturbation (id1 = 0.5 deg, id2 = 0 deg/s) at the default 10 Hz: with
+    # a 60 deg/s wing-rate limit the NMPC diverged here (72 deg at 1.0 s; also at 20 and 30 Hz): the Kalman
+    # filter's initial transient (its attitude-rate estimate 26 deg/s after one sample, the truth's 3.5 deg/s)
+    # needs wing rates the limit denies; ideal wings have none (NMPCOptions.wing_rate)
+    from tuvgen.hardware.nmpc_loop import run_nmpc
+    res = run_nmpc(ls, None, np.radians([0.5, 0.5, 0.0, 0.0]), 15.0, timing="ideal")
+    assert res.t_fail is None and res.peak_attitude < np.radians(45.0)   # measured 24.2 deg
+    assert abs(res.y[-1, 0] - ls.depth) < 0.05                           # [m] back at the design depth: measured 0.018
+    assert res.nmpc["failed_solves"] == 0
+
+
+def test_a_solve_that_is_not_finite_holds_the_command(ls, capfd):
+    from tuvgen.hardware.nmpc_loop import nmpc_for
+    mpc = nmpc_for(ls)
+    z = np.concatenate([ls.x_star, [0.0, 0.0]])
+    r = np.full(mpc.opts.N + 1, ls.depth)
+    mpc.reset()
+    mpc.step(z, ls.u_star, r)  # a warm start to lose
+    u_held = ls.u_star + np.radians([1.0, -1.0])
+    sol = mpc.step(z + np.r_[np.nan, 0, 0, 0, 0, 0], u_held, r)
+    assert sol.failed and np.array_equal(sol.u, u_held)                   # never a NaN to the servos
+    assert mpc.w_guess is None                                            # the next solve starts cold
+    out = capfd.readouterr()
+    assert "NaN detected" not in out.out + out.err                        # counted by the loop, not printed
+    nxt = mpc.step(z, ls.u_star, r)
+    assert not nxt.failed and np.all(np.isfinite(nxt.u))
 
 
 def test_exported_nmpc_step_equals_the_in_process_one(ls, tmp_path):

@@ -8,7 +8,9 @@ The optimal control problem solved at every sample t_k = k h of the controller (
                                                       of x' = ode(x, u, p) (the generated n = 1 model) and
                                                       w_e' = r_j - output(x)
          |u_j| <= u_limit                             wing-angle limit [rad]
-         |u_j - u_{j-1}| <= h wing_rate, u_{-1} = u_{k-1}   wing-rate limit [rad/s] (from the command held now)
+         |u_j - u_{j-1}| <= h wing_rate, u_{-1} = u_{k-1}   wing-rate limit [rad/s] (from the command held now;
+                                                      none by default: the ideal wings have none; the loop
+                                                      takes a servo's, tuvgen.hardware.nmpc_loop)
          |attitude(x_j)| <= attitude_max + s_j        soft, j = 1..N  [rad]
          T(x_j, u_{j-1}) >= tension_min - s_j         soft, j = 1..N: the cable's tension [N] (wings held to t_j)
          s_j >= 0
@@ -55,7 +57,11 @@ class NMPCOptions:
     """The NMPC's structure and limits (SI, radians).
 
     rate [Hz] the controller's sample rate (the horizon's interval is its period h); N intervals;
-    substeps RK4 sub-steps per interval; wing_rate [rad/s] the wing-rate limit; attitude_max [rad] the soft
+    substeps RK4 sub-steps per interval; wing_rate [rad/s] the wing-rate limit (inf: none, the default: the
+    ideal wings have none, and a limit the actuator does not have costs the loop its region of attraction:
+    60 deg/s, with the Kalman filter's initial transient, diverges from w0 = (0.5, 0.5, 0, 0) deg at 10, 20
+    and 30 Hz, as does the linear loop -K_d z with the same clip; tuvgen.hardware.nmpc_loop.nmpc_options
+    takes a servo's rate limit); attitude_max [rad] the soft
     attitude limit; tension_ratio the soft minimum cable tension as a fraction of the design equilibrium's;
     terminal one of TERMINALS; solver one of SOLVERS; sqp_iter SQP iterations per sample; first_iter those of
     the first (cold) solve; slack (w1, w2) the soft constraints' L1 and L2 weights; qp one of QP_SOLVERS;
@@ -64,7 +70,7 @@ class NMPCOptions:
     rate: float = 10.0
     N: int = 20
     substeps: int = 2
-    wing_rate: float = math.radians(60.0)
+    wing_rate: float = math.inf
     attitude_max: float = math.radians(10.0)
     tension_ratio: float = 0.25
     terminal: str = "riccati"
@@ -101,8 +107,10 @@ class NMPCOptions:
         return replace(self, **kw)
 
     def text(self) -> str:
+        rate = "no wing-rate limit" if math.isinf(self.wing_rate) else \
+            f"wing rate <= {math.degrees(self.wing_rate):g} deg/s"
         return (f"NMPC at {self.rate:g} Hz: N = {self.N} intervals x {self.h * 1e3:g} ms ({self.N * self.h:g} s), "
-                f"RK4 {self.substeps} x {self.h / self.substeps * 1e3:g} ms, {self.solver}"
+                f"RK4 {self.substeps} x {self.h / self.substeps * 1e3:g} ms, {rate}, {self.solver}"
                 + (f" ({self.sqp_iter} iteration(s) per sample)" if self.solver == "sqp" else ""))
 
 
@@ -182,7 +190,8 @@ def scaled_weights(design, opts) -> tuple[np.ndarray, np.ndarray]:
 @dataclass
 class Solution:
     """One NMPC step: u (2,) the command [rad], its solve time [s] (wall clock), SQP iterations, the solver's
-    status text, the cost, and the largest soft-constraint slack [rad or N] the solution needed."""
+    status text, the cost, and the largest soft-constraint slack [rad or N] the solution needed; failed when the
+    solve's result was not finite (then u is the command held, u_prev)."""
 
     u: np.ndarray
     solve_time: float
@@ -191,6 +200,7 @@ class Solution:
     cost: float
     slack: float
     extra: dict = field(default_factory=dict)
+    failed: bool = False  # the solve's result was not finite (or its functions were NaN): u is the command held
 
 
 class NMPC:
@@ -320,7 +330,10 @@ class NMPC:
             "qpsol": o.qp, "qpsol_options": {**qpo, "error_on_fail": False},
             "hessian_approximation": "exact", "hess_lag": self.hess_gn, "max_iter": int(iters),
             "print_header": False, "print_iteration": False, "print_status": False, "print_time": False,
-            "error_on_fail": False, "tol_pr": 1e-10, "tol_du": 1e-10, **self._jit()})
+            "error_on_fail": False, "tol_pr": 1e-10, "tol_du": 1e-10,
+            # a solve whose functions evaluate to NaN is not an error here: step() holds the command, cold-starts
+            # the next and the loop counts it (failed_solves); CasADi's per-evaluation warning would repeat it
+            "show_eval_warnings": False, **self._jit()})
 
     def _jit(self) -> dict:
         """The problem's functions compiled to C for the solver (CasADi's JIT through the system compiler)."""
@@ -390,11 +403,18 @@ class NMPC:
             sol = solver(x0=w0, p=p, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg, lam_x0=lx, lam_g0=lg)
             st = solver.stats()
             its += int(st.get("iter_count", 0))
-            if not cold or st.get("success") or its >= self.opts.first_iter or self.opts.solver != "sqp":
+            nan = st.get("unified_return_status") == "SOLVER_RET_NAN"  # an evaluation gave NaN: it returns x0
+            if nan or not cold or st.get("success") or its >= self.opts.first_iter or self.opts.solver != "sqp":
                 break
             w0, lx, lg = sol["x"], sol["lam_x"], sol["lam_g"]
         dt = time.perf_counter() - t0
         w = np.array(sol["x"]).ravel()
+        if not np.all(np.isfinite(w)) or st.get("unified_return_status") == "SOLVER_RET_NAN":
+            # never a NaN to the servos (nor the untouched warm start CasADi returns when an evaluation gave NaN):
+            # hold the command, and forget the warm start (NaN multipliers with it)
+            self.reset()
+            return Solution(u_prev.copy(), dt, its, str(st.get("return_status", "")) + " (not finite: held)",
+                            math.nan, math.nan, failed=True)
         self.w_guess, self.lam_x, self.lam_g = w, np.array(sol["lam_x"]).ravel(), np.array(sol["lam_g"]).ravel()
         u = np.clip(w[self.NZ:self.NZ + self.NU], -self.u_limit, self.u_limit)
         slack = max(float(np.max(w[self.NZ + self.NU + j * self.stride:self.NZ + self.NU + j * self.stride + 2]))

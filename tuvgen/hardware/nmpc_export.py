@@ -105,8 +105,8 @@ def export_report(ls, hw, out_dir, *, verify: bool = True) -> dict:
     """Export the NMPC of setup `ls` at hw's rate into out_dir (nmpc_step.c, .h, .so) and, with verify, check it
     against the in-process solver on a cold and a warm sample at two states near the design point with a 2 m
     reference step: {"files", "controller", "rate_hz", "horizon", "qp", "max_abs_diff_rad", "passed", ...}."""
-    from tuvgen.hardware.nmpc_loop import nmpc_for
-    mpc = nmpc_for(ls, ls.controller.law.opts.replace(rate=hw.rate))
+    from tuvgen.hardware.nmpc_loop import nmpc_for, nmpc_options
+    mpc = nmpc_for(ls, nmpc_options(ls.controller.law.opts, hw))
     paths = export_nmpc(mpc, out_dir)
     out = {"files": [str(paths[k]) for k in ("c", "h", "so")], "controller": ls.controller.name,
            "label": ls.controller.label, "rate_hz": float(hw.rate), "horizon": mpc.opts.text(), "qp": mpc.opts.qp,

@@ -59,6 +59,14 @@ def nmpc_for(ls, opts=None):
     return _NMPCS[key]
 
 
+def nmpc_options(opts, hw: Hardware):
+    """The NMPC options opts for hardware hw: its rate (the horizon's interval is the sample period) and, with a
+    servo, the servo's rate limit as the wing-rate limit (the tighter of the two): the constraint is the
+    actuator's, and ideal wings have none (NMPCOptions.wing_rate)."""
+    rate = opts.wing_rate if hw.servo is None else min(opts.wing_rate, hw.servo.rate_limit)
+    return opts.replace(rate=hw.rate, wing_rate=rate)
+
+
 def nmpc_hardware(ls, hw: Hardware | None = None) -> Hardware:
     """The hardware of an NMPC run: hw, or the ideal sensors and wings at the NMPC's own rate."""
     return Hardware(rate=ls.controller.law.opts.rate, source="nmpc default") if hw is None else hw
@@ -98,9 +106,9 @@ class Reference:
         return out
 
 
-def summary(solve_times, late, opts, hw) -> dict:
+def summary(solve_times, late, opts, hw, failed=()) -> dict:
     """The run's NMPC figures: rate [Hz], horizon, solver, the warm solve times [s] (mean, p99, max: the first,
-    cold one apart), overruns, held samples."""
+    cold one apart), overruns, held samples, failed solves (a result not finite: the command held)."""
     st = np.asarray(solve_times, float)
     cold = float(st[0]) if st.size else None
     st = st[1:][np.isfinite(st[1:])]
@@ -108,7 +116,8 @@ def summary(solve_times, late, opts, hw) -> dict:
             "solves": int(st.size), "solve_time_mean_s": float(st.mean()) if st.size else None,
             "solve_time_p99_s": float(np.percentile(st, 99)) if st.size else None,
             "solve_time_max_s": float(st.max()) if st.size else None,
-            "overruns": int(np.sum(st > 1.0 / hw.rate)), "late_samples": int(np.sum(late))}  # overruns: measured,
+            "overruns": int(np.sum(st > 1.0 / hw.rate)), "late_samples": int(np.sum(late)),
+            "failed_solves": int(np.sum(failed))}  # overruns: measured,
     # whatever the timing; late_samples: those that held an earlier command (none with timing "ideal")
 
 
@@ -136,7 +145,7 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     if timing not in TIMINGS:
         raise ParameterError(f"NMPC timing must be one of {', '.join(TIMINGS)}, got {timing!r}")
     hw = resolve(nmpc_hardware(ls, hw), ls.controller)
-    mpc = mpc or nmpc_for(ls, ls.controller.law.opts.replace(rate=hw.rate))
+    mpc = mpc or nmpc_for(ls, nmpc_options(ls.controller.law.opts, hw))
     if abs(hw.rate - mpc.opts.rate) > 1e-9 * mpc.opts.rate:
         raise ParameterError(f"--rate {hw.rate:g} Hz: the NMPC was built for {mpc.opts.rate:g} Hz (its horizon's "
                              f"interval is the sample period); give its rate")
@@ -178,7 +187,7 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     N, opts = mpc.opts.N, mpc.opts
     mpc.reset()
     w_e, u_cmd, pending = np.zeros(2), u_star.copy(), None  # pending: (command, the time it is ready [s])
-    solve_t, late = np.full(n_samples, np.nan), np.zeros(n_samples, bool)
+    solve_t, late, failed = np.full(n_samples, np.nan), np.zeros(n_samples, bool), np.zeros(n_samples, bool)
     trajs, samps, x_hat = [], [], np.asarray(smp0[L.slice("x_hat")], float)
     for k in range(n_samples):
         t_k = k * h
@@ -192,7 +201,7 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
             sol = mpc.step(np.concatenate([x_hat, w_e]), u_cmd, ref(t_k + h * np.arange(N + 1)))
             # the first (cold) solve is done before the run starts, as a vehicle would before it closes the loop
             tau = 0.0 if (timing == "ideal" or k == 0) else sol.solve_time
-            solve_t[k] = sol.solve_time
+            solve_t[k], failed[k] = sol.solve_time, sol.failed
             if tau <= h:
                 u_cmd = sol.u
             else:
@@ -224,7 +233,7 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     rec = RunRecord(full_all, smp_all, A, L, {"method": "nmpc", "steps": steps, "rejected": 0, "status": "fixed step"},
                     seg_data, T, defaults.CONVERGENCE_TOL, 0.5 * h, text, seg_data.u_limit, ssim.nx, inputs)
     K_out = rec.scan()[0].last + 1
-    info = summary(solve_t, late, opts, hw)
+    info = summary(solve_t, late, opts, hw, failed[:K_out])
     return result(rec, NMPCResult, u_cmd=smp_all[L.slice("u_cmd"), :K_out].T, y_read=np.full((K_out, 2), np.nan),
                   xc=full_all[A.slice("s"), :K_out][ssim.ctrl_slice].T, hardware=hw.to_dict(),
                   solve_time=solve_t[:K_out], late=late[:K_out], nmpc=info)
@@ -246,4 +255,4 @@ def _batch(ls, W0, T, schedule, heave, gusts, on_slack, stop_on_failure, hw):
                      stop_on_failure=stop_on_failure) for w, hv, g in zip(W0, heaves, gustss)]
 
 
-__all__ = ["TIMINGS", "NMPCResult", "Reference", "nmpc_for", "nmpc_hardware", "run_nmpc", "run_nmpc_batch"]
+__all__ = ["TIMINGS", "NMPCResult", "Reference", "nmpc_for", "nmpc_hardware", "nmpc_options", "run_nmpc", "run_nmpc_batch"]
