@@ -89,12 +89,14 @@ def body(a, prog: str = PROG) -> int:
           + (f"; {sea.text()}" if sea is not None else ""))
     print("  controller        rate [Hz]  sigma depth [m]  sigma att [deg]  hold  RMS depth err [m]  RMS att [deg]")
     for c in cells:
-        if not c["stable"]:
+        if c["stable"] is False:
             print(f"  {c['controller']:16s}  {c['rate_hz']:9g}  {c['sigma'][0]:15g}  {c['sigma_attitude_deg']:15.3g}  "
                   f"unstable: needs >= {c['f_min_hz']:.1f} Hz")
             continue
         print(f"  {c['controller']:16s}  {c['rate_hz']:9g}  {c['sigma'][0]:15g}  {c['sigma_attitude_deg']:15.3g}  "
-              f"{c['held']:2d}/{c['runs']:<2d} {c['rms_depth']:18.4f}  {c['rms_attitude_deg']:13.4f}")
+              f"{c['held']:2d}/{c['runs']:<2d} {c['rms_depth']:18.4f}  {c['rms_attitude_deg']:13.4f}"
+              + (f"  (NMPC: p99 solve {1e3 * (c['nmpc_solve_time_p99_s'] or 0):.1f} ms, {c['nmpc_overruns']} "
+                 f"overruns, {c['nmpc_failed_solves']} failed solves)" if "nmpc_overruns" in c else ""))
     if beats:
         won = [b for b in beats if b["beats"]]
         print(f"{names[0]} does better than {names[1]} in {len(won)} of {len(beats)} cells"

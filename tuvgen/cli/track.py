@@ -8,6 +8,7 @@ realisation, --seed); under a moving tow point a run succeeds by holding on to T
 examples:
     python -m tuvgen.track --study switching
     python -m tuvgen.track --study ramp --n 1 --current 0.3 --sea 2:8 --seed 1
+    python -m tuvgen.track --study ramp --n 1 --controller lqi-hgo,gs-hgo,nmpc-kalman --no-refinements
 """
 from __future__ import annotations
 
@@ -20,11 +21,13 @@ PROG = "python -m tuvgen.track"
 
 
 def build_parser(prog: str = PROG):
-    return parser(prog, DESCRIPTION, ["case", "params", "study", "ns", "perturbation", "no-refinements", "initial", "cable", "current",
+    return parser(prog, DESCRIPTION, ["case", "params", "study", "ns", "controllers", "perturbation", "no-refinements", "initial", "cable", "current",
                                       "heave", "sea", "gusts", "seed", "build-up", "conditions", "wave-kinematics", "format", "store",
                                       "scheduler",
                                       "no-progress", "design"],
-                  ns={"help": "plant orders for ramp tracking, comma list of integers >= 1"}, raw=True)
+                  ns={"help": "plant orders for ramp tracking, comma list of integers >= 1"}, raw=True,
+                  controllers={"default": None, "help": "the ramp study's controllers, comma list of {controllers} "
+                                                        "(default: lqi-hgo,lqi-kalman, the dissertation's A and B)"})
 
 
 def body(a, prog: str = PROG) -> int:
@@ -40,6 +43,15 @@ def body(a, prog: str = PROG) -> int:
     for x in perts:
         if x not in PERTURBATIONS:
             raise ParameterError(f"unknown perturbation {x!r}; known: {', '.join(PERTURBATIONS)}, all")
+    ctrls = ("lqi-hgo", "lqi-kalman")
+    if a.controller is not None:
+        if "ramp" not in studies:
+            raise ParameterError("--controller chooses the ramp study's controllers (gain switching is the LQ bank's); "
+                                 "add --study ramp or drop --controller")
+        from tuvgen.loop.controllers import get
+        ctrls = tuple(dict.fromkeys(get(c.strip()).name for c in a.controller.split(",") if c.strip()))
+        if not ctrls:
+            raise ParameterError(f"--controller needs at least one controller, got {a.controller!r}")
     sea = study_sea(a, [p])
     saved = saved_design(a)
     out = []
@@ -47,7 +59,7 @@ def body(a, prog: str = PROG) -> int:
         if "switching" in studies:
             out.append({"study": "switching", **gain_switching(ex, p, sea=sea, cable=a.cable, design=saved)})
         if "ramp" in studies:
-            out.append({"study": "ramp", **ramp_tracking(ex, p, ns=ns, perturbations=perts,
+            out.append({"study": "ramp", **ramp_tracking(ex, p, controllers=ctrls, ns=ns, perturbations=perts,
                                                          refinements=not a.no_refinements, initial=a.initial,
                                                          sea=sea, cable=a.cable, design=saved)})
         computed, reused, store = ex.computed, ex.reused, ex.store.path
@@ -73,7 +85,7 @@ def body(a, prog: str = PROG) -> int:
                 print(f"  {row['n']:>2} {row['perturbation']:22} {row['controller']:11} {row['ascending_dd_max']:13d} "
                       f"{row['descending_dd_max']:14d}")
             for row in r.get("refinements", []):
-                ok = lambda k: "success" if row[k]["success"] else "FAILURE"
+                ok = lambda k: {True: "success", False: "FAILURE", None: "not applicable"}[row[k]["success"]]
                 print(f"  {row['controller']}: 1 m steps after 220 s reach {row['descending_1m_after_220s_dd_max']} m; "
                       f"switch to the {row['switch_depth']:g} m design at 220 s: with reset "
                       f"{ok('switch_at_220s_reset_true')}, without {ok('switch_at_220s_reset_false')}")

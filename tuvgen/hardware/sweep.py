@@ -5,7 +5,9 @@ sweep(params, controllers, rates, noises) runs, for every controller, rate f_c [
 few noise seeds, on the hardware given (servos, bias, quantisation, delay), and records per cell:
 
   stable       the sampled loop's linearisation is stable at that rate (else no runs: f_min names the rate
-               it needs, tuvgen.hardware.discrete.smallest_stable_rate);
+               it needs, tuvgen.hardware.discrete.smallest_stable_rate); None for an NMPC (an optimisation, not a
+               compiled law: it is built for each rate and its runs decide), whose cells also give its overruns,
+               failed solves and p99 solve time [s];
   success      the fraction of runs that hold: attitude within +-45 deg and a finite state throughout, and an
                RMS depth error below rms_tol over the second half of the run (noise never lets the state
                settle, so the continuous loop's max|x(T) - x_eq| < 1e-4 cannot be the criterion here);
@@ -89,10 +91,14 @@ def sweep(params, controllers, rates, noises, *, hardware: Hardware | None = Non
     current = None if sea is None else sea.current
     heave, gusts = (None, None) if sea is None else (sea.heave(), sea.gust())
     jobs, cells = [], []
+    nmpc_jobs = []
     for name in controllers:
         ctrl = check_output_feedback(name)
         ls = setup(params, n, ctrl, plant=None if current is None else params.perturbed(current=current),
                    design=design)
+        if getattr(ctrl.law, "sampled_only", False):
+            cells += _nmpc_cells(ls, base, rates, noises, seeds, w0_level, nmpc_jobs)
+            continue
         f_min = smallest_stable_rate(ls, base)  # scans the rates itself: one per controller, not per rate
         for f in rates:
             hw_rate = base.replace(rate=float(f))
@@ -113,16 +119,27 @@ def sweep(params, controllers, rates, noises, *, hardware: Hardware | None = Non
 
     def work(job):
         cell, ssim, ls, hw, w0, seed = job
-        res = run_sampled(ssim, ls, hw.replace(seed=seed), w0, T, on_slack="continue", stop_on_failure=True,
-                          check=False, heave=heave, gusts=gusts)
+        if ssim is None:  # an NMPC: its own loop, its measured solve times in it (tuvgen.hardware.nmpc_loop)
+            from tuvgen.hardware.nmpc_loop import run_nmpc
+            res = run_nmpc(ls, hw.replace(seed=seed), w0, T, heave=heave, gusts=gusts, on_slack="continue",
+                           stop_on_failure=True)
+            cell["nmpc_overruns"] += res.nmpc["overruns"]
+            cell["nmpc_failed_solves"] += res.nmpc["failed_solves"]
+            p99 = res.nmpc["solve_time_p99_s"]
+            cell["nmpc_solve_time_p99_s"] = max(cell["nmpc_solve_time_p99_s"] or 0.0, p99 or 0.0)
+        else:
+            res = run_sampled(ssim, ls, hw.replace(seed=seed), w0, T, on_slack="continue", stop_on_failure=True,
+                              check=False, heave=heave, gusts=gusts)
         held = res.peak_attitude <= defaults.ATTITUDE_LIMIT and math.isfinite(res.final_error) and res.t_end >= T - 1e-6
         rd, ra = _rms_tail(res, ls.depth) if held else (math.inf, math.inf)
         return cell, held and rd < RMS_TOL, rd, ra
 
     workers = os.cpu_count() or 1
     done = 0
+    # the NMPC's runs one after the other, after the others (its solve times are measured: runs beside it would
+    # slow it), the compiled sampled loops on every core
     with ThreadPoolExecutor(workers) as ex:  # the compiled chunks release the GIL
-        for cell, ok, rd, ra in ex.map(work, jobs):
+        for cell, ok, rd, ra in list(ex.map(work, jobs)) + [work(j) for j in nmpc_jobs]:
             cell["runs"] += 1
             cell["held"] += int(ok)
             if ok:
@@ -137,6 +154,23 @@ def sweep(params, controllers, rates, noises, *, hardware: Hardware | None = Non
         if rms:
             cell["rms_depth"], cell["rms_attitude"] = (float(v) for v in np.mean(np.array(rms), axis=0))
         cell["rms_attitude_deg"] = math.degrees(cell["rms_attitude"]) if math.isfinite(cell["rms_attitude"]) else math.nan
+    return cells
+
+
+def _nmpc_cells(ls, base, rates, noises, seeds, w0_level, jobs) -> list[dict]:
+    """The map's cells of an NMPC (runs appended to jobs): built for each rate (its horizon's interval is the
+    sample period), so there is no linear stability check before the runs (stable None, f_min None: the runs
+    decide); each cell also carries the overruns and failed solves of its runs and their largest p99 solve time [s]."""
+    cells = []
+    for f in rates:
+        for sd, sa in noises:
+            cell = {"controller": ls.controller.name, "rate_hz": float(f), "sigma": [sd, sa],
+                    "sigma_attitude_deg": math.degrees(sa), "stable": None, "f_min_hz": None, "runs": 0, "held": 0,
+                    "success": None, "rms_depth": math.nan, "rms_attitude": math.nan, "_rms": [],
+                    "nmpc_overruns": 0, "nmpc_failed_solves": 0, "nmpc_solve_time_p99_s": None}
+            cells.append(cell)
+            hw = base.replace(rate=float(f), sigma=(sd, sa))
+            jobs += [(cell, None, ls, hw, w0_level * np.array(p, float), seed) for seed in seeds for p in PATTERNS]
     return cells
 
 
@@ -168,7 +202,8 @@ def plot_map(cells, fig=None):
         M = np.full((len(noises), len(rates)), np.nan)
         for c in cells:
             if c["controller"] == name:
-                M[noises.index(tuple(c["sigma"])), rates.index(c["rate_hz"])] = c["success"] if c["stable"] else np.nan
+                M[noises.index(tuple(c["sigma"])), rates.index(c["rate_hz"])] = (c["success"] if c["stable"] is not False
+                                                                                   else np.nan)
         # cividis: perceptually uniform and readable with every colour-vision deficiency (red/green was not)
         im = ax.imshow(M, origin="lower", vmin=0, vmax=1, cmap="cividis", aspect="auto")
         from matplotlib.patches import Rectangle
@@ -176,11 +211,11 @@ def plot_map(cells, fig=None):
             if c["controller"] != name:
                 continue
             i, j = noises.index(tuple(c["sigma"])), rates.index(c["rate_hz"])
-            if not c["stable"]:
+            if c["stable"] is False:
                 ax.add_patch(Rectangle((j - 0.5, i - 0.5), 1, 1, facecolor="0.85", hatch="//", edgecolor="0.6", lw=0))
-            text = ("unstable" if not c["stable"] else
+            text = ("unstable" if c["stable"] is False else
                     f"{c['success']:.0%}\n" + (f"{100 * c['rms_depth']:.1f} cm" if math.isfinite(c["rms_depth"]) else "-"))
-            dark = c["stable"] and c["success"] < 0.6
+            dark = c["stable"] is not False and c["success"] < 0.6
             ax.text(j, i, text, ha="center", va="center", fontsize=7, color="white" if dark else "black")
         ax.set_xticks(range(len(rates)), [f"{r:g}" for r in rates])
         ax.set_yticks(range(len(noises)), [f"{s[0]:g} m\n{math.degrees(s[1]):.2g} deg" for s in noises], fontsize=7)

@@ -20,11 +20,14 @@ CONTROLLERS = {"A": "lqi-hgo", "B": "lqi-kalman"}
 
 def matrix(ex, params="C2", ns=(1, 2, 3, 5), profiles=("none", "a", "b"), hydro=(0.8, 1.2), payload=(1.0, 1.5),
            controllers=("A", "B"), initial="equilibrium", cable=None, sea=None, design=None) -> dict:
-    """Every cell (n, towing profile, coefficient scale, payload scale, controller) with its outcome; sea: a
-    tuvgen.sea.SeaState every cell runs in (None: still water; at_sea), with the sea's metrics per cell."""
+    """Every cell (n, towing profile, coefficient scale, payload scale, controller) with its outcome; controllers:
+    "A", "B" (the dissertation's, CONTROLLERS) or any registered controller's name (tuvgen.loop.controllers); sea:
+    a tuvgen.sea.SeaState every cell runs in (None: still water; at_sea), with the sea's metrics per cell."""
+    from tuvgen.loop.controllers import get
     params = as_params(params)
+    names = {c: get(CONTROLLERS.get(c, c)).name for c in controllers}  # an unknown name: one line, before any run
     cells = list(product(ns, profiles, hydro, payload, controllers))
-    specs = [run_spec(params, n, CONTROLLERS[c], hydro_scale=h, payload_scale=m, profile=None if p == "none" else p,
+    specs = [run_spec(params, n, names[c], hydro_scale=h, payload_scale=m, profile=None if p == "none" else p,
                       initial=initial, cable=cable, design=design, **at_sea(sea)) for n, p, h, m, c in cells]
     res = ex.run(specs, desc=f"{params.label} robustness")
     rows = []
@@ -40,6 +43,7 @@ def matrix(ex, params="C2", ns=(1, 2, 3, 5), profiles=("none", "a", "b"), hydro=
             "design_digest": design_digest(params, design), "initial": initial,
             "cable": specs[0]["cable"] if specs else None, "rows": rows, "failures": fails,
             "invalid": sum(1 for r in rows if not r["valid"]),
-            "published": PUBLISHED if params.case == "C2" and sea is None else None,
+            "controllers": list(controllers),
+            "published": PUBLISHED if params.case == "C2" and sea is None and {"A", "B"} <= set(controllers) else None,
             "sea": None if sea is None else sea.describe(), "sea_text": sea_text(sea),
             "criterion": res[0].get("criterion") if res else None}

@@ -122,7 +122,8 @@ def ramp_tracking(ex, params="C2", controllers=("lqi-hgo", "lqi-kalman"), ns=(1,
 
 def refinement_runs(ex, params, controllers, sea=None, cable=None, design=None) -> list:
     """Descending with 1 m steps after 220 s, and the switch to the LQI designed at d* + 20 m (70.205 m
-    for C2) at 220 s, with and without integrator reset."""
+    for C2) at 220 s, with and without integrator reset (not applicable to an NMPC: no design to switch)."""
+    from tuvgen.loop.controllers.nmpc import is_nmpc
     params = as_params(params)
     CEP = round(design_depth(params), 6)
     deep = round(CEP + 20, 6)
@@ -136,6 +137,11 @@ def refinement_runs(ex, params, controllers, sea=None, cable=None, design=None) 
         row = {"controller": ctrl, "descending_1m_after_220s_dd_max": 20 + dd1, "failure": fail1,
                "switch_depth": deep}
         for reset in (True, False):
+            if is_nmpc(ctrl):  # its targets x_ref(r), u_ref(r) cover every depth: there is no design to switch to
+                row[f"switch_at_220s_reset_{str(reset).lower()}"] = {
+                    "success": None, "status": "not applicable",
+                    "reason": "the NMPC has no design to switch: its targets cover every depth (NMPC.table)"}
+                continue
             s = run_spec(params, 1, ctrl, references=base, switches=[(220.0, deep, reset)], **kw)
             r = ex.run([s])[0]
             row[f"switch_at_220s_reset_{str(reset).lower()}"] = {"success": r["success"], "status": r.get("status"),

@@ -1,0 +1,128 @@
+"""The NMPC (issue 23 item 3) against independent checks.
+
+- near the design point, with no constraint active, its first command equals the discrete LQI law -K_d z of
+  the same weights and sample period, K_d from SciPy's discrete Riccati equation on the exact ZOH
+  discretisation of tuvgen's linearisation (not the NMPC's RK4 shooting): to 1 % with the Riccati terminal cost
+  (a 1 s horizon), and without it converging as the horizon grows;
+- a closed-loop 5 m reference step on C2 (nmpc-kalman at 10 Hz): held (the depth within 5 cm of the target at
+  the end, the attitude within the limit) with every command inside the wing limit and the wing-rate limit;
+- the exported C step (CasADi's code generation of sqpmethod + DAQP) gives the in-process solver's u to 1e-9,
+  alone and solving in the loop;
+- from the dissertation's smallest id_max perturbation w0 = (0.5, 0.5, 0, 0) deg nmpc-kalman holds at 10 Hz;
+- a solve whose result is not finite holds the command and cold-starts the next;
+- the continuous engine refuses the NMPC in one line.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import tuvgen
+from tuvgen.control.nmpc import NMPC, NMPCOptions
+from tuvgen.errors import ParameterError
+from tuvgen.model import params
+
+C2 = params.case("C2")
+
+
+@pytest.fixture(scope="module")
+def ls():
+    return tuvgen.setup(C2, 1, "nmpc-kalman")
+
+
+def _rel_error(mpc, ls, dz):
+    z = np.concatenate([ls.x_star, [0.0, 0.0]]) + dz
+    mpc.reset()
+    u = mpc.step(z, ls.u_star, np.full(mpc.opts.N + 1, ls.depth)).u
+    lin = mpc.linear_law(dz)
+    return np.linalg.norm(u - lin) / np.linalg.norm(lin - ls.u_star)
+
+
+def test_nmpc_approaches_the_discrete_lqi_law(ls):
+    dz = np.array([1e-3, 1e-3, 0.0, 1e-3, 2e-3, 0.0])  # a small deviation: no constraint active
+    assert _rel_error(NMPC(ls, NMPCOptions(N=10)), ls, dz) < 0.01  # measured 0.0021
+    # without the terminal cost the finite horizon's law converges to the infinite-horizon one as N grows, slowly:
+    # the integral's closed-loop pole is slow (measured 1.47, 1.33, 0.083 at N = 5, 20, 60; 0.061, 0.056 at 120, 200)
+    errs = [_rel_error(NMPC(ls, NMPCOptions(N=N, terminal="none")), ls, dz) for N in (5, 20, 60)]
+    assert errs[0] > errs[1] > errs[2]
+    assert errs[2] < 0.1 and errs[0] > 1.0
+
+
+def test_nmpc_holds_a_5_m_step_within_its_limits(ls):
+    from tuvgen.hardware.nmpc_loop import run_nmpc
+    from tuvgen.loop.setup import with_reference
+    target = ls.depth - 5.0
+    # a wing-rate limit of 60 deg/s (the servo's of tuvgen.hardware.spec; ideal wings have none): honoured
+    opts = ls.controller.law.opts.replace(wing_rate=np.radians(60.0))
+    res = run_nmpc(with_reference(ls, target), None, np.zeros(4), 40.0, timing="ideal", mpc=NMPC(ls, opts))
+    assert res.peak_attitude < np.radians(45.0)
+    assert abs(res.y[-1, 0] - target) < 0.05                              # [m]
+    assert res.y[:, 0].min() < target + 1.0                               # it did move the 5 m
+    du = np.abs(np.diff(res.u_cmd, axis=0))
+    assert du.max() <= opts.wing_rate / opts.rate + 1e-9                  # the wing-rate limit [rad per sample]
+    assert du.max() > 0.9 * opts.wing_rate / opts.rate                    # and it was reached (the step is brisk)
+    assert np.abs(res.u_cmd).max() <= ls.data["u_limit"] + 1e-12
+    assert res.nmpc["solves"] == len(res.t) - 2 and res.nmpc["late_samples"] == 0  # ideal timing: none held
+
+
+def test_nmpc_kalman_holds_the_smallest_idmax_perturbation(ls):
+    # the dissertation's smallest id_max perturbation (id1 = 0.5 deg, id2 = 0 deg/s) at the default 10 Hz: with
+    # a 60 deg/s wing-rate limit the NMPC diverged here (72 deg at 1.0 s; also at 20 and 30 Hz): the Kalman
+    # filter's initial transient (its attitude-rate estimate 26 deg/s after one sample, the truth's 3.5 deg/s)
+    # needs wing rates the limit denies; ideal wings have none (NMPCOptions.wing_rate)
+    from tuvgen.hardware.nmpc_loop import run_nmpc
+    res = run_nmpc(ls, None, np.radians([0.5, 0.5, 0.0, 0.0]), 15.0, timing="ideal")
+    assert res.t_fail is None and res.peak_attitude < np.radians(45.0)   # measured 24.2 deg
+    assert abs(res.y[-1, 0] - ls.depth) < 0.05                           # [m] back at the design depth: measured 0.018
+    assert res.nmpc["failed_solves"] == 0
+
+
+def test_a_solve_that_is_not_finite_holds_the_command(ls, capfd):
+    from tuvgen.hardware.nmpc_loop import nmpc_for
+    mpc = nmpc_for(ls)
+    z = np.concatenate([ls.x_star, [0.0, 0.0]])
+    r = np.full(mpc.opts.N + 1, ls.depth)
+    mpc.reset()
+    mpc.step(z, ls.u_star, r)  # a warm start to lose
+    u_held = ls.u_star + np.radians([1.0, -1.0])
+    sol = mpc.step(z + np.r_[np.nan, 0, 0, 0, 0, 0], u_held, r)
+    assert sol.failed and np.array_equal(sol.u, u_held)                   # never a NaN to the servos
+    assert mpc.w_guess is None                                            # the next solve starts cold
+    out = capfd.readouterr()
+    assert "NaN detected" not in out.out + out.err                        # counted by the loop, not printed
+    nxt = mpc.step(z, ls.u_star, r)
+    assert not nxt.failed and np.all(np.isfinite(nxt.u))
+
+
+def test_exported_nmpc_step_equals_the_in_process_one(ls, tmp_path):
+    from tuvgen.hardware import nmpc_export as X
+    from tuvgen.hardware.nmpc_loop import nmpc_for
+    mpc = nmpc_for(ls)
+    try:
+        paths = X.export_nmpc(mpc, tmp_path, flags=("-O0",))  # the check is equality: the quickest compile
+    except (RuntimeError, OSError) as exc:
+        pytest.skip(f"no C compiler: {exc}")
+    z = np.concatenate([ls.x_star, [0.0, 0.0]])
+    cases = X.sample_cases(mpc, [z + np.r_[0.01, 0.01, 0, 0.01, 0, 0], z + np.r_[-0.02, 0.03, 0.01, 0, 0.5, 0]],
+                           ls.u_star, np.full(mpc.opts.N + 1, ls.depth - 2.0))
+    step = X.load_step(paths["so"])
+    assert X.check_export(mpc, step, cases) < X.CHECK_TOL
+    # and in the loop: the exported step solving gives the in-process loop's commands (3 s of a 5 m step)
+    from tuvgen.hardware.nmpc_loop import run_nmpc
+    from tuvgen.loop.setup import with_reference
+    runs = [run_nmpc(with_reference(ls, ls.depth - 5.0), None, np.zeros(4), 3.0, timing="ideal", mpc=m)
+            for m in (NMPC(ls, mpc.opts), NMPC(ls, mpc.opts).use_compiled(step))]
+    assert np.abs(runs[0].u_cmd - runs[1].u_cmd).max() < X.CHECK_TOL
+
+
+def test_continuous_engine_refuses_the_nmpc():
+    from tuvgen.loop.engine import Simulator
+    with pytest.raises(ParameterError, match="cannot run in the continuous engine"):
+        Simulator(1, "nmpc-hgo")
+
+
+def test_compare_entry_of_the_nmpc_has_its_rate_and_solve_times():
+    from tuvgen.studies.compare import nmpc_timing
+    e = nmpc_timing("C2", 1, "nmpc-kalman", T=3.0)
+    assert e["rate_hz"] == 10.0 and e["min_stable_rate_hz"] is None
+    assert 0 < e["step_time_s"] <= e["step_time_p99_s"] <= e["step_time_max_s"]
