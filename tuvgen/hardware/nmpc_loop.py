@@ -48,14 +48,18 @@ _RUN_LOCK = threading.RLock()
 
 def nmpc_for(ls, opts=None):
     """The (cached per process) tuvgen.control.nmpc.NMPC of the setup's design with options opts (default the
-    controller's)."""
+    controller's), solving its warm samples with its compiled step when it can (tuvgen.hardware.nmpc_native:
+    the same commands, ~3x faster)."""
     from tuvgen.control.nmpc import NMPC
+    from tuvgen.hardware.nmpc_native import native_step
     opts = opts or ls.controller.law.opts
     key = (ls.design_params.digest(), ls.design_digest, float(ls.data["u_limit"]), opts)
     if key not in _NMPCS:
         while len(_NMPCS) >= 8:
             _NMPCS.pop(next(iter(_NMPCS)))
-        _NMPCS[key] = NMPC(ls, opts)
+        mpc = NMPC(ls, opts)
+        step = native_step(mpc)
+        _NMPCS[key] = mpc if step is None else mpc.use_compiled(step)
     return _NMPCS[key]
 
 

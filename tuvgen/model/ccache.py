@@ -214,7 +214,7 @@ def _verify(lib: Path) -> tuple[int, str] | str:
     return fd, digest
 
 
-def _build(cc: str, src: Path, opt: str, lib: Path) -> tuple[int, str]:
+def _build(cc: str, src: Path, opt: str, lib: Path, link=()) -> tuple[int, str]:
     """Compile src into lib (mkstemp + rename) and record its SHA-256; (fd of what was built, digest)."""
     try:
         fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".so", dir=lib.parent)
@@ -222,7 +222,7 @@ def _build(cc: str, src: Path, opt: str, lib: Path) -> tuple[int, str]:
         raise CacheError(f"cannot write into the compiled-code cache {lib.parent} ({exc.strerror}): "
                          f"{_fix(lib.parent)}") from None
     os.close(fd)
-    cmd = [cc, opt, "-fPIC", "-shared", "-o", tmp, str(src.absolute()), "-lm"]
+    cmd = [cc, opt, "-fPIC", "-shared", "-o", tmp, str(src.absolute()), *link, "-lm"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         os.unlink(tmp)
@@ -239,13 +239,14 @@ def _build(cc: str, src: Path, opt: str, lib: Path) -> tuple[int, str]:
     return fd, digest
 
 
-def library_path(src: Path, opt: str, cc: str | None = None) -> Path:
+def library_path(src: Path, opt: str, cc: str | None = None, link=()) -> Path:
     """Where the library of C file src built with flags opt is cached: {stem}-{key}.so, key the hash of the
-    source's bytes, the compiler's path, the flags and CasADi's version."""
+    source's bytes, the compiler's path, the flags, the link arguments and CasADi's version."""
     import casadi as ca
     cc = compiler() if cc is None else cc
     data = Path(src).read_bytes()
-    key = hashlib.sha256(data + f"|{cc}|{opt}|{ca.__version__}".encode()).hexdigest()[:20]
+    extra = "".join("|" + x for x in link)  # none: the key every library has had so far
+    key = hashlib.sha256(data + f"|{cc}|{opt}|{ca.__version__}{extra}".encode()).hexdigest()[:20]
     return cache_dir() / f"{Path(src).stem}-{key}.so"
 
 
@@ -264,7 +265,7 @@ def _quick(src: Path, opt: str) -> bool:
         return False
 
 
-def compile_library(src: Path, opt: str) -> Path:
+def compile_library(src: Path, opt: str, link=()) -> Path:
     """The cached shared library of one C file (keyed by its content, the compiler, the flags and CasADi's
     version), built once and verified against its recorded SHA-256 and loaded before it is returned; a
     library that fails the check or does not load is rebuilt once (CacheWarning). OSError: no compiler, or
@@ -277,22 +278,23 @@ def compile_library(src: Path, opt: str) -> Path:
     closed loop: minutes against seconds), while a first run needs a few hundred steps, for which the -O0 code
     (~5x slower a call) costs a fraction of a second. The arithmetic is the same IEEE operations in the same
     order at every level (no -ffast-math), so the results are the same (tests/test_quick_build.py);
-    BENCHMARKS_COMPILE.md has the figures. TUVGEN_QUICK_BUILD=0 builds at `opt` in the foreground."""
+    BENCHMARKS_COMPILE.md has the figures. TUVGEN_QUICK_BUILD=0 builds at `opt` in the foreground. link: compiler
+    arguments after the source (absolute: a static library, an include folder)."""
     cc = compiler()
     if cc is None:
         raise OSError(f"no C compiler found (looked for {os.environ.get('CC', 'cc')!r}; install gcc or set CC)")
     src = Path(src).absolute()
-    lib = library_path(src, opt, cc)
+    lib = library_path(src, opt, cc, tuple(link))
     with _lock:
         if str(lib) in _pinned:
             return lib
     if _quick(src, opt) and _verify_absent(lib):
-        quick = _compile(cc, src, QUICK_LEVEL, library_path(src, QUICK_LEVEL, cc))
-        _build_behind(src, opt, lib)
+        quick = _compile(cc, src, QUICK_LEVEL, library_path(src, QUICK_LEVEL, cc, tuple(link)), tuple(link))
+        _build_behind(src, opt, lib, tuple(link))
         with _lock:
             _upgrades[str(quick)] = lib
         return quick
-    return _compile(cc, src, opt, lib)
+    return _compile(cc, src, opt, lib, tuple(link))
 
 
 _upgrades: dict[str, Path] = {}  # a quick library of this process -> the optimised library being built behind it
@@ -307,7 +309,7 @@ def _verify_absent(lib: Path) -> bool:
     return ok == ""
 
 
-def _compile(cc: str, src: Path, opt: str, lib: Path) -> Path:
+def _compile(cc: str, src: Path, opt: str, lib: Path, link=()) -> Path:
     """compile_library's build at one level: under the library's lock, verified, pinned."""
     with _lock:
         if str(lib) in _pinned:
@@ -329,14 +331,14 @@ def _compile(cc: str, src: Path, opt: str, lib: Path) -> Path:
         if big:  # a large build takes seconds to minutes: say so on a terminal (the seconds it has taken)
             from tuvgen.progress import ticking
             with ticking(f"compiling {src.name[:40]} ({src.stat().st_size / 1e6:.1f} MB of C, {opt})"):
-                fd, digest = _build(cc, src, opt, lib)
+                fd, digest = _build(cc, src, opt, lib, link)
         else:
-            fd, digest = _build(cc, src, opt, lib)
+            fd, digest = _build(cc, src, opt, lib, link)
         _pin(lib, fd, digest)  # a library we just built that does not load is an OSError (no second rebuild)
     return lib
 
 
-def _build_behind(src: Path, opt: str, lib: Path) -> None:
+def _build_behind(src: Path, opt: str, lib: Path, link=()) -> None:
     """Start the build of lib (src at opt) in a background process, unless one holds its lock (building it now)."""
     if fcntl is not None:
         with _build_lock(lib, block=False) as held:
@@ -346,15 +348,15 @@ def _build_behind(src: Path, opt: str, lib: Path) -> None:
     root = str(Path(__file__).resolve().parents[2])  # the folder holding the tuvgen package
     env = dict(os.environ, TUVGEN_QUICK_BUILD="0", TUVGEN_CACHE=str(cache_dir()),
                PYTHONPATH=os.pathsep.join([root, *filter(None, [os.environ.get("PYTHONPATH")])]))
-    code = "import sys; from tuvgen.model.ccache import build_behind_main as m; m(sys.argv[1], sys.argv[2])"
+    code = "import sys; from tuvgen.model.ccache import build_behind_main as m; m(*sys.argv[1:])"
     try:
-        subprocess.Popen([sys.executable, "-c", code, str(src), opt], env=env, stdin=subprocess.DEVNULL,
+        subprocess.Popen([sys.executable, "-c", code, str(src), opt, *link], env=env, stdin=subprocess.DEVNULL,
                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, close_fds=True)
     except OSError:
         pass  # no background build: the next run builds it (in the foreground or behind again)
 
 
-def build_behind_main(src: str, opt: str) -> None:
+def build_behind_main(src: str, opt: str, *link: str) -> None:
     """The background process of _build_behind: build src at opt into the cache (niced: the run in front has
     the other core), under the library's lock, unless it is there by then."""
     try:
@@ -362,12 +364,12 @@ def build_behind_main(src: str, opt: str) -> None:
     except OSError:
         pass
     cc = compiler()
-    lib = library_path(Path(src), opt, cc)
+    lib = library_path(Path(src), opt, cc, link)
     with _build_lock(lib):
         if isinstance(ok := _verify(lib), tuple):
             os.close(ok[0])
             return
-        fd, _ = _build(cc, Path(src), opt, lib)
+        fd, _ = _build(cc, Path(src), opt, lib, link)
         os.close(fd)
 
 
