@@ -23,3 +23,22 @@ def test_compare_quick_controller_b(tmp_path):
     assert e["step_time_s"] is None or 0 < e["step_time_s"] < 1e-3
     assert len(table([e])) == 3
 
+
+
+def test_which_controller_where_names_the_best_and_what_each_loses_against_a():
+    """The section is derived from the entries alone: on the comparison's measured figures (docs/guide/
+    controllers.md: A, fl-hgo), fl-hgo is best on the descending reach and the rate, A on the rest."""
+    from tuvgen.studies.compare import which_where
+    base = {"ramp_ascending_dd_max": 45, "robustness_failures": 0, "mc_success_probability": 1.0}
+    a = {**base, "controller": "lqi-hgo", "id_max_deg": [0.7, 0.8], "ramp_descending_dd_max": 28,
+         "mc_depth_rms_m": 0.0073, "min_stable_rate_hz": 29.4}
+    fl = {**base, "controller": "fl-hgo", "id_max_deg": [0.2, 0.2], "ramp_ascending_dd_max": 0,
+          "ramp_descending_dd_max": 38, "robustness_failures": 8, "mc_depth_rms_m": 0.043, "min_stable_rate_hz": 11.2}
+    lines = which_where([a, fl])
+    assert "- descending ramp reach [m]: best 38 (fl-hgo)" in lines
+    assert "- at-sea depth RMS [m]: best 0.0073 (lqi-hgo)" in lines
+    assert "- Monte-Carlo success [-]: best 1 (lqi-hgo, fl-hgo)" in lines        # a tie names both
+    row = next(s for s in lines if s.startswith("- fl-hgo:"))
+    wins, loses = row.split("; loses on ")
+    assert "descending ramp reach 38 vs 28" in wins and "smallest stable rate 11.2 vs 29.4" in wins
+    assert "id_max 0.2 vs 0.7" in loses and "robustness failures 8 vs 0" in loses and "ascending" in loses

@@ -5,7 +5,8 @@ dissertation's criterion and linear search), LQI-style reference ramping (ascend
 robustness matrix on the plant order --n (12 cells), Monte Carlo at sea (Hs 2 m, Tp 8 s, 0.3 m/s current:
 success probability, median depth error RMS [m], attitude RMS [deg], wing rate RMS [deg/s]), the smallest
 stable sample rate of the sampled controller with ideal sensors and wings [Hz] and the cost of one exported C
-step [s]. Prints a table (Markdown), --plot a figure, --format json one entry per controller. Every simulated
+step [s]. Prints a table (Markdown) and the section "which controller where" (per test the best controller; per
+controller what it wins and loses against A), --plot a figure, --format json one entry per controller. Every simulated
 run is stored as it finishes (resumable; a repeated comparison is instant but for the rate and the timing).
 
 Examples::
@@ -56,7 +57,7 @@ def parse_controllers(text: str) -> list[str]:
 
 
 def body(a, prog: str = PROG) -> int:
-    from tuvgen.studies.compare import compare, figure, table
+    from tuvgen.studies.compare import compare, figure, table, which_where
     t0 = time.perf_counter()
     n = parse_n(a.n)
     ctrls = parse_controllers(a.controller)
@@ -73,7 +74,7 @@ def body(a, prog: str = PROG) -> int:
     if a.format == "json":
         dump_json(entries)
         return 0
-    print("\n".join(table(entries)))
+    print("\n".join(table(entries) + [""] + which_where(entries)))
     print(f"{params.label}, n = {n}{' (quick subset)' if a.quick else ''}; sea: {entries[0]['mc_sea']}; "
           f"{computed} runs computed, {reused} reused from {store}; {time.perf_counter() - t0:.1f} s")
     return 0

@@ -142,6 +142,20 @@ def _fmt(v, unit="", digits=3):
     return f"{v:.{digits}g}{' ' + unit if unit else ''}"
 
 
+def _rate(e) -> str:
+    """The rate column: the smallest stable rate [Hz], or an NMPC's own rate (its horizon's interval)."""
+    if e.get("rate_hz") is not None:
+        return f"{e['rate_hz']:g} (its own)"
+    return _fmt(e["min_stable_rate_hz"])
+
+
+def _step(e) -> str:
+    """The step column: one exported C step [s], or an NMPC's mean solve and its p99 [s]."""
+    if e.get("step_time_p99_s") is not None:
+        return f"{_fmt(e['step_time_s'])} (p99 {_fmt(e['step_time_p99_s'])})"
+    return _fmt(e["step_time_s"])
+
+
 def table(entries: list[dict]) -> list[str]:
     """The comparison as Markdown lines, one row per controller (units in the header)."""
     head = ("| controller | id_max [deg, deg/s] | ramp up [m] | ramp down [m] | robustness failures | MC success "
@@ -152,7 +166,52 @@ def table(entries: list[dict]) -> list[str]:
                      f"{_fmt(e['ramp_descending_dd_max'])} | {e['robustness_failures']}/{e['robustness_cells']} | "
                      f"{_fmt(e['mc_success_probability'])} | {_fmt(e['mc_depth_rms_m'])} | "
                      f"{_fmt(e['mc_attitude_rms_deg'])} | {_fmt(e['mc_wing_rate_rms_deg_s'])} | "
-                     f"{_fmt(e['min_stable_rate_hz'])} | {_fmt(e['step_time_s'])} |")
+                     f"{_rate(e)} | {_step(e)} |")
+    return lines
+
+
+# (key, what it measures with its unit, True when more is better) for which_where
+TESTS = [("id_max_deg", "id_max [deg]", True), ("ramp_ascending_dd_max", "ascending ramp reach [m]", True),
+         ("ramp_descending_dd_max", "descending ramp reach [m]", True),
+         ("robustness_failures", "robustness failures [of the cells]", False),
+         ("mc_success_probability", "Monte-Carlo success [-]", True), ("mc_depth_rms_m", "at-sea depth RMS [m]", False),
+         ("min_stable_rate_hz", "smallest stable rate [Hz]", False)]
+REFERENCE = "lqi-hgo"  # controller A: what "where it wins / loses" is measured against
+
+
+def _value(e, key):
+    v = e.get(key)
+    if key == "id_max_deg" and v is not None:
+        v = v[0]  # the angle's level (the rate's follows it in the linear search)
+    return None if v is None or (isinstance(v, float) and math.isnan(v)) else v
+
+
+def which_where(entries: list[dict]) -> list[str]:
+    """The section "Which controller where" as Markdown lines, from the entries alone: per test the best
+    controller(s) and value; per controller, the tests it wins and loses against A (REFERENCE), when A is among them
+    (a state-feedback law has no rate; a law without an integrator no ramp: those are left out, not counted)."""
+    lines = ["## Which controller where", ""]
+    for key, what, more in TESTS:
+        vals = [(e["controller"], _value(e, key)) for e in entries if _value(e, key) is not None]
+        if not vals:
+            continue
+        best = (max if more else min)(v for _, v in vals)
+        who = [c for c, v in vals if v == best]
+        lines.append(f"- {what}: best {_fmt(best)} ({', '.join(who)})")
+    ref = next((e for e in entries if e["controller"] == REFERENCE), None)
+    if ref is not None:
+        lines += ["", f"Against A ({REFERENCE}):"]
+        for e in entries:
+            if e is ref:
+                continue
+            wins, loses = [], []
+            for key, what, more in TESTS:
+                a, b = _value(ref, key), _value(e, key)
+                if a is None or b is None or a == b:
+                    continue
+                (wins if (b > a) == more else loses).append(f"{what.split(' [')[0]} {_fmt(b)} vs {_fmt(a)}")
+            lines.append(f"- {e['controller']}: wins on {'; '.join(wins) or 'nothing'}; loses on "
+                         f"{'; '.join(loses) or 'nothing'}")
     return lines
 
 
