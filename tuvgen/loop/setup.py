@@ -262,7 +262,10 @@ def build_schedule(ls: LoopSetup, switches=(), references=(), **setup_kw) -> lis
         else:
             if not (math.isfinite(extra) and extra >= 0):
                 raise ParameterError(f"a reference ramp must last >= 0 s, got {extra}")
-            start = float(CONTROLLER_DATA.get(current.c, "r")[0])
+            # the reference's value at t (a ramp still running, or ended, counts): a chained ramp starts where
+            # the previous one is, not at its start
+            C = CONTROLLER_DATA.unpack(current.c)
+            start = float(C["r"][0] + C["r_slope"] * min(max(t - C["t_r0"], 0.0), max(C["t_r1"] - C["t_r0"], 0.0)))
             current = (with_reference(current, start, (d - start) / extra, t, t + extra) if extra > 0
                        else with_reference(current, d))
             events.append(Switch(t, current))
