@@ -6,6 +6,7 @@ from tuvgen.loop.controllers import lqi_hgo  # noqa: F401
 from tuvgen.loop.controllers import lqi_kalman  # noqa: F401
 from tuvgen.loop.controllers import feedback_linearisation  # noqa: F401
 from tuvgen.loop.controllers import gain_scheduled  # noqa: F401
+from tuvgen.loop.controllers import prefiltered  # noqa: F401
 from tuvgen.loop.controllers.registry import LQ, LQI, REGISTRY, Controller, FeedbackLaw, get, names, register
 
 __all__ = ["Controller", "FeedbackLaw", "LQ", "LQI", "REGISTRY", "get", "names", "register"]
