@@ -18,7 +18,7 @@ import pytest
 import tuvgen
 from tuvgen.control import schedule as S
 from tuvgen.loop.closedloop import build
-from tuvgen.loop.controllers.prefiltered import RATE_DOWN, TAU_PREFILTER
+from tuvgen.loop.controllers.prefiltered import RATE_DOWN, RATE_UP, TAU_PREFILTER
 from tuvgen.loop.setup import build_schedule, initial_state, with_reference
 from tuvgen.loop.vectors import CONTROLLER_DATA
 from tuvgen.model import params
@@ -101,3 +101,14 @@ def test_a_step_no_longer_kicks_the_attitude_and_a_long_one_travels_at_the_rate_
     assert rate == pytest.approx(RATE_DOWN, rel=0.02)
     assert r2.success and abs(r2.y[-1, 0] - (d0 + 12.0)) < 1e-3
     assert np.degrees(np.abs(r2.y[:, 1]).max()) < 2.0
+
+
+def test_the_horizon_of_a_reference_change_covers_the_traverse(gs2):
+    """A 38 m step travelled at 0.1 m/s takes 380 s: the default horizon after it is the design's settling plus
+    that (a law that takes r as given, controller A, keeps its horizon)."""
+    d0 = gs2.depth
+    down, up = with_reference(gs2, d0 + 38.0), with_reference(with_reference(gs2, d0 + 38.0), d0 - 45.0)
+    assert down.T_default == pytest.approx(gs2.T_default + 38.0 / RATE_DOWN, rel=1e-12)
+    assert up.T_default >= gs2.T_default + 83.0 / RATE_UP  # from 88.205 m to 5.205 m (never shorter than before)
+    la = tuvgen.setup(C2, 1, "lqi-hgo")
+    assert with_reference(la, d0 + 38.0).T_default == la.T_default

@@ -179,11 +179,16 @@ def setup(params: Params, n: int = 1, controller="lq-state", *, plant: Params | 
                              **ctrl.law.data(d))
     e = (ENVIRONMENT.pack(v0a=profile[0], v0b=profile[1], t1=profile[2], t2=profile[3]) if profile
          else constant_environment(plant["v0"]))
-    ev = ctrl.law.closed_loop_eigs(d)
-    T_default = max(defaults.HORIZON_MIN, defaults.HORIZON_TIME_CONSTANTS / abs(ev.real.max()))
+    T_default = _horizon(ctrl, d)
     final = _final_equilibrium(plant, n, eq1.depth, profile, cable) if profile else None
     return LoopSetup(n, ctrl, params, plant, eq1.x, eq1.u, peq.x, c, e, d.P, T_default, float(eq1.depth), final, d,
                      initial, starting_state(initial, n, peq.x, eq1.x), cable)
+
+
+def _horizon(ctrl, d) -> float:
+    """[s] the settling horizon of controller ctrl's design d: HORIZON_TIME_CONSTANTS of its slowest pole."""
+    ev = ctrl.law.closed_loop_eigs(d)
+    return max(defaults.HORIZON_MIN, defaults.HORIZON_TIME_CONSTANTS / abs(ev.real.max()))
 
 
 def _design_inputs(saved, controller: str, params: Params, u_limit, eps, a1, a2, weights):
@@ -217,7 +222,10 @@ def with_reference(ls: LoopSetup, depth: float, slope: float = 0.0, t0: float = 
     """The same LQI controller with the depth reference r1 = depth [m], ramped by slope [m/s] between
     t0 and t1 [s] (so it ends at depth + slope (t1 - t0)).
     The plant equilibrium at the new depth becomes the final-error reference; EquilibriumError
-    when the plant cannot hold that depth (e.g. beyond the cable's reach)."""
+    when the plant cannot hold that depth (e.g. beyond the cable's reach). For a law that carries its reference at
+    a limited rate (FeedbackLaw.reference_time), the horizon T_default becomes at least the design's settling plus
+    the traverse from the last reference's end (and never shorter than ls's): enough when each change finds the
+    law's reference settled; a change in mid-traverse may need a longer T."""
     if not ls.controller.law.integral:
         lqi = [k for k, v in _controllers.REGISTRY.items() if v.law.integral]
         raise ParameterError(f"a reference schedule needs an integral (LQI) controller ({', '.join(lqi)}), "
@@ -226,12 +234,19 @@ def with_reference(ls: LoopSetup, depth: float, slope: float = 0.0, t0: float = 
     peq = find_equilibrium(ls.plant_params, ls.n, target, cable=ls.cable, generate=derive_on_first_use(ls.cable))
     if not peq.success:
         raise EquilibriumError(f"reference depth {target:.3f} m: {peq.message}")
-    r = CONTROLLER_DATA.get(ls.c, "r")
+    C0 = CONTROLLER_DATA.unpack(ls.c)
+    r = C0["r"]
     c = CONTROLLER_DATA.replace(ls.c, r=[depth, r[1]], r_slope=slope, t_r0=t0, t_r1=t1)
+    # a law that carries its reference at a limited rate needs the traverse from the last reference's end on top
+    # of its design's settling (a law that takes r as given: 0, the horizon unchanged)
+    was = float(r[0] + C0["r_slope"] * max(C0["t_r1"] - C0["t_r0"], 0.0))
+    extra = ls.controller.law.reference_time(was, target)
+    base = _horizon(ls.controller, ls.design) if ls.design is not None else ls.T_default
+    T_default = max(ls.T_default, base + extra) if extra > 0 else ls.T_default
     E = ENVIRONMENT.unpack(ls.e)
     profile = (E["v0a"], E["v0b"], E["t1"], E["t2"]) if E["t2"] > E["t1"] else None
     final = _final_equilibrium(ls.plant_params, ls.n, target, profile, ls.cable) if profile else None
-    return dataclasses.replace(ls, c=c, plant_eq=peq.x, depth=float(target), final_eq=final)
+    return dataclasses.replace(ls, c=c, plant_eq=peq.x, depth=float(target), final_eq=final, T_default=T_default)
 
 
 @dataclass

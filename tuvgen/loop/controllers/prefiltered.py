@@ -3,36 +3,43 @@
 
 Why. Controller A, and the gain-scheduled LQI (gs-hgo) with it, stop descending at 28 m of the 38 m the ramp study
 asks for on C2, and not for want of equilibria or valid gains: C2 has equilibria within the wing limit to
-88.205 m, gs-hgo's gains there are the LQI designed there, and both A and gs-hgo descend the whole 38 m when the
-staircase's 2 m steps are replaced by a continuous 0.1 m/s ramp (the study's own runs with 20 s ramps,
-tuvgen.studies.track). What ends them is the step: the reference enters the LQI through its integrator only,
-and a 2 m step kicks the vehicle to 18 deg of attitude and the tail wing 10 deg from its equilibrium; below
-78 m, where the tail's equilibrium is -3.7 deg and falling, that swing reaches the -30 deg limit and the
-attitude leaves (measured: step 15, to 80.205 m, peak 55 deg).
+88.205 m, gs-hgo's gains there are the LQI designed there, and both A and gs-hgo descend the whole 38 m when
+each of the staircase's 2 m steps is ramped over its 20 s instead (a continuous 0.1 m/s reference; peak attitude
+4.3 and 4.6 deg). What ends them is the step: the reference enters the LQI through its integrator only, and each
+2 m step kicks the attitude to 18-21 deg and swings the tail wing below its equilibrium by 10 deg at 52 m, by
+26 deg at 78 m, where it touches the -30 deg limit; on the step to 80.205 m it stays there, both wings saturate
+and the attitude leaves (55 deg at 302 s).
 
 The law. gs-hgo's velocity-form law (tuvgen.loop.controllers.gain_scheduled, Kaminer et al. 1995) fed with a
-shaped depth reference r_f instead of r1(t): a critically damped second-order filter with a rate limit,
+shaped depth reference r_f instead of r1(t): a critically damped second-order filter with a rate limit (a
+reference governor on the sink and rise rates the wings can carry),
 
-    r_f'' = 2 w (sat(w/2 (r1(t) - r_f), +-RATE_MAX) - r_f'),        w = 1 / TAU_PREFILTER,
+    r_f'' = 2 w (sat(w/2 (r1(t) - r_f), -RATE_UP, RATE_DOWN) - r_f'),        w = 1 / TAU_PREFILTER,
 
-which for |r1 - r_f| < 2 RATE_MAX / w is exactly the linear filter r_f'' = w^2 (r1 - r_f) - 2 w r_f' (double pole
-at -w), and for a larger step lets r_f travel at RATE_MAX. The schedule follows r_f (its own smooth state,
-so dK_x/dt = dK_x/dsigma r_f' exactly; gs-hgo's separate 5 s schedule filter is not needed). The attitude
-reference passes unfiltered (it is 0 in every study). The feedback is gs-hgo's, unchanged: the filter is driven
-by r1(t) alone, nothing of the plant, the observer or the integrator enters it, so at every equilibrium the
-loop's linearisation from y to u is the LQI designed there (its eigenvalues are that LQI's plus the filter's
-double pole) and at sea, with a constant reference, the loop is gs-hgo's. u does not depend on r (bumpless).
+which while w/2 |r1 - r_f| is inside the limits is exactly the linear filter r_f'' = w^2 (r1 - r_f) - 2 w r_f'
+(double pole at -w), and for a larger step lets r_f travel at the limit (depth positive down: RATE_DOWN
+deeper). The schedule follows r_f (its own smooth state, so dK_x/dt = dK_x/dsigma r_f' exactly: gs-hgo's
+separate 5 s schedule filter is not needed). The attitude reference passes unfiltered (0 in every study).
+The feedback is gs-hgo's, unchanged: the filter is driven by r1(t) alone, nothing of the plant, the observer
+or the integrator enters it, so at every equilibrium the loop's linearisation is block triangular, the LQI
+designed there beside the filter's double pole, and at sea under a constant reference the loop is gs-hgo's
+(at its design depth, controller A's). u does not depend on r (bumpless).
 
-The constants (C2's measurements, tuvgen.studies.track's staircase, descending 2 m every 20 s):
-- RATE_MAX = 0.1 m/s: the sink rate the wings can carry at the deep end. Descending at a constant rate needs the
-  tail wing beyond its equilibrium; at 88.205 m (u* = (-23.6, -16.0) deg) the 0.1 m/s ramp takes it to -24.7 deg
-  and 0.2 m/s saturates both wings (A and gs-hgo alike), so 0.1 m/s is the largest round rate with margin.
-- TAU_PREFILTER = 5 s: a 2 m step's peak rate through the linear filter is 2 m / (e TAU) = 0.15 m/s, which the
-  rate limit cuts to 0.1 m/s (2 RATE_MAX TAU = 1 m: any step above 1 m travels at the limit); the filter settles
-  a 2 m step to 1 % in 33 s and the staircase's 20 s steps are followed with a lag near RATE_MAX * 2 TAU = 1 m.
-  A shorter TAU makes the linear filter for small steps (and the attitude transient at the start and end of a
-  traverse) sharper; a longer one adds lag.
-  The attitude excursion it leaves on a 2 m step: 1.6 deg at 50 m (A: 18 deg), tests/test_controllers_new.py.
+The constants (C2, measured with the ramp study's runs; tuvgen.studies.track's descending staircase, 2 m every
+20 s, is a pace of 0.1 m/s, the ascending one 5 m every 20 s, 0.25 m/s):
+- RATE_DOWN = 0.1 m/s, the staircase's own pace: the sink rate the wings carry at the deep end. Sinking at a
+  steady rate takes the tail wing beyond its equilibrium, and at 88.205 m u* = (-23.6, -16.0) deg already: on
+  the 38 m staircase the tail wing's lowest is -20.0 deg at 0.1 m/s, -21.4 at 0.15, -27.4 at 0.2 (and A or
+  gs-hgo on 0.2 m/s ramps saturate both wings at 87.4 m); 0.05 m/s cannot keep the pace (not settled at T).
+- RATE_UP = 0.25 m/s, the ascending staircase's pace (rising is cheaper: peak attitude 3.3 deg on the 45 m
+  ascent; 5.5 deg at 0.5 m/s).
+- TAU_PREFILTER = 5 s. Steps above 2 RATE_DOWN TAU = 1 m travel at the limit, so TAU hardly sets a 2 m step's
+  attitude (1.44, 1.36, 1.29, 1.18 deg at 50 m for TAU = 2, 3, 5, 8 s; A: 18 deg) but sets how it ends: within
+  2 cm after 27, 31, 40, 56 s, and the tail wing's lowest on the 38 m staircase -22.8, -21.8, -20.0, -17.9 deg.
+  5 s keeps 10 deg of tail wing at the deep end and settles a step within two of the staircase's.
+A linear filter alone (no rate limit, TAU 5 s) also descends the 38 m staircase (peak attitude 5.6 deg) but a
+step's rate grows with its size (peak 0.15 m/s per 2 m): one 38 m step (50.205 -> 88.205 m) leaves the attitude
+limit at 26 s, and one 45 m step up at 24 s, where this law travels both (peak 3.7, 3.3 deg).
 
 Registered: gs2-hgo (high-gain observer) and gs2-kalman (gs-kalman's scheduled Kalman filter).
 """
@@ -109,6 +116,11 @@ class PrefilteredScheduledLQI(ScheduledLQI):
         r_f, sd, vd = self._shaped(xl, ctx)
         eta_dot = ca.mtimes(dK, ctx.x_hat - C["x_star"]) - ca.mtimes(K[:, 4:6], r_f - ctx.y)
         return ca.vertcat(eta_dot, sd, vd)
+
+    def reference_time(self, depth_from: float, depth_to: float) -> float:
+        """[s] the traverse at the rate limit from depth_from to depth_to [m] (RATE_DOWN deeper, RATE_UP up)."""
+        dd = float(depth_to) - float(depth_from)
+        return dd / RATE_DOWN if dd > 0 else -dd / RATE_UP
 
     def closed_loop_eigs(self, design) -> np.ndarray:
         return np.r_[design.eig_AI_BKI, -1.0 / TAU_PREFILTER, -1.0 / TAU_PREFILTER]  # the filter's double pole

@@ -42,6 +42,11 @@ class FeedbackLaw:
         """The design's closed-loop eigenvalues that set the run horizon [1/s]."""
         raise NotImplementedError
 
+    def reference_time(self, depth_from: float, depth_to: float) -> float:
+        """[s] the time the law itself takes to carry its reference from depth_from to depth_to [m] (a
+        rate-limited reference), added to the horizon of a reference change; 0 for a law that takes r as given."""
+        return 0.0
+
 
 class LQ(FeedbackLaw):
     """v = -K (x_hat - x*)."""
