@@ -48,7 +48,7 @@ def test_gusts_of_zero_rms_reproduce_the_run_without_bit_for_bit(kalman):
     for k in ("t", "x", "x_hat", "u", "y", "tension"):
         assert np.array_equal(getattr(a, k), getattr(b, k)), k
     assert b.inputs["gusts"] == Gusts(0.0, seed=3).describe() and a.inputs["gusts"] is None
-    # the gust channel itself (nodes, steps on them, its df/dt share) with gusts too small to matter (1e-100 m/s)
+    # the gust channel itself (nodes, the interpolant, its df/dt share) with gusts too small to matter (1e-100 m/s)
     tiny = simulate(sim, ls, W0, 60.0, gusts=Gusts(1e-100, seed=3))
     scale = np.max(np.abs(a.x - a.x[-1]), axis=0)
     from tuvgen.loop.adaptive import environment_signal

@@ -27,7 +27,7 @@ def kalman():
 
 
 def test_heave_run_agrees_with_dop853_on_the_exact_signal(kalman):
-    """The interpolated heave (quintic Hermite nodes, steps landing on them, the signal's df/dt share in the
+    """The interpolated heave (quintic Hermite nodes, steps crossing them, the signal's df/dt share in the
     Jacobian) against DOP853 with z0, z0dot, z0ddot from the sum of harmonics at every evaluation."""
     sim, ls = kalman
     hv = realise_sea(2.0, 8.0, seed=3, n=40).with_build_up(16.0)
@@ -77,11 +77,13 @@ def test_zero_heave_and_zero_current_reproduce_still_water_exactly(kalman):
     a = simulate(sim, ls, w0, 60.0)
     b = simulate(sim, ls, w0, 60.0, heave=regular_heave(0.0, 8.0))
     assert np.array_equal(a.x, b.x)  # a still heave takes the steady path: the run is today's, bit for bit
-    # and the signal path itself (nodes, steps landing on them, the signal's df/dt share) with a heave too small
+    # and the signal path itself (nodes, the interpolant in C, the signal's df/dt share) with a heave too small
     # to move anything (1e-200 m) leaves the run where it was, to the integrator's accuracy
+    from tuvgen.loop.adaptive import environment_signal
     w = realise_sea(2.0, 8.0, seed=1, n=40).w
-    tiny = simulate(sim, ls, w0, 60.0, heave=Heave(np.full(40, 1e-200), w, np.zeros(40), 16.0))
-    assert tiny.integration["steps"] > a.integration["steps"]  # it did go through the signal's nodes
+    small = Heave(np.full(40, 1e-200), w, np.zeros(40), 16.0)
+    tiny = simulate(sim, ls, w0, 60.0, heave=small)
+    assert environment_signal(60.0, small) is not None  # it does take the signal path (steps cross its nodes)
     scale = np.max(np.abs(a.x - a.x[-1]), axis=0)
     assert np.max(np.abs(tiny.x - a.x) / scale) < 1e-5
     # a zero current is the plant's parameters unchanged (Params.perturbed keeps c0 = c1 = 0)

@@ -20,7 +20,12 @@
  * optional reset of a state range; the kinks of the towing-speed and reference ramps) and restarts there. The
  * saturation of the wings is not an event: its kink is a discontinuity of the Jacobian only, which the error
  * control sees as a locally larger error and steps across with a smaller step (the tests compare with a tight
- * DOP853 reference on saturating runs). The atan angle of attack of the observer model is discontinuous where
+ * DOP853 reference on saturating runs). Steps cross the nodes of a time signal (below) without landing on them:
+ * the quintic Hermite is C2, so the loop, which takes a channel's value and two derivatives, has a kink in t
+ * there (its third derivative jumps by ~ its interpolation error, ~1e-6 of the signal), which the error control
+ * absorbs; landing on every node cut a step short at each (the heave's
+ * nodes are ~0.19 s apart at Tp 8 s: 18 % of controller A's Rodas4 steps at sea, 39 % of B's; BENCHMARKS_SCALE.md).
+ * The atan angle of attack of the observer model is discontinuous where
  * the estimated local flow reverses; a step at or below hmin is accepted (counted in nforced) instead of
  * chattering on that discontinuity.
  *
@@ -108,7 +113,9 @@ typedef struct {
     const Opts *o;
     double *ebuf; /* a writable copy of e when a signal fills part of it */
     double *de;   /* (n_sig) d e_sig/dt for jac: the moving channels' first, second and third derivative, else 0 */
-    double *sigv; /* (sig_m x 4) each channel's value and first three derivatives at tt (set_args) */
+    double *sigv; /* (sig_m x 4) each channel's value and first three derivatives at sig_t (set_args) */
+    double sig_t; /* the time sigv and ebuf's signal slots are for (NAN: none yet): a step's last stages, its end's
+                     Jacobian and outputs share one time, so the interpolant is evaluated once for them */
 } Ctx;
 
 /* the signal at t: for each channel k, v[4 k .. 4 k + 3] = value and three derivatives from the quintic Hermite
@@ -139,7 +146,8 @@ static void signal_at(const Opts *o, double t, double *v) {
 
 static void set_args(Ctx *x, double t, const double *s) {
     x->tt = t;
-    if (x->ebuf) {
+    if (x->ebuf && !(t == x->sig_t)) {
+        x->sig_t = t;
         const double *v = x->sigv;
         double *eb = x->ebuf + x->o->sig_e;
         signal_at(x->o, t, x->sigv);
@@ -335,6 +343,7 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
         memcpy(x.ebuf, e, (size_t)o->e_size * sizeof(double));
         x.e = x.ebuf;
         x.sigv = calloc((size_t)o->sig_m * 4, sizeof(double));
+        x.sig_t = NAN;
     }
     double *buf = calloc((size_t)n * 24 + (size_t)n * n * 2 + (size_t)m->nout * 2 + 8, sizeof(double));
     int *piv = calloc((size_t)n, sizeof(int));
@@ -396,12 +405,8 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     while (t < T - teps && !stop) {
         double tev = T; /* the next event: a segment start or T */
         if (seg + 1 < nseg && tseg[seg + 1] < tev) tev = tseg[seg + 1];
-        int landing = 0, at_node = 0;
-        if (x.ebuf) { /* steps end on the signal's nodes: within a step the signal is one polynomial (smooth) */
-            double tn = o->sig_t0 + o->sig_dt * (floor((t - o->sig_t0) / o->sig_dt + 1e-9) + 1);
-            if (tn < tev - 1e-12 * fmax(1.0, fabs(tev)) && t + 1.01 * h >= tn) { h = tn - t; at_node = 1; }
-        }
-        if (!at_node && t + 1.01 * h >= tev) { h = tev - t; landing = 1; }
+        int landing = 0;
+        if (t + 1.01 * h >= tev) { h = tev - t; landing = 1; }
         if (h < 1e-14 * fmax(1.0, fabs(t))) { status = 3; break; }
         if (st->nsteps >= o->max_steps) { status = 5; break; }
         st->nsteps++;
@@ -508,7 +513,7 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
         }
         if (last_rejected) hn = fmin(hn, h);
         last_rejected = 0;
-        double t1 = landing ? tev : (at_node ? o->sig_t0 + o->sig_dt * llround((t + h - o->sig_t0) / o->sig_dt) : t + h);
+        double t1 = landing ? tev : t + h;
         int finite = 1;
         for (int i = 0; i < n; i++) if (!isfinite(ynew[i])) finite = 0;
         if (!finite) { status = 2; break; }
