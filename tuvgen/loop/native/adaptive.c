@@ -197,30 +197,41 @@ static double errnorm(int n, const double *e, const double *y0, const double *y1
     return isfinite(s) ? s : 1e300;
 }
 
+/* LU and its solve on the small dense loop Jacobian: the columns are handled through restrict pointers so that the
+   compiler vectorises the inner loops (one column never overlaps another); every element sees the same IEEE
+   operations in the same order as the plain loops (no reassociation, no FMA at the default -O2), so the results
+   are bit for bit those of the plain loops */
 static int lu(int n, double *a, int *piv) { /* column-major, in place, partial pivoting */
     for (int k = 0; k < n; k++) {
+        double *restrict ak = a + (size_t)k * n;
         int p = k;
-        double mx = fabs(a[k + k * n]);
-        for (int i = k + 1; i < n; i++) if (fabs(a[i + k * n]) > mx) { mx = fabs(a[i + k * n]); p = i; }
+        double mx = fabs(ak[k]);
+        for (int i = k + 1; i < n; i++) if (fabs(ak[i]) > mx) { mx = fabs(ak[i]); p = i; }
         piv[k] = p;
         if (!(mx > 0)) return 1;
         if (p != k) for (int j = 0; j < n; j++) { double t = a[k + j * n]; a[k + j * n] = a[p + j * n]; a[p + j * n] = t; }
-        double inv = 1.0 / a[k + k * n];
-        for (int i = k + 1; i < n; i++) a[i + k * n] *= inv;
+        double inv = 1.0 / ak[k];
+        for (int i = k + 1; i < n; i++) ak[i] *= inv;
         for (int j = k + 1; j < n; j++) {
-            double akj = a[k + j * n];
-            if (akj != 0) for (int i = k + 1; i < n; i++) a[i + j * n] -= a[i + k * n] * akj;
+            double *restrict aj = a + (size_t)j * n;
+            const double akj = aj[k];
+            if (akj != 0) for (int i = k + 1; i < n; i++) aj[i] -= ak[i] * akj;
         }
     }
     return 0;
 }
 
-static void lusolve(int n, const double *a, const int *piv, double *b) {
+static void lusolve(int n, const double *restrict a, const int *restrict piv, double *restrict b) {
     for (int k = 0; k < n; k++) { int p = piv[k]; if (p != k) { double t = b[k]; b[k] = b[p]; b[p] = t; } }
-    for (int k = 0; k < n; k++) for (int i = k + 1; i < n; i++) b[i] -= a[i + k * n] * b[k];
+    for (int k = 0; k < n; k++) {
+        const double bk = b[k], *restrict ak = a + (size_t)k * n;
+        for (int i = k + 1; i < n; i++) b[i] -= ak[i] * bk;
+    }
     for (int k = n - 1; k >= 0; k--) {
-        b[k] /= a[k + k * n];
-        for (int i = 0; i < k; i++) b[i] -= a[i + k * n] * b[k];
+        const double *restrict ak = a + (size_t)k * n;
+        b[k] /= ak[k];
+        const double bk = b[k];
+        for (int i = 0; i < k; i++) b[i] -= ak[i] * bk;
     }
 }
 
