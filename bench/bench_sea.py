@@ -4,12 +4,21 @@ threads in one process and on a Dask LocalCluster of 2 workers, each on a fresh 
 beside the reference the issue names: a plain CVODES loop from Python (casadi.integrator on the same SX closed
 loop) over 1000 still-water runs of the same controller at the same tolerances.
 
-Usage: python bench/bench_sea.py [--runs 1000] [--out BENCHMARKS_SEA.md]
+Issue 24's two targets, side by side in the same run: 1000 runs of A <= 20 s on the 2 cores; 500 sea runs x 2
+controllers <= 1.5x the CVODES loop over 500 still-water runs of each. Beside them the floor of the sea runs:
+the generated loop functions alone (f, its Jacobian and the sample row, each timed in C at a state of a sea run:
+NativeLoop.call_ns) times the calls a run makes at the study's accuracy (steps, f evaluations, Jacobians and output
+rows counted on 8 runs), over the runs, divided by the 2 cores: what the study costs with the integrator's own
+work, Python and the store at zero.
+
+Usage: python bench/bench_sea.py [--runs 1000] [--ratio-runs 500] [--no-dask] [--out BENCHMARKS_SEA.md]
 Timings are noisy: run on a quiet machine; the ratios in one run are what to compare.
 """
 from __future__ import annotations
 
 import argparse
+import math
+import os
 import platform
 import sys
 import tempfile
@@ -70,22 +79,53 @@ def cvodes_still(ctrl, runs, T):
     return time.perf_counter() - t0
 
 
+def floor(ctrl, T):
+    """(CPU seconds of the loop functions alone per run, a description): call_ns of f, jac, out at the state
+    a sea run ends in, times a run's calls (mean of 8 runs of the study's sea, accuracy and horizon)."""
+    from tuvgen.loop.simulate import simulate_batch
+    from tuvgen.model.params import case as case_
+    nom = case_("C2")
+    ls = setup(nom, 1, ctrl, plant=nom.perturbed(current=SEA.current))
+    sim = Simulator(1, ctrl, method=defaults.MC_METHOD, rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL)
+    heaves = [SEA.heave(k) for k in range(1, 9)]
+    res = simulate_batch(sim, ls, np.zeros((len(heaves), 4)), T, heave=heaves, workers=1)
+    mean = lambda k: float(np.mean([r.integration[k] for r in res]))
+    steps, nf, nj = mean("steps"), mean("f_evals"), mean("jacobians")
+    n_out = steps + T / defaults.SAMPLE  # the output row at every step's end and at every 20 ms sample
+    s_end = np.concatenate([res[0].x[-1], np.zeros(sim.ns - res[0].x.shape[1])])  # any state of the loop's size
+    args = (s_end, T, ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e)
+    ns = {w: min(sim.native.call_ns(w, *args, reps=20000) for _ in range(3)) for w in ("f", "jac", "out")}
+    cpu = 1e-9 * (nf * ns["f"] + nj * ns["jac"] + n_out * ns["out"])
+    text = (f"{steps:.0f} steps, {nf:.0f} f ({ns['f']:.0f} ns), {nj:.0f} Jacobians ({ns['jac']:.0f} ns), "
+            f"{n_out:.0f} output rows ({ns['out']:.0f} ns) a run: {1e3 * cpu:.1f} ms of CPU a run")
+    return cpu, text
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--runs", type=int, default=1000, help="runs per study (default 1000, the issue's)")
     ap.add_argument("--T", type=float, default=T_RUN, help=f"horizon of every run [s] (default {T_RUN:g}, the issue's)")
+    ap.add_argument("--ratio-runs", type=int, default=500, help="runs per controller of the issue's ratio to CVODES "
+                    "(default 500; 0: none)")
+    ap.add_argument("--no-dask", action="store_true", help="skip the Dask column")
     ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_SEA.md"), help="the Markdown table to write")
     a = ap.parse_args(argv)
-    rows = []
+    rows, ratio, floors = [], [], {}
+    load0 = os.getloadavg()[0]
     for label, ctrl in CONTROLLERS.items():
         Simulator(1, ctrl, method=defaults.MC_METHOD, rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL)  # compiled
         t_thr, e = study(ctrl, a.runs, None, a.T)
-        t_dask, e2 = study(ctrl, a.runs, "local", a.T)
+        t_dask, e2 = study(ctrl, a.runs, "local", a.T) if not a.no_dask else (math.nan, e)
         t_cv = cvodes_still(ctrl, a.runs, a.T)
-        same = e["success_probability"] == e2["success_probability"] and e["metrics"] == e2["metrics"]
+        same = (e["success_probability"] == e2["success_probability"] and e["metrics"] == e2["metrics"]
+                if not a.no_dask else "-")
         rows.append((label, ctrl, t_thr, t_dask, t_cv, e, same))
         print(f"{label} {ctrl}: threads {t_thr:.1f} s, Dask {t_dask:.1f} s, CVODES still water {t_cv:.1f} s",
               file=sys.stderr)
+        if a.ratio_runs:
+            ratio.append((study(ctrl, a.ratio_runs, None, a.T)[0], cvodes_still(ctrl, a.ratio_runs, a.T)))
+        floors[label] = floor(ctrl, a.T)
+        print(f"{label} floor: {floors[label][1]}", file=sys.stderr)
     lines = ["# Monte-Carlo at sea: benchmark", "",
              f"`python bench/bench_sea.py` ({platform.processor() or platform.machine()}, 2 cores). C2, n = 1, "
              f"{a.runs} runs per study, each integrated to T = {a.T:g} s in a JONSWAP sea (Hs 2 m, Tp 8 s, "
@@ -99,6 +139,16 @@ def main(argv=None):
     for label, ctrl, t_thr, t_dask, t_cv, e, same in rows:
         lines.append(f"| {label} ({ctrl}) | {t_thr:.1f} | {t_dask:.1f} | {t_cv:.1f} | {t_thr / t_cv:.2f} | "
                      f"{100 * e['success_probability']:.1f} % | {a.runs / t_thr:.0f} | {same} |")
+    lines += ["", f"Load average at the start: {load0:.1f} (2 cores; other work shares them: the absolute times "
+              f"stretch with it, the ratios of one run less).", ""]
+    if ratio:
+        sea, still = sum(r[0] for r in ratio), sum(r[1] for r in ratio)
+        lines.append(f"- {a.ratio_runs} sea runs x 2 controllers: {sea:.1f} s against the CVODES loop's {still:.1f} s over "
+                     f"{a.ratio_runs} still-water runs of each: {sea / still:.2f}x (target <= 1.5x)")
+    for label, (cpu, text) in floors.items():
+        lines.append(f"- Floor of {label}'s study, the loop functions alone: {text}; x {a.runs} runs / 2 cores = "
+                     f"{cpu * a.runs / 2:.1f} s (its study above: {dict((r[0], r[2]) for r in rows)[label]:.1f} s; "
+                     f"target for A <= 20 s)")
     Path(a.out).write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

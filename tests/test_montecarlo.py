@@ -159,9 +159,9 @@ def test_a_killed_study_resumes_without_recomputing(tmp_path):
 
 
 def test_study_accuracy_against_a_tight_run():
-    """The study's default engine (defaults.MC_*: Rodas4, rtol 3e-3, atol 3e-5) against rtol 1e-7, atol 1e-9:
-    every metric of a 300 s run at sea within 1 % (measured: controller A's wing rate RMS within 0.12 %
-    on n = 1, 0.6 % on n = 5; every other metric within 2e-4), at ~12x fewer steps for controller A."""
+    """The study's default engine (defaults.MC_*: Rodas4, rtol 2e-3, atol 2e-5) against rtol 1e-7, atol 1e-9:
+    every metric of a 300 s run at sea within 1 % (measured on 8 runs of n = 1: controller A's wing rate RMS
+    within 8e-4, every other metric within 2e-5; B within 1.2e-4), at ~12x fewer steps for controller A."""
     from tuvgen import defaults
     from tuvgen.loop.engine import Simulator
     from tuvgen.loop.setup import setup

@@ -88,13 +88,16 @@ V0_PROFILES = {"none": None, "a": (4.0, 2.0, 20.0, 30.0), "b": (4.0, 6.0, 20.0, 
 
 # ---- the Monte-Carlo study at sea (python -m tuvgen.montecarlo): its own engine accuracy. At sea the runs'
 # steps are accuracy-limited (they fall as atol^-1/4): at RTOL / ATOL above controller A takes ~140k Rodas4
-# steps a 300 s run (n = 1), ~12k at these. Measured against a tight run (rtol 1e-7, atol 1e-9) on C2, n = 1
-# and 5, Hs 1 / 2 / 4 m, current 0.3 m/s: every metric of a run agrees within 0.6 % (the wing rate RMS of
-# controller A, the most sensitive: its high-gain observer amplifies the integration error; 2 % at 5e-3 /
-# 5e-5 on n = 5), every other metric within 2e-4 (tests/test_montecarlo.py; README, 'Monte-Carlo at sea')
+# steps a 300 s run (n = 1), ~12k at these. Measured against a tight run (rtol 1e-7, atol 1e-9) on C2, n = 1,
+# Hs 2 m, current 0.3 m/s, 8 runs of 300 s (BENCHMARKS_SCALE.md): controller A's wing rate RMS (the most
+# sensitive metric: its high-gain observer amplifies the integration error) within 8e-4, every other metric
+# within 2e-5; controller B within 1.2e-4 (tests/test_montecarlo.py; README, 'Monte-Carlo at sea'). Since the
+# steps cross the heave's nodes instead of landing on each (native/adaptive.c), 2e-3 takes A's steps of 3e-3
+# with landing (12.3k against 12.1k) at 0.6x its rate error (3e-3 without landing: 3.0e-3, the test's limit),
+# and B 0.71x of its steps
 MC_METHOD = "rodas4"
-MC_RTOL = 3e-3
-MC_ATOL = 3e-5
+MC_RTOL = 2e-3
+MC_ATOL = 2e-5
 
 
 def weights_text(weights: dict) -> str:
