@@ -47,12 +47,17 @@ CONTROLLERS = {"A": "lqi-hgo", "B": "lqi-kalman"}
 
 
 def study(ctrl, runs, scheduler, T):
-    """Wall time [s] of one Monte-Carlo study on a fresh store (every run to T [s]), and its summary."""
+    """Wall time [s] of one Monte-Carlo study on a fresh store (every run to T [s]), and its summary; the CPU
+    time [s] of this process over it (threads; not of Dask's workers) in STUDY_CPU[-1]."""
     with tempfile.TemporaryDirectory() as d:
         with Executor(Store(Path(d) / "s.sqlite"), scheduler=scheduler, progress=False) as ex:
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             e = montecarlo(ex, "C2", 1, [ctrl], sea=SEA, runs=runs, seed=1, T=T)[0]
+            STUDY_CPU.append(time.process_time() - c)
             return time.perf_counter() - t, e
+
+
+STUDY_CPU: list[float] = []
 
 
 def cvodes_still(ctrl, runs, T):
@@ -73,9 +78,10 @@ def cvodes_still(ctrl, runs, T):
     pv = np.concatenate([ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e])
     s0 = initial_state(ls, W0_STILL)
     F(x0=s0, p=pv)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for _ in range(runs):
         F(x0=s0, p=pv)
+    STUDY_CPU.append(time.process_time() - c0)
     return time.perf_counter() - t0
 
 
@@ -115,15 +121,21 @@ def main(argv=None):
     for label, ctrl in CONTROLLERS.items():
         Simulator(1, ctrl, method=defaults.MC_METHOD, rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL)  # compiled
         t_thr, e = study(ctrl, a.runs, None, a.T)
+        cpu_thr = STUDY_CPU[-1]
         t_dask, e2 = study(ctrl, a.runs, "local", a.T) if not a.no_dask else (math.nan, e)
         t_cv = cvodes_still(ctrl, a.runs, a.T)
+        cpu_cv = STUDY_CPU[-1]
         same = (e["success_probability"] == e2["success_probability"] and e["metrics"] == e2["metrics"]
                 if not a.no_dask else "-")
-        rows.append((label, ctrl, t_thr, t_dask, t_cv, e, same))
+        rows.append((label, ctrl, t_thr, t_dask, t_cv, e, same, cpu_thr, cpu_cv))
         print(f"{label} {ctrl}: threads {t_thr:.1f} s, Dask {t_dask:.1f} s, CVODES still water {t_cv:.1f} s",
               file=sys.stderr)
-        if a.ratio_runs:
-            ratio.append((study(ctrl, a.ratio_runs, None, a.T)[0], cvodes_still(ctrl, a.ratio_runs, a.T)))
+        if a.ratio_runs == a.runs:  # the study above is the ratio's
+            ratio.append((t_thr, t_cv, cpu_thr, cpu_cv))
+        elif a.ratio_runs:
+            w_sea = study(ctrl, a.ratio_runs, None, a.T)[0]
+            c_sea = STUDY_CPU[-1]
+            ratio.append((w_sea, cvodes_still(ctrl, a.ratio_runs, a.T), c_sea, STUDY_CPU[-1]))
         floors[label] = floor(ctrl, a.T)
         print(f"{label} floor: {floors[label][1]}", file=sys.stderr)
     lines = ["# Monte-Carlo at sea: benchmark", "",
@@ -134,21 +146,24 @@ def main(argv=None):
              f"casadi.integrator('cvodes') from Python on the same SX loop, {a.runs} still-water runs from w0 = (3, 3, 3, "
              f"3) (deg, deg/s) to the same T at the same tolerances (the issue's reference, a plain loop; it has no "
              f"sea). Target: <= 20 s per study.", "",
-             "| controller | study on threads [s] | on Dask, 2 workers [s] | CVODES still water [s] | threads / CVODES | "
-             "success | runs/s (threads) | Dask = threads |", "|---|---|---|---|---|---|---|---|"]
-    for label, ctrl, t_thr, t_dask, t_cv, e, same in rows:
-        lines.append(f"| {label} ({ctrl}) | {t_thr:.1f} | {t_dask:.1f} | {t_cv:.1f} | {t_thr / t_cv:.2f} | "
-                     f"{100 * e['success_probability']:.1f} % | {a.runs / t_thr:.0f} | {same} |")
+             "| controller | study on threads [s] | its CPU [s] | CPU / 2 cores [s] | on Dask, 2 workers [s] | "
+             "CVODES still water [s] | its CPU [s] | threads / CVODES | success | runs/s (threads) | Dask = threads |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for label, ctrl, t_thr, t_dask, t_cv, e, same, cpu_thr, cpu_cv in rows:
+        lines.append(f"| {label} ({ctrl}) | {t_thr:.1f} | {cpu_thr:.1f} | {cpu_thr / 2:.1f} | {t_dask:.1f} | {t_cv:.1f} | "
+                     f"{cpu_cv:.1f} | {t_thr / t_cv:.2f} | {100 * e['success_probability']:.1f} % | {a.runs / t_thr:.0f} | "
+                     f"{same} |")
     lines += ["", f"Load average at the start: {load0:.1f} (2 cores; other work shares them: the absolute times "
               f"stretch with it, the ratios of one run less).", ""]
     if ratio:
-        sea, still = sum(r[0] for r in ratio), sum(r[1] for r in ratio)
+        sea, still, c_sea, c_still = (sum(r[i] for r in ratio) for i in range(4))
         lines.append(f"- {a.ratio_runs} sea runs x 2 controllers: {sea:.1f} s against the CVODES loop's {still:.1f} s over "
-                     f"{a.ratio_runs} still-water runs of each: {sea / still:.2f}x (target <= 1.5x)")
+                     f"{a.ratio_runs} still-water runs of each: {sea / still:.2f}x (target <= 1.5x); CPU {c_sea:.1f} s "
+                     f"against {c_still:.1f} s ({c_sea / c_still:.2f}x; the CVODES loop runs on one thread)")
     for label, (cpu, text) in floors.items():
         lines.append(f"- Floor of {label}'s study, the loop functions alone: {text}; x {a.runs} runs / 2 cores = "
-                     f"{cpu * a.runs / 2:.1f} s (its study above: {dict((r[0], r[2]) for r in rows)[label]:.1f} s; "
-                     f"target for A <= 20 s)")
+                     f"{cpu * a.runs / 2:.1f} s (its study above: {dict((r[0], r[2]) for r in rows)[label]:.1f} s wall, "
+                     f"{dict((r[0], r[7]) for r in rows)[label]:.1f} s CPU; target for A <= 20 s)")
     Path(a.out).write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
