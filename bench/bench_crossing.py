@@ -68,7 +68,7 @@ def main(argv=None):
         ref = simulate_batch(tight, ls, W0, T, heave=heaves)
         tight.native.drv = libs["crossing"]
         print(f"## {ctrl}, n = {a.n}\n\ntight runs, crossing against landing: wing-rate error {errors(simulate_batch(tight, ls, W0, T, heave=heaves), ref)[0]:.1e}\n")
-        print("| steps | rtol | steps / run | rate error | other error | thread CPU / run [ms] |\n|---|---|---|---|---|---|")
+        print("| integrator | rtol | steps / run | rate error | other error | thread CPU / run [ms] |\n|---|---|---|---|---|---|")
         for rtol in (float(v) for v in a.rtol.split(",")):
             sim = Simulator(a.n, ctrl, method="rodas4", rtol=rtol, atol=rtol / 100)
             best, res = {k: np.inf for k in libs}, {}

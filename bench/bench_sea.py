@@ -100,7 +100,8 @@ def floor(ctrl, T):
     n_out = steps + T / defaults.SAMPLE  # the output row at every step's end and at every 20 ms sample
     s_end = np.concatenate([res[0].x[-1], np.zeros(sim.ns - res[0].x.shape[1])])  # any state of the loop's size
     args = (s_end, T, ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e)
-    ns = {w: min(sim.native.call_ns(w, *args, reps=20000) for _ in range(3)) for w in ("f", "jac", "out")}
+    # the least of many short bursts: call_ns is wall time, and on a shared machine a burst may lose the core
+    ns = {w: min(sim.native.call_ns(w, *args, reps=2000) for _ in range(200)) for w in ("f", "jac", "out")}
     cpu = 1e-9 * (nf * ns["f"] + nj * ns["jac"] + n_out * ns["out"])
     text = (f"{steps:.0f} steps, {nf:.0f} f ({ns['f']:.0f} ns), {nj:.0f} Jacobians ({ns['jac']:.0f} ns), "
             f"{n_out:.0f} output rows ({ns['out']:.0f} ns) a run: {1e3 * cpu:.1f} ms of CPU a run")
@@ -114,9 +115,15 @@ def main(argv=None):
     ap.add_argument("--ratio-runs", type=int, default=500, help="runs per controller of the issue's ratio to CVODES "
                     "(default 500; 0: none)")
     ap.add_argument("--no-dask", action="store_true", help="skip the Dask column")
+    ap.add_argument("--floor-only", action="store_true", help="only the floor of each controller's study (printed)")
     ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_SEA.md"), help="the Markdown table to write")
     a = ap.parse_args(argv)
     rows, ratio, floors = [], [], {}
+    if a.floor_only:
+        for label, ctrl in CONTROLLERS.items():
+            cpu, text = floor(ctrl, a.T)
+            print(f"{label} ({ctrl}): {text}; x {a.runs} runs / 2 cores = {cpu * a.runs / 2:.1f} s")
+        return
     load0 = os.getloadavg()[0]
     for label, ctrl in CONTROLLERS.items():
         Simulator(1, ctrl, method=defaults.MC_METHOD, rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL)  # compiled
