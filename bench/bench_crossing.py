@@ -24,6 +24,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
 from bench_stiff import errors  # noqa: E402
+
 from tuvgen.loop import adaptive  # noqa: E402
 from tuvgen.loop.engine import Simulator  # noqa: E402
 from tuvgen.loop.setup import setup  # noqa: E402
@@ -43,7 +44,8 @@ def old_driver(rev: str):
     src = show("tuvgen/loop/native/adaptive.c").replace('#include "tableau.h"', show("tuvgen/loop/native/tableau.h"))
     lib, new = open_library(compile_library(cache_source("tuv_adaptive", src), "-O2")), adaptive.driver()
     for name in ("tuv_integrate", "tuv_harmonic_nodes", "tuv_call_ns"):
-        getattr(lib, name).restype, getattr(lib, name).argtypes = getattr(new, name).restype, getattr(new, name).argtypes
+        mine, theirs = getattr(lib, name), getattr(new, name)
+        mine.restype, mine.argtypes = theirs.restype, theirs.argtypes
     return lib
 
 
@@ -67,8 +69,10 @@ def main(argv=None):
         tight.native.drv = libs["landing"]
         ref = simulate_batch(tight, ls, W0, T, heave=heaves)
         tight.native.drv = libs["crossing"]
-        print(f"## {ctrl}, n = {a.n}\n\ntight runs, crossing against landing: wing-rate error {errors(simulate_batch(tight, ls, W0, T, heave=heaves), ref)[0]:.1e}\n")
-        print("| integrator | rtol | steps / run | rate error | other error | thread CPU / run [ms] |\n|---|---|---|---|---|---|")
+        both = errors(simulate_batch(tight, ls, W0, T, heave=heaves), ref)[0]
+        print(f"## {ctrl}, n = {a.n}\n\ntight runs, crossing against landing: wing-rate error {both:.1e}\n")
+        print("| integrator | rtol | steps / run | rate error | other error | thread CPU / run [ms] |")
+        print("|---|---|---|---|---|---|")
         for rtol in (float(v) for v in a.rtol.split(",")):
             sim = Simulator(a.n, ctrl, method="rodas4", rtol=rtol, atol=rtol / 100)
             best, res = {k: np.inf for k in libs}, {}
@@ -81,7 +85,8 @@ def main(argv=None):
             for k in libs:
                 rate, other = errors(res[k], ref)
                 steps = np.mean([r.integration["steps"] for r in res[k]])
-                print(f"| {k} | {rtol:g} | {steps:.0f} | {rate:.1e} | {other:.1e} | {1e3 * best[k] / len(heaves):.1f} |")
+                cpu = 1e3 * best[k] / len(heaves)
+                print(f"| {k} | {rtol:g} | {steps:.0f} | {rate:.1e} | {other:.1e} | {cpu:.1f} |")
         print()
 
 

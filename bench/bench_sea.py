@@ -157,20 +157,22 @@ def main(argv=None):
              "CVODES still water [s] | its CPU [s] | threads / CVODES | success | runs/s (threads) | Dask = threads |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for label, ctrl, t_thr, t_dask, t_cv, e, same, cpu_thr, cpu_cv in rows:
-        lines.append(f"| {label} ({ctrl}) | {t_thr:.1f} | {cpu_thr:.1f} | {cpu_thr / 2:.1f} | {t_dask:.1f} | {t_cv:.1f} | "
-                     f"{cpu_cv:.1f} | {t_thr / t_cv:.2f} | {100 * e['success_probability']:.1f} % | {a.runs / t_thr:.0f} | "
-                     f"{same} |")
+        lines.append(f"| {label} ({ctrl}) | {t_thr:.1f} | {cpu_thr:.1f} | {cpu_thr / 2:.1f} | {t_dask:.1f} | "
+                     f"{t_cv:.1f} | {cpu_cv:.1f} | {t_thr / t_cv:.2f} | {100 * e['success_probability']:.1f} % | "
+                     f"{a.runs / t_thr:.0f} | {same} |")
     lines += ["", f"Load average at the start: {load0:.1f} (2 cores; other work shares them: the absolute times "
               f"stretch with it, the ratios of one run less).", ""]
     if ratio:
         sea, still, c_sea, c_still = (sum(r[i] for r in ratio) for i in range(4))
-        lines.append(f"- {a.ratio_runs} sea runs x 2 controllers: {sea:.1f} s against the CVODES loop's {still:.1f} s over "
-                     f"{a.ratio_runs} still-water runs of each: {sea / still:.2f}x (target <= 1.5x); CPU {c_sea:.1f} s "
+        lines.append(f"- {a.ratio_runs} sea runs x 2 controllers: {sea:.1f} s against the CVODES loop's {still:.1f} s "
+                     f"over {a.ratio_runs} still-water runs of each: {sea / still:.2f}x (target <= 1.5x); "
+                     f"CPU {c_sea:.1f} s "
                      f"against {c_still:.1f} s ({c_sea / c_still:.2f}x; the CVODES loop runs on one thread)")
+    by_label = {r[0]: r for r in rows}
     for label, (cpu, text) in floors.items():
         lines.append(f"- Floor of {label}'s study, the loop functions alone: {text}; x {a.runs} runs / 2 cores = "
-                     f"{cpu * a.runs / 2:.1f} s (its study above: {dict((r[0], r[2]) for r in rows)[label]:.1f} s wall, "
-                     f"{dict((r[0], r[7]) for r in rows)[label]:.1f} s CPU; target for A <= 20 s)")
+                     f"{cpu * a.runs / 2:.1f} s (its study above: {by_label[label][2]:.1f} s wall, "
+                     f"{by_label[label][7]:.1f} s CPU; target for A <= 20 s)")
     Path(a.out).write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
