@@ -7,6 +7,9 @@ Rodas4 run, rtol 1e-7, atol 1e-9: the wing-rate RMS apart, as in tests/test_mont
 interleaved repetitions in one process (the minimum of each), as ratios to Rodas4 at the study's accuracy.
 
 Usage: python bench/bench_stiff.py [--reps 3] [--out BENCHMARKS_STIFF.md]
+       python bench/bench_stiff.py --seas 1:6,2:8,4:10 [--configs rodas4:2e-3,ros34pw2:5e-4]   (controller A in
+       several seas: each configuration's calls a run and its errors, printed; on a shared machine the calls, not the
+       wall time, are the comparison: a run's cost is its f and Jacobian calls at their measured cost)
 """
 from __future__ import annotations
 
@@ -51,11 +54,37 @@ def errors(got, ref):
     return rate, other
 
 
+def seas(spec: str, configs: str) -> None:
+    """Controller A, 4 runs of T in each sea Hs:Tp (JONSWAP, gamma 3.3, the 0.3 m/s current) for each method:rtol
+    (atol = rtol / 100): steps, f and Jacobian calls a run and the errors against a tight Rodas4 run, printed."""
+    nom, ctrl = case("C2"), "lqi-hgo"
+    print("| sea | method | rtol | steps / run | rhs / run | Jacobians / run | rate error | other error |")
+    print("|---|---|---|---|---|---|---|---|")
+    for sea in spec.split(","):
+        hs, tp = (float(v) for v in sea.split(":"))
+        state = SeaState(Current(0.3, 0.0), None, (hs, tp, 3.3), 1)
+        heaves, W0 = [state.heave(k) for k in (1, 2, 3, 4)], np.zeros((4, 4))
+        ls = setup(nom, 1, ctrl, plant=nom.perturbed(current=state.current))
+        ref = simulate_batch(Simulator(1, ctrl, method="rodas4", rtol=1e-7, atol=1e-9), ls, W0, T, heave=heaves)
+        for conf in configs.split(","):
+            method, rtol = conf.split(":")
+            res = simulate_batch(Simulator(1, ctrl, method=method, rtol=float(rtol), atol=float(rtol) / 100), ls, W0,
+                                 T, heave=heaves)
+            st = lambda k: np.mean([r.integration[k] for r in res])
+            rate, other = errors(res, ref)
+            print(f"| Hs {hs:g} m, Tp {tp:g} s | {method} | {float(rtol):g} | {st('steps'):.0f} | "
+                  f"{st('f_evals'):.0f} | {st('jacobians'):.0f} | {rate:.1e} | {other:.1e} |")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--reps", type=int, default=3, help="interleaved repetitions (default 3; the minimum is shown)")
     ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_STIFF.md"), help="the Markdown table to write")
+    ap.add_argument("--seas", help="Hs:Tp[,Hs:Tp...] [m, s]: controller A's calls and errors in these seas (printed)")
+    ap.add_argument("--configs", default="rodas4:2e-3,ros34pw2:5e-4,ros34pw2:3e-4", help="method:rtol, with --seas")
     a = ap.parse_args(argv)
+    if a.seas:
+        return seas(a.seas, a.configs)
     nom = case("C2")
     heaves = [SEA.heave(k) for k in (1, 2, 3, 4)]
     W0 = np.zeros((len(heaves), 4))
