@@ -123,12 +123,13 @@ def summary(solve_times, late, opts, hw, failed=()) -> dict:
 
 def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=(), heave=None, gusts=None,
              seed: int | None = None, on_slack: str = "stop", stop_on_failure: bool = False,
-             timing: str = "measured", mpc=None) -> NMPCResult:
+             timing: str = "measured", mpc=None, finish: str = "simulate") -> NMPCResult:
     """One run of the NMPC controller of setup `ls` (an nmpc-* controller) on hardware hw (None: ideal at the
     NMPC's default rate; otherwise the NMPC is built for hw's rate) from w0 (4,) [rad, rad/s] to T [s] (default ls.T_default).
     schedule: tuvgen.loop.setup.Switch events (reference changes; times on the sample grid); heave, gusts as
-    tuvgen.hardware.sampled.run_sampled; timing one of TIMINGS; mpc an NMPC to use (default nmpc_for(ls)).
-    Never raises for a diverging run."""
+    tuvgen.hardware.sampled.run_sampled; timing one of TIMINGS; mpc an NMPC to use (default nmpc_for(ls)); finish
+    "simulate" (to T) or "predict" (x(T) from the sample map's linearisation once quiet and near the end
+    equilibrium: tuvgen.hardware.nmpc_tail; still water only). Never raises for a diverging run."""
     from tuvgen.hardware import sampled as _sampled
     from tuvgen.hardware.discrete import discrete_data, resolve
     from tuvgen.loop.record import RunRecord, result, segment_data
@@ -144,6 +145,10 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
         raise ParameterError(f"--on-slack must be one of {', '.join(ON_SLACK)}, got {on_slack!r}")
     if timing not in TIMINGS:
         raise ParameterError(f"NMPC timing must be one of {', '.join(TIMINGS)}, got {timing!r}")
+    if finish not in ("simulate", "predict"):
+        raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
+    if finish == "predict" and (heave is not None or gusts is not None):
+        raise ParameterError("a heaving tow point or gusts never let the loop settle: integrate to T (finish='simulate')")
     hw = resolve(nmpc_hardware(ls, hw), ls.controller)
     mpc = mpc or nmpc_for(ls, nmpc_options(ls.controller.law.opts, hw))
     if abs(hw.rate - mpc.opts.rate) > 1e-9 * mpc.opts.rate:
@@ -189,6 +194,10 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     w_e, u_cmd, pending = np.zeros(2), u_star.copy(), None  # pending: (command, the time it is ready [s])
     solve_t, late, failed = np.full(n_samples, np.nan), np.zeros(n_samples, bool), np.zeros(n_samples, bool)
     trajs, samps, x_hat = [], [], np.asarray(smp0[L.slice("x_hat")], float)
+    from tuvgen.hardware.nmpc_tail import Tail  # finish "predict": the linear tail, tried after the sample below
+    tail = Tail(dict(ssim=ssim, mpc=mpc, hw=hw, pp=pp, pc=pc, e=e, hwv=hwv, ref=ref, h=h, u_star=u_star), ls, schedule,
+                T, n_samples) if finish == "predict" else None
+    predicted = None
     for k in range(n_samples):
         t_k = k * h
         if k in starts:
@@ -219,8 +228,12 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
             break
         if stop_on_failure and acc[i_peak] > defaults.ATTITUDE_LIMIT:
             break
+        if tail is not None and tail.due(k + 1, acc, pending):
+            predicted = tail.attempt(k + 1, acc, w_e, c, d)
+            if predicted is not None:
+                break
     traj, samp = np.concatenate(trajs, axis=1), np.concatenate(samps, axis=1)
-    inputs = run_inputs(inputs_template(ls, T, schedule, "simulate", None, on_slack), w0, heave, gusts)
+    inputs = run_inputs(inputs_template(ls, T, schedule, finish, None, on_slack), w0, heave, gusts)
     inputs["hardware"] = hw.to_dict()
     inputs["nmpc"] = {"options": opts.text(), "timing": timing}
     full_all = np.concatenate([acc0[:, None], traj], axis=1)
@@ -230,10 +243,13 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     seg_data = segment_data([(t0, cc, rs, sw_ls) for (t0, cc, rs), sw_ls in
                              zip(seg_list, [ls] + [sw.ls for sw in sorted(schedule, key=lambda s: s.t)])])
     text = f"{opts.text()}; {ssim.steps_text(hw)}"
-    rec = RunRecord(full_all, smp_all, A, L, {"method": "nmpc", "steps": steps, "rejected": 0, "status": "fixed step"},
-                    seg_data, T, defaults.CONVERGENCE_TOL, 0.5 * h, text, seg_data.u_limit, ssim.nx, inputs)
+    status = "fixed step" if predicted is None else "predicted"
+    rec = RunRecord(full_all, smp_all, A, L, {"method": "nmpc", "steps": steps, "rejected": 0, "status": status},
+                    seg_data, T, defaults.CONVERGENCE_TOL, 0.5 * h, text, seg_data.u_limit, ssim.nx, inputs, predicted)
     K_out = rec.scan()[0].last + 1
     info = summary(solve_t, late, opts, hw, failed[:K_out])
+    if tail is not None:
+        info["tail"] = tail.report(predicted)
     return result(rec, NMPCResult, u_cmd=smp_all[L.slice("u_cmd"), :K_out].T, y_read=np.full((K_out, 2), np.nan),
                   xc=full_all[A.slice("s"), :K_out][ssim.ctrl_slice].T, hardware=hw.to_dict(),
                   solve_time=solve_t[:K_out], late=late[:K_out], nmpc=info)

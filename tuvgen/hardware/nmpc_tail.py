@@ -1,0 +1,277 @@
+"""The NMPC loop's linear tail (finish="predict"): x(T) from the closed-loop sample map's linearisation.
+
+The NMPC's sampled loop (tuvgen.hardware.nmpc_loop) costs one solve and one compiled sample per sample, and its
+run horizon is 20 time constants of its slowest pole (the integral's, -0.0098 1/s on C2: 2050 s, ~20 500 samples
+at 10 Hz). Once the run is quiet (after its last event) and near its end equilibrium, the rest of it is
+predicted, as the continuous engine's tail does (tuvgen.loop.engine.Simulator.predict_tail), but on the sample map:
+
+  xi = (s, w_e): the compiled sample's loop state s (plant, servos, observer, the held command, delay line) and
+  the NMPC's states held in Python (its integral w_e of r - y); one sample is xi_{k+1} = G(xi_k): the command
+  u_k = NMPC.step((x_hat(s_k), w_e,k), u_{k-1}, r) (x_hat(s) the sample's stored estimate), one compiled sample
+  (no noise, still water) with u_k held, w_e += h (r - y_k), exactly the loop's per-sample body.
+
+With no constraint active (slacks zero, wings within 90 % of their limit, the rate limit and a servo's slew
+inactive) G is smooth near its fixed point xi*: Newton on G(xi) - xi = 0 with the central-difference Jacobian J of
+G from the run's present state, then xi_K = xi* + J^K (xi_k - xi*) at the last sample K (on J's eigenbasis). It is
+refused (the loop simulates on and tries again RETRY_S later, as the engine does) unless Newton converges near the
+run's state, J's spectral radius is < 1 with a well-conditioned eigenbasis (cond < 1e8), every evaluation of G
+solved with no slack, and along the prediction (a grid of k up to K) the command stays within 90 % of the wing
+limit (its steps within 90 % of the rate limit, a servo's slew within 90 % of its rate limit) and the attitude
+within the NMPC's attitude_max. Only in still water with noiseless, unquantised sensors (a noisy or quantised
+reading never lets G be smooth or the loop settle: such runs go to T; a heave or gusts are refused with
+finish="predict", as simulate_batch refuses them). Beyond the prediction point every solve is taken as on time
+(timing "ideal"; near the equilibrium the measured warm solves are a fraction of the period).
+
+Which NMPC step G uses: the real-time iteration (one SQP iteration) from a frozen warm start, not a converged
+solve. The RTI's warm start W (the previous solution, shifted) is itself state: the loop is (xi, W). With the
+Gauss-Newton Hessian of a quadratic cost, W enters the QP only through the constraints' linearisation point, so
+dW_{k+1}/dW_k is the constraints' curvature times (W* - shift(W*)): zero where the plan at the fixed point is
+constant (the nominal plant, w_e* = 0) and small where it is not (an offset to remove). So W is slaved to xi to
+first order, and G freezes it; but the freeze is made self-consistent: each Newton iteration re-freezes at the
+warm start that the step at the present iterate returns, so at convergence the frozen warm start is the RTI's own
+(W* = RTI(shift(W*), xi*)) and xi* is the RTI loop's fixed point exactly. A converged solve (a cold SQP to
+convergence at each evaluation) has the fixed point of the converged law instead, which is not the RTI loop's
+where the plan is not constant, and costs first_iter iterations per evaluation. Measured against full
+simulations (tests/test_nmpc_tail.py, the module's notes in docs): see TAIL_NOTES below.
+
+The NMPC is a black box here: its mutable numeric state (the warm start and whatever else it holds between
+steps) is saved before the attempt and restored after it, so a refused attempt leaves the run exactly as it was.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tuvgen import defaults
+from tuvgen.hardware.sampled import SIGNAL_ROWS
+from tuvgen.loop.vectors import CONTROLLER_DATA
+from tuvgen.model.state import attitude_index
+
+RETRY_S = 10.0        # simulated seconds between two attempts (the engine's 10 chunks)
+FD_STEP = 1e-6        # central differences: the step relative to max(1, |xi_i|) (truncation ~1e-12, rounding ~1e-10)
+NEWTON_ITER = 8       # Newton iterations on G(xi) - xi (each re-freezes the warm start)
+NEWTON_TOL = 1e-11    # max|G(xi) - xi| (rad, rad/s, m s) at the fixed point
+U_MARGIN = 0.9        # the command, its steps and a servo's slew within this fraction of their limits
+COND_MAX = 1e8        # J's eigenbasis: a near-defective basis is refused (the engine's bound)
+SLACK_TOL = 1e-9      # a solution's soft-constraint slack counted as zero [rad or per unit of T*]
+GRID = 60             # points of the check along the prediction (geometric in k)
+TAIL_NOTES = ""       # filled with the measured figures (docs)
+
+
+def quiet_time(ls, schedule) -> float:
+    """The time [s] after which nothing in the run changes: its last switch and every setup's ramps (the
+    engine's tuvgen.loop.simulate._finish). The NMPC previews the reference over its horizon, but after this time
+    the preview is the constant final reference too."""
+    return max([0.0] + [float(sw.t) for sw in schedule] + [one.t_quiet for one in [ls, *[sw.ls for sw in schedule]]])
+
+
+def final_setup(ls, schedule):
+    """The setup of the run's last segment (whose end equilibrium the run must reach)."""
+    return max(schedule, key=lambda s: s.t).ls if schedule else ls
+
+
+def _snapshot(mpc) -> dict:
+    """The NMPC's mutable numeric state (its warm start and anything else it keeps between steps), copied."""
+    return {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in vars(mpc).items()
+            if v is None or isinstance(v, (np.ndarray, float, int, bool))}
+
+
+def _restore(mpc, snap: dict) -> None:
+    for k, v in snap.items():
+        setattr(mpc, k, v.copy() if isinstance(v, np.ndarray) else v)
+
+
+class Tail:
+    """The linear tail of one NMPC run (built by run_nmpc with finish="predict").
+
+    loop: the run's pieces as a dict: ssim (the SampledSimulator), mpc (the NMPC), hw (Hardware), pp, pc, e, hwv
+    (its vectors), ref (nmpc_loop.Reference), h [s], u_star (2,) [rad]; ls, schedule the run's setup and its
+    events; T [s] the horizon, n_samples the run's samples (the last at n_samples h). enabled is False where the
+    tail never applies (noisy or quantised sensors: the loop is not smooth, or never settles)."""
+
+    def __init__(self, loop: dict, ls, schedule, T: float, n_samples: int):
+        ssim = loop["ssim"]
+        self.L = dict(loop, xl=slice(ssim.ctrl_slice.stop - 2, ssim.ctrl_slice.stop))  # the held command in s
+        hw = loop["hw"]
+        self.enabled = not hw.noisy and not any(hw.quantum)
+        self.t_quiet = quiet_time(ls, schedule)
+        end = final_setup(ls, schedule)
+        self.x_end = np.asarray(end.end_equilibrium, float)
+        self.T, self.n_samples = float(T), int(n_samples)
+        self.next_try = 0
+        self.attempts = []  # (t [s], outcome) of each attempt: what the run's info reports
+        self.nx = loop["ssim"].nx
+
+    # ------------------------------------------------------------------ when
+    def due(self, k_done: int, acc, pending) -> bool:
+        """Whether to try at sample k_done (acc the loop's accumulator at t = k_done h): after the quiet time, not
+        before the next retry, with no late command pending, the plant within PREDICT_RADIUS of the end
+        equilibrium and samples left."""
+        if not self.enabled or pending is not None or k_done < self.next_try or k_done >= self.n_samples:
+            return False
+        A = self.L["ssim"].acc
+        t = float(acc[A.slice("t").start])
+        x = np.asarray(acc[A.slice("s")][:self.nx], float)
+        return t > self.t_quiet + 1e-9 and bool(np.max(np.abs(x - self.x_end)) < defaults.PREDICT_RADIUS)
+
+    def report(self, predicted: dict | None) -> dict:
+        """What the tail did, for the run's JSON: its attempts (t [s], outcome), and where it predicted, from when
+        [s], the plant state x(T) [rad, rad/s] and the figures of the prediction."""
+        out = {"attempts": [{"t": t, "outcome": why} for t, why in self.attempts], "predicted_from_s": None}
+        if predicted is not None:
+            out.update(predicted_from_s=predicted["t"], x_T=predicted["s_T"][:self.nx].tolist(),
+                       samples_predicted=predicted["samples_predicted"], spectral_radius=predicted["spectral_radius"],
+                       evaluations=predicted["evaluations"])
+        return out
+
+    # ------------------------------------------------------------------ the sample map
+    def _G(self, xi, t, c, d, snap):
+        """One sample from xi = (s, w_e) with the NMPC's state set to snap: (xi_next, u (2,), solution)."""
+        L, ssim, mpc = self.L, self.L["ssim"], self.L["mpc"]
+        A, Ls = ssim.acc, ssim.samples
+        ns = ssim.ns
+        s, w_e = xi[:ns], xi[ns:]
+        _restore(mpc, snap)
+        x_hat = ssim.outputs(s, t, L["pp"], L["pc"], c, L["e"], L["hwv"], d)[Ls.slice("x_hat")]
+        u_prev = L["u_star"] + s[L["xl"]]
+        h, N = L["h"], mpc.opts.N
+        sol = mpc.step(np.concatenate([x_hat, w_e]), u_prev, L["ref"](t + h * np.arange(N + 1)))
+        s_in = s.copy()
+        s_in[L["xl"]] = sol.u - L["u_star"]
+        acc = A.pack(s=s_in, t=t, peak_attitude=0.0, min_vx=np.inf, min_tension=np.inf, max_tension=-np.inf,
+                     max_tow_tension=-np.inf)
+        traj, _, rd = ssim.chunk(acc, np.zeros((2, 1)), np.zeros((SIGNAL_ROWS, 1)), L["pp"], L["pc"], c,
+                                 L["e"], L["hwv"], d)
+        s_next = np.asarray(traj[A.slice("s"), -1], float)
+        w_next = w_e + h * (np.array([L["ref"](t)[0], 0.0]) - np.asarray(rd[:2, -1], float).ravel())
+        return np.concatenate([s_next, w_next]), np.asarray(sol.u, float), sol
+
+    def _jacobian(self, xi, t, c, d, snap, g=None, u=None):
+        """(J, Du, ok): the Jacobians of G and of the command at xi by central differences (g, u None), or by forward
+        differences from g = G(xi), u its command (for Newton's steps: half the evaluations), and whether every
+        evaluation solved with no slack."""
+        n = xi.size
+        J, Du, ok = np.empty((n, n)), np.empty((2, n)), True
+        for i in range(n):
+            dx = FD_STEP * max(1.0, abs(xi[i]))
+            e = np.zeros(n)
+            e[i] = dx
+            gp, up, sp = self._G(xi + e, t, c, d, snap)
+            if g is None:
+                gm, um, sm = self._G(xi - e, t, c, d, snap)
+                ok, span = ok and self._clean(sm), 2 * dx
+            else:
+                gm, um, span = g, u, dx
+            ok = ok and self._clean(sp)
+            J[:, i] = (gp - gm) / span
+            Du[:, i] = (up - um) / span
+        self.evals += n if g is not None else 2 * n
+        return J, Du, ok
+
+    def _clean(self, sol) -> bool:
+        lim = U_MARGIN * self.L["mpc"].u_limit
+        return (not sol.failed and math.isfinite(sol.slack) and sol.slack <= SLACK_TOL
+                and bool(np.all(np.abs(sol.u) <= lim)))
+
+    # ------------------------------------------------------------------ the attempt
+    def attempt(self, k_done: int, acc, w_e, c, d) -> dict | None:
+        """The predicted loop state at the last sample from the state at sample k_done (acc, w_e (2,)); None when
+        refused (the loop simulates on; the next attempt RETRY_S later). The NMPC's state is left as it was."""
+        mpc = self.L["mpc"]
+        snap0 = _snapshot(mpc)
+        try:
+            out, why = self._predict(k_done, acc, w_e, c, d, snap0)
+        finally:
+            _restore(mpc, snap0)
+        t = k_done * self.L["h"]
+        self.attempts.append((t, "predicted" if out is not None else why))
+        if out is None:
+            self.next_try = k_done + max(1, round(RETRY_S / self.L["h"]))
+        return out
+
+    def _predict(self, k_done, acc, w_e, c, d, snap0):
+        ssim = self.L["ssim"]
+        A, ns = ssim.acc, ssim.ns
+        t = float(acc[A.slice("t").start])
+        xi0 = np.concatenate([np.asarray(acc[A.slice("s")], float), np.asarray(w_e, float)])
+        xi, snap, self.evals = xi0.copy(), snap0, 0
+        refused = (None, "a constraint is active (a slack, or the wings beyond 90 % of their limit)")
+        # Newton on G(xi) - xi = 0 with a forward-difference Jacobian, kept while the residual falls tenfold per
+        # step (G is nearly affine here: the frozen step is an equality-constrained QP, affine in its parameters);
+        # each evaluation at an iterate re-freezes the warm start at the one it returns
+        J, r_last = None, np.inf
+        for _ in range(NEWTON_ITER):
+            g, u, sol = self._G(xi, t, c, d, snap)
+            self.evals += 1
+            if not self._clean(sol):
+                return refused
+            snap_next = _snapshot(self.L["mpc"])
+            r = g - xi
+            if np.max(np.abs(r)) < NEWTON_TOL:
+                break
+            if J is None or np.max(np.abs(r)) > 0.1 * r_last:
+                J, _, ok = self._jacobian(xi, t, c, d, snap, g, u)
+                if not ok:
+                    return refused
+            r_last = np.max(np.abs(r))
+            try:
+                dxi = np.linalg.solve(J - np.eye(xi.size), -r)
+            except np.linalg.LinAlgError:
+                return None, "J - I is singular (the fixed point is not isolated)"
+            if not np.all(np.isfinite(dxi)):
+                return None, "the sample map's Jacobian is not finite"
+            xi, snap = xi + dxi, snap_next
+        else:
+            return None, "Newton on the sample map did not converge"
+        snap = snap_next  # at the fixed point: the RTI's own warm start, W* = RTI(shift(W*), xi*)
+        J, Du, ok = self._jacobian(xi, t, c, d, snap)  # the prediction's Jacobian: central differences at xi*
+        if not ok:
+            return refused
+        evals = self.evals
+        # the fixed point Newton found must be the plant's nearby one
+        if np.max(np.abs(xi[:self.nx] - xi0[:self.nx])) > 10 * defaults.PREDICT_RADIUS:
+            return None, "the fixed point is not near the run's state"
+        lam, V = np.linalg.eig(J)
+        rho = float(np.max(np.abs(lam)))
+        if rho >= 1.0 or np.linalg.cond(V) >= COND_MAX:
+            return None, f"spectral radius {rho:.6g} >= 1 or a near-defective eigenbasis"
+        K = self.n_samples - k_done
+        ks = np.unique(np.concatenate([[0, 1], np.round(np.geomspace(1, K, GRID)).astype(int), [K]]))
+        a = np.linalg.solve(V, (xi0 - xi).astype(complex))
+        dxi = ((lam[None, :] ** ks[:, None]) * a) @ V.T  # (len(ks), n): J^k (xi0 - xi*)
+        dxi = dxi.real
+        refused = self._along(xi, dxi, J, Du, c)
+        if refused:
+            return None, refused
+        k_last = len(ks) - 1
+        return {"t": t, "s_T": xi[:ns] + dxi[k_last, :ns], "s_eq": xi[:ns], "w_e_T": xi[ns:] + dxi[k_last, ns:],
+                "w_e_eq": xi[ns:], "samples_predicted": int(K), "spectral_radius": rho, "evaluations": evals}, ""
+
+    def _along(self, xi, dxi, J, Du, c) -> str:
+        """Why the prediction leaves the region where it is linear ("" if it does not): the command (and its
+        steps, a servo's slew) and the attitude on the grid ks."""
+        L, ssim, mpc = self.L, self.L["ssim"], self.L["mpc"]
+        u_eq = L["u_star"] + xi[L["xl"]]  # at the fixed point the held command is the one it keeps commanding
+        u = u_eq[None, :] + dxi @ Du.T        # the command from the state at each k
+        lim = U_MARGIN * float(CONTROLLER_DATA.get(c, "u_limit"))
+        if np.max(np.abs(u)) > lim:
+            return f"the wings would pass {U_MARGIN:.0%} of their limit along the prediction"
+        att = xi[attitude_index(ssim.n)] + dxi[:, attitude_index(ssim.n)]
+        if np.max(np.abs(att)) > mpc.opts.attitude_max:
+            return "the attitude would pass the NMPC's attitude_max along the prediction"
+        du = np.abs(dxi @ (J - np.eye(J.shape[0])).T @ Du.T)  # one sample's step u_{k+1} - u_k at each k
+        rate = mpc.opts.wing_rate
+        if math.isfinite(rate) and np.max(du) > U_MARGIN * L["h"] * rate:
+            return "the wing-rate limit would act along the prediction"
+        hw = L["hw"]
+        if hw.servo is not None:
+            nx = ssim.nx
+            wings = xi[nx:nx + 2][None, :] + dxi[:, nx:nx + 2]
+            slew = np.abs(u - wings) / hw.servo.tau
+            if np.max(slew) > U_MARGIN * hw.servo.rate_limit:
+                return "a servo's rate limit would act along the prediction"
+        return ""
+
+
+__all__ = ["RETRY_S", "Tail", "final_setup", "quiet_time"]
