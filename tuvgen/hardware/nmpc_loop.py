@@ -256,19 +256,32 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
 
 
 def run_nmpc_batch(ls, W0, T=None, *, schedule=(), heave=None, gusts=None, on_slack="stop",
-                   stop_on_failure=False, hw=None) -> list[NMPCResult]:
-    """run_nmpc for each w0 of W0 (B, 4) [rad, rad/s], one after the other (the solve times are measured: runs
-    side by side would measure each other); heave, gusts: None or one per run."""
+                   stop_on_failure=False, hw=None, finish="simulate", timing="measured",
+                   workers: int | None = None) -> list[NMPCResult]:
+    """run_nmpc for each w0 of W0 (B, 4) [rad, rad/s]; heave, gusts: None or one per run; finish, timing as
+    run_nmpc. timing "measured": one run after the other in this process (runs side by side would measure each
+    other's solve times); "ideal": on `workers` processes (default: every core; tuvgen.hardware.nmpc_pool)."""
     W0 = np.atleast_2d(np.asarray(W0, float))
-    with _RUN_LOCK:  # one NMPC run at a time per process: its warm start is state, and its solve time is measured
-        return _batch(ls, W0, T, schedule, heave, gusts, on_slack, stop_on_failure, hw)
-
-
-def _batch(ls, W0, T, schedule, heave, gusts, on_slack, stop_on_failure, hw):
+    if timing not in TIMINGS:
+        raise ParameterError(f"NMPC timing must be one of {', '.join(TIMINGS)}, got {timing!r}")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        raise ParameterError(f"workers must be an integer >= 1, got {workers!r}")
+    if timing == "measured" and (workers or 1) > 1:
+        raise ParameterError(f"workers {workers}: NMPC runs with measured solve times run one at a time (side by side "
+                             f"they would measure each other); use timing 'ideal' for parallel runs")
     heaves = [None] * len(W0) if heave is None else list(heave)
     gustss = [None] * len(W0) if gusts is None else list(gusts)
-    return [run_nmpc(ls, hw, w, T, schedule=schedule, heave=hv, gusts=g, on_slack=on_slack,
-                     stop_on_failure=stop_on_failure) for w, hv, g in zip(W0, heaves, gustss)]
+    if len(heaves) != len(W0) or len(gustss) != len(W0):
+        raise ParameterError(f"heave, gusts: one per run, got {len(heaves)} and {len(gustss)} for {len(W0)} runs")
+    per_run = [{"schedule": schedule, "heave": hv, "gusts": g, "on_slack": on_slack, "stop_on_failure": stop_on_failure,
+                "finish": finish} for hv, g in zip(heaves, gustss)]
+    if timing == "ideal":
+        from tuvgen.hardware.nmpc_pool import default_workers, run_batch
+        workers = default_workers() if workers is None else workers
+        if workers > 1 and len(W0) > 1:
+            return run_batch(ls, hw, W0, T, per_run, workers)
+    with _RUN_LOCK:  # one NMPC run at a time per process: its warm start is state, and its solve time is measured
+        return [run_nmpc(ls, hw, w, T, timing=timing, **kw) for w, kw in zip(W0, per_run)]
 
 
 __all__ = ["TIMINGS", "NMPCResult", "Reference", "nmpc_for", "nmpc_hardware", "nmpc_options", "run_nmpc", "run_nmpc_batch"]

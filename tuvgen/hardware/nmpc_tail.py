@@ -50,7 +50,7 @@ from tuvgen.model.state import attitude_index
 
 RETRY_S = 10.0        # simulated seconds between two attempts (the engine's 10 chunks)
 FD_STEP = 1e-6        # central differences: the step relative to max(1, |xi_i|) (truncation ~1e-12, rounding ~1e-10)
-NEWTON_ITER = 8       # Newton iterations on G(xi) - xi (each re-freezes the warm start)
+NEWTON_ITER = 40      # iterations on G(xi) - xi = 0 (each re-freezes the warm start: linear convergence, see _predict)
 NEWTON_TOL = 1e-11    # max|G(xi) - xi| (rad, rad/s, m s) at the fixed point
 U_MARGIN = 0.9        # the command, its steps and a servo's slew within this fraction of their limits
 COND_MAX = 1e8        # J's eigenbasis: a near-defective basis is refused (the engine's bound)
@@ -89,6 +89,9 @@ class Tail:
     (its vectors), ref (nmpc_loop.Reference), h [s], u_star (2,) [rad]; ls, schedule the run's setup and its
     events; T [s] the horizon, n_samples the run's samples (the last at n_samples h). enabled is False where the
     tail never applies (noisy or quantised sensors: the loop is not smooth, or never settles)."""
+
+    law = "rti"  # G's NMPC step: "rti" (one SQP iteration from the frozen warm start) or "converged" (a cold solve
+    # to convergence at each evaluation: the alternative the module docstring measures; bench/bench_nmpc_tail.py)
 
     def __init__(self, loop: dict, ls, schedule, T: float, n_samples: int):
         ssim = loop["ssim"]
@@ -133,6 +136,8 @@ class Tail:
         ns = ssim.ns
         s, w_e = xi[:ns], xi[ns:]
         _restore(mpc, snap)
+        if self.law == "converged":
+            mpc.reset()  # the next step is cold: sqp iterations until converged (or first_iter)
         x_hat = ssim.outputs(s, t, L["pp"], L["pc"], c, L["e"], L["hwv"], d)[Ls.slice("x_hat")]
         u_prev = L["u_star"] + s[L["xl"]]
         h, N = L["h"], mpc.opts.N
@@ -197,9 +202,11 @@ class Tail:
         xi0 = np.concatenate([np.asarray(acc[A.slice("s")], float), np.asarray(w_e, float)])
         xi, snap, self.evals = xi0.copy(), snap0, 0
         refused = (None, "a constraint is active (a slack, or the wings beyond 90 % of their limit)")
-        # Newton on G(xi) - xi = 0 with a forward-difference Jacobian, kept while the residual falls tenfold per
-        # step (G is nearly affine here: the frozen step is an equality-constrained QP, affine in its parameters);
-        # each evaluation at an iterate re-freezes the warm start at the one it returns
+        # Newton on G(xi) - xi = 0 with a forward-difference Jacobian, kept while the residual at least halves per
+        # step (G is nearly affine here: the frozen step is an equality-constrained QP, affine in its parameters).
+        # Each evaluation at an iterate re-freezes the warm start at the one it returns: where the plan at the
+        # fixed point is not constant (an offset to remove) the warm start's own contraction (~0.2 per iteration,
+        # measured) makes the convergence linear; each such iteration costs one evaluation
         J, r_last = None, np.inf
         for _ in range(NEWTON_ITER):
             g, u, sol = self._G(xi, t, c, d, snap)
@@ -210,7 +217,7 @@ class Tail:
             r = g - xi
             if np.max(np.abs(r)) < NEWTON_TOL:
                 break
-            if J is None or np.max(np.abs(r)) > 0.1 * r_last:
+            if J is None or np.max(np.abs(r)) > 0.5 * r_last:
                 J, _, ok = self._jacobian(xi, t, c, d, snap, g, u)
                 if not ok:
                     return refused

@@ -1,0 +1,89 @@
+"""The NMPC loop's linear tail (finish="predict", tuvgen.hardware.nmpc_tail) against full simulations.
+
+- on C2, nmpc-kalman at n = 1 (10 Hz, ideal sensors and wings): from the smallest id_max pattern w0 = (0.5, 0.5, 0,
+  0) deg (the Kalman filter's initial transient takes the vehicle to ~24 deg, outside the tail's radius, so the tail
+  must wait for the return) and from a 50 times smaller one (inside the radius from the start: predicted from the
+  first samples), the predicted x(T) equals the simulated one far below the convergence criterion's 1e-4 (rad,
+  rad/s), and classify() gives the same verdict both ways (one run not yet converged at T, one converged);
+- the runs simulated on two worker processes (timing "ideal") equal those run in this process;
+- the tail refuses where it must: noisy sensors (it never tries), wings within 10 % of their limit (tried and
+  refused: a constraint may act), a heaving tow point (a one-line refusal, as the continuous engine's).
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import tuvgen
+from tuvgen.errors import ParameterError
+from tuvgen.hardware.nmpc_loop import run_nmpc, run_nmpc_batch
+from tuvgen.loop.result import Status
+from tuvgen.model import params
+
+C2 = params.case("C2")
+W_ID = np.radians([0.5, 0.5, 0.0, 0.0])      # the smallest id_max pattern [rad, rad/s]
+W_SMALL = np.radians([0.01, 0.01, 0.0, 0.0])
+T = 40.0                                     # [s]: 400 samples at 10 Hz (T_default is 2050 s)
+
+
+@pytest.fixture(scope="module")
+def ls():
+    return tuvgen.setup(C2, 1, "nmpc-kalman")
+
+
+@pytest.fixture(scope="module")
+def runs(ls):
+    full = run_nmpc_batch(ls, [W_ID, W_SMALL], T, timing="ideal", workers=2)  # the reference: on two processes
+    pred = run_nmpc_batch(ls, [W_ID, W_SMALL], T, timing="ideal", workers=1, finish="predict")
+    return full, pred
+
+
+def test_predicted_state_at_T_agrees_with_the_simulation(runs):
+    full, pred = runs
+    for f, p in zip(full, pred):
+        tail = p.nmpc["tail"]
+        assert tail["predicted_from_s"] is not None, tail
+        assert "linearisation" in p.criterion and p.t_end == T and f.t_end == pytest.approx(T)
+        err = np.max(np.abs(np.array(tail["x_T"]) - f.x[-1]))
+        assert err < 1e-6, err                                  # [rad, rad/s]; CONVERGENCE_TOL is 1e-4
+        assert abs(p.final_error - f.final_error) < 1e-6
+        assert p.status == f.status and p.reason.split(":")[0] == f.reason.split(":")[0]
+        assert tail["spectral_radius"] < 1.0
+    # the id_max pattern leaves the tail's radius (the Kalman filter's transient) and comes back before it is
+    # predicted; the small one is predicted from its first samples
+    assert pred[0].nmpc["tail"]["predicted_from_s"] > 5.0 and pred[1].nmpc["tail"]["predicted_from_s"] < 1.0
+    # the verdicts are not the same trivially: the integral's slow pole (-0.0098 1/s) leaves the id_max run short
+    # of convergence at 40 s, the small one converges
+    assert full[0].status is Status.NOT_CONVERGED and full[1].status is Status.CONVERGED
+
+
+def test_runs_on_two_processes_equal_the_in_process_ones(ls, runs):
+    W = [W_ID, W_SMALL]
+    pool = run_nmpc_batch(ls, W, 2.0, timing="ideal", workers=2)  # the fixture's pool: started once
+    here = run_nmpc_batch(ls, W, 2.0, timing="ideal", workers=1)
+    for a, b in zip(pool, here):
+        assert np.array_equal(a.x, b.x) and np.array_equal(a.u_cmd, b.u_cmd) and a.status == b.status
+
+
+def test_the_tail_refuses_noisy_sensors_and_wings_near_their_limit(ls):
+    from tuvgen.hardware.spec import Hardware
+    noisy = Hardware(rate=10.0, sigma=(0.01, np.radians(0.05)), source="test")
+    r = run_nmpc(ls, noisy, W_SMALL, 3.0, timing="ideal", finish="predict")
+    assert r.nmpc["tail"]["attempts"] == [] and "linearisation" not in r.criterion
+    assert r.t[-1] == pytest.approx(3.0)                        # simulated to T
+    # wings at u* = 3.86 deg with a 4.2 deg limit: beyond 90 % of it, a constraint may act: tried, refused, simulated
+    tight = tuvgen.setup(C2, 1, "nmpc-kalman", u_limit=np.radians(4.2))
+    r = run_nmpc(tight, None, W_SMALL, 11.0, timing="ideal", finish="predict")
+    att = r.nmpc["tail"]["attempts"]
+    assert len(att) == 2 and all("constraint" in a["outcome"] for a in att), att   # at 0.1 s and 10.1 s
+    assert r.t[-1] == pytest.approx(11.0) and "linearisation" not in r.criterion
+
+
+def test_a_heaving_tow_point_with_predict_is_refused(ls):
+    from tuvgen.sea.waves import regular_heave
+    with pytest.raises(ParameterError, match="never let the loop settle"):
+        run_nmpc(ls, None, W_SMALL, 3.0, heave=regular_heave(1.0, 8.0), finish="predict")
+    with pytest.raises(ParameterError, match="finish must be"):
+        run_nmpc(ls, None, W_SMALL, 3.0, finish="extrapolate")
+    with pytest.raises(ParameterError, match="one at a time"):
+        run_nmpc_batch(ls, [W_SMALL, W_SMALL], 3.0, workers=2)
