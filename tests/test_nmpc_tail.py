@@ -75,7 +75,8 @@ def test_the_tail_refuses_noisy_sensors_and_wings_near_their_limit(ls):
     tight = tuvgen.setup(C2, 1, "nmpc-kalman", u_limit=np.radians(4.2))
     r = run_nmpc(tight, None, W_SMALL, 11.0, timing="ideal", finish="predict")
     att = r.nmpc["tail"]["attempts"]
-    assert len(att) == 2 and all("constraint" in a["outcome"] for a in att), att   # at 0.1 s and 10.1 s
+    # at 0.1 s (the next would be 10 s later, with fewer samples left than an attempt costs)
+    assert len(att) == 1 and "constraint" in att[0]["outcome"], att
     assert r.t[-1] == pytest.approx(11.0) and "linearisation" not in r.criterion
 
 

@@ -25,15 +25,22 @@ finish="predict", as simulate_batch refuses them). Beyond the prediction point e
 Which NMPC step G uses: the real-time iteration (one SQP iteration) from a frozen warm start, not a converged
 solve. The RTI's warm start W (the previous solution, shifted) is itself state: the loop is (xi, W). With the
 Gauss-Newton Hessian of a quadratic cost, W enters the QP only through the constraints' linearisation point, so
-dW_{k+1}/dW_k is the constraints' curvature times (W* - shift(W*)): zero where the plan at the fixed point is
-constant (the nominal plant, w_e* = 0) and small where it is not (an offset to remove). So W is slaved to xi to
-first order, and G freezes it; but the freeze is made self-consistent: each Newton iteration re-freezes at the
-warm start that the step at the present iterate returns, so at convergence the frozen warm start is the RTI's own
-(W* = RTI(shift(W*), xi*)) and xi* is the RTI loop's fixed point exactly. A converged solve (a cold SQP to
-convergence at each evaluation) has the fixed point of the converged law instead, which is not the RTI loop's
-where the plan is not constant, and costs first_iter iterations per evaluation. Measured against full
-simulations (tests/test_nmpc_tail.py, the module's notes in docs): see TAIL_NOTES below.
-
+dW_{k+1}/dW_k is the constraints' curvature times (W* - shift(W*)): zero at a fixed point where the plan is constant
+(the nominal plant: w_e* = 0), not zero where it is not (an offset to remove; away from the fixed point a random
+change of W moves u by 0.2 to 0.4 times as much, measured). G freezes W, self-consistently: each Newton iteration
+re-freezes at the warm start that the step at the present iterate returns, so at convergence W* = RTI(shift(W*),
+xi*) and xi* is the RTI loop's own fixed point, exactly; what the freeze neglects is W's first-order coupling
+away from it, which only the transient feels (its error decays with the loop's slowest pole). A converged solve (a
+cold SQP to convergence at each evaluation) has the converged law's fixed point instead, which is not the RTI
+loop's where the plan is not constant, needs ~6 iterations per evaluation, and its result is smooth only to the
+solver's tolerance (1e-10), which central differences amplify. Measured (C2, n = 1, nmpc-kalman at 10 Hz, w0 =
+(0.5, 0.5, 0, 0) deg, T = 60 s, max |x_pred(T) - x_sim(T)| in rad, rad/s; BENCHMARKS_NMPC_TAIL.md): the nominal
+plant 7.1e-7, 4.6e-7, 6.3e-7 predicted from 12.6 s (the first chance), 25 s and 40 s; a perturbed plant
+(hydro_scale 0.9, payload_scale 1.2) 2.9e-5, 2.9e-5, 2.7e-5 with the frozen RTI against 5.4e-5 with the converged
+solve (and 3.2 times its wall time), 5.1e-5 with the RTI iterated to its stationary warm start at each evaluation.
+The error does not shrink with a later start (it is not the state's quadratic terms but the warm start's
+coupling, injected into the slow integral mode); it decays with that mode (-0.0098 1/s), so at T_default (20 of
+its time constants) it is ~e^-20 of this and x(T) is the fixed point.
 The NMPC is a black box here: its mutable numeric state (the warm start and whatever else it holds between
 steps) is saved before the attempt and restored after it, so a refused attempt leaves the run exactly as it was.
 """
@@ -56,7 +63,7 @@ U_MARGIN = 0.9        # the command, its steps and a servo's slew within this fr
 COND_MAX = 1e8        # J's eigenbasis: a near-defective basis is refused (the engine's bound)
 SLACK_TOL = 1e-9      # a solution's soft-constraint slack counted as zero [rad or per unit of T*]
 GRID = 60             # points of the check along the prediction (geometric in k)
-TAIL_NOTES = ""       # filled with the measured figures (docs)
+MIN_LEFT = 100        # samples left at least: an attempt costs ~50-80 evaluations of G, each about one sample
 
 
 def quiet_time(ls, schedule) -> float:
@@ -110,8 +117,8 @@ class Tail:
     def due(self, k_done: int, acc, pending) -> bool:
         """Whether to try at sample k_done (acc the loop's accumulator at t = k_done h): after the quiet time, not
         before the next retry, with no late command pending, the plant within PREDICT_RADIUS of the end
-        equilibrium and samples left."""
-        if not self.enabled or pending is not None or k_done < self.next_try or k_done >= self.n_samples:
+        equilibrium and at least MIN_LEFT samples left."""
+        if not self.enabled or pending is not None or k_done < self.next_try or self.n_samples - k_done < MIN_LEFT:
             return False
         A = self.L["ssim"].acc
         t = float(acc[A.slice("t").start])
