@@ -39,8 +39,9 @@ plant 7.1e-7, 4.6e-7, 6.3e-7 predicted from 12.6 s (the first chance), 25 s and 
 (hydro_scale 0.9, payload_scale 1.2) 2.9e-5, 2.9e-5, 2.7e-5 with the frozen RTI against 5.4e-5 with the converged
 solve (and 3.2 times its wall time), 5.1e-5 with the RTI iterated to its stationary warm start at each evaluation.
 The error does not shrink with a later start (it is not the state's quadratic terms but the warm start's
-coupling, injected into the slow integral mode); it decays with that mode (-0.0098 1/s), so at T_default (20 of
-its time constants) it is ~e^-20 of this and x(T) is the fixed point.
+coupling, injected into the slow integral mode); it decays with the run: the perturbed plant's is 2.1e-6 at
+T = 200 s (predicted from 14.1 s), and at T_default (20 time constants of the slowest pole, -0.0098 1/s) x(T) is
+the fixed point.
 The NMPC is a black box here: its mutable numeric state (the warm start and whatever else it holds between
 steps) is saved before the attempt and restored after it, so a refused attempt leaves the run exactly as it was.
 """
