@@ -196,7 +196,7 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     trajs, samps, x_hat = [], [], np.asarray(smp0[L.slice("x_hat")], float)
     from tuvgen.hardware.nmpc_tail import Tail  # finish "predict": the linear tail, tried after the sample below
     tail = Tail({"ssim": ssim, "mpc": mpc, "hw": hw, "pp": pp, "pc": pc, "e": e, "hwv": hwv, "ref": ref, "h": h,
-                 "u_star": u_star}, ls, schedule, T, n_samples) if finish == "predict" else None
+                 "u_star": u_star}, ls, schedule, n_samples) if finish == "predict" else None
     predicted = None
     for k in range(n_samples):
         t_k = k * h

@@ -11,8 +11,9 @@ predicted, as the continuous engine's tail does (tuvgen.loop.engine.Simulator.pr
   (no noise, still water) with u_k held, w_e += h (r - y_k), exactly the loop's per-sample body.
 
 With no constraint active (slacks zero, wings within 90 % of their limit, the rate limit and a servo's slew
-inactive) G is smooth near its fixed point xi*: Newton on G(xi) - xi = 0 with the central-difference Jacobian J of
-G from the run's present state, then xi_K = xi* + J^K (xi_k - xi*) at the last sample K (on J's eigenbasis). It is
+inactive) G is smooth near its fixed point xi*: Newton on G(xi) - xi = 0 from the run's present state xi_k (forward
+differences), J the central-difference Jacobian of G at xi*, then xi_K = xi* + J^K (xi_k - xi*) at the last sample
+K (on J's eigenbasis); each evaluation of G is one NMPC step and one compiled sample (~50-80 per attempt). It is
 refused (the loop simulates on and tries again RETRY_S later, as the engine does) unless Newton converges near the
 run's state, J's spectral radius is < 1 with a well-conditioned eigenbasis (cond < 1e8), every evaluation of G
 solved with no slack, and along the prediction (a grid of k up to K) the command stays within 90 % of the wing
@@ -42,6 +43,7 @@ The error does not shrink with a later start (it is not the state's quadratic te
 coupling, injected into the slow integral mode); it decays with the run: the perturbed plant's is 2.1e-6 at
 T = 200 s (predicted from 14.1 s), and at T_default (20 time constants of the slowest pole, -0.0098 1/s) x(T) is
 the fixed point.
+
 The NMPC is a black box here: its mutable numeric state (the warm start and whatever else it holds between
 steps) is saved before the attempt and restored after it, so a refused attempt leaves the run exactly as it was.
 """
@@ -95,13 +97,12 @@ class Tail:
 
     loop: the run's pieces as a dict: ssim (the SampledSimulator), mpc (the NMPC), hw (Hardware), pp, pc, e, hwv
     (its vectors), ref (nmpc_loop.Reference), h [s], u_star (2,) [rad]; ls, schedule the run's setup and its
-    events; T [s] the horizon, n_samples the run's samples (the last at n_samples h). enabled is False where the
-    tail never applies (noisy or quantised sensors: the loop is not smooth, or never settles)."""
+    events; n_samples the run's samples (the last at n_samples h = T). enabled is False where the tail never applies (noisy or quantised sensors: the loop is not smooth, or never settles)."""
 
     law = "rti"  # G's NMPC step: "rti" (one SQP iteration from the frozen warm start) or "converged" (a cold solve
     # to convergence at each evaluation: the alternative the module docstring measures; bench/bench_nmpc_tail.py)
 
-    def __init__(self, loop: dict, ls, schedule, T: float, n_samples: int):
+    def __init__(self, loop: dict, ls, schedule, n_samples: int):
         ssim = loop["ssim"]
         self.L = dict(loop, xl=slice(ssim.ctrl_slice.stop - 2, ssim.ctrl_slice.stop))  # the held command in s
         hw = loop["hw"]
@@ -109,7 +110,7 @@ class Tail:
         self.t_quiet = quiet_time(ls, schedule)
         end = final_setup(ls, schedule)
         self.x_end = np.asarray(end.end_equilibrium, float)
-        self.T, self.n_samples = float(T), int(n_samples)
+        self.n_samples = int(n_samples)
         self.next_try = 0
         self.attempts = []  # (t [s], outcome) of each attempt: what the run's info reports
         self.nx = loop["ssim"].nx
@@ -286,6 +287,8 @@ class Tail:
             slew = np.abs(u - wings) / hw.servo.tau
             if np.max(slew) > U_MARGIN * hw.servo.rate_limit:
                 return "a servo's rate limit would act along the prediction"
+            if hw.servo.limit is not None and np.max(np.abs(u)) > U_MARGIN * hw.servo.limit:
+                return f"the servos would pass {U_MARGIN:.0%} of their angle limit along the prediction"
         return ""
 
 
