@@ -18,10 +18,11 @@ from __future__ import annotations
 import atexit
 import multiprocessing
 import os
+import threading
 from concurrent.futures import ProcessPoolExecutor
 
-_POOL: ProcessPoolExecutor | None = None
-_POOL_WORKERS = 0
+_POOLS: dict[int, ProcessPoolExecutor] = {}  # one per size asked for (a study asks for one): never replaced while
+_LOCK = threading.Lock()                     # another thread's batch may be using it
 
 
 def default_workers() -> int:
@@ -30,21 +31,20 @@ def default_workers() -> int:
 
 
 def _pool(workers: int) -> ProcessPoolExecutor:
-    """The process's pool of `workers` spawned workers (made on first use, kept; another size replaces it)."""
-    global _POOL, _POOL_WORKERS
-    if _POOL is None or _POOL_WORKERS != workers:
-        shutdown()
-        _POOL = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
-        _POOL_WORKERS = workers
-    return _POOL
+    """The process's pool of `workers` spawned workers (made on first use and kept)."""
+    with _LOCK:
+        if workers not in _POOLS:
+            _POOLS[workers] = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
+        return _POOLS[workers]
 
 
 def shutdown() -> None:
-    """Stop the pool's workers (at exit, or to free them)."""
-    global _POOL, _POOL_WORKERS
-    if _POOL is not None:
-        _POOL.shutdown(wait=True, cancel_futures=True)
-    _POOL, _POOL_WORKERS = None, 0
+    """Stop the pools' workers (at exit, or to free them)."""
+    with _LOCK:
+        pools = list(_POOLS.values())
+        _POOLS.clear()
+    for p in pools:
+        p.shutdown(wait=True, cancel_futures=True)
 
 
 atexit.register(shutdown)
