@@ -20,6 +20,7 @@ import multiprocessing
 import os
 import threading
 from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 
 _POOLS: dict[int, ProcessPoolExecutor] = {}  # one per size asked for (a study asks for one): never replaced while
 _LOCK = threading.Lock()                     # another thread's batch may be using it
@@ -62,7 +63,13 @@ def run_batch(ls, hw, W0, T, per_run, workers: int) -> list:
     (the run's keywords: schedule, heave, gusts, on_slack, stop_on_failure, finish), on `workers` processes; the
     results in W0's order."""
     jobs = [(ls, hw, w, T, kw) for w, kw in zip(W0, per_run)]
-    return list(_pool(min(int(workers), len(jobs))).map(_one, jobs))
+    size = min(int(workers), len(jobs))
+    try:
+        return list(_pool(size).map(_one, jobs))
+    except BrokenProcessPool:  # a worker died (killed, out of memory): the next batch starts a new pool
+        with _LOCK:
+            _POOLS.pop(size, None)
+        raise
 
 
 __all__ = ["default_workers", "run_batch", "shutdown"]
