@@ -27,8 +27,8 @@ Which NMPC step G uses: the real-time iteration (one SQP iteration) from a froze
 solve. The RTI's warm start W (the previous solution, shifted) is itself state: the loop is (xi, W). With the
 Gauss-Newton Hessian of a quadratic cost, W enters the QP only through the constraints' linearisation point, so
 dW_{k+1}/dW_k is the constraints' curvature times (W* - shift(W*)): zero at a fixed point where the plan is constant
-(the nominal plant: w_e* = 0), not zero where it is not (an offset to remove; away from the fixed point a random
-change of W moves u by 0.2 to 0.4 times as much, measured). G freezes W, self-consistently: each Newton iteration
+(the nominal plant: w_e* = 0), not zero where it is not (an offset to remove; away from the fixed point, 2e-3 rad
+and 0.05 m s off, a random change of W of 1e-5 per element moves u by 4e-6 rad, measured). G freezes W, self-consistently: each Newton iteration
 re-freezes at the warm start that the step at the present iterate returns, so at convergence W* = RTI(shift(W*),
 xi*) and xi* is the RTI loop's own fixed point, exactly; what the freeze neglects is W's first-order coupling
 away from it, which only the transient feels (its error decays with the loop's slowest pole). A converged solve (a
