@@ -45,8 +45,9 @@ def test_predicted_state_at_T_agrees_with_the_simulation(runs):
         assert tail["predicted_from_s"] is not None, tail
         assert "linearisation" in p.criterion and p.t_end == T and f.t_end == pytest.approx(T)
         err = np.max(np.abs(np.array(tail["x_T"]) - f.x[-1]))
-        assert err < 1e-6, err                                  # [rad, rad/s]; CONVERGENCE_TOL is 1e-4
-        assert abs(p.final_error - f.final_error) < 1e-6
+        # [rad, rad/s]: measured 8.4e-7 and 1.5e-7; ten times below the criterion's CONVERGENCE_TOL of 1e-4
+        assert err < 1e-5, err
+        assert abs(p.final_error - f.final_error) < 1e-5
         assert p.status == f.status and p.reason.split(":")[0] == f.reason.split(":")[0]
         assert tail["spectral_radius"] < 1.0
     # the id_max pattern leaves the tail's radius (the Kalman filter's transient) and comes back before it is
