@@ -39,10 +39,12 @@ solver's tolerance (1e-10), which central differences amplify. Measured (C2, n =
 plant 7.1e-7, 4.6e-7, 6.3e-7 predicted from 12.6 s (the first chance), 25 s and 40 s; a perturbed plant
 (hydro_scale 0.9, payload_scale 1.2) 2.9e-5, 2.9e-5, 2.7e-5 with the frozen RTI against 5.4e-5 with the converged
 solve (and 3.2 times its wall time), 5.1e-5 with the RTI iterated to its stationary warm start at each evaluation.
-The error does not shrink with a later start (it is not the state's quadratic terms but the warm start's
-coupling, injected into the slow integral mode); it decays with the run: the perturbed plant's is 2.1e-6 at
-T = 200 s (predicted from 14.1 s), and at T_default (20 time constants of the slowest pole, -0.0098 1/s) x(T) is
-the fixed point.
+For the nominal plant the error is second order in the deviation, as the slaved warm start implies: 1.55e-5,
+1.54e-7, 1.53e-9 at T = 40 s from w0 = (a, a, 0, 0) deg with a = 0.1, 0.01, 0.001, predicted from 0.1 s; it
+hardly changes with a later start because the deviation left is the slow integral mode's, which has hardly
+decayed between 12.6 and 40 s. The perturbed plant's, ~1/300 of its transient, is consistent with the warm start's
+first-order coupling there. Either decays with the run: the perturbed plant's is 2.1e-6 at T = 200 s (predicted
+from 14.1 s), and at T_default (20 time constants of the slowest pole, -0.0098 1/s) x(T) is the fixed point.
 
 The NMPC is a black box here: its mutable numeric state (the warm start and whatever else it holds between
 steps) is saved before the attempt and restored after it, so a refused attempt leaves the run exactly as it was.
