@@ -16,7 +16,8 @@ differences), J the central-difference Jacobian of G at xi*, then xi_K = xi* + J
 K (on J's eigenbasis); each evaluation of G is one NMPC step and one compiled sample (~50-80 per attempt). It is
 refused (the loop simulates on and tries again RETRY_S later, as the engine does) unless Newton converges near the
 run's state, J's spectral radius is < 1 with a well-conditioned eigenbasis (cond < 1e8), every evaluation of G
-solved with no slack, and along the prediction (a grid of k up to K) the command stays within 90 % of the wing
+solved with no slack, the modes faster than the slowest decay by FAST_DECAY by the last sample (the linearisation's
+error travels with them), and along the prediction (a grid of k up to K) the command stays within 90 % of the wing
 limit (its steps within 90 % of the rate limit, a servo's slew within 90 % of its rate limit) and the attitude
 within the NMPC's attitude_max. Only in still water with noiseless, unquantised sensors (a noisy or quantised
 reading never lets G be smooth or the loop settle: such runs go to T; a heave or gusts are refused with
@@ -68,6 +69,7 @@ U_MARGIN = 0.9        # the command, its steps and a servo's slew within this fr
 COND_MAX = 1e8        # J's eigenbasis: a near-defective basis is refused (the engine's bound)
 SLACK_TOL = 1e-9      # a solution's soft-constraint slack counted as zero [rad or per unit of T*]
 GRID = 60             # points of the check along the prediction (geometric in k)
+FAST_DECAY = 1e-3     # the modes faster than the slowest must decay by this factor by the last sample (see _predict)
 MIN_LEFT = 100        # samples left at least: an attempt costs ~50-80 evaluations of G, each about one sample
 
 
@@ -202,8 +204,8 @@ class Tail:
             _restore(mpc, snap0)
         t = k_done * self.L["h"]
         self.attempts.append((t, "predicted" if out is not None else why))
-        if out is None:
-            self.next_try = k_done + max(1, round(RETRY_S / self.L["h"]))
+        if out is None:  # (unless _predict ruled out every later attempt)
+            self.next_try = max(self.next_try, k_done + max(1, round(RETRY_S / self.L["h"])))
         return out
 
     def _predict(self, k_done, acc, w_e, c, d, snap0):
@@ -255,6 +257,14 @@ class Tail:
         if rho >= 1.0 or np.linalg.cond(V) >= COND_MAX:
             return None, f"spectral radius {rho:.6g} >= 1 or a near-defective eigenbasis"
         K = self.n_samples - k_done
+        # the linearisation's error (second order in the deviation) is made at the start and travels with the loop's
+        # modes: the faster ones must have carried theirs away by T (measured after a 0.5 m reference change: 4.9e-5
+        # at 11 s after the prediction's start, 3.1e-6 at 16 s); where they cannot, no later attempt can either
+        fast = np.abs(lam)[np.abs(lam) < rho * (1 - 1e-6)]
+        if fast.size and float(fast.max()) ** K > FAST_DECAY:
+            self.next_try = self.n_samples
+            return None, (f"the loop's faster modes (|mu| {fast.max():.4f} per sample) would not decay by "
+                          f"{1 / FAST_DECAY:g} times in the {K} samples left")
         ks = np.unique(np.concatenate([[0, 1], np.round(np.geomspace(1, K, GRID)).astype(int), [K]]))
         a = np.linalg.solve(V, (xi0 - xi).astype(complex))
         dxi = ((lam[None, :] ** ks[:, None]) * a) @ V.T  # (len(ks), n): J^k (xi0 - xi*)
