@@ -29,17 +29,18 @@ solve. The RTI's warm start W (the previous solution, shifted) is itself state: 
 Gauss-Newton Hessian of a quadratic cost, W enters the QP only through the constraints' linearisation point, so
 dW_{k+1}/dW_k is the constraints' curvature times (W* - shift(W*)): zero at a fixed point where the plan is constant
 (the nominal plant: w_e* = 0), not zero where it is not (an offset to remove; away from the fixed point, 2e-3 rad
-and 0.05 m s off, a random change of W of 1e-5 per element moves u by 4e-6 rad, measured). G freezes W, self-consistently: each Newton iteration
-re-freezes at the warm start that the step at the present iterate returns, so at convergence W* = RTI(shift(W*),
-xi*) and xi* is the RTI loop's own fixed point, exactly; what the freeze neglects is W's first-order coupling
-away from it, which only the transient feels (its error decays with the loop's slowest pole). A converged solve (a
+and 0.05 m s off, a random change of W of 1e-5 per element moves u by 4e-6 rad, measured). G freezes W,
+self-consistently: each Newton iteration re-freezes at the warm start that the step at the present iterate
+returns, so at convergence W* = RTI(shift(W*), xi*) and xi* is the RTI loop's own fixed point, exactly; what the
+freeze neglects is W's first-order coupling away from it, which only the transient feels. A converged solve (a
 cold SQP to convergence at each evaluation) has the converged law's fixed point instead, which is not the RTI
 loop's where the plan is not constant, needs ~6 iterations per evaluation, and its result is smooth only to the
 solver's tolerance (1e-10), which central differences amplify. Measured (C2, n = 1, nmpc-kalman at 10 Hz, w0 =
 (0.5, 0.5, 0, 0) deg, T = 60 s, max |x_pred(T) - x_sim(T)| in rad, rad/s; BENCHMARKS_NMPC_TAIL.md): the nominal
-plant 7.1e-7, 4.6e-7, 6.3e-7 predicted from 12.6 s (the first chance), 25 s and 40 s; a perturbed plant
-(hydro_scale 0.9, payload_scale 1.2) 2.9e-5, 2.9e-5, 2.7e-5 with the frozen RTI against 5.4e-5 with the converged
-solve (and 3.2 times its wall time), 5.1e-5 with the RTI iterated to its stationary warm start at each evaluation.
+plant 7.1e-7, 4.6e-7, 6.3e-7 predicted from 12.6 s (the first chance), 25 s and 40 s (the converged solve: the
+same 7.1e-7 from 12.6 s); a perturbed plant (hydro_scale 0.9, payload_scale 1.2) 2.9e-5, 2.9e-5, 2.7e-5 with the
+frozen RTI against 5.4e-5 with the converged solve (at ~3 times the wall time) and 5.1e-5 with the RTI iterated
+to its stationary warm start at each evaluation (a variant tried and dropped).
 For the nominal plant the error is second order in the deviation, as the slaved warm start implies: 1.55e-5,
 1.54e-7, 1.53e-9 at T = 40 s from w0 = (a, a, 0, 0) deg with a = 0.1, 0.01, 0.001, predicted from 0.1 s; it
 hardly changes with a later start because the deviation left is the slow integral mode's, which has hardly
