@@ -46,9 +46,10 @@ def timed(fn):
 
 def accuracy(T_ref: float) -> list[str]:
     C2 = case("C2")
-    rows = [("| plant | G's step | predicted from [s] | evaluations of G | max abs(x_pred(T) - x_sim(T)) | verdict (sim / pred) "
-            "| wall [s] (sim / pred) |"), "|---|---|---|---|---|---|---|"]
-    for name, plant in (("nominal", None), ("hydro 0.9, payload 1.2", C2.perturbed(hydro_scale=0.9, payload_scale=1.2))):
+    rows = [("| plant | G's step | predicted from [s] | evaluations of G | max abs(x_pred(T) - x_sim(T)) "
+             "| verdict (sim / pred) | wall [s] (sim / pred) |"), "|---|---|---|---|---|---|---|"]
+    perturbed = C2.perturbed(hydro_scale=0.9, payload_scale=1.2)
+    for name, plant in (("nominal", None), ("hydro 0.9, payload 1.2", perturbed)):
         ls = setup(C2, 1, "nmpc-kalman", plant=plant)
         full, t_full = timed(lambda ls=ls: run_nmpc(ls, None, W_ID, T_ref, timing="ideal"))
         for law in ("rti", "converged"):
@@ -83,7 +84,8 @@ def speed(sim_T: float, full_run: bool) -> list[str]:
     tail = pred.nmpc["tail"]
     return [("| T_default [s] | predict: wall [s] (predicted from, evaluations) | simulate: wall [s] | how | speed-up "
             "| verdict (simulate / predict) |"), "|---|---|---|---|---|---|",
-            (f"| {T:.0f} | {t_pred:.1f} ({tail['predicted_from_s']:.1f} s, {tail['evaluations']}) | {t_sim:.0f} | {how} | "
+            (f"| {T:.0f} | {t_pred:.1f} ({tail['predicted_from_s']:.1f} s, {tail['evaluations']}) | {t_sim:.0f} "
+             f"| {how} | "
             f"{t_sim / t_pred:.0f}x | {verdict} |")]
 
 
@@ -94,7 +96,8 @@ def pool(batch: int, pool_T: float) -> list[str]:
     one, t1 = timed(lambda: run_nmpc_batch(ls, W, pool_T, timing="ideal", workers=1))
     two, t2 = timed(lambda: run_nmpc_batch(ls, W, pool_T, timing="ideal", workers=2))
     same = all(np.array_equal(a.x, b.x) for a, b in zip(one, two))
-    return ["| runs x T [s] | workers 1: wall [s] | workers 2: wall [s] | speed-up | results equal |", "|---|---|---|---|---|",
+    return ["| runs x T [s] | workers 1: wall [s] | workers 2: wall [s] | speed-up | results equal |",
+            "|---|---|---|---|---|",
             f"| {batch} x {pool_T:g} | {t1:.1f} | {t2:.1f} | {t1 / t2:.2f}x | {same} |"]
 
 

@@ -102,7 +102,8 @@ class Tail:
 
     loop: the run's pieces as a dict: ssim (the SampledSimulator), mpc (the NMPC), hw (Hardware), pp, pc, e, hwv
     (its vectors), ref (nmpc_loop.Reference), h [s], u_star (2,) [rad]; ls, schedule the run's setup and its
-    events; n_samples the run's samples (the last at n_samples h = T). enabled is False where the tail never applies (noisy or quantised sensors: the loop is not smooth, or never settles)."""
+    events; n_samples the run's samples (the last at n_samples h = T). enabled is False where the tail never
+    applies (noisy or quantised sensors: the loop is not smooth, or never settles)."""
 
     law = "rti"  # G's NMPC step: "rti" (one SQP iteration from the frozen warm start) or "converged" (a cold solve
     # to convergence at each evaluation: the alternative the module docstring measures; bench/bench_nmpc_tail.py)
