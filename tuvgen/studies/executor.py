@@ -117,10 +117,14 @@ def simulate_specs(specs: list[dict], workers: int | None = None, stop_on_failur
             heave = [st.heave(s["sea"]["seed"]) for s in specs]
         if st.gusts is not None:
             gusts = [st.gust(s["sea"]["seed"]) for s in specs]
-    if getattr(ls.controller.law, "sampled_only", False):  # the NMPC: its own sampled loop (integrates to T)
+    if getattr(ls.controller.law, "sampled_only", False):
+        # the NMPC: its own sampled loop, with the study's finish (its linear tail: tuvgen.hardware.nmpc_tail) and
+        # every solve taken as on time, so a stored run is reproducible and the runs go side by side on the
+        # cores (tuvgen.hardware.nmpc_pool); its solve times are measured where they matter: simulate, the
+        # hardware map, compare's timing run
         from tuvgen.hardware.nmpc_loop import run_nmpc_batch
         return ls, run_nmpc_batch(ls, W0, T, schedule=events, heave=heave, gusts=gusts, stop_on_failure=stop_on_failure,
-                                  on_slack=spec0.get("on_slack", "continue"))
+                                  on_slack=spec0.get("on_slack", "continue"), finish=spec0["finish"], timing="ideal")
     sim = _simulator(spec0["n"], spec0["controller"], spec0.get("cable"), spec0.get("method"), spec0.get("rtol"),
                      spec0.get("atol"))
     res = simulate_batch(sim, ls, W0, T, schedule=events, workers=workers, finish=spec0["finish"],
