@@ -70,8 +70,13 @@ def body(a, prog: str = PROG) -> int:
     t0 = time.perf_counter()
     n = parse_n(a.n)
     ctrls = [c.strip() for c in a.controller.split(",") if c.strip()]
+    from tuvgen import defaults
+    from tuvgen.loop.controllers.nmpc import is_nmpc
     for c in ctrls:
         controllers.get(c)
+        if is_nmpc(c) and (a.method, a.rtol, a.atol) != (defaults.MC_METHOD, defaults.MC_RTOL, defaults.MC_ATOL):
+            raise ParameterError(f"{c} runs in its own sampled loop (RK4 plant steps of at most 1 ms): --method, "
+                                 f"--rtol and --atol are the engine's; drop them or run {c} on its own")
     if a.runs < 1:
         raise ParameterError(f"--runs must be an integer >= 1, got {a.runs}")
     if a.T is not None:

@@ -141,8 +141,14 @@ def id_max_many(ex, jobs, n=1, **kw) -> list[dict]:
 def criterion_text(controller, sea=None):
     from tuvgen import defaults
     from tuvgen.loop.engine import engine_text
+    from tuvgen.loop.controllers.nmpc import is_nmpc
     from tuvgen.loop.simulate import criterion_text as run_criterion
-    if sea is not None and sea.moving:
+    if is_nmpc(controller):  # its own sampled loop (tuvgen.hardware.nmpc_loop), not the engine
+        run = run_criterion(at_sea=sea is not None and sea.moving, steps=(
+            "the NMPC's sampled loop at its rate, the plant by RK4 sub-steps of at most 1 ms, every solve on time"
+            + ("" if sea is not None and sea.moving else "; once near the equilibrium the state at T is predicted "
+               "by the sample map's linearisation (tuvgen.hardware.nmpc_tail)")))
+    elif sea is not None and sea.moving:
         run = run_criterion(at_sea=True, steps=engine_text(controller=controller, method=defaults.MC_METHOD,
                                                              rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL))
     else:

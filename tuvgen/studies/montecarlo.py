@@ -335,7 +335,9 @@ def table(entries: list[dict]) -> list[str]:
     if e0["current_range"]:
         random.append(f"surface current uniform in {e0['current_range'][0]:g} .. {e0['current_range'][1]:g} m/s")
     lines.append(f"{e0['params']}, n = {e0['n']}: {e0['sea']['text']}; {e0['runs']} runs per controller (run k: "
-                 f"{', '.join(random)}); T = {e0['T']:g} s; {e0['method']} rtol {e0['rtol']:g}, atol {e0['atol']:g}")
+                 f"{', '.join(random)}); T = {e0['T']:g} s; {e0['method']} rtol {e0['rtol']:g}, atol {e0['atol']:g}"
+                 + ("; the NMPC in its own sampled loop (RK4 plant steps of at most 1 ms)"
+                    if any(e["controller"].startswith("nmpc") for e in entries) else ""))
     for e in entries:
         lines += ["", f"{e['controller']} ({e['label']}): {e['runs']} runs",
                   f"  success (held at sea to T)       {e['successes']} of {e['runs']}: "
