@@ -65,7 +65,10 @@ class NMPCOptions:
     attitude limit; tension_ratio the soft minimum cable tension as a fraction of the design equilibrium's;
     terminal one of TERMINALS; solver one of SOLVERS; sqp_iter SQP iterations per sample; first_iter those of
     the first (cold) solve; slack (w1, w2) the soft constraints' L1 and L2 weights; qp one of QP_SOLVERS;
-    integral_weight the factor on the LQI's weight of the integral w_e (Q_I's last 2 x 2 block)."""
+    integral_weight the factor on the LQI's weight of the integral w_e (Q_I's last 2 x 2 block); est_* the
+    extended Kalman filter's (nmpc-kalman; tuvgen.control.nmpc_estimator): est_sigma_y (2,) [m, rad] the readings'
+    noise, est_q (2,) [rad/s^2 / sqrt(Hz)] the rates' process noise, est_sigma_0 (4,) [rad, rad/s] the state's
+    uncertainty when the loop closes, est_substeps its RK4 sub-steps per sample."""
 
     rate: float = 10.0
     N: int = 20
@@ -80,11 +83,15 @@ class NMPCOptions:
     slack: tuple = (1e3, 1e4)
     qp: str = "daqp"
     integral_weight: float = 0.01
+    est_sigma_y: tuple = (0.05, math.radians(0.2))
+    est_q: tuple = (0.01, 0.01)
+    est_sigma_0: tuple = (math.radians(1.0), math.radians(1.0), math.radians(1.0), math.radians(1.0))
+    est_substeps: int = 4
 
     def __post_init__(self):
         if not (math.isfinite(self.rate) and 1.0 <= self.rate <= 1000.0):
             raise ParameterError(f"NMPC rate must be in [1, 1000] Hz, got {self.rate:g} Hz")
-        for name, lo in (("N", 1), ("substeps", 1), ("sqp_iter", 1), ("first_iter", 1)):
+        for name, lo in (("N", 1), ("substeps", 1), ("sqp_iter", 1), ("first_iter", 1), ("est_substeps", 1)):
             v = getattr(self, name)
             if not isinstance(v, int) or v < lo:
                 raise ParameterError(f"NMPC {name} must be an integer >= {lo}, got {v!r}")
@@ -235,6 +242,11 @@ class NMPC:
         self.T_star = float(self.model["tension"](self.x_star, self.u_star, self.pc)[0])
         self.tension_min = opts.tension_ratio * self.T_star
         self.table = equilibrium_table(ls.design_params, self.u_star, ls.depth)
+        self.estimator = None  # nmpc-kalman's filter (the loop runs it); nmpc-hgo's observer is compiled
+        if getattr(ls.controller.observer, "held", False):
+            from tuvgen.control.nmpc_estimator import NMPCEstimator
+            self.estimator = NMPCEstimator(self.model, self.pc, self.x_star, opts.h, sigma_y=opts.est_sigma_y,
+                                           q=opts.est_q, sigma_0=opts.est_sigma_0, substeps=opts.est_substeps)
         self._build()
         self.reset()
 
@@ -349,9 +361,12 @@ class NMPC:
         self.compiled = step
         return self
 
-    def reset(self):
-        """Forget the warm start (the next step is a cold, first_iter-iteration solve)."""
+    def reset(self, estimator: bool = True):
+        """Forget the warm start (the next step is a cold, first_iter-iteration solve) and, with estimator, start
+        the filter again at x* (a new run)."""
         self.w_guess = None
+        if estimator and self.estimator is not None:
+            self.estimator.reset()
         self.lam_x = np.zeros(self.nw)
         self.lam_g = np.zeros(self.ng)
 
@@ -411,8 +426,8 @@ class NMPC:
         w = np.array(sol["x"]).ravel()
         if not np.all(np.isfinite(w)) or st.get("unified_return_status") == "SOLVER_RET_NAN":
             # never a NaN to the servos (nor the untouched warm start CasADi returns when an evaluation gave NaN):
-            # hold the command, and forget the warm start (NaN multipliers with it)
-            self.reset()
+            # hold the command, and forget the warm start (NaN multipliers with it), not the estimate
+            self.reset(estimator=False)
             return Solution(u_prev.copy(), dt, its, str(st.get("return_status", "")) + " (not finite: held)",
                             math.nan, math.nan, failed=True)
         self.w_guess, self.lam_x, self.lam_g = w, np.array(sol["lam_x"]).ravel(), np.array(sol["lam_g"]).ravel()
@@ -421,6 +436,14 @@ class NMPC:
                     for j in range(self.opts.N))
         cost = float(self.cost_fn(w, p)) if sol["f"] is None else float(sol["f"])
         return Solution(u, dt, its, str(st.get("return_status", "")), cost, slack)
+
+    def observe(self, y, u, x_hat_compiled) -> np.ndarray:
+        """The estimate x_hat (4,) the next sample's command uses: the filter's after the reading y (2,) [m, rad]
+        and the command u (2,) [rad] held over the sample (nmpc-kalman), or the compiled observer's
+        x_hat_compiled (nmpc-hgo)."""
+        if self.estimator is None:
+            return np.asarray(x_hat_compiled, float)
+        return self.estimator.update(y, u)
 
     def linear_law(self, z) -> np.ndarray:
         """u* - K_d z (2,) [rad]: the discrete LQI law the NMPC approaches at the design point (tests)."""

@@ -182,6 +182,8 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     smp0 = ssim.outputs(s0, 0.0, pp, pc, c, e0, hwv, d)
     i_s = A.slice("s").start
     xl = slice(i_s + ssim.ctrl_slice.stop - 2, i_s + ssim.ctrl_slice.stop)  # the law's held command in acc
+    # nmpc-kalman's estimate (the NMPC's own filter) is held state in acc too: the record shows what the law used
+    xo = slice(i_s + ssim.ctrl_slice.start, i_s + ssim.ctrl_slice.start + 4) if mpc.estimator is not None else slice(0, 0)
     i_peak, i_slack = A.slice("peak_attitude").start, A.slice("min_tension").start
     u_star = np.asarray(ls.u_star, float)
     N, opts = mpc.opts.N, mpc.opts
@@ -208,12 +210,12 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
                 pending = (sol.u, t_k + tau)
         late[k] = pending is not None
         acc = acc.copy()
-        acc[xl] = u_cmd - u_star
+        acc[xl], acc[xo] = u_cmd - u_star, (x_hat - ls.x_star)[:xo.stop - xo.start]
         traj, samp, rd = ssim.chunk(acc, noise[:, k:k + 1], hz[:, k:k + 1], pp, pc, c, e, hwv, d)
         trajs.append(traj)
         samps.append(samp)
         acc = traj[:, -1]
-        x_hat = samp[L.slice("x_hat"), -1]
+        x_hat = samp[L.slice("x_hat"), -1] = mpc.observe(rd[:2, -1], u_cmd, samp[L.slice("x_hat"), -1])
         w_e = w_e + h * (np.array([ref(t_k)[0], 0.0]) - rd[:2, -1])
         if not np.all(np.isfinite(acc[A.slice("s")])) or (on_slack == "stop" and acc[i_slack] <= 0):
             break

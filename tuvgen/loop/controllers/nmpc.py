@@ -6,6 +6,9 @@ compiled SX loops: these controllers run only in their own sampled-data loop, tu
 loop's compiled sample the law is a held command: its two states are the command's deviation from u* [rad],
 written by the loop before each sample (derivative 0), so the observer is fed the command the plant gets.
 The continuous engine refuses them (one line), as do the tools that have no sampled path (see NMPC_TOOLS).
+nmpc-kalman's observer is the NMPC's own discrete extended Kalman filter (tuvgen.control.nmpc_estimator), run by
+that loop in Python like the law: inside the compiled sample its estimate is held state the loop writes
+(NMPCEstimate), so the record's x_hat is the estimate the law used; nmpc-hgo keeps the compiled high-gain observer.
 """
 from __future__ import annotations
 
@@ -15,7 +18,7 @@ import numpy as np
 from tuvgen.control.nmpc import NMPCOptions
 from tuvgen.errors import ParameterError
 from tuvgen.loop.controllers.registry import Controller, FeedbackLaw, register
-from tuvgen.loop.observers import HighGainObserver, KalmanObserver
+from tuvgen.loop.observers import HighGainObserver, Observer
 
 NMPC_TOOLS = ("simulate", "idmax", "montecarlo", "compare", "export")
 """The tools that run an NMPC controller (through tuvgen.hardware.nmpc_loop; the track and robustness tools keep
@@ -50,6 +53,23 @@ class NMPCLaw(FeedbackLaw):
         return discrete_lqi_eigs(design.lin.A, design.lin.B, design.lin.C, Q, R, self.opts.h)
 
 
+class NMPCEstimate(Observer):
+    """The NMPC's extended Kalman filter as seen by the compiled sample: x_hat = x* + xo, xo' = 0, xo written
+    by the loop before each sample (tuvgen.hardware.nmpc_loop); the filter is NMPC.estimator
+    (tuvgen.control.nmpc_estimator.NMPCEstimator)."""
+
+    name = "extended Kalman filter (discrete, the NMPC's model)"
+    size = 4
+    needs = ("x_star",)
+    held = True  # its estimate is computed outside the compiled sample
+
+    def estimate(self, xo, ctx):
+        return ctx.C["x_star"] + xo
+
+    def derivative(self, xo, x_hat, u, ctx):
+        return ca.SX.zeros(4)
+
+
 def is_nmpc(controller) -> bool:
     """Whether the registered controller is an NMPC (runs only in tuvgen.hardware.nmpc_loop)."""
     from tuvgen.loop.controllers.registry import get
@@ -64,5 +84,5 @@ def refusal(where: str) -> str:
 
 register(Controller("nmpc-hgo", "NMPC (sqpmethod + DAQP, real-time) with the high-gain observer", HighGainObserver(),
                     NMPCLaw()))
-register(Controller("nmpc-kalman", "NMPC (sqpmethod + DAQP, real-time) with the Kalman filter", KalmanObserver(),
-                    NMPCLaw()))
+register(Controller("nmpc-kalman", "NMPC (sqpmethod + DAQP, real-time) with its discrete extended Kalman filter",
+                    NMPCEstimate(), NMPCLaw()))
