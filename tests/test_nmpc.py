@@ -40,10 +40,15 @@ def _rel_error(mpc, ls, dz):
 
 def test_nmpc_approaches_the_discrete_lqi_law(ls):
     dz = np.array([1e-3, 1e-3, 0.0, 1e-3, 2e-3, 0.0])  # a small deviation: no constraint active
-    assert _rel_error(NMPC(ls, NMPCOptions(N=10)), ls, dz) < 0.01  # measured 0.0021
-    # without the terminal cost the finite horizon's law converges to the infinite-horizon one as N grows, slowly:
-    # the integral's closed-loop pole is slow (measured 1.47, 1.33, 0.083 at N = 5, 20, 60; 0.061, 0.056 at 120, 200)
-    errs = [_rel_error(NMPC(ls, NMPCOptions(N=N, terminal="none")), ls, dz) for N in (5, 20, 60)]
+    # with the plain integral (no conditional window) at this deviation, as before the window (measured 0.0063)
+    assert _rel_error(NMPC(ls, NMPCOptions(N=10, integral_window=(np.inf, np.inf))), ls, dz) < 0.01
+    # the default (the conditional integral's window, 2 deg on the attitude: this dz's plan swings the attitude
+    # by degrees through the cable-rate coupling, measured 0.10 here) is linear nearer: dz / 10, measured 0.0017
+    assert _rel_error(NMPC(ls, NMPCOptions(N=10)), ls, dz / 10) < 0.01
+    # without the terminal cost the finite horizon's law converges to the infinite-horizon one as N grows (measured
+    # 1.064, 0.158, 0.057 at N = 5, 20, 60; with the integral's former weight x0.01, whose pole is 10 times slower:
+    # 1.47, 1.33, 0.083)
+    errs = [_rel_error(NMPC(ls, NMPCOptions(N=N, terminal="none")), ls, dz / 10) for N in (5, 20, 60)]
     assert errs[0] > errs[1] > errs[2]
     assert errs[2] < 0.1 and errs[0] > 1.0
 

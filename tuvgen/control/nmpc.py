@@ -3,10 +3,12 @@
 The optimal control problem solved at every sample t_k = k h of the controller (h = 1 / rate):
 
     min  sum_{j<N} h [dz_j' Q_I dz_j + du_j' R_I du_j] + dz_N' P dz_N + sum_j (w1 s_j + w2 s_j^2)
-    s.t. z_0 = (x_hat_k, w_e,k)                      the observer's estimate and the law's integral of r - y
+    s.t. z_0 = (x_hat_k, w_e,k)                      the estimate (nmpc-kalman: the NMPC's own extended Kalman
+                                                      filter, tuvgen.control.nmpc_estimator) and the law's
+                                                      conditional integral of r - y
          z_{j+1} = F(z_j, u_j, r_j)                  multiple shooting: RK4 (SUBSTEPS sub-steps of h / SUBSTEPS)
                                                       of x' = ode(x, u, p) (the generated n = 1 model) and
-                                                      w_e' = r_j - output(x)
+                                                      w_e' = phi(r_j - output(x)), phi(e) = e exp(-(e/c)^2/2)
          |u_j| <= u_limit                             wing-angle limit [rad]
          |u_j - u_{j-1}| <= h wing_rate, u_{-1} = u_{k-1}   wing-rate limit [rad/s] (from the command held now;
                                                       none by default: the ideal wings have none; the loop
@@ -16,7 +18,9 @@ The optimal control problem solved at every sample t_k = k h of the controller (
          s_j >= 0
 
 with dz = (x - x_ref(r_j), w_e), du = u - u_ref(r_j), Q_I, R_I the LQI design's weights with the integral's
-scaled by integral_weight: (x_ref, u_ref)(d) the n = 1 model's equilibrium at
+scaled by integral_weight (default 1: the LQI's own), phi the conditional integration (anti-windup: slope 1 at
+e = 0, so the linearisation is the LQI's; about 0 for |e| >> c, c = integral_window, 0.5 m and 2 deg, so a
+reference step does not wind the integral up), (x_ref, u_ref)(d) the n = 1 model's equilibrium at
 depth d (a table over depth, interpolated linearly), r_j = r(t_k + j h) the reference's depth (its preview),
 and P the Riccati solution of the discrete LQI problem of the same horizon
 step (the exact zero-order-hold discretisation of the LQI's augmented linearisation, stage cost h (Q_I, R_I)):
@@ -65,7 +69,9 @@ class NMPCOptions:
     attitude limit; tension_ratio the soft minimum cable tension as a fraction of the design equilibrium's;
     terminal one of TERMINALS; solver one of SOLVERS; sqp_iter SQP iterations per sample; first_iter those of
     the first (cold) solve; slack (w1, w2) the soft constraints' L1 and L2 weights; qp one of QP_SOLVERS;
-    integral_weight the factor on the LQI's weight of the integral w_e (Q_I's last 2 x 2 block); est_* the
+    integral_weight the factor on the LQI's weight of the integral w_e (Q_I's last 2 x 2 block);
+    integral_window (2,) [m, rad] the conditional integration's widths c: w_e' = e exp(-(e / c)^2 / 2) of the
+    error e = (r - depth, -attitude) (inf: the plain integral); est_* the
     extended Kalman filter's (nmpc-kalman; tuvgen.control.nmpc_estimator): est_sigma_y (2,) [m, rad] the readings'
     noise, est_q (2,) [rad/s^2 / sqrt(Hz)] the rates' process noise, est_sigma_0 (4,) [rad, rad/s] the state's
     uncertainty when the loop closes, est_substeps its RK4 sub-steps per sample."""
@@ -82,7 +88,8 @@ class NMPCOptions:
     first_iter: int = 20
     slack: tuple = (1e3, 1e4)
     qp: str = "daqp"
-    integral_weight: float = 0.01
+    integral_weight: float = 1.0
+    integral_window: tuple = (0.5, math.radians(2.0))
     est_sigma_y: tuple = (0.05, math.radians(0.2))
     est_q: tuple = (0.01, 0.01)
     est_sigma_0: tuple = (math.radians(1.0), math.radians(1.0), math.radians(1.0), math.radians(1.0))
@@ -231,11 +238,11 @@ class NMPC:
         self.x_star, self.u_star = np.asarray(ls.x_star, float), np.asarray(ls.u_star, float)
         self.u_limit = float(ls.data["u_limit"])
         self.Q, self.R = scaled_weights(d, opts)
-        # the integral's weight scaled down: with the LQI's own (1 per m^2 s^2) the terminal cost on w_e dominates
-        # a reference step and the plan pitches the vehicle beyond the attitude limit (measured: -44 deg at 0.5 s
-        # on a 5 m step), with 0.1 (integral pole -0.031 1/s) the cable goes slack within 4.1 s of a 5 m step; 0.01
-        # holds it, but its integral pole is -0.0098 1/s: offsets go slowly and the run horizon (20 time constants,
-        # LoopSetup.T_default) is 2050 s. The targets x_ref(r), u_ref(r) track; the integral only removes offsets
+        # the integral's weight: the LQI's own (integral pole -0.098 1/s, so the run horizon is LoopSetup's
+        # minimum, 300 s). Its windup is what made it unsafe before (x1 with the plain integral and controller B's
+        # filter: the plan pitched to -44 deg on a 5 m step; the weight was scaled by 0.01: pole -0.0098 1/s, T
+        # 2050 s): the conditional integration (integral_window) keeps the integral near zero while the vehicle
+        # is far from the reference. The targets x_ref(r), u_ref(r) track; the integral only removes offsets
         self.eigs = discrete_lqi_eigs(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
         self.K_d, P = discrete_lqi(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
         self.P = P if opts.terminal == "riccati" else opts.h * self.Q
@@ -256,7 +263,7 @@ class NMPC:
         N, NZ, NU, NS, h = o.N, self.NZ, self.NU, self.NS, o.h
         ia = attitude_index(1)
         z, u, r = ca.SX.sym("z", NZ), ca.SX.sym("u", NU), ca.SX.sym("r")
-        f = lambda zz: ca.vertcat(m["ode"](zz[:4], u, pc), ca.vertcat(r, 0) - m["output"](zz[:4], pc))
+        f = lambda zz: ca.vertcat(m["ode"](zz[:4], u, pc), self.integrand(ca.vertcat(r, 0) - m["output"](zz[:4], pc)))
         hs, zz = h / o.substeps, z
         for _ in range(o.substeps):
             k1 = f(zz)
@@ -436,6 +443,17 @@ class NMPC:
                     for j in range(self.opts.N))
         cost = float(self.cost_fn(w, p)) if sol["f"] is None else float(sol["f"])
         return Solution(u, dt, its, str(st.get("return_status", "")), cost, slack)
+
+    def integrand(self, e):
+        """w_e' for the error e = (r - depth [m], -attitude [rad]) (2,), numbers or CasADi: the conditional
+        integration e exp(-(e / c)^2 / 2), c = opts.integral_window: e near the target (slope 1 at 0: the
+        linearisation is the LQI's), about nothing when far from it (a reference step does not wind it up)."""
+        c = self.opts.integral_window
+        if isinstance(e, (ca.SX, ca.MX, ca.DM)):
+            return ca.vertcat(*[e[i] * (1 if math.isinf(c[i]) else ca.exp(-0.5 * (e[i] / c[i]) ** 2))
+                                for i in range(2)])
+        e = np.asarray(e, float)
+        return e * np.exp(-0.5 * (e / np.asarray(c, float)) ** 2)
 
     def observe(self, y, u, x_hat_compiled) -> np.ndarray:
         """The estimate x_hat (4,) the next sample's command uses: the filter's after the reading y (2,) [m, rad]

@@ -216,7 +216,7 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
         samps.append(samp)
         acc = traj[:, -1]
         x_hat = samp[L.slice("x_hat"), -1] = mpc.observe(rd[:2, -1], u_cmd, samp[L.slice("x_hat"), -1])
-        w_e = w_e + h * (np.array([ref(t_k)[0], 0.0]) - rd[:2, -1])
+        w_e = w_e + h * mpc.integrand(np.array([ref(t_k)[0], 0.0]) - rd[:2, -1])  # the NMPC's (conditional)
         if not np.all(np.isfinite(acc[A.slice("s")])) or (on_slack == "stop" and acc[i_slack] <= 0):
             break
         if stop_on_failure and acc[i_peak] > defaults.ATTITUDE_LIMIT:
