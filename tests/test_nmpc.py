@@ -8,7 +8,11 @@
   the end, the attitude within the limit) with every command inside the wing limit and the wing-rate limit;
 - the exported C step (CasADi's code generation of sqpmethod + DAQP) gives the in-process solver's u to 1e-9,
   alone and solving in the loop;
-- from the dissertation's smallest id_max perturbation w0 = (0.5, 0.5, 0, 0) deg nmpc-kalman holds at 10 Hz;
+- from the dissertation's smallest id_max perturbation w0 = (0.5, 0.5, 0, 0) deg nmpc-kalman holds at 10 Hz, and
+  from the sign pattern (-0.5, 0.5, 0.5, 0.5) deg, lost with controller B's filter, it holds and converges, its
+  extended Kalman filter's estimate equal to the plant's state from the third sample on;
+- its offset removal's slowest pole is faster than 0.05 1/s (run horizon 300 s), the conditional integral
+  linear at zero error and about nothing far from it;
 - a solve whose result is not finite holds the command and cold-starts the next;
 - the continuous engine refuses the NMPC in one line.
 """
@@ -80,6 +84,38 @@ def test_nmpc_kalman_holds_the_smallest_idmax_perturbation(ls):
     assert res.t_fail is None and res.peak_attitude < np.radians(45.0)   # measured 24.2 deg
     assert abs(res.y[-1, 0] - ls.depth) < 0.05                           # [m] back at the design depth: measured 0.018
     assert res.nmpc["failed_solves"] == 0
+
+
+def test_nmpc_kalman_holds_and_converges_where_controller_b_s_filter_lost_it(ls):
+    # w0 = (-0.5, 0.5, 0.5, 0.5) deg, an id_max sign pattern: with controller B's continuous Kalman filter run at
+    # 10 Hz the NMPC slackened the cable at 0.4 s (its attitude-rate estimate -22.8 deg/s where the truth's was
+    # +86 after one sample). With its own extended Kalman filter it holds, and the estimate is the plant's state
+    # (the compiled plant, independent of the filter) from the third sample on
+    from tuvgen.hardware.nmpc_loop import run_nmpc
+    res = run_nmpc(ls, None, np.radians([-0.5, 0.5, 0.5, 0.5]), 40.0, timing="ideal")
+    assert res.t_fail is None and res.peak_attitude < np.radians(45.0)   # measured 19.6 deg
+    assert res.tension_min > 0.0                                          # [N] measured 2.0 kN
+    late = res.t >= 0.3 - 1e-9
+    err = np.abs(res.x_hat[late] - res.x[late])
+    assert err[:, :2].max() < np.radians(1.0) and err[:, 2:].max() < np.radians(5.0)  # measured 0.15 deg, 1.8 deg/s
+    assert err[-1].max() < 1e-6
+    # it converges, at the rate of its slowest pole (-0.098 1/s): within the convergence tolerance by 40 s
+    assert res.final_error < 1e-4                                         # [rad, rad/s] measured (at 30 s: 1.2e-4)
+
+
+def test_nmpc_offset_removal_is_fast_enough_for_a_short_horizon(ls):
+    # the integral's pole (the discrete LQI loop of the NMPC's weights: SciPy's DARE) is faster than 0.05 1/s, so
+    # the run horizon (20 time constants) is LoopSetup's minimum, 300 s (with the weight x0.01: -0.0098, 2050 s)
+    from tuvgen import defaults
+    slowest = ls.controller.law.closed_loop_eigs(ls.design).real.max()
+    assert slowest <= -0.05                                               # measured -0.0976 1/s
+    assert ls.T_default == defaults.HORIZON_MIN
+    # the conditional integration: slope 1 at zero error (the linearisation is the LQI's), nothing far from it
+    mpc = NMPC.__new__(NMPC)
+    mpc.opts = NMPCOptions()
+    e = np.array([1e-6, -1e-7])
+    assert np.allclose(mpc.integrand(e), e, rtol=1e-9)
+    assert np.all(np.abs(mpc.integrand(np.array([5.0, np.radians(10.0)]))) < np.array([1e-5, 1e-4]))
 
 
 def test_a_solve_that_is_not_finite_holds_the_command(ls, capfd):
