@@ -43,7 +43,13 @@ from dataclasses import dataclass, field, replace
 import casadi as ca
 import numpy as np
 
-from tuvgen.control.nmpc_design import discrete_lqi, discrete_lqi_eigs, equilibrium_table, scaled_weights
+from tuvgen.control.nmpc_design import (
+    discrete_lqi,
+    discrete_lqi_eigs,
+    equilibrium_table,
+    scaled_weights,
+    servo_augmented,
+)
 from tuvgen.errors import ParameterError
 from tuvgen.model.state import attitude_index
 
@@ -78,7 +84,9 @@ class NMPCOptions:
     error e = (r - depth, -attitude) (inf: the plain integral); est_* the
     extended Kalman filter's (nmpc-kalman; tuvgen.control.nmpc_estimator): est_sigma_y (2,) [m, rad] the readings'
     noise, est_q (2,) [rad/s^2 / sqrt(Hz)] the rates' process noise, est_sigma_0 (4,) [rad, rad/s] the state's
-    uncertainty when the loop closes, est_substeps its RK4 sub-steps per sample."""
+    uncertainty when the loop closes, est_substeps its RK4 sub-steps per sample; servo_tau [s] the wings' servo
+    lag (0: ideal wings; > 0: the plan's state carries the wing angles, delta' = (u - delta) / servo_tau, and the
+    wing-rate limit is the servo's, |u - delta| <= servo_tau wing_rate: its rate limit never clips then)."""
 
     rate: float = 10.0
     N: int = 20
@@ -98,6 +106,7 @@ class NMPCOptions:
     est_q: tuple = (0.01, 0.01)
     est_sigma_0: tuple = (math.radians(1.0), math.radians(1.0), math.radians(1.0), math.radians(1.0))
     est_substeps: int = 4
+    servo_tau: float = 0.0
 
     def __post_init__(self):
         if not (math.isfinite(self.rate) and 1.0 <= self.rate <= 1000.0):
@@ -110,6 +119,8 @@ class NMPCOptions:
             raise ParameterError(f"NMPC solver must be one of {', '.join(SOLVERS)}, got {self.solver!r}")
         if self.qp not in QP_SOLVERS:
             raise ParameterError(f"NMPC qp must be one of {', '.join(QP_SOLVERS)}, got {self.qp!r}")
+        if not (math.isfinite(self.servo_tau) and self.servo_tau >= 0):
+            raise ParameterError(f"NMPC servo_tau must be >= 0 s, got {self.servo_tau:g} s")
         if self.terminal not in TERMINALS:
             raise ParameterError(f"NMPC terminal must be one of {', '.join(TERMINALS)}, got {self.terminal!r}")
         if not (self.wing_rate > 0 and 0 < self.attitude_max < math.pi / 2 and 0 <= self.tension_ratio < 1):
@@ -169,13 +180,20 @@ class NMPC:
         self.x_star, self.u_star = np.asarray(ls.x_star, float), np.asarray(ls.u_star, float)
         self.u_limit = float(ls.data["u_limit"])
         self.Q, self.R = scaled_weights(d, opts)
+        A, B, C = d.lin.A, d.lin.B, d.lin.C
+        self.tau = float(opts.servo_tau)
+        if self.tau > 0:  # the wing angles delta in the state (x, delta, w_e), weighted as the wings are
+            A, B, C = servo_augmented(A, B, C, self.tau)
+            self.Q = np.block([[self.Q[:4, :4], np.zeros((4, 4))], [np.zeros((2, 4)), self.R, np.zeros((2, 2))],
+                               [np.zeros((2, 6)), self.Q[4:, 4:]]])
+            self.NZ = 8
         # the integral's weight: the LQI's own (integral pole -0.098 1/s, so the run horizon is LoopSetup's
         # minimum, 300 s). Its windup is what made it unsafe before (x1 with the plain integral and controller B's
         # filter: the plan pitched to -44 deg on a 5 m step; the weight was scaled by 0.01: pole -0.0098 1/s, T
         # 2050 s): the conditional integration (integral_window) keeps the integral near zero while the vehicle
         # is far from the reference. The targets x_ref(r), u_ref(r) track; the integral only removes offsets
-        self.eigs = discrete_lqi_eigs(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
-        self.K_d, P = discrete_lqi(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
+        self.eigs = discrete_lqi_eigs(A, B, C, self.Q, self.R, opts.h)
+        self.K_d, P = discrete_lqi(A, B, C, self.Q, self.R, opts.h)
         self.P = P if opts.terminal == "riccati" else opts.h * self.Q
         self.T_star = float(self.model["tension"](self.x_star, self.u_star, self.pc)[0])
         self.tension_min = opts.tension_ratio * self.T_star
@@ -184,7 +202,8 @@ class NMPC:
         if getattr(ls.controller.observer, "held", False):
             from tuvgen.control.nmpc_estimator import NMPCEstimator
             self.estimator = NMPCEstimator(self.model, self.pc, self.x_star, opts.h, sigma_y=opts.est_sigma_y,
-                                           q=opts.est_q, sigma_0=opts.est_sigma_0, substeps=opts.est_substeps)
+                                           q=opts.est_q, sigma_0=opts.est_sigma_0, substeps=opts.est_substeps,
+                                           servo_tau=self.tau)
         self._build()
         self.reset()
 
@@ -194,7 +213,10 @@ class NMPC:
         N, NZ, NU, NS, h = o.N, self.NZ, self.NU, self.NS, o.h
         ia = attitude_index(1)
         z, u, r = ca.SX.sym("z", NZ), ca.SX.sym("u", NU), ca.SX.sym("r")
-        f = lambda zz: ca.vertcat(m["ode"](zz[:4], u, pc), self.integrand(ca.vertcat(r, 0) - m["output"](zz[:4], pc)))
+        sv, tau = self.tau > 0, self.tau
+        wings = (lambda zz: zz[4:6]) if sv else (lambda zz: u)  # what the plant feels: the servos' or the command
+        f = lambda zz: ca.vertcat(m["ode"](zz[:4], wings(zz), pc), *([(u - zz[4:6]) / tau] if sv else []),
+                                  self.integrand(ca.vertcat(r, 0) - m["output"](zz[:4], pc)))
         hs, zz = h / o.substeps, z
         for _ in range(o.substeps):
             k1 = f(zz)
@@ -203,7 +225,7 @@ class NMPC:
             k4 = f(zz + hs * k3)
             zz = zz + hs / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         self.F = ca.Function("nmpc_interval", [z, u, r], [zz], ["z", "u", "r"], ["z_next"])
-        ten = ca.Function("nmpc_tension", [z, u], [m["tension"](z[:4], u, pc)[0]])
+        ten = ca.Function("nmpc_tension", [z, u], [m["tension"](z[:4], wings(z), pc)[0]])
         # the problem as an MX graph calling the interval's SX function (F, tension) N times: its derivatives and
         # its generated C hold each once (inlined SX: 25 MB of C for N = 20)
         W, lbw, ubw, G, lbg, ubg = [], [], [], [], [], []
@@ -223,14 +245,16 @@ class NMPC:
             W += [Zs[j], Us[j], Ss[j]]
             lbw += [-inf] * NZ + [-lim] * NU + [0] * NS
             ubw += [inf] * NZ + [lim] * NU + [inf] * NS
-            dz = ca.vertcat(Zs[j][:4] - xr[:, j], Zs[j][4:])
+            dz = ca.vertcat(Zs[j][:4] - xr[:, j], *([Zs[j][4:6] - ur[:, max(j - 1, 0)]] if sv else []), Zs[j][-2:])
             dv = Us[j] - ur[:, j]
             J += h * (ca.bilin(Q, dz, dz) + ca.bilin(R, dv, dv))
             J += w1 * ca.sum1(Ss[j]) + w2 * ca.sumsqr(Ss[j])
             G.append(Zs[j + 1] - self.F(Zs[j], Us[j], rp[j]))
             lbg += [0] * NZ
             ubg += [0] * NZ
-            G.append(Us[j] - (up if j == 0 else Us[j - 1]))
+            # the rate limit: the command's steps, or with a servo its lag's rate (u - delta) / tau
+            G.append(Us[j] - Zs[j][4:6] if sv else Us[j] - (up if j == 0 else Us[j - 1]))
+            du = tau * o.wing_rate if sv else h * o.wing_rate
             lbg += [-du] * NU
             ubg += [du] * NU
             # soft limits on the interval's end state: attitude both ways (one slack), tension (the second)
@@ -246,7 +270,7 @@ class NMPC:
         W.append(Zs[N])
         lbw += [-inf] * NZ
         ubw += [inf] * NZ
-        dzN = ca.vertcat(Zs[N][:4] - xr[:, N], Zs[N][4:])
+        dzN = ca.vertcat(Zs[N][:4] - xr[:, N], *([Zs[N][4:6] - ur[:, N - 1]] if sv else []), Zs[N][-2:])
         J += ca.bilin(P, dzN, dzN)
         w, g = ca.vertcat(*W), ca.vertcat(*G)
         p = ca.vertcat(z0p, up, rp, ca.vec(xr), ca.vec(ur))
@@ -303,6 +327,8 @@ class NMPC:
         """Forget the warm start (the next step is a cold, first_iter-iteration solve) and, with estimator, start
         the filter again at x* (a new run)."""
         self.w_guess = None
+        if estimator:  # a new run: the servos start at u* (tuvgen.hardware.sampled.initial_loop_state)
+            self.delta = self.delta_k = self.u_star.copy()
         if estimator and self.estimator is not None:
             self.estimator.reset()
         self.lam_x = np.zeros(self.nw)
@@ -341,6 +367,8 @@ class NMPC:
         now u_prev (2,) [rad] and the reference depths over the horizon r_depths (N+1,) [m]."""
         import time
         z0, u_prev = np.asarray(z0, float), np.asarray(u_prev, float)
+        if self.tau > 0 and z0.size == 6:  # the loop's (x_hat, w_e): the wing angles from the servo model
+            z0 = np.concatenate([z0[:4], self.delta, z0[4:]])
         p = self.parameters(z0, u_prev, r_depths)
         cold = self.w_guess is None
         w0 = self.initial_guess(z0, u_prev) if cold else self.shifted(self.w_guess)
@@ -366,6 +394,7 @@ class NMPC:
             # never a NaN to the servos (nor the untouched warm start CasADi returns when an evaluation gave NaN):
             # hold the command, and forget the warm start (NaN multipliers with it), not the estimate
             self.reset(estimator=False)
+            self._servo(u_prev)
             return Solution(u_prev.copy(), dt, its, str(st.get("return_status", "")) + " (not finite: held)",
                             math.nan, math.nan, failed=True)
         self.w_guess, self.lam_x, self.lam_g = w, np.array(sol["lam_x"]).ravel(), np.array(sol["lam_g"]).ravel()
@@ -373,7 +402,15 @@ class NMPC:
         slack = max(float(np.max(w[self.NZ + self.NU + j * self.stride:self.NZ + self.NU + j * self.stride + 2]))
                     for j in range(self.opts.N))
         cost = float(self.cost_fn(w, p)) if sol["f"] is None else float(sol["f"])
+        self._servo(u)
         return Solution(u, dt, its, str(st.get("return_status", "")), cost, slack)
+
+    def _servo(self, u):
+        """The servo model's wing angles over the sample with the command u held (exact first-order lag): delta_k
+        (the sample's start, for the filter) and delta (its end, the next plan's)."""
+        self.delta_k = self.delta.copy()
+        if self.tau > 0:
+            self.delta = u + (self.delta - u) * math.exp(-self.opts.h / self.tau)
 
     def integrand(self, e):
         """w_e' for the error e = (r - depth [m], -attitude [rad]) (2,), numbers or CasADi: the conditional
@@ -392,7 +429,7 @@ class NMPC:
         x_hat_compiled (nmpc-hgo)."""
         if self.estimator is None:
             return np.asarray(x_hat_compiled, float)
-        return self.estimator.update(y, u)
+        return self.estimator.update(y, u, self.delta_k)
 
     def linear_law(self, z) -> np.ndarray:
         """u* - K_d z (2,) [rad]: the discrete LQI law the NMPC approaches at the design point (tests)."""

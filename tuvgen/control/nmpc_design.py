@@ -79,3 +79,12 @@ def scaled_weights(design, opts) -> tuple[np.ndarray, np.ndarray]:
     Q = np.asarray(design.weights["Q_I"], float).copy()
     Q[4:, 4:] *= opts.integral_weight
     return Q, np.asarray(design.weights["R_I"], float)
+
+
+def servo_augmented(A, B, C, tau: float):
+    """(A, B, C) of the linearisation with the wings' first-order servo lag tau [s] in the state (x, delta):
+    delta' = (u - delta) / tau, the plant driven by delta."""
+    nx, nu = A.shape[0], B.shape[1]
+    As = np.block([[A, B], [np.zeros((nu, nx)), -np.eye(nu) / tau]])
+    Bs = np.vstack([np.zeros((nx, nu)), np.eye(nu) / tau])
+    return As, Bs, np.hstack([C, np.zeros((C.shape[0], nu))])

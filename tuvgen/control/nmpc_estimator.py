@@ -25,28 +25,38 @@ import casadi as ca
 import numpy as np
 
 
-def rk4_flow(model, pc, h: float, substeps: int) -> ca.Function:
-    """F(x (4,), u (2,)) -> (x_next (4,), dF/dx (4, 4)): RK4 over h [s] in `substeps` sub-steps, u held."""
-    x, u = ca.SX.sym("x", 4), ca.SX.sym("u", 2)
-    f = lambda v: model["ode"](v, u, pc)
-    hs, xx = h / substeps, x
+def rk4_flow(model, pc, h: float, substeps: int, servo_tau: float = 0.0) -> ca.Function:
+    """F(x (4,), u (2,), delta (2,)) -> (x_next (4,), dF/dx (4, 4)): RK4 over h [s] in `substeps` sub-steps, the
+    command u held; the plant feels u (servo_tau 0) or the servo's wing angles from delta at the sample's start,
+    delta' = (u - delta) / servo_tau."""
+    x, u, d = ca.SX.sym("x", 4), ca.SX.sym("u", 2), ca.SX.sym("delta", 2)
+    if servo_tau > 0:
+        f = lambda v: ca.vertcat(model["ode"](v[:4], v[4:], pc), (u - v[4:]) / servo_tau)
+        v0 = ca.vertcat(x, d)
+    else:
+        f = lambda v: model["ode"](v, u, pc)
+        v0 = x
+    hs, vv = h / substeps, v0
     for _ in range(substeps):
-        k1 = f(xx)
-        k2 = f(xx + hs / 2 * k1)
-        k3 = f(xx + hs / 2 * k2)
-        k4 = f(xx + hs * k3)
-        xx = xx + hs / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return ca.Function("nmpc_ekf_flow", [x, u], [xx, ca.jacobian(xx, x)], ["x", "u"], ["x_next", "F_x"])
+        k1 = f(vv)
+        k2 = f(vv + hs / 2 * k1)
+        k3 = f(vv + hs / 2 * k2)
+        k4 = f(vv + hs * k3)
+        vv = vv + hs / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    xx = vv[:4]
+    return ca.Function("nmpc_ekf_flow", [x, u, d], [xx, ca.jacobian(xx, x)], ["x", "u", "delta"], ["x_next", "F_x"])
 
 
 class NMPCEstimator:
     """The extended Kalman filter of one NMPC (module docstring). x_star (4,) [rad, rad/s] its start; pc the
     model's parameters; h [s] the sample period; sigma_y (2,) [m, rad]; q (2,) [rad/s^2 / sqrt(Hz)] the rates'
-    process noise; sigma_0 (4,) [rad, rad/s]; substeps of RK4 per sample."""
+    process noise; sigma_0 (4,) [rad, rad/s]; substeps of RK4 per sample; servo_tau [s] the wings' servo lag
+    (0: ideal wings)."""
 
-    def __init__(self, model, pc, x_star, h: float, *, sigma_y, q, sigma_0, substeps: int = 4):
+    def __init__(self, model, pc, x_star, h: float, *, sigma_y, q, sigma_0, substeps: int = 4,
+                 servo_tau: float = 0.0):
         pc = ca.DM(np.asarray(pc, float))
-        self.flow = rk4_flow(model, pc, h, substeps)
+        self.flow = rk4_flow(model, pc, h, substeps, servo_tau)
         x = ca.SX.sym("x", 4)
         y = model["output"](x, pc)
         self.out = ca.Function("nmpc_ekf_output", [x], [y, ca.jacobian(y, x)])
@@ -61,10 +71,10 @@ class NMPCEstimator:
         self.x = self.x_star.copy() if x0 is None else np.asarray(x0, float).copy()
         self.P = self.P0.copy()
 
-    def update(self, y, u) -> np.ndarray:
-        """Take the reading y (2,) [m, rad] at t_k and the command u (2,) [rad] held over the sample; return
-        x_hat_k+1|k (4,), the estimate the command at t_k+1 uses. A non-finite reading is not taken (the
-        estimate is only predicted)."""
+    def update(self, y, u, delta=None) -> np.ndarray:
+        """Take the reading y (2,) [m, rad] at t_k and the command u (2,) [rad] held over the sample (delta (2,)
+        [rad] the servos' wing angles at t_k, with a servo); return x_hat_k+1|k (4,), the estimate the command
+        at t_k+1 uses. A non-finite reading is not taken (the estimate is only predicted)."""
         y = np.asarray(y, float)
         yh, C = (np.array(v) for v in self.out(self.x))
         if np.all(np.isfinite(y)):
@@ -75,7 +85,8 @@ class NMPCEstimator:
             P_u = IKC @ self.P @ IKC.T + K @ self.R @ K.T  # Joseph: stays symmetric positive definite
         else:
             x_u, P_u = self.x, self.P
-        xn, F = (np.array(v) for v in self.flow(x_u, np.asarray(u, float)))
+        u = np.asarray(u, float)
+        xn, F = (np.array(v) for v in self.flow(x_u, u, u if delta is None else np.asarray(delta, float)))
         self.x, self.P = xn.ravel(), F @ P_u @ F.T + self.Qd
         return self.x.copy()
 
@@ -83,7 +94,7 @@ class NMPCEstimator:
         """The continuous-time equivalents log(lambda) / h [1/s] of the steady filter's error dynamics at the
         design point, (I - K C) F_x's eigenvalues with K from the filter's discrete Riccati equation."""
         from scipy.linalg import solve_discrete_are
-        _, F = (np.array(v) for v in self.flow(self.x_star, np.asarray(u_star, float)))
+        _, F = (np.array(v) for v in self.flow(self.x_star, np.asarray(u_star, float), np.asarray(u_star, float)))
         _, C = (np.array(v) for v in self.out(self.x_star))
         P = solve_discrete_are(F.T, C.T, self.Qd, self.R)  # the predicted covariance's fixed point
         K = P @ C.T @ np.linalg.inv(C @ P @ C.T + self.R)

@@ -64,7 +64,7 @@ def nmpc_options(opts, hw: Hardware):
     servo, the servo's rate limit as the wing-rate limit (the tighter of the two): the constraint is the
     actuator's, and ideal wings have none (NMPCOptions.wing_rate)."""
     rate = opts.wing_rate if hw.servo is None else min(opts.wing_rate, hw.servo.rate_limit)
-    return opts.replace(rate=hw.rate, wing_rate=rate)
+    return opts.replace(rate=hw.rate, wing_rate=rate, servo_tau=0.0 if hw.servo is None else hw.servo.tau)
 
 
 def nmpc_hardware(ls, hw: Hardware | None = None) -> Hardware:
