@@ -11,6 +11,8 @@
 - from the dissertation's smallest id_max perturbation w0 = (0.5, 0.5, 0, 0) deg nmpc-kalman holds at 10 Hz, and
   from the sign pattern (-0.5, 0.5, 0.5, 0.5) deg, lost with controller B's filter, it holds and converges, its
   extended Kalman filter's estimate equal to the plant's state from the third sample on;
+- with a servo (0.1 s, 60 deg/s) it holds (w0 = (0.5, 0.5, 0, 0) deg), and the compiled servo moves as the
+  unclipped lag of its commands (its plan keeps the servo's rate limit);
 - its offset removal's slowest pole is faster than 0.05 1/s (run horizon 300 s), the conditional integral
   linear at zero error and about nothing far from it;
 - a solve whose result is not finite holds the command and cold-starts the next;
@@ -101,6 +103,24 @@ def test_nmpc_kalman_holds_and_converges_where_controller_b_s_filter_lost_it(ls)
     assert err[-1].max() < 1e-6
     # it converges, at the rate of its slowest pole (-0.098 1/s): within the convergence tolerance by 40 s
     assert res.final_error < 1e-4                                         # [rad, rad/s] measured (at 30 s: 1.2e-4)
+
+
+def test_nmpc_with_a_servo_plans_the_servo(ls):
+    # a 0.1 s, 60 deg/s servo at 10 Hz: with ideal wings in its model the NMPC diverged from w0 = (0.5, 0.5, 0, 0)
+    # deg (72 deg at 1.8 s); its plan and filter now carry the servo's lag and keep |u - delta| <= tau rate
+    import math
+
+    from tuvgen.hardware.nmpc_loop import run_nmpc
+    from tuvgen.hardware.spec import Hardware, Servo
+    hw = Hardware(rate=10.0, servo=Servo(tau=0.1, rate_limit=math.radians(60.0)))
+    res = run_nmpc(ls, hw, np.radians([0.5, 0.5, 0.0, 0.0]), 10.0, timing="ideal")
+    assert res.t_fail is None and res.peak_attitude < np.radians(15.0)   # measured 10.0 deg
+    assert res.tension_max < 2.0 * 5100.0                                 # [N] measured 5.9 kN (T* 5.1 kN)
+    # the compiled servo (RK4 of its clipped rate law) moved as the unclipped first-order lag of the commands:
+    # its rate limit never clipped (u_cmd[k + 1] is the command held over the sample that ends at t[k + 1])
+    delta, cmd, a = res.u, res.u_cmd, math.exp(-0.1 / 0.1)
+    lag = cmd[1:] + (delta[:-1] - cmd[1:]) * a
+    assert np.abs(delta[1:] - lag).max() < 1e-6                           # [rad]
 
 
 def test_nmpc_offset_removal_is_fast_enough_for_a_short_horizon(ls):
