@@ -78,14 +78,15 @@ def test_nmpc_holds_a_5_m_step_within_its_limits(ls):
 
 def test_nmpc_kalman_holds_the_smallest_idmax_perturbation(ls):
     # the dissertation's smallest id_max perturbation (id1 = 0.5 deg, id2 = 0 deg/s) at the default 10 Hz: with
-    # a 60 deg/s wing-rate limit the NMPC diverged here (72 deg at 1.0 s; also at 20 and 30 Hz): the Kalman
-    # filter's initial transient (its attitude-rate estimate 26 deg/s after one sample, the truth's 3.5 deg/s)
-    # needs wing rates the limit denies; ideal wings have none (NMPCOptions.wing_rate)
+    # a 60 deg/s wing-rate limit and controller B's filter the NMPC diverged here (72 deg at 1.0 s; also at 20
+    # and 30 Hz): that filter's initial transient (its attitude-rate estimate 26 deg/s after one sample, the
+    # truth's 3.5 deg/s) needed wing rates the limit denied; ideal wings have none (NMPCOptions.wing_rate)
     from tuvgen.hardware.nmpc_loop import run_nmpc
     res = run_nmpc(ls, None, np.radians([0.5, 0.5, 0.0, 0.0]), 15.0, timing="ideal")
-    assert res.t_fail is None and res.peak_attitude < np.radians(45.0)   # measured 24.2 deg
-    assert abs(res.y[-1, 0] - ls.depth) < 0.05                           # [m] back at the design depth: measured 0.018
+    assert res.t_fail is None and res.peak_attitude < np.radians(45.0)   # measured 10.0 deg (B's filter: 24.2)
+    assert abs(res.y[-1, 0] - ls.depth) < 0.05                           # [m] back at the design depth: measured 0.0000
     assert res.nmpc["failed_solves"] == 0
+    assert res.tension_max < 2.0 * 5100.0                                 # [N] measured 5.9 kN (B's filter: ~29 kN)
 
 
 def test_nmpc_kalman_holds_and_converges_where_controller_b_s_filter_lost_it(ls):
