@@ -139,7 +139,8 @@ class NMPCOptions:
         rate = "no wing-rate limit" if math.isinf(self.wing_rate) else \
             f"wing rate <= {math.degrees(self.wing_rate):g} deg/s"
         return (f"NMPC at {self.rate:g} Hz: N = {self.N} intervals x {self.h * 1e3:g} ms ({self.N * self.h:g} s), "
-                f"RK4 {self.substeps} x {self.h / self.substeps * 1e3:g} ms, {rate}, {self.solver}"
+                f"RK4 {self.substeps} x {self.h / self.substeps * 1e3:g} ms, {rate}"
+                + (f" (a servo of {self.servo_tau:g} s in the plan)" if self.servo_tau > 0 else "") + f", {self.solver}"
                 + (f" ({self.sqp_iter} iteration(s) per sample)" if self.solver == "sqp" else ""))
 
 
@@ -342,13 +343,22 @@ class NMPC:
         ur = np.vstack([np.interp(r[:-1], depths, U[:, i]) for i in range(2)])
         return xr, ur
 
+    def full_state(self, z0) -> np.ndarray:
+        """The plan's initial state (NZ,) from the loop's (x_hat, w_e) (6,): with a servo its wing angles (the
+        servo model's, delta) inserted; a full one is returned as it is."""
+        z0 = np.asarray(z0, float)
+        if self.NZ == 8 and z0.size == 6:
+            return np.concatenate([z0[:4], self.delta, z0[4:]])
+        return z0
+
     def parameters(self, z0, u_prev, r_depths) -> np.ndarray:
         xr, ur = self.references(r_depths)
-        return np.concatenate([np.asarray(z0, float), np.asarray(u_prev, float), np.asarray(r_depths, float),
+        return np.concatenate([self.full_state(z0), np.asarray(u_prev, float), np.asarray(r_depths, float),
                                xr.ravel(order="F"), ur.ravel(order="F")])
 
     def initial_guess(self, z0, u_prev) -> np.ndarray:
         """A cold start: the state held at z0, the wings at u_prev, no slack."""
+        z0 = self.full_state(z0)
         blk = np.concatenate([z0, u_prev, np.zeros(self.NS)])
         return np.concatenate([np.tile(blk, self.opts.N), z0])
 
@@ -367,8 +377,7 @@ class NMPC:
         now u_prev (2,) [rad] and the reference depths over the horizon r_depths (N+1,) [m]."""
         import time
         z0, u_prev = np.asarray(z0, float), np.asarray(u_prev, float)
-        if self.tau > 0 and z0.size == 6:  # the loop's (x_hat, w_e): the wing angles from the servo model
-            z0 = np.concatenate([z0[:4], self.delta, z0[4:]])
+        z0 = self.full_state(z0)
         p = self.parameters(z0, u_prev, r_depths)
         cold = self.w_guess is None
         w0 = self.initial_guess(z0, u_prev) if cold else self.shifted(self.w_guess)
