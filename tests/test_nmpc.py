@@ -96,11 +96,11 @@ def test_nmpc_kalman_holds_and_converges_where_controller_b_s_filter_lost_it(ls)
     # (the compiled plant, independent of the filter) from the third sample on
     from tuvgen.hardware.nmpc_loop import run_nmpc
     res = run_nmpc(ls, None, np.radians([-0.5, 0.5, 0.5, 0.5]), 40.0, timing="ideal")
-    assert res.t_fail is None and res.peak_attitude < np.radians(45.0)   # measured 19.6 deg
+    assert res.t_fail is None and res.peak_attitude < np.radians(45.0)   # measured 20.6 deg
     assert res.tension_min > 0.0                                          # [N] measured 2.0 kN
     late = res.t >= 0.3 - 1e-9
     err = np.abs(res.x_hat[late] - res.x[late])
-    assert err[:, :2].max() < np.radians(1.0) and err[:, 2:].max() < np.radians(5.0)  # measured 0.15 deg, 1.8 deg/s
+    assert err[:, :2].max() < np.radians(1.0) and err[:, 2:].max() < np.radians(5.0)  # measured 0.50 deg, 4.3 deg/s
     assert err[-1].max() < 1e-6
     # it converges, at the rate of its slowest pole (-0.098 1/s): within the convergence tolerance by 40 s
     assert res.final_error < 1e-4                                         # [rad, rad/s] measured (at 30 s: 1.2e-4)

@@ -83,7 +83,8 @@ class NMPCOptions:
     integral_window (2,) [m, rad] the conditional integration's widths c: w_e' = e exp(-(e / c)^2 / 2) of the
     error e = (r - depth, -attitude) (inf: the plain integral); est_* the
     extended Kalman filter's (nmpc-kalman; tuvgen.control.nmpc_estimator): est_sigma_y (2,) [m, rad] the readings'
-    noise, est_q (2,) [rad/s^2 / sqrt(Hz)] the rates' process noise, est_sigma_0 (4,) [rad, rad/s] the state's
+    noise it assumes (10 x the sensor file's 0.05 m, 0.2 deg: with those the wings moved at 104 deg/s RMS in that
+    noise, with these 24 deg/s, the depth RMS 1.7 and 1.6 cm, and all 16 id_max patterns at 0.5 deg still hold), est_q (2,) [rad/s^2 / sqrt(Hz)] the rates' process noise, est_sigma_0 (4,) [rad, rad/s] the state's
     uncertainty when the loop closes, est_substeps its RK4 sub-steps per sample; servo_tau [s] the wings' servo
     lag (0: ideal wings; > 0: the plan's state carries the wing angles, delta' = (u - delta) / servo_tau, and the
     wing-rate limit is the servo's, |u - delta| <= servo_tau wing_rate: its rate limit never clips then)."""
@@ -102,7 +103,7 @@ class NMPCOptions:
     qp: str = "daqp"
     integral_weight: float = 1.0
     integral_window: tuple = (0.5, math.radians(2.0))
-    est_sigma_y: tuple = (0.05, math.radians(0.2))
+    est_sigma_y: tuple = (0.5, math.radians(2.0))
     est_q: tuple = (0.01, 0.01)
     est_sigma_0: tuple = (math.radians(1.0), math.radians(1.0), math.radians(1.0), math.radians(1.0))
     est_substeps: int = 4

@@ -15,7 +15,7 @@ The sample k (the loop's convention, tuvgen.hardware.discrete: the command at t_
     x_hat_k+1|k = F(x_hat_k|k, u_k),  P <- F_x P F_x' + Q_d
 
 with F the RK4 (substeps) flow of the generated n = 1 ode over the sample with the command u_k held, F_x its
-Jacobian, C the output's. R = diag(sigma_y^2) the readings' noise (the sensor file's default: 0.05 m, 0.2 deg),
+Jacobian, C the output's. R = diag(sigma_y^2) the readings' noise (NMPCOptions.est_sigma_y: 0.5 m, 2 deg),
 Q_d = h diag(q^2) the model's error per sample (white accelerations on the two rates), P_0 = diag(sigma_0^2) the
 state's uncertainty when the loop closes (x_hat_0 = x*: the design equilibrium).
 """
