@@ -330,7 +330,7 @@ class NMPC:
         the filter again at x* (a new run)."""
         self.w_guess = None
         if estimator:  # a new run: the servos start at u* (tuvgen.hardware.sampled.initial_loop_state)
-            self.delta = self.delta_k = self.u_star.copy()
+            self.delta = self.u_star.copy()
         if estimator and self.estimator is not None:
             self.estimator.reset()
         self.lam_x = np.zeros(self.nw)
@@ -404,7 +404,6 @@ class NMPC:
             # never a NaN to the servos (nor the untouched warm start CasADi returns when an evaluation gave NaN):
             # hold the command, and forget the warm start (NaN multipliers with it), not the estimate
             self.reset(estimator=False)
-            self._servo(u_prev)
             return Solution(u_prev.copy(), dt, its, str(st.get("return_status", "")) + " (not finite: held)",
                             math.nan, math.nan, failed=True)
         self.w_guess, self.lam_x, self.lam_g = w, np.array(sol["lam_x"]).ravel(), np.array(sol["lam_g"]).ravel()
@@ -412,15 +411,7 @@ class NMPC:
         slack = max(float(np.max(w[self.NZ + self.NU + j * self.stride:self.NZ + self.NU + j * self.stride + 2]))
                     for j in range(self.opts.N))
         cost = float(self.cost_fn(w, p)) if sol["f"] is None else float(sol["f"])
-        self._servo(u)
         return Solution(u, dt, its, str(st.get("return_status", "")), cost, slack)
-
-    def _servo(self, u):
-        """The servo model's wing angles over the sample with the command u held (exact first-order lag): delta_k
-        (the sample's start, for the filter) and delta (its end, the next plan's)."""
-        self.delta_k = self.delta.copy()
-        if self.tau > 0:
-            self.delta = u + (self.delta - u) * math.exp(-self.opts.h / self.tau)
 
     def integrand(self, e):
         """w_e' for the error e = (r - depth [m], -attitude [rad]) (2,), numbers or CasADi: the conditional
@@ -436,10 +427,14 @@ class NMPC:
     def observe(self, y, u, x_hat_compiled) -> np.ndarray:
         """The estimate x_hat (4,) the next sample's command uses: the filter's after the reading y (2,) [m, rad]
         and the command u (2,) [rad] held over the sample (nmpc-kalman), or the compiled observer's
-        x_hat_compiled (nmpc-hgo)."""
+        x_hat_compiled (nmpc-hgo). Called once a sample with the command applied (a late one too): with a servo it
+        also advances the servo model's wing angles, the next plan's."""
+        delta_k, u = self.delta.copy(), np.asarray(u, float)
+        if self.tau > 0:  # the servo model's wing angles over the sample with u held (the exact first-order lag)
+            self.delta = u + (self.delta - u) * math.exp(-self.opts.h / self.tau)
         if self.estimator is None:
             return np.asarray(x_hat_compiled, float)
-        return self.estimator.update(y, u, self.delta_k)
+        return self.estimator.update(y, u, delta_k)
 
     def linear_law(self, z) -> np.ndarray:
         """u* - K_d z (2,) [rad]: the discrete LQI law the NMPC approaches at the design point (tests)."""
