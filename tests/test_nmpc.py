@@ -97,7 +97,7 @@ def test_nmpc_kalman_holds_and_converges_where_controller_b_s_filter_lost_it(ls)
     from tuvgen.hardware.nmpc_loop import run_nmpc
     res = run_nmpc(ls, None, np.radians([-0.5, 0.5, 0.5, 0.5]), 40.0, timing="ideal")
     assert res.t_fail is None and res.peak_attitude < np.radians(45.0)   # measured 20.6 deg
-    assert res.tension_min > 0.0                                          # [N] measured 2.0 kN
+    assert res.tension_min > 0.0                                          # [N] measured 1.96 kN
     late = res.t >= 0.3 - 1e-9
     err = np.abs(res.x_hat[late] - res.x[late])
     assert err[:, :2].max() < np.radians(1.0) and err[:, 2:].max() < np.radians(5.0)  # measured 0.50 deg, 4.3 deg/s
