@@ -3,10 +3,12 @@
 The optimal control problem solved at every sample t_k = k h of the controller (h = 1 / rate):
 
     min  sum_{j<N} h [dz_j' Q_I dz_j + du_j' R_I du_j] + dz_N' P dz_N + sum_j (w1 s_j + w2 s_j^2)
-    s.t. z_0 = (x_hat_k, w_e,k)                      the observer's estimate and the law's integral of r - y
+    s.t. z_0 = (x_hat_k, w_e,k)                      the estimate (nmpc-kalman: the NMPC's own extended Kalman
+                                                      filter, tuvgen.control.nmpc_estimator) and the law's
+                                                      conditional integral of r - y
          z_{j+1} = F(z_j, u_j, r_j)                  multiple shooting: RK4 (SUBSTEPS sub-steps of h / SUBSTEPS)
                                                       of x' = ode(x, u, p) (the generated n = 1 model) and
-                                                      w_e' = r_j - output(x)
+                                                      w_e' = phi(r_j - output(x)), phi(e) = e exp(-(e/c)^2/2)
          |u_j| <= u_limit                             wing-angle limit [rad]
          |u_j - u_{j-1}| <= h wing_rate, u_{-1} = u_{k-1}   wing-rate limit [rad/s] (from the command held now;
                                                       none by default: the ideal wings have none; the loop
@@ -16,7 +18,9 @@ The optimal control problem solved at every sample t_k = k h of the controller (
          s_j >= 0
 
 with dz = (x - x_ref(r_j), w_e), du = u - u_ref(r_j), Q_I, R_I the LQI design's weights with the integral's
-scaled by integral_weight: (x_ref, u_ref)(d) the n = 1 model's equilibrium at
+scaled by integral_weight (default 1: the LQI's own), phi the conditional integration (anti-windup: slope 1 at
+e = 0, so the linearisation is the LQI's; about 0 for |e| >> c, c = integral_window, 0.5 m and 2 deg, so a
+reference step does not wind the integral up), (x_ref, u_ref)(d) the n = 1 model's equilibrium at
 depth d (a table over depth, interpolated linearly), r_j = r(t_k + j h) the reference's depth (its preview),
 and P the Riccati solution of the discrete LQI problem of the same horizon
 step (the exact zero-order-hold discretisation of the LQI's augmented linearisation, stage cost h (Q_I, R_I)):
@@ -39,8 +43,18 @@ from dataclasses import dataclass, field, replace
 import casadi as ca
 import numpy as np
 
+from tuvgen.control.nmpc_design import (
+    discrete_lqi,
+    discrete_lqi_eigs,
+    equilibrium_table,
+    scaled_weights,
+    servo_augmented,
+)
 from tuvgen.errors import ParameterError
 from tuvgen.model.state import attitude_index
+
+__all__ = ["NMPC", "NMPCOptions", "Solution", "discrete_lqi", "discrete_lqi_eigs", "equilibrium_table",
+           "scaled_weights"]
 
 SOLVERS = {"sqp": "sqpmethod + the QP solver qp (daqp), warm-started sqp_iter iterations per sample (real-time)",
            "ipopt": "IPOPT to convergence (the reference; not real-time)"}
@@ -65,7 +79,15 @@ class NMPCOptions:
     attitude limit; tension_ratio the soft minimum cable tension as a fraction of the design equilibrium's;
     terminal one of TERMINALS; solver one of SOLVERS; sqp_iter SQP iterations per sample; first_iter those of
     the first (cold) solve; slack (w1, w2) the soft constraints' L1 and L2 weights; qp one of QP_SOLVERS;
-    integral_weight the factor on the LQI's weight of the integral w_e (Q_I's last 2 x 2 block)."""
+    integral_weight the factor on the LQI's weight of the integral w_e (Q_I's last 2 x 2 block);
+    integral_window (2,) [m, rad] the conditional integration's widths c: w_e' = e exp(-(e / c)^2 / 2) of the
+    error e = (r - depth, -attitude) (inf: the plain integral); est_* the
+    extended Kalman filter's (nmpc-kalman; tuvgen.control.nmpc_estimator): est_sigma_y (2,) [m, rad] the readings'
+    noise it assumes (10 x the sensor file's 0.05 m, 0.2 deg: with those the wings moved at 104 deg/s RMS in that
+    noise, with these 24 deg/s, the depth RMS 1.7 and 1.6 cm, and all 16 id_max patterns at 0.5 deg still hold), est_q (2,) [rad/s^2 / sqrt(Hz)] the rates' process noise, est_sigma_0 (4,) [rad, rad/s] the state's
+    uncertainty when the loop closes, est_substeps its RK4 sub-steps per sample; servo_tau [s] the wings' servo
+    lag (0: ideal wings; > 0: the plan's state carries the wing angles, delta' = (u - delta) / servo_tau, and the
+    wing-rate limit is the servo's, |u - delta| <= servo_tau wing_rate: its rate limit never clips then)."""
 
     rate: float = 10.0
     N: int = 20
@@ -79,12 +101,18 @@ class NMPCOptions:
     first_iter: int = 20
     slack: tuple = (1e3, 1e4)
     qp: str = "daqp"
-    integral_weight: float = 0.01
+    integral_weight: float = 1.0
+    integral_window: tuple = (0.5, math.radians(2.0))
+    est_sigma_y: tuple = (0.5, math.radians(2.0))
+    est_q: tuple = (0.01, 0.01)
+    est_sigma_0: tuple = (math.radians(1.0), math.radians(1.0), math.radians(1.0), math.radians(1.0))
+    est_substeps: int = 4
+    servo_tau: float = 0.0
 
     def __post_init__(self):
         if not (math.isfinite(self.rate) and 1.0 <= self.rate <= 1000.0):
             raise ParameterError(f"NMPC rate must be in [1, 1000] Hz, got {self.rate:g} Hz")
-        for name, lo in (("N", 1), ("substeps", 1), ("sqp_iter", 1), ("first_iter", 1)):
+        for name, lo in (("N", 1), ("substeps", 1), ("sqp_iter", 1), ("first_iter", 1), ("est_substeps", 1)):
             v = getattr(self, name)
             if not isinstance(v, int) or v < lo:
                 raise ParameterError(f"NMPC {name} must be an integer >= {lo}, got {v!r}")
@@ -92,6 +120,8 @@ class NMPCOptions:
             raise ParameterError(f"NMPC solver must be one of {', '.join(SOLVERS)}, got {self.solver!r}")
         if self.qp not in QP_SOLVERS:
             raise ParameterError(f"NMPC qp must be one of {', '.join(QP_SOLVERS)}, got {self.qp!r}")
+        if not (math.isfinite(self.servo_tau) and self.servo_tau >= 0):
+            raise ParameterError(f"NMPC servo_tau must be >= 0 s, got {self.servo_tau:g} s")
         if self.terminal not in TERMINALS:
             raise ParameterError(f"NMPC terminal must be one of {', '.join(TERMINALS)}, got {self.terminal!r}")
         if not (self.wing_rate > 0 and 0 < self.attitude_max < math.pi / 2 and 0 <= self.tension_ratio < 1):
@@ -110,81 +140,9 @@ class NMPCOptions:
         rate = "no wing-rate limit" if math.isinf(self.wing_rate) else \
             f"wing rate <= {math.degrees(self.wing_rate):g} deg/s"
         return (f"NMPC at {self.rate:g} Hz: N = {self.N} intervals x {self.h * 1e3:g} ms ({self.N * self.h:g} s), "
-                f"RK4 {self.substeps} x {self.h / self.substeps * 1e3:g} ms, {rate}, {self.solver}"
+                f"RK4 {self.substeps} x {self.h / self.substeps * 1e3:g} ms, {rate}"
+                + (f" (a servo of {self.servo_tau:g} s in the plan)" if self.servo_tau > 0 else "") + f", {self.solver}"
                 + (f" ({self.sqp_iter} iteration(s) per sample)" if self.solver == "sqp" else ""))
-
-
-def discrete_lqi_eigs(A, B, C, Q_I, R_I, h: float) -> np.ndarray:
-    """The continuous-time equivalents log(lambda) / h [1/s] of the discrete LQI loop's eigenvalues lambda (the
-    NMPC's linearisation at the design point): what sets its run horizon."""
-    from scipy.linalg import expm
-    K, _ = discrete_lqi(A, B, C, Q_I, R_I, h)
-    nx, nu = A.shape[0], B.shape[1]
-    AI = np.block([[A, np.zeros((nx, 2))], [-C, np.zeros((2, 2))]])
-    BI = np.vstack([B, np.zeros((2, nu))])
-    M = np.zeros((nx + 2 + nu, nx + 2 + nu))
-    M[:nx + 2, :nx + 2], M[:nx + 2, nx + 2:] = AI, BI
-    E = expm(M * h)
-    lam = np.linalg.eigvals(E[:nx + 2, :nx + 2] - E[:nx + 2, nx + 2:] @ K)
-    return np.log(lam.astype(complex)) / h
-
-
-def discrete_lqi(A, B, C, Q_I, R_I, h: float):
-    """(K_d (2, nx+2), P (nx+2, nx+2)) of the discrete LQI problem: the exact ZOH discretisation over h [s] of
-    z' = [[A, 0], [-C, 0]] z + [[B], [0]] v and stage cost h (z' Q_I z + v' R_I v) (SciPy's DARE)."""
-    from scipy.linalg import expm, solve_discrete_are
-    nx, nu = A.shape[0], B.shape[1]
-    AI = np.block([[A, np.zeros((nx, 2))], [-C, np.zeros((2, 2))]])
-    BI = np.vstack([B, np.zeros((2, nu))])
-    nz = AI.shape[0]
-    M = np.zeros((nz + nu, nz + nu))
-    M[:nz, :nz], M[:nz, nz:] = AI, BI
-    E = expm(M * h)
-    Ad, Bd = E[:nz, :nz], E[:nz, nz:]
-    Qd, Rd = h * np.asarray(Q_I, float), h * np.asarray(R_I, float)
-    P = solve_discrete_are(Ad, Bd, Qd, Rd)
-    K = np.linalg.solve(Rd + Bd.T @ P @ Bd, Bd.T @ P @ Ad)
-    return K, P
-
-
-def equilibrium_table(params, u_star, depth: float, span: float = 60.0, step: float = 1.0):
-    """(depths (m,), X (m, 4), U (m, 2)) of the n = 1 model's equilibria on a grid of `step` [m] around the
-    design depth [m] (+-span, the reachable ones, while the wings stay within 90 deg): the NMPC's targets
-    x_ref(d), u_ref(d), interpolated. At depth d the state is (the cable angle for d, attitude 0, rates 0)
-    (tuvgen.model.equilibrium.cable_angle_for_depth) and u solves the two accelerations ode(x, u)[2:] = 0: Newton
-    on the generated model from the neighbouring depth's u (u_star [rad] at the design depth)."""
-    from tuvgen.errors import TuvgenError
-    from tuvgen.model.equilibrium import cable_angle_for_depth
-    from tuvgen.model.loader import load_model
-    m = load_model(1, backend="vm").f
-    x, u = ca.SX.sym("x", 4), ca.SX.sym("u", 2)
-    acc = m["ode"](x, u, ca.DM(params.vector()))[2:]
-    newton = ca.Function("eq_newton", [x, u], [u - ca.solve(ca.jacobian(acc, u), acc), ca.norm_inf(acc)])
-    rows = {}
-    for sign in (-1, 1):
-        u_k = np.asarray(u_star, float)
-        for i in range(0 if sign < 0 else 1, int(span / step) + 1):
-            d = depth + sign * i * step
-            try:
-                x_k = np.array([cable_angle_for_depth(params, d), 0.0, 0.0, 0.0])
-            except TuvgenError:
-                break
-            for _ in range(30):
-                u_k, res = (np.array(v).ravel() for v in newton(x_k, u_k))
-                if res[0] < 1e-11:
-                    break
-            if not (res[0] < 1e-9 and np.all(np.abs(u_k) < math.pi / 2)):
-                break
-            rows[d] = (x_k, u_k.copy())
-    ds = sorted(rows)
-    return np.array(ds), np.array([rows[d][0] for d in ds]), np.array([rows[d][1] for d in ds])
-
-
-def scaled_weights(design, opts) -> tuple[np.ndarray, np.ndarray]:
-    """(Q (6, 6), R (2, 2)): the LQI design's Q_I, R_I with the integral's block scaled by opts.integral_weight."""
-    Q = np.asarray(design.weights["Q_I"], float).copy()
-    Q[4:, 4:] *= opts.integral_weight
-    return Q, np.asarray(design.weights["R_I"], float)
 
 
 @dataclass
@@ -224,17 +182,30 @@ class NMPC:
         self.x_star, self.u_star = np.asarray(ls.x_star, float), np.asarray(ls.u_star, float)
         self.u_limit = float(ls.data["u_limit"])
         self.Q, self.R = scaled_weights(d, opts)
-        # the integral's weight scaled down: with the LQI's own (1 per m^2 s^2) the terminal cost on w_e dominates
-        # a reference step and the plan pitches the vehicle beyond the attitude limit (measured: -44 deg at 0.5 s
-        # on a 5 m step), with 0.1 (integral pole -0.031 1/s) the cable goes slack within 4.1 s of a 5 m step; 0.01
-        # holds it, but its integral pole is -0.0098 1/s: offsets go slowly and the run horizon (20 time constants,
-        # LoopSetup.T_default) is 2050 s. The targets x_ref(r), u_ref(r) track; the integral only removes offsets
-        self.eigs = discrete_lqi_eigs(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
-        self.K_d, P = discrete_lqi(d.lin.A, d.lin.B, d.lin.C, self.Q, self.R, opts.h)
+        A, B, C = d.lin.A, d.lin.B, d.lin.C
+        self.tau = float(opts.servo_tau)
+        if self.tau > 0:  # the wing angles delta in the state (x, delta, w_e), weighted as the wings are
+            A, B, C = servo_augmented(A, B, C, self.tau)
+            self.Q = np.block([[self.Q[:4, :4], np.zeros((4, 4))], [np.zeros((2, 4)), self.R, np.zeros((2, 2))],
+                               [np.zeros((2, 6)), self.Q[4:, 4:]]])
+            self.NZ = 8
+        # the integral's weight: the LQI's own (integral pole -0.098 1/s, so the run horizon is LoopSetup's
+        # minimum, 300 s). Its windup is what made it unsafe before (x1 with the plain integral and controller B's
+        # filter: the plan pitched to -44 deg on a 5 m step; the weight was scaled by 0.01: pole -0.0098 1/s, T
+        # 2050 s): the conditional integration (integral_window) keeps the integral near zero while the vehicle
+        # is far from the reference. The targets x_ref(r), u_ref(r) track; the integral only removes offsets
+        self.eigs = discrete_lqi_eigs(A, B, C, self.Q, self.R, opts.h)
+        self.K_d, P = discrete_lqi(A, B, C, self.Q, self.R, opts.h)
         self.P = P if opts.terminal == "riccati" else opts.h * self.Q
         self.T_star = float(self.model["tension"](self.x_star, self.u_star, self.pc)[0])
         self.tension_min = opts.tension_ratio * self.T_star
         self.table = equilibrium_table(ls.design_params, self.u_star, ls.depth)
+        self.estimator = None  # nmpc-kalman's filter (the loop runs it); nmpc-hgo's observer is compiled
+        if getattr(ls.controller.observer, "held", False):
+            from tuvgen.control.nmpc_estimator import NMPCEstimator
+            self.estimator = NMPCEstimator(self.model, self.pc, self.x_star, opts.h, sigma_y=opts.est_sigma_y,
+                                           q=opts.est_q, sigma_0=opts.est_sigma_0, substeps=opts.est_substeps,
+                                           servo_tau=self.tau)
         self._build()
         self.reset()
 
@@ -244,7 +215,10 @@ class NMPC:
         N, NZ, NU, NS, h = o.N, self.NZ, self.NU, self.NS, o.h
         ia = attitude_index(1)
         z, u, r = ca.SX.sym("z", NZ), ca.SX.sym("u", NU), ca.SX.sym("r")
-        f = lambda zz: ca.vertcat(m["ode"](zz[:4], u, pc), ca.vertcat(r, 0) - m["output"](zz[:4], pc))
+        sv, tau = self.tau > 0, self.tau
+        wings = (lambda zz: zz[4:6]) if sv else (lambda zz: u)  # what the plant feels: the servos' or the command
+        f = lambda zz: ca.vertcat(m["ode"](zz[:4], wings(zz), pc), *([(u - zz[4:6]) / tau] if sv else []),
+                                  self.integrand(ca.vertcat(r, 0) - m["output"](zz[:4], pc)))
         hs, zz = h / o.substeps, z
         for _ in range(o.substeps):
             k1 = f(zz)
@@ -253,7 +227,7 @@ class NMPC:
             k4 = f(zz + hs * k3)
             zz = zz + hs / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         self.F = ca.Function("nmpc_interval", [z, u, r], [zz], ["z", "u", "r"], ["z_next"])
-        ten = ca.Function("nmpc_tension", [z, u], [m["tension"](z[:4], u, pc)[0]])
+        ten = ca.Function("nmpc_tension", [z, u], [m["tension"](z[:4], wings(z), pc)[0]])
         # the problem as an MX graph calling the interval's SX function (F, tension) N times: its derivatives and
         # its generated C hold each once (inlined SX: 25 MB of C for N = 20)
         W, lbw, ubw, G, lbg, ubg = [], [], [], [], [], []
@@ -273,14 +247,16 @@ class NMPC:
             W += [Zs[j], Us[j], Ss[j]]
             lbw += [-inf] * NZ + [-lim] * NU + [0] * NS
             ubw += [inf] * NZ + [lim] * NU + [inf] * NS
-            dz = ca.vertcat(Zs[j][:4] - xr[:, j], Zs[j][4:])
+            dz = ca.vertcat(Zs[j][:4] - xr[:, j], *([Zs[j][4:6] - ur[:, max(j - 1, 0)]] if sv else []), Zs[j][-2:])
             dv = Us[j] - ur[:, j]
             J += h * (ca.bilin(Q, dz, dz) + ca.bilin(R, dv, dv))
             J += w1 * ca.sum1(Ss[j]) + w2 * ca.sumsqr(Ss[j])
             G.append(Zs[j + 1] - self.F(Zs[j], Us[j], rp[j]))
             lbg += [0] * NZ
             ubg += [0] * NZ
-            G.append(Us[j] - (up if j == 0 else Us[j - 1]))
+            # the rate limit: the command's steps, or with a servo its lag's rate (u - delta) / tau
+            G.append(Us[j] - Zs[j][4:6] if sv else Us[j] - (up if j == 0 else Us[j - 1]))
+            du = tau * o.wing_rate if sv else h * o.wing_rate
             lbg += [-du] * NU
             ubg += [du] * NU
             # soft limits on the interval's end state: attitude both ways (one slack), tension (the second)
@@ -296,7 +272,7 @@ class NMPC:
         W.append(Zs[N])
         lbw += [-inf] * NZ
         ubw += [inf] * NZ
-        dzN = ca.vertcat(Zs[N][:4] - xr[:, N], Zs[N][4:])
+        dzN = ca.vertcat(Zs[N][:4] - xr[:, N], *([Zs[N][4:6] - ur[:, N - 1]] if sv else []), Zs[N][-2:])
         J += ca.bilin(P, dzN, dzN)
         w, g = ca.vertcat(*W), ca.vertcat(*G)
         p = ca.vertcat(z0p, up, rp, ca.vec(xr), ca.vec(ur))
@@ -349,9 +325,14 @@ class NMPC:
         self.compiled = step
         return self
 
-    def reset(self):
-        """Forget the warm start (the next step is a cold, first_iter-iteration solve)."""
+    def reset(self, estimator: bool = True):
+        """Forget the warm start (the next step is a cold, first_iter-iteration solve) and, with estimator, start
+        the filter again at x* (a new run)."""
         self.w_guess = None
+        if estimator:  # a new run: the servos start at u* (tuvgen.hardware.sampled.initial_loop_state)
+            self.delta = self.u_star.copy()
+        if estimator and self.estimator is not None:
+            self.estimator.reset()
         self.lam_x = np.zeros(self.nw)
         self.lam_g = np.zeros(self.ng)
 
@@ -363,13 +344,22 @@ class NMPC:
         ur = np.vstack([np.interp(r[:-1], depths, U[:, i]) for i in range(2)])
         return xr, ur
 
+    def full_state(self, z0) -> np.ndarray:
+        """The plan's initial state (NZ,) from the loop's (x_hat, w_e) (6,): with a servo its wing angles (the
+        servo model's, delta) inserted; a full one is returned as it is."""
+        z0 = np.asarray(z0, float)
+        if self.NZ == 8 and z0.size == 6:
+            return np.concatenate([z0[:4], self.delta, z0[4:]])
+        return z0
+
     def parameters(self, z0, u_prev, r_depths) -> np.ndarray:
         xr, ur = self.references(r_depths)
-        return np.concatenate([np.asarray(z0, float), np.asarray(u_prev, float), np.asarray(r_depths, float),
+        return np.concatenate([self.full_state(z0), np.asarray(u_prev, float), np.asarray(r_depths, float),
                                xr.ravel(order="F"), ur.ravel(order="F")])
 
     def initial_guess(self, z0, u_prev) -> np.ndarray:
         """A cold start: the state held at z0, the wings at u_prev, no slack."""
+        z0 = self.full_state(z0)
         blk = np.concatenate([z0, u_prev, np.zeros(self.NS)])
         return np.concatenate([np.tile(blk, self.opts.N), z0])
 
@@ -388,6 +378,7 @@ class NMPC:
         now u_prev (2,) [rad] and the reference depths over the horizon r_depths (N+1,) [m]."""
         import time
         z0, u_prev = np.asarray(z0, float), np.asarray(u_prev, float)
+        z0 = self.full_state(z0)
         p = self.parameters(z0, u_prev, r_depths)
         cold = self.w_guess is None
         w0 = self.initial_guess(z0, u_prev) if cold else self.shifted(self.w_guess)
@@ -411,8 +402,8 @@ class NMPC:
         w = np.array(sol["x"]).ravel()
         if not np.all(np.isfinite(w)) or st.get("unified_return_status") == "SOLVER_RET_NAN":
             # never a NaN to the servos (nor the untouched warm start CasADi returns when an evaluation gave NaN):
-            # hold the command, and forget the warm start (NaN multipliers with it)
-            self.reset()
+            # hold the command, and forget the warm start (NaN multipliers with it), not the estimate
+            self.reset(estimator=False)
             return Solution(u_prev.copy(), dt, its, str(st.get("return_status", "")) + " (not finite: held)",
                             math.nan, math.nan, failed=True)
         self.w_guess, self.lam_x, self.lam_g = w, np.array(sol["lam_x"]).ravel(), np.array(sol["lam_g"]).ravel()
@@ -421,6 +412,29 @@ class NMPC:
                     for j in range(self.opts.N))
         cost = float(self.cost_fn(w, p)) if sol["f"] is None else float(sol["f"])
         return Solution(u, dt, its, str(st.get("return_status", "")), cost, slack)
+
+    def integrand(self, e):
+        """w_e' for the error e = (r - depth [m], -attitude [rad]) (2,), numbers or CasADi: the conditional
+        integration e exp(-(e / c)^2 / 2), c = opts.integral_window: e near the target (slope 1 at 0: the
+        linearisation is the LQI's), about nothing when far from it (a reference step does not wind it up)."""
+        c = self.opts.integral_window
+        if isinstance(e, (ca.SX, ca.MX, ca.DM)):
+            return ca.vertcat(*[e[i] * (1 if math.isinf(c[i]) else ca.exp(-0.5 * (e[i] / c[i]) ** 2))
+                                for i in range(2)])
+        e = np.asarray(e, float)
+        return e * np.exp(-0.5 * (e / np.asarray(c, float)) ** 2)
+
+    def observe(self, y, u, x_hat_compiled) -> np.ndarray:
+        """The estimate x_hat (4,) the next sample's command uses: the filter's after the reading y (2,) [m, rad]
+        and the command u (2,) [rad] held over the sample (nmpc-kalman), or the compiled observer's
+        x_hat_compiled (nmpc-hgo). Called once a sample with the command applied (a late one too): with a servo it
+        also advances the servo model's wing angles, the next plan's."""
+        delta_k, u = self.delta.copy(), np.asarray(u, float)
+        if self.tau > 0:  # the servo model's wing angles over the sample with u held (the exact first-order lag)
+            self.delta = u + (self.delta - u) * math.exp(-self.opts.h / self.tau)
+        if self.estimator is None:
+            return np.asarray(x_hat_compiled, float)
+        return self.estimator.update(y, u, delta_k)
 
     def linear_law(self, z) -> np.ndarray:
         """u* - K_d z (2,) [rad]: the discrete LQI law the NMPC approaches at the design point (tests)."""

@@ -68,7 +68,7 @@ def nmpc_options(opts, hw: Hardware):
     servo, the servo's rate limit as the wing-rate limit (the tighter of the two): the constraint is the
     actuator's, and ideal wings have none (NMPCOptions.wing_rate)."""
     rate = opts.wing_rate if hw.servo is None else min(opts.wing_rate, hw.servo.rate_limit)
-    return opts.replace(rate=hw.rate, wing_rate=rate)
+    return opts.replace(rate=hw.rate, wing_rate=rate, servo_tau=0.0 if hw.servo is None else hw.servo.tau)
 
 
 def nmpc_hardware(ls, hw: Hardware | None = None) -> Hardware:
@@ -191,6 +191,8 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     smp0 = ssim.outputs(s0, 0.0, pp, pc, c, e0, hwv, d)
     i_s = A.slice("s").start
     xl = slice(i_s + ssim.ctrl_slice.stop - 2, i_s + ssim.ctrl_slice.stop)  # the law's held command in acc
+    # nmpc-kalman's estimate (the NMPC's own filter) is held state in acc too: the record shows what the law used
+    xo = slice(i_s + ssim.ctrl_slice.start, i_s + ssim.ctrl_slice.start + 4) if mpc.estimator is not None else slice(0, 0)
     i_peak, i_slack = A.slice("peak_attitude").start, A.slice("min_tension").start
     u_star = np.asarray(ls.u_star, float)
     N, opts = mpc.opts.N, mpc.opts
@@ -221,13 +223,13 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
                 pending = (sol.u, t_k + tau)
         late[k] = pending is not None
         acc = acc.copy()
-        acc[xl] = u_cmd - u_star
+        acc[xl], acc[xo] = u_cmd - u_star, (x_hat - ls.x_star)[:xo.stop - xo.start]
         traj, samp, rd = ssim.chunk(acc, noise[:, k:k + 1], hz[:, k:k + 1], pp, pc, c, e, hwv, d)
         trajs.append(traj)
         samps.append(samp)
         acc = traj[:, -1]
-        x_hat = samp[L.slice("x_hat"), -1]
-        w_e = w_e + h * (np.array([ref(t_k)[0], 0.0]) - rd[:2, -1])
+        x_hat = samp[L.slice("x_hat"), -1] = mpc.observe(rd[:2, -1], u_cmd, samp[L.slice("x_hat"), -1])
+        w_e = w_e + h * mpc.integrand(np.array([ref(t_k)[0], 0.0]) - rd[:2, -1])  # the NMPC's (conditional)
         if not np.all(np.isfinite(acc[A.slice("s")])) or (on_slack == "stop" and acc[i_slack] <= 0):
             break
         if stop_on_failure and acc[i_peak] > defaults.ATTITUDE_LIMIT:

@@ -87,14 +87,38 @@ def final_setup(ls, schedule):
 
 
 def _snapshot(mpc) -> dict:
-    """The NMPC's mutable numeric state (its warm start and anything else it keeps between steps), copied."""
-    return {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in vars(mpc).items()
+    """The NMPC's mutable numeric state (its warm start and anything else it keeps between steps, its own filter's
+    estimate and covariance), copied."""
+    snap = {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in vars(mpc).items()
             if v is None or isinstance(v, (np.ndarray, float, int, bool))}
+    if mpc.estimator is not None:
+        snap["_estimator"] = (mpc.estimator.x.copy(), mpc.estimator.P.copy())
+    return snap
 
 
 def _restore(mpc, snap: dict) -> None:
     for k, v in snap.items():
-        setattr(mpc, k, v.copy() if isinstance(v, np.ndarray) else v)
+        if k == "_estimator":
+            mpc.estimator.x, mpc.estimator.P = v[0].copy(), v[1].copy()
+        else:
+            setattr(mpc, k, v.copy() if isinstance(v, np.ndarray) else v)
+
+
+def held_state(mpc) -> np.ndarray:
+    """The loop's states the NMPC holds in Python besides w_e: its filter's estimate x_hat_k|k-1 (4,) [rad, rad/s]
+    (nmpc-kalman) and its servo model's wing angles (2,) [rad] (with a servo); empty for neither."""
+    parts = [mpc.estimator.x] if mpc.estimator is not None else []
+    return np.concatenate(parts + ([mpc.delta] if mpc.tau > 0 else []) + [np.zeros(0)])
+
+
+def set_held_state(mpc, v) -> None:
+    """held_state's inverse (the filter's covariance stays as it is: frozen, a first-order-exact choice near the
+    equilibrium, where its change multiplies an innovation of zero)."""
+    i = 0
+    if mpc.estimator is not None:
+        mpc.estimator.x, i = np.array(v[:4], float), 4
+    if mpc.tau > 0:
+        mpc.delta = np.array(v[i:i + 2], float)
 
 
 class Tail:
@@ -110,7 +134,9 @@ class Tail:
 
     def __init__(self, loop: dict, ls, schedule, n_samples: int):
         ssim = loop["ssim"]
-        self.L = dict(loop, xl=slice(ssim.ctrl_slice.stop - 2, ssim.ctrl_slice.stop))  # the held command in s
+        est = loop["mpc"].estimator is not None  # nmpc-kalman: its filter's estimate is held in s too (the record's)
+        self.L = dict(loop, xl=slice(ssim.ctrl_slice.stop - 2, ssim.ctrl_slice.stop),  # the held command in s
+                      xo=slice(ssim.ctrl_slice.start, ssim.ctrl_slice.start + 4) if est else slice(0, 0))
         hw = loop["hw"]
         self.enabled = not hw.noisy and not any(hw.quantum)
         self.t_quiet = quiet_time(ls, schedule)
@@ -145,27 +171,33 @@ class Tail:
 
     # ------------------------------------------------------------------ the sample map
     def _G(self, xi, t, c, d, snap):
-        """One sample from xi = (s, w_e) with the NMPC's state set to snap: (xi_next, u (2,), solution)."""
+        """One sample from xi = (s, w_e, held_state) with the NMPC's state set to snap: (xi_next, u (2,),
+        solution); the loop's per-sample body (nmpc_loop.run_nmpc) without noise or sea."""
         L, ssim, mpc = self.L, self.L["ssim"], self.L["mpc"]
         A, Ls = ssim.acc, ssim.samples
         ns = ssim.ns
-        s, w_e = xi[:ns], xi[ns:]
+        s, w_e, held = xi[:ns], xi[ns:ns + 2], xi[ns + 2:]
         _restore(mpc, snap)
+        set_held_state(mpc, held)
         if self.law == "converged":
-            mpc.reset()  # the next step is cold: sqp iterations until converged (or first_iter)
-        x_hat = ssim.outputs(s, t, L["pp"], L["pc"], c, L["e"], L["hwv"], d)[Ls.slice("x_hat")]
+            mpc.reset(estimator=False)  # the next step is cold: sqp iterations until converged (or first_iter)
+        x_hat = (mpc.estimator.x.copy() if mpc.estimator is not None else
+                 ssim.outputs(s, t, L["pp"], L["pc"], c, L["e"], L["hwv"], d)[Ls.slice("x_hat")])
         u_prev = L["u_star"] + s[L["xl"]]
         h, N = L["h"], mpc.opts.N
         sol = mpc.step(np.concatenate([x_hat, w_e]), u_prev, L["ref"](t + h * np.arange(N + 1)))
         s_in = s.copy()
         s_in[L["xl"]] = sol.u - L["u_star"]
+        s_in[L["xo"]] = (x_hat - mpc.x_star)[:L["xo"].stop - L["xo"].start]
         acc = A.pack(s=s_in, t=t, peak_attitude=0.0, min_vx=np.inf, min_tension=np.inf, max_tension=-np.inf,
                      max_tow_tension=-np.inf)
-        traj, _, rd = ssim.chunk(acc, np.zeros((2, 1)), np.zeros((SIGNAL_ROWS, 1)), L["pp"], L["pc"], c,
-                                 L["e"], L["hwv"], d)
+        traj, samp, rd = ssim.chunk(acc, np.zeros((2, 1)), np.zeros((SIGNAL_ROWS, 1)), L["pp"], L["pc"], c,
+                                    L["e"], L["hwv"], d)
         s_next = np.asarray(traj[A.slice("s"), -1], float)
-        w_next = w_e + h * (np.array([L["ref"](t)[0], 0.0]) - np.asarray(rd[:2, -1], float).ravel())
-        return np.concatenate([s_next, w_next]), np.asarray(sol.u, float), sol
+        y = np.asarray(rd[:2, -1], float).ravel()
+        mpc.observe(y, sol.u, samp[Ls.slice("x_hat"), -1])  # the filter's and the servo model's next state
+        w_next = w_e + h * mpc.integrand(np.array([L["ref"](t)[0], 0.0]) - y)
+        return np.concatenate([s_next, w_next, held_state(mpc)]), np.asarray(sol.u, float), sol
 
     def _jacobian(self, xi, t, c, d, snap, g=None, u=None):
         """(J, Du, ok): the Jacobians of G and of the command at xi by central differences (g, u None), or by forward
@@ -214,7 +246,7 @@ class Tail:
         ssim = self.L["ssim"]
         A, ns = ssim.acc, ssim.ns
         t = float(acc[A.slice("t").start])
-        xi0 = np.concatenate([np.asarray(acc[A.slice("s")], float), np.asarray(w_e, float)])
+        xi0 = np.concatenate([np.asarray(acc[A.slice("s")], float), np.asarray(w_e, float), held_state(self.L["mpc"])])
         xi, snap, self.evals = xi0.copy(), snap0, 0
         refused = (None, "a constraint is active (a slack, or the wings beyond 90 % of their limit)")
         # Newton on G(xi) - xi = 0 with a forward-difference Jacobian, kept while the residual at least halves per
@@ -275,8 +307,8 @@ class Tail:
         if refused:
             return None, refused
         k_last = len(ks) - 1
-        return {"t": t, "s_T": xi[:ns] + dxi[k_last, :ns], "s_eq": xi[:ns], "w_e_T": xi[ns:] + dxi[k_last, ns:],
-                "w_e_eq": xi[ns:], "samples_predicted": int(K), "spectral_radius": rho, "evaluations": evals}, ""
+        return {"t": t, "s_T": xi[:ns] + dxi[k_last, :ns], "s_eq": xi[:ns], "w_e_T": xi[ns:ns + 2] + dxi[k_last, ns:ns + 2],
+                "w_e_eq": xi[ns:ns + 2], "samples_predicted": int(K), "spectral_radius": rho, "evaluations": evals}, ""
 
     def _along(self, xi, dxi, J, Du, c) -> str:
         """Why the prediction leaves the region where it is linear ("" if it does not): the command (and its
