@@ -134,6 +134,8 @@ def test_nmpc_offset_removal_is_fast_enough_for_a_short_horizon(ls):
     # the conditional integration: slope 1 at zero error (the linearisation is the LQI's), nothing far from it
     mpc = NMPC.__new__(NMPC)
     mpc.opts = NMPCOptions()
+    assert np.array_equal(mpc.integrand(np.array([5.0, 0.2])), [5.0, 0.2])   # the default: the plain integral
+    mpc.opts = NMPCOptions(integral_window=(0.5, np.radians(2.0)))
     e = np.array([1e-6, -1e-7])
     assert np.allclose(mpc.integrand(e), e, rtol=1e-9)
     assert np.all(np.abs(mpc.integrand(np.array([5.0, np.radians(10.0)]))) < np.array([1e-5, 1e-4]))

@@ -25,7 +25,7 @@ from tuvgen.model import params
 C2 = params.case("C2")
 W_ID = np.radians([0.5, 0.5, 0.0, 0.0])      # the smallest id_max pattern [rad, rad/s]
 W_SMALL = np.radians([0.01, 0.01, 0.0, 0.0])
-T = 36.0                                     # [s]: 360 samples at 10 Hz (T_default is 2050 s)
+T = 36.0                                     # [s]: 360 samples at 10 Hz (T_default is 300 s)
 
 
 @pytest.fixture(scope="module")
@@ -52,11 +52,11 @@ def test_predicted_state_at_T_agrees_with_the_simulation(runs):
         assert abs(p.final_error - f.final_error) < 1e-5
         assert p.status == f.status and p.reason.split(":")[0] == f.reason.split(":")[0]
         assert tail["spectral_radius"] < 1.0
-    # the id_max pattern leaves the tail's radius (the Kalman filter's transient) and comes back before it is
-    # predicted; the small one is predicted from its first samples
+    # the id_max pattern leaves the tail's radius (the filter's transient) and comes back before it is predicted;
+    # the small one is predicted once the NMPC's filter's covariance has settled (measured 0.6 s)
     assert pred[0].nmpc["tail"]["predicted_from_s"] > 5.0 and pred[1].nmpc["tail"]["predicted_from_s"] < 1.0
-    # the verdicts are not the same trivially: the integral's slow pole (-0.0098 1/s) leaves the id_max run short
-    # of convergence at 36 s, the small one converges
+    # the verdicts are not the same trivially: the integral's pole (-0.098 1/s) leaves the id_max run short of
+    # convergence at 36 s (measured 6.3e-4), the small one converges (1.2e-5)
     assert full[0].status is Status.NOT_CONVERGED and full[1].status is Status.CONVERGED
 
 
@@ -87,21 +87,22 @@ def test_the_tail_refuses_a_short_horizon_noisy_sensors_and_wings_near_their_lim
     from tuvgen.hardware.spec import Hardware
     # a horizon too short for the loop's faster modes to decay after the prediction's start (after a 0.5 m
     # reference change its error at 11 s was 4.9e-5, measured): refused once, for good, and simulated to T
-    short = run_nmpc(ls, None, W_SMALL, 10.5, timing="ideal", finish="predict")
+    # (measured: the id_max pattern, tried at 5.7 s, |mu| 0.9720 a sample, 143 samples left)
+    short = run_nmpc(ls, None, W_ID, 20.0, timing="ideal", finish="predict")
     att = short.nmpc["tail"]["attempts"]
     assert len(att) == 1 and "faster modes" in att[0]["outcome"], att
-    assert short.t[-1] == pytest.approx(10.5) and "linearisation" not in short.criterion
+    assert short.t[-1] == pytest.approx(20.0) and "linearisation" not in short.criterion
     noisy = Hardware(rate=10.0, sigma=(0.01, np.radians(0.05)), source="test")
     r = run_nmpc(ls, noisy, W_SMALL, 3.0, timing="ideal", finish="predict")
     assert r.nmpc["tail"]["attempts"] == [] and "linearisation" not in r.criterion
     assert r.t[-1] == pytest.approx(3.0)                        # simulated to T
     # wings at u* = 3.86 deg with a 4.2 deg limit: beyond 90 % of it, a constraint may act: tried, refused, simulated
     tight = tuvgen.setup(C2, 1, "nmpc-kalman", u_limit=np.radians(4.2))
-    r = run_nmpc(tight, None, W_SMALL, 10.5, timing="ideal", finish="predict")
+    r = run_nmpc(tight, None, W_SMALL, 20.0, timing="ideal", finish="predict")
     att = r.nmpc["tail"]["attempts"]
-    # at 0.1 s (the next would be 10 s later, with fewer samples left than an attempt costs)
+    # once the filter has settled (the next would be 10 s later, with fewer samples left than an attempt costs)
     assert len(att) == 1 and "constraint" in att[0]["outcome"], att
-    assert r.t[-1] == pytest.approx(10.5) and "linearisation" not in r.criterion
+    assert r.t[-1] == pytest.approx(20.0) and "linearisation" not in r.criterion
 
 
 def test_a_heaving_tow_point_with_predict_is_refused(ls):

@@ -18,9 +18,9 @@ The optimal control problem solved at every sample t_k = k h of the controller (
          s_j >= 0
 
 with dz = (x - x_ref(r_j), w_e), du = u - u_ref(r_j), Q_I, R_I the LQI design's weights with the integral's
-scaled by integral_weight (default 1: the LQI's own), phi the conditional integration (anti-windup: slope 1 at
-e = 0, so the linearisation is the LQI's; about 0 for |e| >> c, c = integral_window, 0.5 m and 2 deg, so a
-reference step does not wind the integral up), (x_ref, u_ref)(d) the n = 1 model's equilibrium at
+scaled by integral_weight (default 1: the LQI's own), phi the integrand: the plain integral by default, or a
+conditional integration (slope 1 at e = 0, so the linearisation is the LQI's; about 0 for |e| >> c,
+c = integral_window), (x_ref, u_ref)(d) the n = 1 model's equilibrium at
 depth d (a table over depth, interpolated linearly), r_j = r(t_k + j h) the reference's depth (its preview),
 and P the Riccati solution of the discrete LQI problem of the same horizon
 step (the exact zero-order-hold discretisation of the LQI's augmented linearisation, stage cost h (Q_I, R_I)):
@@ -102,7 +102,7 @@ class NMPCOptions:
     slack: tuple = (1e3, 1e4)
     qp: str = "daqp"
     integral_weight: float = 1.0
-    integral_window: tuple = (0.5, math.radians(2.0))
+    integral_window: tuple = (math.inf, math.inf)
     est_sigma_y: tuple = (0.5, math.radians(2.0))
     est_q: tuple = (0.01, 0.01)
     est_sigma_0: tuple = (math.radians(1.0), math.radians(1.0), math.radians(1.0), math.radians(1.0))
@@ -192,8 +192,11 @@ class NMPC:
         # the integral's weight: the LQI's own (integral pole -0.098 1/s, so the run horizon is LoopSetup's
         # minimum, 300 s). Its windup is what made it unsafe before (x1 with the plain integral and controller B's
         # filter: the plan pitched to -44 deg on a 5 m step; the weight was scaled by 0.01: pole -0.0098 1/s, T
-        # 2050 s): the conditional integration (integral_window) keeps the integral near zero while the vehicle
-        # is far from the reference. The targets x_ref(r), u_ref(r) track; the integral only removes offsets
+        # 2050 s). With its own filter the plain integral is safe (a 5 m step: peak attitude 10.1 deg, converged at
+        # 120 s), and it is the one that removes a mismatched plant's offset: with a conditional integration of
+        # widths 0.5 m, 2 deg (integral_window) the integral stalls where the offset is wider than the window
+        # (hydro x0.9 payload x1.2: max|x - x_eq| 0.30 at 120 s, x0.8 x1.5: 0.075; plain: 2e-9, 6e-8). The targets
+        # x_ref(r), u_ref(r) track; the integral removes offsets
         self.eigs = discrete_lqi_eigs(A, B, C, self.Q, self.R, opts.h)
         self.K_d, P = discrete_lqi(A, B, C, self.Q, self.R, opts.h)
         self.P = P if opts.terminal == "riccati" else opts.h * self.Q

@@ -126,7 +126,7 @@ def summary(solve_times, late, opts, hw, failed=()) -> dict:
 
 
 def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=(), heave=None, gusts=None,
-             seed: int | None = None, on_slack: str = "stop", stop_on_failure: bool = False,
+             on_slack: str = "stop", stop_on_failure: bool = False,
              timing: str = "measured", mpc=None, finish: str = "simulate") -> NMPCResult:
     """One run of the NMPC controller of setup `ls` (an nmpc-* controller) on hardware hw (None: ideal at the
     NMPC's default rate; otherwise the NMPC is built for hw's rate) from w0 (4,) [rad, rad/s] to T [s] (default ls.T_default).
@@ -160,6 +160,10 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
                              f"interval is the sample period); give its rate", field="rate")
     T = check_horizon(ls.T_default if T is None else T)
     check_schedule(ls, schedule, T)
+    for sw in schedule:  # a reference change is honoured; another design is not the NMPC's to switch to
+        if sw.ls.design_digest != ls.design_digest:
+            raise ParameterError(f"switch at {sw.t:g} s: the NMPC has no design to switch to (its targets cover "
+                                 f"every depth); give a reference change instead", field="switch")
     check_build_up(T, [heave], [gusts])
     if getattr(heave, "surge", None) is not None and not heave.surge.is_still:
         raise ParameterError("the NMPC loop does not take the ship's surge yet: drop [ship] surge_rao")
@@ -183,7 +187,7 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     acc0 = acc.copy()
     n_samples = max(1, math.ceil(T * hw.rate - 1e-9))
     from tuvgen.hardware.sensors import NoiseStream
-    noise = NoiseStream(hw.sigma, hw.seed if seed is None else seed).take(n_samples)
+    noise = NoiseStream(hw.sigma, hw.seed).take(n_samples)  # another noise realisation: hw.replace(seed=...)
     hz = np.vstack([_sampled._signal_samples(heave, h, n_samples), _sampled._signal_samples(gusts, h, n_samples)])
     zi, gi = ENVIRONMENT.slice("z0").start, ENVIRONMENT.slice("gust").start
     e0 = e.copy()

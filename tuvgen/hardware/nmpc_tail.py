@@ -62,6 +62,10 @@ from tuvgen.hardware.sampled import SIGNAL_ROWS
 from tuvgen.loop.vectors import CONTROLLER_DATA
 from tuvgen.model.state import attitude_index
 
+P_SETTLED = 1e-3      # the filter's covariance has settled: within this (relative, largest entry) of the steady
+# one of its linearisation at the estimate (the discrete Riccati equation's solution); the prediction freezes it,
+# and one frozen early gives another loop (from a 0.01 deg pattern at 1.9 s: faster modes that the settled
+# filter's loop does not have)
 RETRY_S = 10.0        # simulated seconds between two attempts (the engine's 10 chunks)
 FD_STEP = 1e-6        # central differences: the step relative to max(1, |xi_i|) (truncation ~1e-12, rounding ~1e-10)
 NEWTON_ITER = 40      # iterations on G(xi) - xi = 0 (each re-freezes the warm start: linear convergence, see _predict)
@@ -152,12 +156,32 @@ class Tail:
         """Whether to try at sample k_done (acc the loop's accumulator at t = k_done h): after the quiet time, not
         before the next retry, with no late command pending, the plant within PREDICT_RADIUS of the end
         equilibrium and at least MIN_LEFT samples left."""
-        if not self.enabled or pending is not None or k_done < self.next_try or self.n_samples - k_done < MIN_LEFT:
+        if not self.enabled:
+            return False
+        if pending is not None or k_done < self.next_try or self.n_samples - k_done < MIN_LEFT:
             return False
         A = self.L["ssim"].acc
         t = float(acc[A.slice("t").start])
         x = np.asarray(acc[A.slice("s")][:self.nx], float)
-        return t > self.t_quiet + 1e-9 and bool(np.max(np.abs(x - self.x_end)) < defaults.PREDICT_RADIUS)
+        if not (t > self.t_quiet + 1e-9 and bool(np.max(np.abs(x - self.x_end)) < defaults.PREDICT_RADIUS)):
+            return False
+        return self._filter_settled(acc)
+
+    def _filter_settled(self, acc) -> bool:
+        """nmpc-kalman: whether its filter's covariance is its steady one (P_SETTLED), which the prediction freezes
+        (its gain is then the one the loop keeps); True for an NMPC without its own filter."""
+        from scipy.linalg import solve_discrete_are
+        est = self.L["mpc"].estimator
+        if est is None:
+            return True
+        u = self.L["u_star"] + np.asarray(acc[self.L["ssim"].acc.slice("s")], float)[self.L["xl"]]
+        _, F = (np.array(v) for v in est.flow(est.x, u, u))
+        _, C = (np.array(v) for v in est.out(est.x))
+        try:
+            P_ss = solve_discrete_are(F.T, C.T, est.Qd, est.R)  # the a-priori covariance's fixed point
+        except (ValueError, np.linalg.LinAlgError):
+            return False
+        return bool(np.max(np.abs(est.P - P_ss)) <= P_SETTLED * np.max(np.abs(P_ss)))
 
     def report(self, predicted: dict | None) -> dict:
         """What the tail did, for the run's JSON: its attempts (t [s], outcome), and where it predicted, from when

@@ -20,9 +20,9 @@ from tuvgen.errors import ParameterError
 from tuvgen.loop.controllers.registry import Controller, FeedbackLaw, register
 from tuvgen.loop.observers import HighGainObserver, Observer
 
-NMPC_TOOLS = ("simulate", "idmax", "montecarlo", "compare", "export")
-"""The tools that run an NMPC controller (through tuvgen.hardware.nmpc_loop; the track and robustness tools keep
-A and B, their studies run it inside compare); the others refuse it."""
+NMPC_TOOLS = ("simulate", "idmax", "track", "robustness", "montecarlo", "hardware", "compare", "export")
+"""The tools that run an NMPC controller (through tuvgen.hardware.nmpc_loop); the others (roa: the continuous
+engine's) refuse it."""
 
 
 class NMPCLaw(FeedbackLaw):
