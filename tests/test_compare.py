@@ -34,10 +34,12 @@ def test_which_controller_where_names_the_best_and_what_each_loses_against_a():
          "mc_depth_rms_m": 0.0073, "min_stable_rate_hz": 29.4}
     fl = {**base, "controller": "fl-hgo", "id_max_deg": [0.2, 0.2], "ramp_ascending_dd_max": 0,
           "ramp_descending_dd_max": 38, "robustness_failures": 8, "mc_depth_rms_m": 0.043, "min_stable_rate_hz": 11.2}
-    lines = which_where([a, fl])
+    gs = {**a, "controller": "gs-hgo", "mc_depth_rms_m": 0.0073 + 1e-9}   # A's to 1e-9 m: a tie, not a loss
+    lines = which_where([a, fl, gs])
+    assert "- gs-hgo: wins on nothing; loses on nothing" in lines
+    assert "- at-sea depth RMS [m]: best 0.0073 (lqi-hgo, gs-hgo)" in lines
     assert "- descending ramp reach [m]: best 38 (fl-hgo)" in lines
-    assert "- at-sea depth RMS [m]: best 0.0073 (lqi-hgo)" in lines
-    assert "- Monte-Carlo success [-]: best 1 (lqi-hgo, fl-hgo)" in lines        # a tie names both
+    assert "- Monte-Carlo success [-]: best 1 (lqi-hgo, fl-hgo, gs-hgo)" in lines   # a tie names them all
     row = next(s for s in lines if s.startswith("- fl-hgo:"))
     wins, loses = row.split("; loses on ")
     assert "descending ramp reach 38 vs 28" in wins and "smallest stable rate 11.2 vs 29.4" in wins

@@ -186,17 +186,24 @@ def _value(e, key):
     return None if v is None or (isinstance(v, float) and math.isnan(v)) else v
 
 
+def _same(a, b) -> bool:
+    """Equal as the table shows them (3 significant digits): gs-hgo's sea RMS 0.0072589 m is A's to 1e-9 m, and
+    is neither a win nor a loss."""
+    return math.isclose(a, b, rel_tol=5e-4, abs_tol=0.0)
+
+
 def which_where(entries: list[dict]) -> list[str]:
     """The section "Which controller where" as Markdown lines, from the entries alone: per test the best
     controller(s) and value; per controller, the tests it wins and loses against A (REFERENCE), when A is among them
-    (a state-feedback law has no rate; a law without an integrator no ramp: those are left out, not counted)."""
+    (a state-feedback law has no rate; a law without an integrator no ramp: those are left out, not counted; values
+    equal to the digits the table shows are ties)."""
     lines = ["## Which controller where", ""]
     for key, what, more in TESTS:
         vals = [(e["controller"], _value(e, key)) for e in entries if _value(e, key) is not None]
         if not vals:
             continue
         best = (max if more else min)(v for _, v in vals)
-        who = [c for c, v in vals if v == best]
+        who = [c for c, v in vals if _same(v, best)]
         lines.append(f"- {what}: best {_fmt(best)} ({', '.join(who)})")
     ref = next((e for e in entries if e["controller"] == REFERENCE), None)
     if ref is not None:
@@ -207,7 +214,7 @@ def which_where(entries: list[dict]) -> list[str]:
             wins, loses = [], []
             for key, what, more in TESTS:
                 a, b = _value(ref, key), _value(e, key)
-                if a is None or b is None or a == b:
+                if a is None or b is None or _same(a, b):
                     continue
                 (wins if (b > a) == more else loses).append(f"{what.split(' [')[0]} {_fmt(b)} vs {_fmt(a)}")
             lines.append(f"- {e['controller']}: wins on {'; '.join(wins) or 'nothing'}; loses on "
