@@ -25,7 +25,7 @@ sys.path.insert(0, str(ROOT))
 
 from tuvgen.control.nmpc import NMPC
 from tuvgen.hardware import nmpc_export as X
-from tuvgen.hardware.nmpc_loop import nmpc_for, run_nmpc
+from tuvgen.hardware.nmpc_loop import run_nmpc
 from tuvgen.loop.setup import setup, with_reference
 from tuvgen.model.params import case
 
@@ -62,11 +62,11 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     ls = setup(case("C2"), 1, "nmpc-kalman")
     opts = ls.controller.law.opts.replace(rate=a.rate)
-    mpc = nmpc_for(ls, opts)
+    mpc = NMPC(ls, opts)  # CasADi's solver in this process (nmpc_for would give the loops' compiled step)
     target = ls.depth - 5.0
     from tuvgen.hardware.spec import Hardware
     t0 = time.perf_counter()
-    res = run_nmpc(with_reference(ls, target), Hardware(rate=a.rate), np.zeros(4), a.T)
+    res = run_nmpc(with_reference(ls, target), Hardware(rate=a.rate), np.zeros(4), a.T, mpc=mpc)
     wall = time.perf_counter() - t0
     loop = res.solve_time[1:][np.isfinite(res.solve_time[1:])]
     cases = record_inputs(mpc, res, ls, target)
