@@ -212,8 +212,9 @@ def body(a, prog: str = PROG) -> int:
     cache_dir()  # an unsafe compiled-code cache is the only line, not after the progress line
     if getattr(ctrl.law, "sampled_only", False):  # the NMPC runs in its own sampled loop (tuvgen.hardware.nmpc_loop)
         from tuvgen.hardware.nmpc_loop import run_nmpc
-        if W0 is not None or a.method is not None or a.h is not None:
-            raise ParameterError(f"{ctrl.name}: --w0-file, --method and --h are not available for the NMPC (its own "
+        if W0 is not None or a.method is not None or a.h is not None or a.rtol is not None or a.atol is not None:
+            raise ParameterError(f"{ctrl.name}: --w0-file, --method, --rtol, --atol and --h are not available for the "
+                                 f"NMPC (its own "
                                  f"sampled loop: one run, the plant's RK4 step at most 1 ms)")
         res = run_nmpc(ls, hw, np.radians(w0), T, schedule=schedule, heave=heave, gusts=gusts, on_slack=a.on_slack,
                        stop_on_failure=a.stop_on_failure)

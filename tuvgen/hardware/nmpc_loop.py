@@ -53,7 +53,7 @@ def nmpc_for(ls, opts=None):
     from tuvgen.control.nmpc import NMPC
     from tuvgen.hardware.nmpc_native import native_step
     opts = opts or ls.controller.law.opts
-    key = (ls.design_params.digest(), ls.design_digest, float(ls.data["u_limit"]), opts)
+    key = (ls.design_params.digest(), ls.design_digest, float(ls.depth), float(ls.data["u_limit"]), opts)
     if key not in _NMPCS:
         while len(_NMPCS) >= 8:
             _NMPCS.pop(next(iter(_NMPCS)))
@@ -288,6 +288,9 @@ def run_nmpc_batch(ls, W0, T=None, *, schedule=(), heave=None, gusts=None, on_sl
     if timing == "ideal":
         from tuvgen.hardware.nmpc_pool import default_workers, run_batch
         workers = default_workers() if workers is None else workers
+        import multiprocessing
+        if multiprocessing.current_process().daemon:  # a Dask worker (daemonic): it may not have children
+            workers = 1
         if workers > 1 and len(W0) > 1:
             return run_batch(ls, hw, W0, T, per_run, workers)
     with _RUN_LOCK:  # one NMPC run at a time per process: its warm start is state, and its solve time is measured

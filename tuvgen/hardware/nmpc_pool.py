@@ -63,7 +63,7 @@ def run_batch(ls, hw, W0, T, per_run, workers: int) -> list:
     (the run's keywords: schedule, heave, gusts, on_slack, stop_on_failure, finish), on `workers` processes; the
     results in W0's order."""
     jobs = [(ls, hw, w, T, kw) for w, kw in zip(W0, per_run)]
-    size = min(int(workers), len(jobs))
+    size = int(workers)  # one kept pool per size asked for (a map of fewer jobs than workers is fine)
     try:
         return list(_pool(size).map(_one, jobs))
     except BrokenProcessPool:  # a worker died (killed, out of memory): the next batch starts a new pool

@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 import os
 from concurrent.futures import ThreadPoolExecutor
+from itertools import chain
 
 import numpy as np
 
@@ -139,14 +140,14 @@ def sweep(params, controllers, rates, noises, *, hardware: Hardware | None = Non
     # the NMPC's runs one after the other, after the others (its solve times are measured: runs beside it would
     # slow it), the compiled sampled loops on every core
     with ThreadPoolExecutor(workers) as ex:  # the compiled chunks release the GIL
-        for cell, ok, rd, ra in list(ex.map(work, jobs)) + [work(j) for j in nmpc_jobs]:
+        for cell, ok, rd, ra in chain(ex.map(work, jobs), (work(j) for j in nmpc_jobs)):
             cell["runs"] += 1
             cell["held"] += int(ok)
             if ok:
                 cell["_rms"].append((rd, ra))
             done += 1
             if progress:
-                progress(done, len(jobs))
+                progress(done, len(jobs) + len(nmpc_jobs))
     for cell in cells:
         rms = cell.pop("_rms")
         if cell["runs"]:

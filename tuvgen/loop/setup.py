@@ -241,6 +241,8 @@ def with_reference(ls: LoopSetup, depth: float, slope: float = 0.0, t0: float = 
     # of its design's settling (a law that takes r as given: 0, the horizon unchanged)
     was = float(r[0] + C0["r_slope"] * max(C0["t_r1"] - C0["t_r0"], 0.0))
     extra = ls.controller.law.reference_time(was, target)
+    if extra > 0:  # a ramp slower than the law's rate limit: the reference itself takes its ramp's time
+        extra = max(extra, t1 - t0)
     base = _horizon(ls.controller, ls.design) if ls.design is not None else ls.T_default
     T_default = max(ls.T_default, base + extra) if extra > 0 else ls.T_default
     E = ENVIRONMENT.unpack(ls.e)

@@ -187,9 +187,9 @@ def _value(e, key):
 
 
 def _same(a, b) -> bool:
-    """Equal as the table shows them (3 significant digits): gs-hgo's sea RMS 0.0072589 m is A's to 1e-9 m, and
-    is neither a win nor a loss."""
-    return math.isclose(a, b, rel_tol=5e-4, abs_tol=0.0)
+    """Equal as the table shows them (_fmt's 3 significant digits): gs-hgo's sea RMS 0.0072589 m is A's to 1e-9 m,
+    and is neither a win nor a loss."""
+    return _fmt(a) == _fmt(b)
 
 
 def which_where(entries: list[dict]) -> list[str]:

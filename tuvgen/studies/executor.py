@@ -124,7 +124,8 @@ def simulate_specs(specs: list[dict], workers: int | None = None, stop_on_failur
         # hardware map, compare's timing run
         from tuvgen.hardware.nmpc_loop import run_nmpc_batch
         return ls, run_nmpc_batch(ls, W0, T, schedule=events, heave=heave, gusts=gusts, stop_on_failure=stop_on_failure,
-                                  on_slack=spec0.get("on_slack", "continue"), finish=spec0["finish"], timing="ideal")
+                                  on_slack=spec0.get("on_slack", "continue"), finish=spec0["finish"], timing="ideal",
+                                  workers=workers)  # 1 on the executor's threads and on Dask: in this process
     sim = _simulator(spec0["n"], spec0["controller"], spec0.get("cable"), spec0.get("method"), spec0.get("rtol"),
                      spec0.get("atol"))
     res = simulate_batch(sim, ls, W0, T, schedule=events, workers=workers, finish=spec0["finish"],
