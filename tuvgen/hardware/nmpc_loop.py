@@ -125,6 +125,31 @@ def summary(solve_times, late, opts, hw, failed=()) -> dict:
     # whatever the timing; late_samples: those that held an earlier command (none with timing "ideal")
 
 
+def held_slices(ssim, mpc) -> tuple[slice, slice]:
+    """(xl, xo) in the compiled sample's loop state s: the law's held command's deviation from u* (2,) [rad] and
+    nmpc-kalman's held estimate's deviation from x* (4,) [rad, rad/s] (empty for an NMPC without its own filter)."""
+    cs = ssim.ctrl_slice
+    return slice(cs.stop - 2, cs.stop), (slice(cs.start, cs.start + 4) if mpc.estimator is not None else slice(0, 0))
+
+
+def advance(ssim, mpc, acc, u_cmd, x_hat, noise_k, signal_k, args, r_k: float):
+    """One sample with the command u_cmd (2,) [rad] held: the per-sample body the run and its linear tail
+    (tuvgen.hardware.nmpc_tail) share. The command and the estimate x_hat (4,) the law used are written into the
+    compiled sample's state (held_slices), one compiled sample runs (noise_k (2, 1), signal_k the heave and gust
+    rows (., 1), args = (pp, pc, c, e, hwv, d)), the NMPC's observer (and servo model) take the reading, and its
+    integrand at the reference r_k [m] now is integrated over the sample. Returns (traj, samp, x_hat_next (4,),
+    dw_e (2,) [m s, rad s]); samp's last x_hat is the estimate the next command uses."""
+    A, L = ssim.acc, ssim.samples
+    xl, xo = held_slices(ssim, mpc)
+    acc = acc.copy()
+    s = acc[A.slice("s")]  # a view: the writes below are acc's
+    s[xl], s[xo] = u_cmd - mpc.u_star, (x_hat - mpc.x_star)[:xo.stop - xo.start]
+    traj, samp, rd = ssim.chunk(acc, noise_k, signal_k, *args)
+    y = np.asarray(rd[:2, -1], float).ravel()
+    x_next = samp[L.slice("x_hat"), -1] = mpc.observe(y, u_cmd, samp[L.slice("x_hat"), -1])
+    return traj, samp, np.asarray(x_next, float), mpc.opts.h * mpc.integrand(np.array([r_k, 0.0]) - y)
+
+
 def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=(), heave=None, gusts=None,
              on_slack: str = "stop", stop_on_failure: bool = False,
              timing: str = "measured", mpc=None, finish: str = "simulate") -> NMPCResult:
@@ -193,10 +218,6 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
     e0 = e.copy()
     e0[zi:zi + 3], e0[gi:gi + 3] = hz[0:3, 0], hz[6:9, 0]
     smp0 = ssim.outputs(s0, 0.0, pp, pc, c, e0, hwv, d)
-    i_s = A.slice("s").start
-    xl = slice(i_s + ssim.ctrl_slice.stop - 2, i_s + ssim.ctrl_slice.stop)  # the law's held command in acc
-    # nmpc-kalman's estimate (the NMPC's own filter) is held state in acc too: the record shows what the law used
-    xo = slice(i_s + ssim.ctrl_slice.start, i_s + ssim.ctrl_slice.start + 4) if mpc.estimator is not None else slice(0, 0)
     i_peak, i_slack = A.slice("peak_attitude").start, A.slice("min_tension").start
     u_star = np.asarray(ls.u_star, float)
     N, opts = mpc.opts.N, mpc.opts
@@ -226,14 +247,11 @@ def run_nmpc(ls, hw: Hardware | None, w0, T: float | None = None, *, schedule=()
             else:
                 pending = (sol.u, t_k + tau)
         late[k] = pending is not None
-        acc = acc.copy()
-        acc[xl], acc[xo] = u_cmd - u_star, (x_hat - ls.x_star)[:xo.stop - xo.start]
-        traj, samp, rd = ssim.chunk(acc, noise[:, k:k + 1], hz[:, k:k + 1], pp, pc, c, e, hwv, d)
+        traj, samp, x_hat, dw = advance(ssim, mpc, acc, u_cmd, x_hat, noise[:, k:k + 1], hz[:, k:k + 1],
+                                        (pp, pc, c, e, hwv, d), ref(t_k)[0])
         trajs.append(traj)
         samps.append(samp)
-        acc = traj[:, -1]
-        x_hat = samp[L.slice("x_hat"), -1] = mpc.observe(rd[:2, -1], u_cmd, samp[L.slice("x_hat"), -1])
-        w_e = w_e + h * mpc.integrand(np.array([ref(t_k)[0], 0.0]) - rd[:2, -1])  # the NMPC's (conditional)
+        acc, w_e = traj[:, -1], w_e + dw
         if not np.all(np.isfinite(acc[A.slice("s")])) or (on_slack == "stop" and acc[i_slack] <= 0):
             break
         if stop_on_failure and acc[i_peak] > defaults.ATTITUDE_LIMIT:

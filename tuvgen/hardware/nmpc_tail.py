@@ -58,6 +58,7 @@ import math
 import numpy as np
 
 from tuvgen import defaults
+from tuvgen.hardware.nmpc_loop import advance, held_slices
 from tuvgen.hardware.sampled import SIGNAL_ROWS
 from tuvgen.loop.vectors import CONTROLLER_DATA
 from tuvgen.model.state import attitude_index
@@ -138,9 +139,8 @@ class Tail:
 
     def __init__(self, loop: dict, ls, schedule, n_samples: int):
         ssim = loop["ssim"]
-        est = loop["mpc"].estimator is not None  # nmpc-kalman: its filter's estimate is held in s too (the record's)
-        self.L = dict(loop, xl=slice(ssim.ctrl_slice.stop - 2, ssim.ctrl_slice.stop),  # the held command in s
-                      xo=slice(ssim.ctrl_slice.start, ssim.ctrl_slice.start + 4) if est else slice(0, 0))
+        xl, _ = held_slices(ssim, loop["mpc"])
+        self.L = dict(loop, xl=xl)  # the held command in s
         hw = loop["hw"]
         self.enabled = not hw.noisy and not any(hw.quantum)
         self.t_quiet = quiet_time(ls, schedule)
@@ -210,18 +210,12 @@ class Tail:
         u_prev = L["u_star"] + s[L["xl"]]
         h, N = L["h"], mpc.opts.N
         sol = mpc.step(np.concatenate([x_hat, w_e]), u_prev, L["ref"](t + h * np.arange(N + 1)))
-        s_in = s.copy()
-        s_in[L["xl"]] = sol.u - L["u_star"]
-        s_in[L["xo"]] = (x_hat - mpc.x_star)[:L["xo"].stop - L["xo"].start]
-        acc = A.pack(s=s_in, t=t, peak_attitude=0.0, min_vx=np.inf, min_tension=np.inf, max_tension=-np.inf,
+        acc = A.pack(s=s, t=t, peak_attitude=0.0, min_vx=np.inf, min_tension=np.inf, max_tension=-np.inf,
                      max_tow_tension=-np.inf)
-        traj, samp, rd = ssim.chunk(acc, np.zeros((2, 1)), np.zeros((SIGNAL_ROWS, 1)), L["pp"], L["pc"], c,
-                                    L["e"], L["hwv"], d)
+        traj, _, _, dw = advance(ssim, mpc, acc, sol.u, x_hat, np.zeros((2, 1)), np.zeros((SIGNAL_ROWS, 1)),
+                                 (L["pp"], L["pc"], c, L["e"], L["hwv"], d), L["ref"](t)[0])
         s_next = np.asarray(traj[A.slice("s"), -1], float)
-        y = np.asarray(rd[:2, -1], float).ravel()
-        mpc.observe(y, sol.u, samp[Ls.slice("x_hat"), -1])  # the filter's and the servo model's next state
-        w_next = w_e + h * mpc.integrand(np.array([L["ref"](t)[0], 0.0]) - y)
-        return np.concatenate([s_next, w_next, held_state(mpc)]), np.asarray(sol.u, float), sol
+        return np.concatenate([s_next, w_e + dw, held_state(mpc)]), np.asarray(sol.u, float), sol
 
     def _jacobian(self, xi, t, c, d, snap, g=None, u=None):
         """(J, Du, ok): the Jacobians of G and of the command at xi by central differences (g, u None), or by forward
