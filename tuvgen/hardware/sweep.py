@@ -106,10 +106,7 @@ def sweep(params, controllers, rates, noises, *, hardware: Hardware | None = Non
             stable = spectral_radius(ls, hw_rate) < 1.0
             ssim = simulator_for(ls, hw_rate) if stable else None
             for sd, sa in noises:
-                cell = {"controller": ctrl.name, "rate_hz": float(f), "sigma": [sd, sa],
-                        "sigma_attitude_deg": math.degrees(sa), "stable": stable, "f_min_hz": f_min,
-                        "runs": 0, "held": 0, "success": 0.0 if not stable else None,
-                        "rms_depth": math.nan, "rms_attitude": math.nan, "_rms": []}
+                cell = _cell(ctrl.name, f, (sd, sa), stable, f_min)
                 cells.append(cell)
                 if not stable:
                     continue
@@ -158,6 +155,14 @@ def sweep(params, controllers, rates, noises, *, hardware: Hardware | None = Non
     return cells
 
 
+def _cell(name: str, rate: float, sigma, stable, f_min) -> dict:
+    """A map cell before its runs: controller, rate [Hz], sigma (depth [m], attitude [rad]), stable (None: the runs
+    decide), f_min [Hz]; an unstable one has success 0 and no runs."""
+    return {"controller": name, "rate_hz": float(rate), "sigma": list(sigma),
+            "sigma_attitude_deg": math.degrees(sigma[1]), "stable": stable, "f_min_hz": f_min, "runs": 0, "held": 0, "success": 0.0 if stable is False else None,
+            "rms_depth": math.nan, "rms_attitude": math.nan, "_rms": []}
+
+
 def _nmpc_cells(ls, base, rates, noises, seeds, w0_level, jobs) -> list[dict]:
     """The map's cells of an NMPC (runs appended to jobs): built for each rate (its horizon's interval is the
     sample period), so there is no linear stability check before the runs (stable None, f_min None: the runs
@@ -165,10 +170,8 @@ def _nmpc_cells(ls, base, rates, noises, seeds, w0_level, jobs) -> list[dict]:
     cells = []
     for f in rates:
         for sd, sa in noises:
-            cell = {"controller": ls.controller.name, "rate_hz": float(f), "sigma": [sd, sa],
-                    "sigma_attitude_deg": math.degrees(sa), "stable": None, "f_min_hz": None, "runs": 0, "held": 0,
-                    "success": None, "rms_depth": math.nan, "rms_attitude": math.nan, "_rms": [],
-                    "nmpc_overruns": 0, "nmpc_failed_solves": 0, "nmpc_solve_time_p99_s": None}
+            cell = dict(_cell(ls.controller.name, f, (sd, sa), None, None), nmpc_overruns=0, nmpc_failed_solves=0,
+                        nmpc_solve_time_p99_s=None)
             cells.append(cell)
             hw = base.replace(rate=float(f), sigma=(sd, sa))
             jobs += [(cell, None, ls, hw, w0_level * np.array(p, float), seed) for seed in seeds for p in PATTERNS]
