@@ -39,6 +39,14 @@ def step_function(mpc) -> ca.Function:
                        ["w0", "p", "lam_x0", "lam_g0"], ["w", "lam_x", "lam_g", "u"])
 
 
+def step_code(mpc, *, with_header: bool) -> ca.CodeGenerator:
+    """CasADi's code generator holding nmpc_step of NMPC mpc (step_function), C doubles: the export's file and
+    the loops' cached source (tuvgen.hardware.nmpc_native) are this one text."""
+    gen = ca.CodeGenerator(f"{STEP_NAME}.c", {"with_header": with_header, "casadi_real": "double"})
+    gen.add(step_function(mpc))
+    return gen
+
+
 def qp_link(qp: str) -> list[str]:
     """The compiler arguments the generated QP calls need: none for qrqp (CasADi writes its code), DAQP's headers
     and static library as the CasADi wheel bundles them for daqp."""
@@ -56,10 +64,7 @@ def export_nmpc(mpc, out_dir, *, cc: str = "cc", flags=("-O2",)) -> dict:
     (paths). Raises RuntimeError when the compiler fails."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    fn = step_function(mpc)
-    gen = ca.CodeGenerator(f"{STEP_NAME}.c", {"with_header": True, "casadi_real": "double"})
-    gen.add(fn)
-    gen.generate(str(out) + "/")
+    step_code(mpc, with_header=True).generate(str(out) + "/")
     c, hdr, so = out / f"{STEP_NAME}.c", out / f"{STEP_NAME}.h", out / f"{STEP_NAME}.so"
     r = subprocess.run([cc, *flags, "-shared", "-fPIC", str(c), *qp_link(mpc.opts.qp), "-o", str(so), "-lm"],
                        capture_output=True, text=True, check=False)
@@ -128,5 +133,6 @@ __all__ = [
     "export_report",
     "load_step",
     "sample_cases",
+    "step_code",
     "step_function",
 ]

@@ -58,7 +58,7 @@ class NativeStep:
 def native_step(mpc) -> NativeStep | None:
     """The compiled step of NMPC mpc, or None: no C compiler, an IPOPT NMPC (not exported), DAQP's library not
     in this CasADi, or TUVGEN_NMPC_NATIVE=0."""
-    from tuvgen.hardware.nmpc_export import STEP_NAME, qp_link, step_function
+    from tuvgen.hardware.nmpc_export import STEP_NAME, qp_link, step_code
     from tuvgen.model.ccache import cache_source, compile_library, compiler
     if os.environ.get("TUVGEN_NMPC_NATIVE", "1") == "0" or compiler() is None or mpc.opts.solver != "sqp":
         return None
@@ -66,9 +66,8 @@ def native_step(mpc) -> NativeStep | None:
         link = qp_link(mpc.opts.qp)
     except RuntimeError:
         return None  # DAQP's library is not in this CasADi: the in-process solver
-    gen = ca.CodeGenerator(f"{STEP_NAME}.c", {"with_header": False, "casadi_real": "double"})
-    gen.add(step_function(mpc))
-    lib = compile_library(cache_source(f"{STEP_NAME}_{mpc.opts.qp}", gen.dump()), OPT, link=tuple(link))
+    src = cache_source(f"{STEP_NAME}_{mpc.opts.qp}", step_code(mpc, with_header=False).dump())
+    lib = compile_library(src, OPT, link=tuple(link))
     return NativeStep(lib, mpc)
 
 
