@@ -221,17 +221,53 @@ static int lu(int n, double *a, int *piv) { /* column-major, in place, partial p
     return 0;
 }
 
-static void lusolve(int n, const double *restrict a, const int *restrict piv, double *restrict b) {
-    for (int k = 0; k < n; k++) { int p = piv[k]; if (p != k) { double t = b[k]; b[k] = b[p]; b[p] = t; } }
-    for (int k = 0; k < n; k++) {
-        const double bk = b[k], *restrict ak = a + (size_t)k * n;
-        for (int i = k + 1; i < n; i++) b[i] -= ak[i] * bk;
+/* The solve's body, written once and compiled for any n (lusolve_any) and at the loop sizes of the one- and
+   two-segment cable (4 to 12 states) fixed when compiled (lusolve_N, UNROLL): there the compiler unrolls the
+   loops completely and keeps x, the permuted right-hand side, in registers. The back substitution is a chain of
+   divisions, each waiting for the one before; through memory every link of it also waited for a store and its
+   reload (measured: the solves were the integrator's largest own cost at sea, six a Rodas4 step). Every element
+   sees the same operations in the same order in both (no reassociation, no FMA): bit for bit the plain loops. */
+#define SOLVE_BODY(n, x, U)                                                                                         \
+    U for (int k = 0; k < (n); k++) { int p = piv[k]; if (p != k) { double t = b[k]; b[k] = b[p]; b[p] = t; } }    \
+    U for (int i = 0; i < (n); i++) x[i] = b[i];                                                                    \
+    U for (int k = 0; k < (n); k++) {                                                                               \
+        const double bk = x[k], *restrict ak = a + (size_t)k * (n);                                                 \
+        U for (int i = k + 1; i < (n); i++) x[i] -= ak[i] * bk;                                                     \
+    }                                                                                                               \
+    U for (int k = (n) - 1; k >= 0; k--) {                                                                          \
+        const double *restrict ak = a + (size_t)k * (n);                                                            \
+        x[k] /= ak[k];                                                                                              \
+        const double bk = x[k];                                                                                     \
+        U for (int i = 0; i < k; i++) x[i] -= ak[i] * bk;                                                           \
+    }                                                                                                               \
+    U for (int i = 0; i < (n); i++) b[i] = x[i];
+#define NO_UNROLL
+#define UNROLL _Pragma("GCC unroll 16")
+
+static void lusolve_any(int n, const double *restrict a, const int *restrict piv, double *restrict b) {
+    double x[n];
+    SOLVE_BODY(n, x, NO_UNROLL)
+}
+
+#define LUSOLVE_FIXED(N)                                                                                            \
+    static void lusolve_##N(const double *restrict a, const int *restrict piv, double *restrict b) {               \
+        double x[N];                                                                                                \
+        SOLVE_BODY(N, x, UNROLL)                                                                                    \
     }
-    for (int k = n - 1; k >= 0; k--) {
-        const double *restrict ak = a + (size_t)k * n;
-        b[k] /= ak[k];
-        const double bk = b[k];
-        for (int i = 0; i < k; i++) b[i] -= ak[i] * bk;
+LUSOLVE_FIXED(4)
+LUSOLVE_FIXED(6)
+LUSOLVE_FIXED(8)
+LUSOLVE_FIXED(10)
+LUSOLVE_FIXED(12)
+
+static void lusolve(int n, const double *restrict a, const int *restrict piv, double *restrict b) {
+    switch (n) {
+    case 4: lusolve_4(a, piv, b); break;
+    case 6: lusolve_6(a, piv, b); break;
+    case 8: lusolve_8(a, piv, b); break;
+    case 10: lusolve_10(a, piv, b); break;
+    case 12: lusolve_12(a, piv, b); break;
+    default: lusolve_any(n, a, piv, b);
     }
 }
 
