@@ -11,7 +11,11 @@ NativeLoop.call_ns) times the calls a run makes at the study's accuracy (steps, 
 rows counted on 8 runs), over the runs, divided by the 2 cores: what the study costs with the integrator's own
 work, Python and the store at zero.
 
-Usage: python bench/bench_sea.py [--runs 1000] [--ratio-runs 500] [--no-dask] [--out BENCHMARKS_SEA.md]
+With --old REV each study on threads runs twice side by side, on the integrator of commit REV (compiled like this
+tree's, bench/bench_crossing.py's old_driver) and on this tree's, each on a fresh store: the table gains a row per
+controller for the old integrator, and the ratio line its figure.
+
+Usage: python bench/bench_sea.py [--runs 1000] [--ratio-runs 500] [--no-dask] [--old REV] [--out BENCHMARKS_SEA.md]
 Timings are noisy: run on a quiet machine; the ratios in one run are what to compare.
 """
 from __future__ import annotations
@@ -32,6 +36,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from tuvgen import defaults  # noqa: E402
+from tuvgen.loop import adaptive  # noqa: E402
+from tuvgen.studies import executor  # noqa: E402
 from tuvgen.loop.engine import Simulator  # noqa: E402
 from tuvgen.loop.setup import initial_state, setup  # noqa: E402
 from tuvgen.model.params import case  # noqa: E402
@@ -44,6 +50,14 @@ SEA = SeaState(Current(0.3), None, (2.0, 8.0, 3.3), 1, None, "--sea 2:8 --curren
 T_RUN = 431.0  # [s] the issue's horizon per run (the dissertation's 431 s runs)
 W0_STILL = np.radians([3.0, 3.0, 3.0, 3.0])  # the still-water reference runs' deviation (bench_simulate.py's)
 CONTROLLERS = {"A": "lqi-hgo", "B": "lqi-kalman"}
+
+
+def use_driver(lib):
+    """Every loop of this process (the executor's and those made from now on) integrates with lib."""
+    adaptive._DRIVER = lib
+    for sim in executor._SIMS.values():
+        if getattr(sim, "native", None) is not None:
+            sim.native.drv = lib
 
 
 def study(ctrl, runs, scheduler, T):
@@ -115,6 +129,8 @@ def main(argv=None):
     ap.add_argument("--ratio-runs", type=int, default=500, help="runs per controller of the issue's ratio to CVODES "
                     "(default 500; 0: none)")
     ap.add_argument("--no-dask", action="store_true", help="skip the Dask column")
+    ap.add_argument("--old", default=None, help="also run each study on threads on the integrator of this commit "
+                    "(side by side; default: none)")
     ap.add_argument("--floor-only", action="store_true", help="only the floor of each controller's study (printed)")
     ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_SEA.md"), help="the Markdown table to write")
     a = ap.parse_args(argv)
@@ -125,10 +141,23 @@ def main(argv=None):
             print(f"{label} ({ctrl}): {text}; x {a.runs} runs / 2 cores = {cpu * a.runs / 2:.1f} s")
         return
     load0 = os.getloadavg()[0]
+    new_lib = adaptive.driver()
+    if a.old:
+        sys.path.insert(0, str(ROOT / "bench"))
+        from bench_crossing import old_driver
+        old_lib = old_driver(a.old)
+    olds, ratio_old = [], []
     for label, ctrl in CONTROLLERS.items():
         Simulator(1, ctrl, method=defaults.MC_METHOD, rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL)  # compiled
+        if a.old:
+            use_driver(old_lib)
+            t_old, e_old = study(ctrl, a.runs, None, a.T)
+            olds.append((label, ctrl, t_old, STUDY_CPU[-1], e_old))
+            use_driver(new_lib)
         t_thr, e = study(ctrl, a.runs, None, a.T)
         cpu_thr = STUDY_CPU[-1]
+        if a.old and not (e_old["success_probability"] == e["success_probability"] and e_old["metrics"] == e["metrics"]):
+            print(f"{label}: the old and the new integrator's studies differ", file=sys.stderr)
         t_dask, e2 = study(ctrl, a.runs, "local", a.T) if not a.no_dask else (math.nan, e)
         t_cv = cvodes_still(ctrl, a.runs, a.T)
         cpu_cv = STUDY_CPU[-1]
@@ -139,7 +168,14 @@ def main(argv=None):
               file=sys.stderr)
         if a.ratio_runs == a.runs:  # the study above is the ratio's
             ratio.append((t_thr, t_cv, cpu_thr, cpu_cv))
+            if a.old:
+                ratio_old.append((olds[-1][2], olds[-1][3]))
         elif a.ratio_runs:
+            if a.old:
+                use_driver(old_lib)
+                w_old = study(ctrl, a.ratio_runs, None, a.T)[0]
+                ratio_old.append((w_old, STUDY_CPU[-1]))
+                use_driver(new_lib)
             w_sea = study(ctrl, a.ratio_runs, None, a.T)[0]
             c_sea = STUDY_CPU[-1]
             ratio.append((w_sea, cvodes_still(ctrl, a.ratio_runs, a.T), c_sea, STUDY_CPU[-1]))
@@ -156,10 +192,17 @@ def main(argv=None):
              "| controller | study on threads [s] | its CPU [s] | CPU / 2 cores [s] | on Dask, 2 workers [s] | "
              "CVODES still water [s] | its CPU [s] | threads / CVODES | success | runs/s (threads) | Dask = threads |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    by_ctrl = {r[1]: r for r in rows}
     for label, ctrl, t_thr, t_dask, t_cv, e, same, cpu_thr, cpu_cv in rows:
         lines.append(f"| {label} ({ctrl}) | {t_thr:.1f} | {cpu_thr:.1f} | {cpu_thr / 2:.1f} | {t_dask:.1f} | "
                      f"{t_cv:.1f} | {cpu_cv:.1f} | {t_thr / t_cv:.2f} | {100 * e['success_probability']:.1f} % | "
                      f"{a.runs / t_thr:.0f} | {same} |")
+    for label, ctrl, t_old, cpu_old, e_old in olds:
+        same = e_old["success_probability"] == by_ctrl[ctrl][5]["success_probability"] and \
+            e_old["metrics"] == by_ctrl[ctrl][5]["metrics"]
+        lines.append(f"| {label} ({ctrl}), {a.old}'s integrator | {t_old:.1f} | {cpu_old:.1f} | {cpu_old / 2:.1f} | - | "
+                     f"- | - | - | {100 * e_old['success_probability']:.1f} % | {a.runs / t_old:.0f} | "
+                     f"{'same study' if same else 'DIFFERENT study'} |")
     lines += ["", f"Load average at the start: {load0:.1f} (2 cores; other work shares them: the absolute times "
               f"stretch with it, the ratios of one run less).", ""]
     if ratio:
@@ -168,6 +211,11 @@ def main(argv=None):
                      f"over {a.ratio_runs} still-water runs of each: {sea / still:.2f}x (target <= 1.5x); "
                      f"CPU {c_sea:.1f} s "
                      f"against {c_still:.1f} s ({c_sea / c_still:.2f}x; the CVODES loop runs on one thread)")
+        if ratio_old:
+            w_old, c_old = (sum(r[i] for r in ratio_old) for i in range(2))
+            lines.append(f"- the same on {a.old}'s integrator, side by side: {w_old:.1f} s ({w_old / still:.2f}x), CPU "
+                         f"{c_old:.1f} s ({c_old / c_still:.2f}x); this tree's / {a.old}'s: {sea / w_old:.2f} wall, "
+                         f"{c_sea / c_old:.2f} CPU")
     by_label = {r[0]: r for r in rows}
     for label, (cpu, text) in floors.items():
         lines.append(f"- Floor of {label}'s study, the loop functions alone: {text}; x {a.runs} runs / 2 cores = "

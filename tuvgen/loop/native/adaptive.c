@@ -114,33 +114,47 @@ typedef struct {
     double *ebuf; /* a writable copy of e when a signal fills part of it */
     double *de;   /* (n_sig) d e_sig/dt for jac: the moving channels' first, second and third derivative, else 0 */
     double *sigv; /* (sig_m x 4) each channel's value and first three derivatives at sig_t (set_args) */
+    int sig_third; /* 1: sigv holds the third derivatives at sig_t too */
     double sig_t; /* the time sigv and ebuf's signal slots are for (NAN: none yet): a step's last stages, its end's
                      Jacobian and outputs share one time, so the interpolant is evaluated once for them */
 } Ctx;
 
-/* the signal at t: for each channel k, v[4 k .. 4 k + 3] = value and three derivatives from the quintic Hermite
-   interpolant of its nodes (one set of basis polynomials for all channels) */
-static void signal_at(const Opts *o, double t, double *v) {
+/* the signal at t: for each channel k, v[4 k .. 4 k + 2] = value and two derivatives from the quintic Hermite
+   interpolant of its nodes (one set of basis polynomials for all channels: third = 0), or v[4 k + 3] alone, the
+   third derivative (third = 1): only the Jacobian's df/dt needs it, at a time whose values are already in v (its
+   step's last stages), so the stages' and the samples' calls skip its polynomials; the same expressions
+   either way, so the same bits */
+static void signal_at(const Opts *o, double t, double *v, int third) {
     double u = (t - o->sig_t0) / o->sig_dt;
-    long long j = (long long)floor(u);
+    long long j = (long long)u; /* floor(u) for |u| < 2^63, without a call into libm */
+    if ((double)j > u) j--;
     if (j < 0) { j = 0; u = 0; }
     if (j >= o->sig_n - 1) { j = o->sig_n - 2; u = (double)(o->sig_n - 1); }
     double s = u - (double)j, h = o->sig_dt, s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
+    const int m = o->sig_m;
+    const double *a = o->sig + (size_t)3 * m * j, *b = a + 3 * m;
+    if (third) {
+        double F[6] = {-60 + 360 * s - 360 * s2, -36 + 192 * s - 180 * s2, -9 + 36 * s - 30 * s2,
+                       60 - 360 * s + 360 * s2, -24 + 168 * s - 180 * s2, 3 - 24 * s + 30 * s2};
+        for (int k = 0; k < m; k++, a += 3, b += 3, v += 4) {
+            double y[6] = {a[0], h * a[1], h * h * a[2], b[0], h * b[1], h * h * b[2]};
+            double dddp = 0;
+            for (int i = 0; i < 6; i++) dddp += F[i] * y[i];
+            v[3] = dddp / (h * h * h);
+        }
+        return;
+    }
     double H[6] = {1 - 10 * s3 + 15 * s4 - 6 * s5, s - 6 * s3 + 8 * s4 - 3 * s5, 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5,
                    10 * s3 - 15 * s4 + 6 * s5, -4 * s3 + 7 * s4 - 3 * s5, 0.5 * s3 - s4 + 0.5 * s5};
     double D[6] = {-30 * s2 + 60 * s3 - 30 * s4, 1 - 18 * s2 + 32 * s3 - 15 * s4, s - 4.5 * s2 + 6 * s3 - 2.5 * s4,
                    30 * s2 - 60 * s3 + 30 * s4, -12 * s2 + 28 * s3 - 15 * s4, 1.5 * s2 - 4 * s3 + 2.5 * s4};
     double E[6] = {-60 * s + 180 * s2 - 120 * s3, -36 * s + 96 * s2 - 60 * s3, 1 - 9 * s + 18 * s2 - 10 * s3,
                    60 * s - 180 * s2 + 120 * s3, -24 * s + 84 * s2 - 60 * s3, 3 * s - 12 * s2 + 10 * s3};
-    double F[6] = {-60 + 360 * s - 360 * s2, -36 + 192 * s - 180 * s2, -9 + 36 * s - 30 * s2,
-                   60 - 360 * s + 360 * s2, -24 + 168 * s - 180 * s2, 3 - 24 * s + 30 * s2};
-    const int m = o->sig_m;
-    const double *a = o->sig + (size_t)3 * m * j, *b = a + 3 * m;
     for (int k = 0; k < m; k++, a += 3, b += 3, v += 4) {
         double y[6] = {a[0], h * a[1], h * h * a[2], b[0], h * b[1], h * h * b[2]};
-        double p = 0, dp = 0, ddp = 0, dddp = 0;
-        for (int i = 0; i < 6; i++) { p += H[i] * y[i]; dp += D[i] * y[i]; ddp += E[i] * y[i]; dddp += F[i] * y[i]; }
-        v[0] = p; v[1] = dp / h; v[2] = ddp / (h * h); v[3] = dddp / (h * h * h);
+        double p = 0, dp = 0, ddp = 0;
+        for (int i = 0; i < 6; i++) { p += H[i] * y[i]; dp += D[i] * y[i]; ddp += E[i] * y[i]; }
+        v[0] = p; v[1] = dp / h; v[2] = ddp / (h * h);
     }
 }
 
@@ -148,9 +162,10 @@ static void set_args(Ctx *x, double t, const double *s) {
     x->tt = t;
     if (x->ebuf && !(t == x->sig_t)) {
         x->sig_t = t;
+        x->sig_third = 0;
         const double *v = x->sigv;
         double *eb = x->ebuf + x->o->sig_e;
-        signal_at(x->o, t, x->sigv);
+        signal_at(x->o, t, x->sigv, 0);
         for (int k = 0; k < x->o->sig_m; k++, v += 4, eb += 3) { eb[0] = v[0]; eb[1] = v[1]; eb[2] = v[2]; }
     }
     x->arg[0] = s; x->arg[1] = &x->tt; x->arg[2] = x->pp; x->arg[3] = x->pc; x->arg[4] = x->c; x->arg[5] = x->e;
@@ -169,7 +184,8 @@ static int eval_f(Ctx *x, double t, const double *s, double *sdot) {
    derivative for all channels) and f */
 static int eval_jac(Ctx *x, double t, const double *s, double *J, double *dfdt, double *sdot) {
     set_args(x, t, s);
-    if (x->ebuf) { /* the signal at t is in sigv (set_args) */
+    if (x->ebuf) { /* the signal at t is in sigv (set_args), its third derivative once asked for */
+        if (!x->sig_third) { signal_at(x->o, t, x->sigv, 1); x->sig_third = 1; }
         double *d = x->de + (x->o->sig_e - x->m->e_sig);
         const double *v = x->sigv;
         for (int k = 0; k < x->o->sig_m; k++, v += 4, d += 3) { d[0] = v[1]; d[1] = v[2]; d[2] = v[3]; }
