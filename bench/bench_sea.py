@@ -37,11 +37,11 @@ sys.path.insert(0, str(ROOT))
 
 from tuvgen import defaults  # noqa: E402
 from tuvgen.loop import adaptive  # noqa: E402
-from tuvgen.studies import executor  # noqa: E402
 from tuvgen.loop.engine import Simulator  # noqa: E402
 from tuvgen.loop.setup import initial_state, setup  # noqa: E402
 from tuvgen.model.params import case  # noqa: E402
 from tuvgen.sea import Current, SeaState  # noqa: E402
+from tuvgen.studies import executor  # noqa: E402
 from tuvgen.studies.executor import Executor  # noqa: E402
 from tuvgen.studies.montecarlo import montecarlo  # noqa: E402
 from tuvgen.studies.store import Store  # noqa: E402
@@ -156,7 +156,8 @@ def main(argv=None):
             use_driver(new_lib)
         t_thr, e = study(ctrl, a.runs, None, a.T)
         cpu_thr = STUDY_CPU[-1]
-        if a.old and not (e_old["success_probability"] == e["success_probability"] and e_old["metrics"] == e["metrics"]):
+        if a.old and not (e_old["success_probability"] == e["success_probability"]
+                          and e_old["metrics"] == e["metrics"]):
             print(f"{label}: the old and the new integrator's studies differ", file=sys.stderr)
         t_dask, e2 = study(ctrl, a.runs, "local", a.T) if not a.no_dask else (math.nan, e)
         t_cv = cvodes_still(ctrl, a.runs, a.T)
@@ -200,8 +201,8 @@ def main(argv=None):
     for label, ctrl, t_old, cpu_old, e_old in olds:
         same = e_old["success_probability"] == by_ctrl[ctrl][5]["success_probability"] and \
             e_old["metrics"] == by_ctrl[ctrl][5]["metrics"]
-        lines.append(f"| {label} ({ctrl}), {a.old}'s integrator | {t_old:.1f} | {cpu_old:.1f} | {cpu_old / 2:.1f} | - | "
-                     f"- | - | - | {100 * e_old['success_probability']:.1f} % | {a.runs / t_old:.0f} | "
+        lines.append(f"| {label} ({ctrl}), {a.old}'s integrator | {t_old:.1f} | {cpu_old:.1f} | {cpu_old / 2:.1f} "
+                     f"| - | - | - | - | {100 * e_old['success_probability']:.1f} % | {a.runs / t_old:.0f} | "
                      f"{'same study' if same else 'DIFFERENT study'} |")
     lines += ["", f"Load average at the start: {load0:.1f} (2 cores; other work shares them: the absolute times "
               f"stretch with it, the ratios of one run less).", ""]
