@@ -1,13 +1,14 @@
 """Bit-for-bit check of the adaptive engine against the integrator of an earlier commit (--old, default main),
 both compiled like this tree's and run side by side in one process on the same runs: still water (the runs every
 published outcome rests on: Table 5.1's id_max studies, the figures) for C1 lq-hgo, C2 lqi-hgo, C5 lq-state at
-n = 1 and C2 lqi-hgo at n = 2, --runs runs each from initial deviations like the id_max search's (a random sign
-pattern of (+-a, +-a, +-b, +-b), a and b drawn within 0.5-8 deg and deg/s: some fail, so the attitude limit's
-stop is checked too; a slack link continues, as in the studies), to --T (default: the case's horizon) at the
-engine's default accuracy and at the Monte-Carlo study's; and --sea runs of C2 lqi-hgo and lqi-kalman at sea at
-the study's accuracy (reported, not required: a change may move the last bits of sea runs only). Every array
-and scalar of every result is compared as bytes. Prints one line per group and the thread CPU time of each
-integrator; exit 1 when a still-water group differs.
+n = 1 and C2 lqi-hgo at n = 2 and 3 (12 and 14 states: the integrator's fixed-size and any-size solves), --runs
+runs each from initial deviations like the id_max search's (a random sign pattern of (+-a, +-a, +-b, +-b), a and
+b drawn within 0.5-8 deg and deg/s: some fail, so the attitude limit's stop is checked too; a slack link
+continues, as in the studies), to --T (default: the case's horizon) at the engine's default accuracy and at the
+Monte-Carlo study's; and --sea runs of C2 lqi-hgo and lqi-kalman at sea at the study's accuracy (reported, not
+required: a change may move the last bits of sea runs only). Every array and scalar of every result is compared
+as bytes. Prints one line per group and the thread CPU time of each integrator; exit 1 when a still-water group
+differs.
 
 Usage: python bench/check_bits.py [--old main] [--runs 20] [--T SECONDS] [--sea 4]
 """
@@ -33,7 +34,8 @@ from tuvgen.loop.setup import setup  # noqa: E402
 from tuvgen.loop.simulate import simulate_batch  # noqa: E402
 from tuvgen.model.params import case  # noqa: E402
 
-STILL = [("C1", 1, "lq-hgo"), ("C2", 1, "lqi-hgo"), ("C5", 1, "lq-state"), ("C2", 2, "lqi-hgo")]
+STILL = [("C1", 1, "lq-hgo"), ("C2", 1, "lqi-hgo"), ("C5", 1, "lq-state"), ("C2", 2, "lqi-hgo"),
+         ("C2", 3, "lqi-hgo")]
 ARRAYS = ("t", "x", "x_hat", "u", "y", "W", "tension")
 SCALARS = ("status", "t_end", "peak_attitude", "final_error", "min_vx", "tension_min", "tension_max",
            "tow_tension_max", "t_fail", "t_reversed_flow")
