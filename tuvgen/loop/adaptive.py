@@ -90,6 +90,8 @@ def driver():
         lib.tuv_call_ns.restype = ctypes.c_double
         lib.tuv_call_ns.argtypes = [ctypes.POINTER(_Model), ctypes.c_int, _dp, ctypes.c_double, _dp, _dp, _dp, _dp,
                                     ctypes.c_longlong]
+        lib.tuv_lu_solve.restype = ctypes.c_int
+        lib.tuv_lu_solve.argtypes = [ctypes.c_int, _dp, _dp, ctypes.c_int]
         _DRIVER = lib
     return _DRIVER
 

@@ -287,6 +287,20 @@ static void lusolve(int n, const double *restrict a, const int *restrict piv, do
     }
 }
 
+/* the LU and one solve of the n x n column-major a (overwritten by its factors) and b (by the solution), through
+   the fixed-size solve where there is one (fixed != 0) or the any-size one: tests compare the two, bit for bit,
+   and both with numpy. Returns lu's status (1: singular) */
+int tuv_lu_solve(int n, double *a, double *b, int fixed) {
+    int *piv = calloc((size_t)n, sizeof(int));
+    int bad = lu(n, a, piv);
+    if (!bad) {
+        if (fixed) lusolve(n, a, piv, b);
+        else lusolve_any(n, a, piv, b);
+    }
+    free(piv);
+    return bad;
+}
+
 typedef struct {
     int kind; /* 0 explicit pair (its own interpolant), 1 cubic Hermite */
     int n;
