@@ -60,6 +60,7 @@ def test_a_large_source_is_built_quick_first_and_optimised_behind(tmp_path, monk
     the function's value, and the next call returns the -O1 library itself; TUVGEN_QUICK_BUILD=0 builds -O1 in
     front."""
     monkeypatch.setenv("TUVGEN_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setenv("TUVGEN_BUILD_BEHIND", "1")  # the default (tests/conftest.py turns it off for the suite)
     monkeypatch.setattr(ccache, "QUICK_BYTES", 1)
     x = ca.SX.sym("x")
     F = ca.Function("tuvquick_fn", [x], [2 * ca.sin(x) + x ** 2])
@@ -83,3 +84,13 @@ def test_a_large_source_is_built_quick_first_and_optimised_behind(tmp_path, monk
     src2 = ccache.cache_source("tuvquick_fn2", cg2.dump())
     assert ccache.compile_library(src2, "-O1") == ccache.library_path(src2, "-O1")
     assert not ccache.library_path(src2, "-O0").exists()
+    # TUVGEN_BUILD_BEHIND=0: the quick library is the only build (no process behind it, nothing to hand over)
+    monkeypatch.setenv("TUVGEN_QUICK_BUILD", "1")
+    monkeypatch.setenv("TUVGEN_BUILD_BEHIND", "0")
+    cg3 = ca.CodeGenerator("tuvquick_fn3.c", {"with_header": False})
+    cg3.add(ca.Function("tuvquick_fn3", [x], [x ** 4]))
+    src3 = ccache.cache_source("tuvquick_fn3", cg3.dump())
+    quick3 = ccache.compile_library(src3, "-O1")
+    assert quick3 == ccache.library_path(src3, "-O0") and ccache.upgraded(quick3) is None
+    time.sleep(1.0)  # a background build of this tiny source would be done by now
+    assert not ccache.library_path(src3, "-O1").exists() and not list((tmp_path / "cache").glob(".tmp-*"))

@@ -278,8 +278,10 @@ def compile_library(src: Path, opt: str, link=()) -> Path:
     closed loop: minutes against seconds), while a first run needs a few hundred steps, for which the -O0 code
     (~5x slower a call) costs a fraction of a second. The arithmetic is the same IEEE operations in the same
     order at every level (no -ffast-math), so the results are the same (tests/test_quick_build.py);
-    BENCHMARKS_COMPILE.md has the figures. TUVGEN_QUICK_BUILD=0 builds at `opt` in the foreground. link: compiler
-    arguments after the source (absolute: a static library, an include folder)."""
+    BENCHMARKS_COMPILE.md has the figures. TUVGEN_QUICK_BUILD=0 builds at `opt` in the foreground;
+    TUVGEN_BUILD_BEHIND=0 keeps the quick build as the only one (no optimised build behind it: the test suite,
+    tests/conftest.py, whose runs are too short to repay a minute's compile that would compete with the tests
+    for the cores). link: compiler arguments after the source (absolute: a static library, an include folder)."""
     cc = compiler()
     if cc is None:
         raise OSError(f"no C compiler found (looked for {os.environ.get('CC', 'cc')!r}; install gcc or set CC)")
@@ -290,9 +292,10 @@ def compile_library(src: Path, opt: str, link=()) -> Path:
             return lib
     if _quick(src, opt) and _verify_absent(lib):
         quick = _compile(cc, src, QUICK_LEVEL, library_path(src, QUICK_LEVEL, cc, tuple(link)), tuple(link))
-        _build_behind(src, opt, lib, tuple(link))
-        with _lock:
-            _upgrades[str(quick)] = lib
+        if os.environ.get("TUVGEN_BUILD_BEHIND", "1") != "0":
+            _build_behind(src, opt, lib, tuple(link))
+            with _lock:
+                _upgrades[str(quick)] = lib
         return quick
     return _compile(cc, src, opt, lib, tuple(link))
 
