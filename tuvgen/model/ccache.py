@@ -9,11 +9,10 @@ Why each rule (issue 22):
     that others can write is refused (whoever can write it can plant a library that runs in our process).
   * Sources, libraries and records are written to an ``mkstemp`` file and renamed over the name: never
     through a symlink at the name, never half-written (a reader sees the old file or the whole new one).
-  * A library is loaded only when its bytes match the recorded SHA-256, and through the file descriptor
-    that was hashed (``/proc/self/fd/N``, kept open, by a link in a private folder), so what is loaded is
-    what was checked. A library
-    without a record (planted at the expected name), with another digest (damaged, truncated, empty) or
-    that does not load is rebuilt, once, with a warning saying so; a damaged cached source is rewritten.
+  * A library is loaded only when its bytes match the recorded SHA-256, and through the file descriptor that was
+    hashed (``/proc/self/fd/N``, kept open, by a link in a private folder), so what is loaded is what was checked. A
+    library without a record (planted at the expected name), with another digest (damaged, truncated, empty) or that
+    does not load is rebuilt, once, with a warning saying so; a damaged cached source is rewritten.
   * Building is under a lock per library (``flock``), so two processes build a library once.
   * Paths given to the compiler are absolute: none can be taken as an option.
 """
@@ -147,16 +146,14 @@ def cache_source(name: str, text: str) -> Path:
         if hashlib.sha256(got[1]).hexdigest() == digest:
             return src
     if got is not None or src.is_symlink() or src.exists():
-        _say(f"cached source {src} does not hold the text its name is the hash of (damaged or replaced): "
-             f"rewriting it")
+        _say(f"cached source {src} does not hold the text its name is the hash of (damaged or replaced): rewriting it")
     atomic_write(src, data)
     return src
 
 
 def compiler() -> str | None:
     """The C compiler ($CC, default cc) as an absolute path, or None."""
-    cc = os.environ.get("CC", "cc")
-    return shutil.which(cc)
+    return shutil.which(os.environ.get("CC", "cc"))
 
 
 def _record(lib: Path) -> Path:
@@ -278,10 +275,8 @@ def compile_library(src: Path, opt: str, link=()) -> Path:
     closed loop: minutes against seconds), while a first run needs a few hundred steps, for which the -O0 code
     (~5x slower a call) costs a fraction of a second. The arithmetic is the same IEEE operations in the same
     order at every level (no -ffast-math), so the results are the same (tests/test_quick_build.py);
-    BENCHMARKS_COMPILE.md has the figures. TUVGEN_QUICK_BUILD=0 builds at `opt` in the foreground;
-    TUVGEN_BUILD_BEHIND=0 keeps the quick build as the only one (no optimised build behind it: the test suite,
-    tests/conftest.py, whose runs are too short to repay a minute's compile that would compete with the tests
-    for the cores). link: compiler arguments after the source (absolute: a static library, an include folder)."""
+    BENCHMARKS_COMPILE.md has the figures. TUVGEN_QUICK_BUILD=0 builds at `opt` in the foreground. link: compiler
+    arguments after the source (absolute: a static library, an include folder)."""
     cc = compiler()
     if cc is None:
         raise OSError(f"no C compiler found (looked for {os.environ.get('CC', 'cc')!r}; install gcc or set CC)")
@@ -292,10 +287,9 @@ def compile_library(src: Path, opt: str, link=()) -> Path:
             return lib
     if _quick(src, opt) and _verify_absent(lib):
         quick = _compile(cc, src, QUICK_LEVEL, library_path(src, QUICK_LEVEL, cc, tuple(link)), tuple(link))
-        if os.environ.get("TUVGEN_BUILD_BEHIND", "1") != "0":
-            _build_behind(src, opt, lib, tuple(link))
-            with _lock:
-                _upgrades[str(quick)] = lib
+        _build_behind(src, opt, lib, tuple(link))
+        with _lock:
+            _upgrades[str(quick)] = lib
         return quick
     return _compile(cc, src, opt, lib, tuple(link))
 
@@ -342,7 +336,10 @@ def _compile(cc: str, src: Path, opt: str, lib: Path, link=()) -> Path:
 
 
 def _build_behind(src: Path, opt: str, lib: Path, link=()) -> None:
-    """Start the build of lib (src at opt) in a background process, unless one holds its lock (building it now)."""
+    """Start the build of lib (src at opt) in a background process, unless one holds its lock (building it now)
+    or TUVGEN_BUILD_BEHIND=0 (the test suite, tests/conftest.py: no run there repays the compile)."""
+    if os.environ.get("TUVGEN_BUILD_BEHIND", "1") == "0":
+        return
     if fcntl is not None:
         with _build_lock(lib, block=False) as held:
             if not held.locked:
