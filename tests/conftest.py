@@ -41,17 +41,39 @@ SLOW = {
 
 
 # Modules whose module- or session-scoped fixtures are costly (MoorDyn's peer runs, the cable study's derivations
-# of n = 10, 20): make test (--dist loadgroup) keeps each on one pytest-xdist worker, so the fixture is computed
-# once per run instead of once per worker (and test_moordyn's timing of its fixture is not spent waiting for
-# the other worker's compile of the same library).
+# of n = 10, 20): make test (--dist loadgroup) keeps them on one pytest-xdist worker, so each fixture is computed
+# once per run instead of once per worker. One group for both: both derive and compile the same n = 20
+# cross-flow, distributed cable (its model, statics and closed loop), and as two groups they started together
+# (xdist sends the largest groups first) and one worker sat on the other's build lock; in one group the second
+# module finds it built while the other worker runs other tests (and test_moordyn's timing of its fixture is
+# not spent waiting for another worker's compile).
 ONE_WORKER = ("test_moordyn.py", "test_cable.py")
+ONE_WORKER_GROUP = "n20_cable"
+
+# The order the workers take the rest in: the costliest modules first (by their summed --durations=0 in an
+# empty-cache run, python -m pytest -q -n auto --dist loadgroup, issue 24), then the others as collected, the
+# 200 quick cases of test_bad_input last. Workers take the next test when theirs is nearly done, so a long test
+# taken last keeps one core busy while the other has nothing left: with the long ones first the two end
+# together. A module's tests stay together (its module-scoped fixtures are set up once on each worker).
+FIRST = ("test_examples.py", "test_hardware.py", "test_generated.py", "test_current_heave.py", "test_nmpc.py",
+         "test_identify.py", "test_gusts.py", "test_derivation.py", "test_controllers_2dof.py", "test_export.py",
+         "test_nmpc_tail.py", "test_studies.py", "test_simulate.py", "test_montecarlo.py")
+LAST = ("test_bad_input.py",)
+
+
+def _rank(item) -> int:
+    name = item.path.name
+    if name in FIRST:
+        return FIRST.index(name)
+    return len(FIRST) + 1 if name in LAST else len(FIRST)
 
 
 def pytest_collection_modifyitems(config, items):
+    items.sort(key=_rank)  # stable: the collected order within each module and among the others
     seen = set()
     for item in items:
         if item.path.name in ONE_WORKER:
-            item.add_marker(pytest.mark.xdist_group(item.path.stem))
+            item.add_marker(pytest.mark.xdist_group(ONE_WORKER_GROUP))
         key = f"{item.path.name}::{getattr(item, 'originalname', item.name)}"
         if key in SLOW:
             item.add_marker(pytest.mark.slow)
