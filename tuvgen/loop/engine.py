@@ -36,7 +36,7 @@ from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
 # the RK4 pieces' home was here: their names are this module's too (__all__)
 from tuvgen.loop.rk4 import MAX_RK4_STEPS, check_rk4_step, default_steps, engine_text, rk4_step, steps_text
-from tuvgen.loop.tail import predict_tail
+from tuvgen.loop.tail import NativeTail, predict_tail
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, accumulator, aux_layout, sample_layout
 from tuvgen.model.ccache import upgraded
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
@@ -137,10 +137,16 @@ class Simulator:
             self._jac = lambda *a: (lambda r: (r[0], r[2]))(jac(*a, de0))  # (J, df/dt, sdot) -> (J, sdot)
             self._out = out
             self._du = self._compiled(du, du.name())
+            try:  # the tail in one C call beside the engine's (a compiler is there: the engine's library is built)
+                self._tail = NativeTail(jac, self._du, n, (self._jac, self._du))
+            except OSError as exc:
+                raise ParameterError(f"{exc}; the {method} engine needs a C compiler (or use method rk4)",
+                                     field="method") from None
         else:
             loop_fns = (ca.Function(f"loop_jac_{tag}", sx, [ca.densify(ca.jacobian(sdot, sx[0])), sdot]), du,
                         ca.Function(f"loop_out_{tag}", sx, [u_app, y_, aux_]))
             self._jac, self._du, self._out = loop_fns
+            self._tail = None  # RK4's loop functions may be the VM's (no compiler): the numpy tail
             if compiled:
                 try:
                     self._jac, self._du, self._out = self._compiled(loop_fns[0], loop_fns[0].name(), loop_fns[1:])
@@ -386,7 +392,9 @@ class Simulator:
 
     def predict_tail(self, s, t, pp, pc, c, e, T):
         """The loop state at T [s] from s at t by the loop's exact linearisation (tuvgen.loop.tail.predict_tail);
-        None when it does not apply (then we simulate on)."""
+        None when it does not apply (then we simulate on). The adaptive engine's is tail.c's (NativeTail)."""
+        if self._tail is not None:
+            return self._tail(s, t, pp, pc, c, e, T)
         return predict_tail(self._jac, self._du, self.n, s, t, (pp, pc, c, e), T)
 
     def run_many(self, jobs, T, stop_on_failure=True, workers: int | None = None, post=None, progress=None,

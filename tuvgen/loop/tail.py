@@ -8,6 +8,7 @@ a bound from its inverse (exact: the SVD only where the bound cannot decide), an
 modal coordinates (issue 24: 0.39 -> ~0.2 ms a call, every decision as before)."""
 from __future__ import annotations
 
+import ctypes
 import math
 import threading
 
@@ -98,3 +99,91 @@ def predict_tail(jac, du, n: int, s, t, args, T):
         return None
     # x(T) on the same eigenbasis: the grid's last point is T - t (scipy's expm of J (T - t) cost ~10 ms here)
     return {"t": float(t), "s_T": se + ds[-1].real, "s_eq": se}
+
+
+class _TailModel(ctypes.Structure):  # tuv_tail_model in native/tail.c
+    _fields_ = [("jac", ctypes.c_void_p), ("jac_sz", ctypes.c_longlong * 4), ("du", ctypes.c_void_p),
+                ("du_sz", ctypes.c_longlong * 4), ("dgesv", ctypes.c_void_p), ("dgeev", ctypes.c_void_p),
+                ("zgesv", ctypes.c_void_p), ("ns", ctypes.c_int), ("nx", ctypes.c_int), ("nu", ctypes.c_int)]
+
+
+OUTCOMES = {1: "Newton failed", 2: "equilibrium too far", 3: "not Hurwitz", 4: "near-defective eigenbasis",
+            5: "input limit on the way"}  # tail.c's refusals (0: predicted, 6: numpy decides, -1: error)
+_LIB = None
+_LIB_LOCK = threading.Lock()
+
+
+def _lapack(name: str) -> int:
+    """The address of LAPACK's `name` as scipy.linalg.cython_lapack exports it (the LAPACK scipy loads)."""
+    from scipy.linalg import cython_lapack
+    cap = cython_lapack.__pyx_capi__[name]
+    get_name, get_ptr = ctypes.pythonapi.PyCapsule_GetName, ctypes.pythonapi.PyCapsule_GetPointer
+    get_name.restype, get_name.argtypes = ctypes.c_char_p, [ctypes.py_object]
+    get_ptr.restype, get_ptr.argtypes = ctypes.c_void_p, [ctypes.py_object, ctypes.c_char_p]
+    return get_ptr(cap, get_name(cap))
+
+
+def _library():
+    """The compiled tail (native/tail.c; one library per source content, in the compiled-code cache)."""
+    global _LIB
+    with _LIB_LOCK:
+        if _LIB is None:
+            from importlib import resources
+
+            from tuvgen.model.ccache import cache_source, compile_library, open_library
+            text = resources.files("tuvgen.loop.native").joinpath("tail.c").read_text()
+            lib = open_library(compile_library(cache_source("tuv_tail", text), "-O2"))
+            vp, d = ctypes.c_void_p, ctypes.c_double
+            lib.tuv_tail.restype = ctypes.c_int
+            lib.tuv_tail.argtypes = [ctypes.POINTER(_TailModel), vp, d, vp, vp, vp, vp, vp, d, d, d, vp, ctypes.c_int,
+                                     vp, vp]
+            _LIB = lib
+    return _LIB
+
+
+class NativeTail:
+    """predict_tail in one C call (native/tail.c: the same steps; LAPACK's dgesv, dgeev and zgesv as numpy calls
+    them; ctypes releases the GIL), for the adaptive engine, whose compiled loop it shares.
+
+    jac, du: the loop's compiled tuvgen.loop.cfunc.CFunctions, jac(s, t, pp, pc, c, e, de) -> (J, df/dt, sdot) and
+    du(s, t, pp, pc, c, e) -> (du/ds, u); n the plant order; fallback: the numpy predict_tail's (jac, du) callables,
+    which decide where tail.c hands back (a condition number the 1-norm bound cannot decide; non-finite values).
+    OSError when there is no C compiler (as for the engine itself)."""
+
+    def __init__(self, jac, du, n: int, fallback):
+        lib = _library()
+        addr = lambda cf: ctypes.cast(cf._f, ctypes.c_void_p).value
+        ns = jac.in_sizes[0]
+        nu = du.out_shapes[1][0]
+        self._m = _TailModel(addr(jac), (ctypes.c_longlong * 4)(*jac._sz), addr(du), (ctypes.c_longlong * 4)(*du._sz),
+                             _lapack("dgesv"), _lapack("dgeev"), _lapack("zgesv"), ns, state_size(n), nu)
+        if du.out_shapes[0] != (nu, ns) or jac.out_shapes[0] != (ns, ns) or not ns <= 32 >= nu:
+            raise ValueError(f"the tail's functions do not fit tail.c (ns = {ns}, nu = {nu}, at most 32)")
+        self._keep = (jac, du)  # their libraries stay loaded while the pointers are used
+        self._sizes = jac.in_sizes[:6]
+        self._de = np.zeros(jac.in_sizes[6])  # a steady environment (the tail's): no signal rates
+        self._fn, self._lib, self.n = lib.tuv_tail, lib, n
+        self._fallback = fallback
+        self.outcomes = None  # tests: a dict outcome -> count when set
+
+    def __call__(self, s, t, pp, pc, c, e, T):
+        """predict_tail(jac, du, n, s, t, (pp, pc, c, e), T), in C."""
+        ins = [np.ascontiguousarray(v, float) for v in (s, pp, pc, c, e)]
+        if [v.size for v in ins] != [self._sizes[i] for i in (0, 2, 3, 4, 5)]:
+            raise ValueError(f"tail: input sizes {[v.size for v in ins]}, expected {self._sizes}")
+        s_T, s_eq = np.empty(ins[0].size), np.empty(ins[0].size)
+        lim = 0.9 * float(ins[3][_U_LIMIT])
+        taus = time_grid(max(T - t, 1e-9))
+        r = self._fn(ctypes.byref(self._m), ins[0].ctypes.data, float(t), ins[1].ctypes.data, ins[2].ctypes.data,
+                     ins[3].ctypes.data, ins[4].ctypes.data, self._de.ctypes.data, 10 * defaults.PREDICT_RADIUS, lim,
+                     COND_MAX, taus.ctypes.data, taus.size, s_T.ctypes.data, s_eq.ctypes.data)
+        if self.outcomes is not None:
+            self.outcomes[r] = self.outcomes.get(r, 0) + 1
+        if r == 0:
+            return {"t": float(t), "s_T": s_T, "s_eq": s_eq}
+        if r in OUTCOMES:
+            return None
+        if r == 6:
+            return predict_tail(*self._fallback, self.n, ins[0], t, (pp, pc, c, e), T)
+        raise RuntimeError("tail.c: a loop function failed or the sizes do not fit")
+
