@@ -22,6 +22,7 @@ import gc
 import math
 import os
 import threading
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 import casadi as ca
@@ -107,6 +108,8 @@ class Simulator:
         self.n, self.h, self.h_start, self.sample = n, h, h_start, sample
         self.samples_per_chunk = samples_per_chunk
         self.rhs = build(n, self.controller, self.cable)
+        self._n_e = self.rhs.size1_in(5)  # e's size (a CasADi query costs ~0.1 ms: once, not per run)
+        self._upgrade_due = 0.0  # when _upgrade_native looks for the optimised build next (time.monotonic)
         self.ns = state_size(n) + self.controller.extra_states
         self.acc = accumulator(self.ns)
         self.samples = sample_layout(n)
@@ -228,7 +231,7 @@ class Simulator:
         or the moving environment (the tow point's heave, a gust of the current) as (t0, dt, nodes (K, 3 m),
         first e slot) (tuvgen.loop.adaptive.environment_signal), written into e's z0, z0dot, z0ddot and / or
         gust, gust_dot, gust_ddot along the run (adaptive methods only)."""
-        n_e = self.rhs.size1_in(5)
+        n_e = self._n_e
         if len(e) < n_e:  # a water loop's series channels after ENVIRONMENT: zero (the water at rest) unless signalled
             e = np.concatenate([np.asarray(e, float), np.zeros(n_e - len(e))])
         if self.method != "rk4":
@@ -314,7 +317,12 @@ class Simulator:
 
     def _upgrade_native(self) -> None:
         """Use the optimised build of the loop once its background build is done, when the first build was the
-        quick one (tuvgen.model.ccache.compile_library: the same arithmetic, ~5x faster a call)."""
+        quick one (tuvgen.model.ccache.compile_library: the same arithmetic, ~5x faster a call). Looked for at most
+        every 0.5 s (a look costs ~20 us of the GIL; a study's runs are ~1 ms each)."""
+        now = time.monotonic()
+        if now < self._upgrade_due:
+            return
+        self._upgrade_due = now + 0.5
         if self.native is not None and upgraded(self.native.lib_path) is not None:
             with _UPGRADE:
                 if upgraded(self.native.lib_path) is not None:
@@ -421,11 +429,26 @@ class Simulator:
         try:
             if self.backend != "c" or workers == 1 or len(jobs) == 1:
                 return [work(i) for i in range(len(jobs))]
-            with ThreadPoolExecutor(min(workers, len(jobs))) as ex:
-                return list(ex.map(work, range(len(jobs))))
+            return list(_pool(min(workers, len(jobs))).map(work, range(len(jobs))))
         finally:
             if paused:
                 gc.enable()
+
+
+_POOLS: dict = {}  # (process, threads) -> the batches' thread pool
+_POOLS_LOCK = threading.Lock()
+
+
+def _pool(workers: int) -> ThreadPoolExecutor:
+    """A thread pool of `workers` threads kept for this process's batches (run_many): a study's level is a batch
+    of 16 runs, and starting its threads anew each time cost a hand-over of the GIL per thread against the other
+    search's threads. Its tasks never wait on the pool themselves (run_many's work is one run), so batches of
+    several callers share it; keyed by the process too (a forked child starts its own)."""
+    key = (os.getpid(), workers)
+    with _POOLS_LOCK:
+        if key not in _POOLS:
+            _POOLS[key] = ThreadPoolExecutor(workers, thread_name_prefix=f"tuvgen-runs-{workers}")
+        return _POOLS[key]
 
 
 __all__ = ["MAX_RK4_STEPS", "Simulator", "check_rk4_step", "default_steps", "engine_text", "rk4_step",
