@@ -113,14 +113,23 @@ _LIB = None
 _LIB_LOCK = threading.Lock()
 
 
-def _lapack(name: str) -> int:
-    """The address of LAPACK's `name` as scipy.linalg.cython_lapack exports it (the LAPACK scipy loads)."""
-    from scipy.linalg import cython_lapack
-    cap = cython_lapack.__pyx_capi__[name]
-    get_name, get_ptr = ctypes.pythonapi.PyCapsule_GetName, ctypes.pythonapi.PyCapsule_GetPointer
-    get_name.restype, get_name.argtypes = ctypes.c_char_p, [ctypes.py_object]
-    get_ptr.restype, get_ptr.argtypes = ctypes.c_void_p, [ctypes.py_object, ctypes.c_char_p]
-    return get_ptr(cap, get_name(cap))
+_LAPACK: dict = {}
+
+
+def _lapack() -> dict:
+    """The addresses of LAPACK's dgesv, dgeev and zgesv as scipy.linalg.cython_lapack exports them (the LAPACK
+    scipy loads), on first use: importing scipy.linalg is ~0.2-0.5 s, which a run that predicts no tail (and
+    a cached design) never pays."""
+    with _LIB_LOCK:
+        if not _LAPACK:
+            from scipy.linalg import cython_lapack
+            get_name, get_ptr = ctypes.pythonapi.PyCapsule_GetName, ctypes.pythonapi.PyCapsule_GetPointer
+            get_name.restype, get_name.argtypes = ctypes.c_char_p, [ctypes.py_object]
+            get_ptr.restype, get_ptr.argtypes = ctypes.c_void_p, [ctypes.py_object, ctypes.c_char_p]
+            for name in ("dgesv", "dgeev", "zgesv"):
+                cap = cython_lapack.__pyx_capi__[name]
+                _LAPACK[name] = get_ptr(cap, get_name(cap))
+    return _LAPACK
 
 
 def _library():
@@ -156,7 +165,7 @@ class NativeTail:
         ns = jac.in_sizes[0]
         nu = du.out_shapes[1][0]
         self._m = _TailModel(addr(jac), (ctypes.c_longlong * 4)(*jac._sz), addr(du), (ctypes.c_longlong * 4)(*du._sz),
-                             _lapack("dgesv"), _lapack("dgeev"), _lapack("zgesv"), ns, state_size(n), nu)
+                             None, None, None, ns, state_size(n), nu)  # LAPACK's on the first call
         if du.out_shapes[0] != (nu, ns) or jac.out_shapes[0] != (ns, ns) or not ns <= 32 >= nu:
             raise ValueError(f"the tail's functions do not fit tail.c (ns = {ns}, nu = {nu}, at most 32)")
         self._keep = (jac, du)  # their libraries stay loaded while the pointers are used
@@ -168,6 +177,9 @@ class NativeTail:
 
     def __call__(self, s, t, pp, pc, c, e, T):
         """predict_tail(jac, du, n, s, t, (pp, pc, c, e), T), in C."""
+        if not self._m.dgeev:
+            la = _lapack()
+            self._m.dgesv, self._m.dgeev, self._m.zgesv = la["dgesv"], la["dgeev"], la["zgesv"]
         ins = [np.ascontiguousarray(v, float) for v in (s, pp, pc, c, e)]
         if [v.size for v in ins] != [self._sizes[i] for i in (0, 2, 3, 4, 5)]:
             raise ValueError(f"tail: input sizes {[v.size for v in ins]}, expected {self._sizes}")
