@@ -21,7 +21,7 @@ def quiet_states():
     for ctl in ("lq-state", "lq-hgo"):
         sim, ls = Simulator(1, ctl), setup(params.case("C1"), 1, ctl)
         calls, native = [], sim._tail
-        sim._tail = lambda *a: calls.append(a) or native(*a)
+        sim._tail = lambda *a, calls=calls, native=native: calls.append(a) or native(*a)
         W = np.radians([[a * 3.0, b * 3.0, c * 3.0, d * 3.0] for a in (1, -1) for b in (1, -1)
                         for c in (1, -1) for d in (1, -1)])
         res = simulate_batch(sim, ls, W, finish="predict", on_slack="continue", workers=1)

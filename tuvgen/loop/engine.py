@@ -23,7 +23,6 @@ import math
 import os
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 import casadi as ca
 import numpy as np
@@ -38,6 +37,7 @@ from tuvgen.loop.closedloop import build
 # the RK4 pieces' home was here: their names are this module's too (__all__)
 from tuvgen.loop.rk4 import MAX_RK4_STEPS, check_rk4_step, default_steps, engine_text, rk4_step, steps_text
 from tuvgen.loop.tail import NativeTail, predict_tail
+from tuvgen.loop.threads import run_threaded
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, accumulator, aux_layout, sample_layout
 from tuvgen.model.ccache import upgraded
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
@@ -160,10 +160,14 @@ class Simulator:
 
     @property
     def steps(self) -> str:
-        """The integration in words, for criteria and reports."""
-        if self.method != "rk4":
-            return engine_text(self.method, self.rtol, self.atol)
-        return steps_text(self.h_start, self.k_start * self.chunk_seconds, self.h)
+        """The integration in words, for criteria and reports (made once for the options it reads: every run's
+        record carries it)."""
+        key = (self.method, self.rtol, self.atol, self.h_start, self.k_start, self.h, self.sample,
+               self.samples_per_chunk)
+        if getattr(self, "_steps", (None,))[0] != key:
+            self._steps = (key, engine_text(self.method, self.rtol, self.atol) if self.method != "rk4" else
+                           steps_text(self.h_start, self.k_start * self.chunk_seconds, self.h))
+        return self._steps[1]
 
     @property
     def t_tol(self) -> float:
@@ -429,26 +433,10 @@ class Simulator:
         try:
             if self.backend != "c" or workers == 1 or len(jobs) == 1:
                 return [work(i) for i in range(len(jobs))]
-            return list(_pool(min(workers, len(jobs))).map(work, range(len(jobs))))
+            return run_threaded(work, len(jobs), workers)  # the kept pool (tuvgen.loop.threads)
         finally:
             if paused:
                 gc.enable()
-
-
-_POOLS: dict = {}  # (process, threads) -> the batches' thread pool
-_POOLS_LOCK = threading.Lock()
-
-
-def _pool(workers: int) -> ThreadPoolExecutor:
-    """A thread pool of `workers` threads kept for this process's batches (run_many): a study's level is a batch
-    of 16 runs, and starting its threads anew each time cost a hand-over of the GIL per thread against the other
-    search's threads. Its tasks never wait on the pool themselves (run_many's work is one run), so batches of
-    several callers share it; keyed by the process too (a forked child starts its own)."""
-    key = (os.getpid(), workers)
-    with _POOLS_LOCK:
-        if key not in _POOLS:
-            _POOLS[key] = ThreadPoolExecutor(workers, thread_name_prefix=f"tuvgen-runs-{workers}")
-        return _POOLS[key]
 
 
 __all__ = ["MAX_RK4_STEPS", "Simulator", "check_rk4_step", "default_steps", "engine_text", "rk4_step",
