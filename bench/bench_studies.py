@@ -48,25 +48,32 @@ def table_vs_cvodes(repeat: int) -> list[str]:
             raise SystemExit(f"{' '.join(cmd)} failed: {r.stderr[-500:]}")
         wall = time.perf_counter() - t
         r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        return wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime), r.stdout
+        return wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime), r.stdout, r.stderr
     cv = str(ROOT / "bench" / "cvodes_idmax.py")
     got = {"t51": [], "cv": []}
+    load0 = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([sys.executable, cv, "--prepare", f"{tmp}/cv"], check=True, cwd=ROOT, env=env,
                        capture_output=True)
         for i in range(repeat + 1):  # the first of each warms the caches (compiled code, the OS's files)
-            t51 = [sys.executable, "-m", "tuvgen.idmax", "--case", "all", "--controller", "lq-state,lq-hgo",
+            # tuvgen.idmax itself, with the thread CPU of the engine's C calls counted (bench/idmax_engine_cpu.py)
+            t51 = [sys.executable, str(ROOT / "bench" / "idmax_engine_cpu.py"), "--case", "all", "--controller", "lq-state,lq-hgo",
                    "--format", "json", "--no-progress", "--search", "linear", "--store", f"{tmp}/t51-{i}.sqlite"]
             a, b = child(t51), child([sys.executable, cv, f"{tmp}/cv"])
             if i:
                 got["t51"].append(a)
                 got["cv"].append(b)
-    med = {k: (statistics.median(w for w, _, _ in v), statistics.median(c for _, c, _ in v)) for k, v in got.items()}
+    load1 = os.getloadavg()[0]
+    med = {k: (statistics.median(v_[0] for v_ in v), statistics.median(v_[1] for v_ in v)) for k, v in got.items()}
     t51_out, cv_out = json.loads(got["t51"][-1][2]), json.loads(got["cv"][-1][2])
+    eng = [json.loads(v_[3].strip().splitlines()[-1]) for v_ in got["t51"]]
+    e_cpu = statistics.median(g["engine_cpu_s"] for g in eng)
+    t_cpu = statistics.median(g["tail_cpu_s"] for g in eng)
     c2 = next(r for r in t51_out if r["params"] == "C2" and r["controller"] == "lq-state")
     return ["", TABLE_SECTION, "",
             f"Produced by `python bench/bench_studies.py --table-only` (interleaved, median of {repeat}, fresh stores). "
-            "Table 5.1: `python -m tuvgen.idmax --case all --controller lq-state,lq-hgo --search linear` (12 searches, "
+            "Table 5.1: `python -m tuvgen.idmax --case all --controller lq-state,lq-hgo --search linear` (run by "
+            "bench/idmax_engine_cpu.py, which also counts the engine's C calls' thread CPU; 12 searches, "
             f"{sum(r['runs'] for r in t51_out)} runs, two side by side on the 2 cores). CVODES: bench/cvodes_idmax.py, the "
             f"same two-step linear search for C2 lq-state on casadi.integrator('cvodes') over the same SX loop to the "
             f"design's T, states on the 20 ms grid, one thread ({cv_out['runs']} runs, id_max {tuple(cv_out['id_max_deg'])}; "
@@ -75,7 +82,13 @@ def table_vs_cvodes(repeat: int) -> list[str]:
             f"| Table 5.1, 12 studies, tuvgen | {med['t51'][0]:.2f} | {med['t51'][1]:.2f} |",
             f"| one plain CVODES id_max study (C2 lq-state) | {med['cv'][0]:.2f} | {med['cv'][1]:.2f} |", "",
             f"- Table 5.1 takes {med['t51'][0] / med['cv'][0]:.2f}x the CVODES study's wall time "
-            f"({med['t51'][1] / med['cv'][1]:.2f}x its CPU time); targets: <= 2.5x and <= 15 s"]
+            f"({med['t51'][1] / med['cv'][1]:.2f}x its CPU time); targets: <= 2.5x and <= 15 s",
+            f"- Of Table 5.1's CPU: the engine's C calls {e_cpu:.2f} s ({eng[-1]['engine_calls']} calls, thread CPU "
+            f"time, bench/idmax_engine_cpu.py), the linear tails {t_cpu:.2f} s ({eng[-1]['tails']}), the rest (keying, "
+            f"storing, result assembly, start-up) {med['t51'][1] - e_cpu - t_cpu:.2f} s",
+            f"- The floor, the engine's C calls alone on the 2 cores: {e_cpu / 2:.2f} s = "
+            f"{e_cpu / 2 / med['cv'][0]:.2f}x the CVODES study's wall time",
+            f"- Load average (1 min) {load0:.1f} at the start, {load1:.1f} at the end, on {os.cpu_count()} cores"]
 
 
 def main(argv=None):

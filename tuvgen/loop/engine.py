@@ -110,6 +110,7 @@ class Simulator:
         self.rhs = build(n, self.controller, self.cable)
         self._n_e = self.rhs.size1_in(5)  # e's size (a CasADi query costs ~0.1 ms: once, not per run)
         self._upgrade_due = 0.0  # when _upgrade_native looks for the optimised build next (time.monotonic)
+        self._integrations: dict = {}  # (method, rtol, atol, stop_on_failure, stop_on_slack) -> Integration
         self.ns = state_size(n) + self.controller.extra_states
         self.acc = accumulator(self.ns)
         self.samples = sample_layout(n)
@@ -359,8 +360,12 @@ class Simulator:
         if finish is not None:
             quiet = [self.samples_per_chunk, float(finish[1]), 0.0, defaults.PREDICT_RADIUS,
                      np.asarray(finish[0], float)]
-        integration = Integration(method=self.method, rtol=self.rtol, atol=self.atol,
-                                  stop_on_failure=bool(stop_on_failure), on_slack="stop" if stop_on_slack else "continue")
+        key = (self.method, self.rtol, self.atol, bool(stop_on_failure), bool(stop_on_slack))
+        integration = self._integrations.get(key)  # a frozen, validated value: one per option set, not per run
+        if integration is None:
+            integration = self._integrations[key] = Integration(
+                method=self.method, rtol=self.rtol, atol=self.atol, stop_on_failure=bool(stop_on_failure),
+                on_slack="stop" if stop_on_slack else "continue")
         trajs, rows, predicted, h0 = [], [], None, 0.0
         info = {"method": self.method, "steps": 0, "rejected": 0, "forced": 0, "f_evals": 0, "jacobians": 0,
                 "status": "reached T", "t_stop": None}
