@@ -28,7 +28,8 @@ def pool(workers: int) -> ThreadPoolExecutor:
 
 def run_threaded(work, n: int, workers: int) -> list:
     """[work(0), ..., work(n - 1)] on min(workers, n) threads of the kept pool, in order; an exception of a run is
-    raised here (after every thread has stopped taking runs)."""
+    raised here (after every thread has stopped taking runs), and one while waiting (an interrupt) stops the
+    threads taking runs."""
     out, nxt = [None] * n, itertools.count()
     failed = []
 
@@ -43,8 +44,12 @@ def run_threaded(work, n: int, workers: int) -> list:
                 raise
     k = min(workers, n)
     futs = [pool(k).submit(drain) for _ in range(k)]
-    for f in futs:
-        f.exception()  # wait for each
+    try:
+        for f in futs:
+            f.exception()  # wait for each
+    except BaseException as exc:  # e.g. Ctrl-C while waiting: the threads take no further run
+        failed.append(exc)
+        raise
     if failed:
         raise failed[0]
     return out

@@ -1,0 +1,36 @@
+"""The batches' kept thread pool (tuvgen.loop.threads): results in order, one pool per process and size, and a
+failing run raised with the other thread taking no further run."""
+from __future__ import annotations
+
+import threading
+import time
+
+import pytest
+
+from tuvgen.loop.threads import pool, run_threaded
+
+
+def test_results_in_order_on_the_kept_threads():
+    seen = set()
+
+    def work(i):
+        seen.add(threading.current_thread().name)
+        time.sleep(0.001 * (i % 3))  # out of order finishes
+        return i * i
+    assert run_threaded(work, 40, 2) == [i * i for i in range(40)]
+    assert run_threaded(work, 1, 2) == [0]
+    assert pool(2) is pool(2) and all(name.startswith("tuvgen-runs-") for name in seen)
+
+
+def test_a_failing_run_is_raised_and_stops_the_batch():
+    started = []
+
+    def work(i):
+        started.append(i)
+        if i == 3:
+            raise ValueError("run 3 failed")
+        time.sleep(0.005)
+        return i
+    with pytest.raises(ValueError, match="run 3 failed"):
+        run_threaded(work, 200, 2)
+    assert len(started) < 10  # each thread stops at its next run
