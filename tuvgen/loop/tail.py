@@ -3,9 +3,11 @@ the horizon T from the loop's exact linearisation there, instead of integrating 
 "predict").
 
 It runs once per study run (Table 5.1: ~7 800 times), on 8 x 8 matrices where numpy's per-call overhead is the
-cost: the time grid of the input check is made once per horizon, the eigenbasis's condition number is decided by
-a bound from its inverse (exact: the SVD only where the bound cannot decide), and the inverse then gives the
-modal coordinates (issue 24: 0.39 -> ~0.2 ms a call, every decision as before)."""
+cost. predict_tail (numpy: the reference, and RK4's tail): the time grid of the input check is made once per
+horizon, the eigenbasis's condition number is decided by a bound from its inverse (exact: the SVD only where the
+bound cannot decide), and the inverse then gives the modal coordinates. NativeTail (the adaptive engine's): the
+same steps in one C call (native/tail.c), the GIL released. Issue 24, Table 5.1's 7 842 tails replayed on one
+thread: 0.39 ms a tail before, 0.28 ms numpy, 0.08 ms C; every decision the same (BENCHMARKS_STUDIES.md)."""
 from __future__ import annotations
 
 import ctypes
