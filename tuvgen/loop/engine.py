@@ -141,11 +141,9 @@ class Simulator:
             self._jac = lambda *a: (lambda r: (r[0], r[2]))(jac(*a, de0))  # (J, df/dt, sdot) -> (J, sdot)
             self._out = out
             self._du = self._compiled(du, du.name())
-            try:  # the tail in one C call beside the engine's (a compiler is there: the engine's library is built)
-                self._tail = NativeTail(jac, self._du, n, (self._jac, self._du))
-            except OSError as exc:
-                raise ParameterError(f"{exc}; the {method} engine needs a C compiler (or use method rk4)",
-                                     field="method") from None
+            # the tail in one C call beside the engine's, built on the first tail (a compiler is there: the engine's
+            # library was built with it)
+            self._tail = NativeTail(jac, self._du, n, (self._jac, self._du))
         else:
             loop_fns = (ca.Function(f"loop_jac_{tag}", sx, [ca.densify(ca.jacobian(sdot, sx[0])), sdot]), du,
                         ca.Function(f"loop_out_{tag}", sx, [u_app, y_, aux_]))

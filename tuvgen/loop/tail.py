@@ -159,10 +159,10 @@ class NativeTail:
     jac, du: the loop's compiled tuvgen.loop.cfunc.CFunctions, jac(s, t, pp, pc, c, e, de) -> (J, df/dt, sdot) and
     du(s, t, pp, pc, c, e) -> (du/ds, u); n the plant order; fallback: the numpy predict_tail's (jac, du) callables,
     which decide where tail.c hands back (a condition number the 1-norm bound cannot decide; non-finite values).
-    OSError when there is no C compiler (as for the engine itself)."""
+    tail.c is built (compiled-code cache) and LAPACK's pointers taken on the first tail; OSError there when there
+    is no C compiler (the engine's own library needed one already)."""
 
     def __init__(self, jac, du, n: int, fallback):
-        lib = _library()
         addr = lambda cf: ctypes.cast(cf._f, ctypes.c_void_p).value
         ns = jac.in_sizes[0]
         nu = du.out_shapes[1][0]
@@ -173,15 +173,16 @@ class NativeTail:
         self._keep = (jac, du)  # their libraries stay loaded while the pointers are used
         self._sizes = jac.in_sizes[:6]
         self._de = np.zeros(jac.in_sizes[6])  # a steady environment (the tail's): no signal rates
-        self._fn, self._lib, self.n = lib.tuv_tail, lib, n
+        self._fn, self.n = None, n  # tail.c's library on the first tail (a run that predicts none never builds it)
         self._fallback = fallback
         self.outcomes = None  # tests: a dict outcome -> count when set
 
     def __call__(self, s, t, pp, pc, c, e, T):
         """predict_tail(jac, du, n, s, t, (pp, pc, c, e), T), in C."""
-        if not self._m.dgeev:
+        if self._fn is None:
             la = _lapack()
             self._m.dgesv, self._m.dgeev, self._m.zgesv = la["dgesv"], la["dgeev"], la["zgesv"]
+            self._fn = _library().tuv_tail
         ins = [np.ascontiguousarray(v, float) for v in (s, pp, pc, c, e)]
         if [v.size for v in ins] != [self._sizes[i] for i in (0, 2, 3, 4, 5)]:
             raise ValueError(f"tail: input sizes {[v.size for v in ins]}, expected {self._sizes}")
