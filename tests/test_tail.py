@@ -102,3 +102,17 @@ def test_condition_bound_decides_as_the_svd():
         c1 = np.abs(V).sum(axis=0).max() * np.abs(Vi).sum(axis=0).max()
         seen["band" if tail_mod.COND_MAX / 8 <= c1 < 8 * tail_mod.COND_MAX else want] += 1
     assert min(seen.values()) >= 20, seen
+
+
+def test_a_loop_too_large_for_tail_c_keeps_the_numpy_tail():
+    """tail.c's arrays (its NS_MAX, read from its source) are tail.py's NS_MAX; a loop of more states is not
+    given the C tail (the engine then keeps the numpy one)."""
+    import re
+    from importlib import resources
+    from types import SimpleNamespace
+    src = resources.files("tuvgen.loop.native").joinpath("tail.c").read_text()
+    assert int(re.search(r"#define NS_MAX (\d+)", src).group(1)) == tail_mod.NS_MAX
+    fake = lambda ns, nu: (SimpleNamespace(in_sizes=[ns, 1, 1, 1, 1, 1, 1], out_shapes=[(ns, ns), (ns, 1), (ns, 1)]),
+                           SimpleNamespace(out_shapes=[(nu, ns), (nu, 1)]))
+    assert tail_mod.NativeTail.fits(*fake(tail_mod.NS_MAX, 2))
+    assert not tail_mod.NativeTail.fits(*fake(tail_mod.NS_MAX + 1, 2))

@@ -142,8 +142,8 @@ class Simulator:
             self._out = out
             self._du = self._compiled(du, du.name())
             # the tail in one C call beside the engine's, built on the first tail (a compiler is there: the engine's
-            # library was built with it)
-            self._tail = NativeTail(jac, self._du, n, (self._jac, self._du))
+            # library was built with it); a loop of more states than tail.c's arrays hold (32: n of 13 and more) numpy's
+            self._tail = NativeTail(jac, self._du, n, (self._jac, self._du)) if NativeTail.fits(jac, self._du) else None
         else:
             loop_fns = (ca.Function(f"loop_jac_{tag}", sx, [ca.densify(ca.jacobian(sdot, sx[0])), sdot]), du,
                         ca.Function(f"loop_out_{tag}", sx, [u_app, y_, aux_]))

@@ -20,6 +20,7 @@ from tuvgen import defaults
 from tuvgen.loop.vectors import CONTROLLER_DATA
 from tuvgen.model.state import state_size
 
+NS_MAX = 32  # tail.c's fixed arrays (its NS_MAX): loop states and inputs
 COND_MAX = 1e8  # an eigenbasis at least this ill-conditioned (2-norm) is near-defective: simulate on
 _U_LIMIT = CONTROLLER_DATA.slice("u_limit").start
 _GRIDS: dict = {}  # horizon h [s] -> the input check's time grid (a study's tails share a few horizons)
@@ -168,14 +169,20 @@ class NativeTail:
         nu = du.out_shapes[1][0]
         self._m = _TailModel(addr(jac), (ctypes.c_longlong * 4)(*jac._sz), addr(du), (ctypes.c_longlong * 4)(*du._sz),
                              None, None, None, ns, state_size(n), nu)  # LAPACK's on the first call
-        if du.out_shapes[0] != (nu, ns) or jac.out_shapes[0] != (ns, ns) or not ns <= 32 >= nu:
-            raise ValueError(f"the tail's functions do not fit tail.c (ns = {ns}, nu = {nu}, at most 32)")
+        if not self.fits(jac, du):
+            raise ValueError(f"the tail's functions do not fit tail.c (ns = {ns}, nu = {nu}, at most {NS_MAX})")
         self._keep = (jac, du)  # their libraries stay loaded while the pointers are used
         self._sizes = jac.in_sizes[:6]
         self._de = np.zeros(jac.in_sizes[6])  # a steady environment (the tail's): no signal rates
         self._fn, self.n = None, n  # tail.c's library on the first tail (a run that predicts none never builds it)
         self._fallback = fallback
         self.outcomes = None  # tests: a dict outcome -> count when set
+
+    @staticmethod
+    def fits(jac, du) -> bool:
+        """Whether the loop of jac, du (CFunctions) fits tail.c's arrays (NS_MAX: 32 states and inputs)."""
+        ns, nu = jac.in_sizes[0], du.out_shapes[1][0]
+        return ns <= NS_MAX and nu <= NS_MAX and du.out_shapes[0] == (nu, ns) and jac.out_shapes[0] == (ns, ns)
 
     def __call__(self, s, t, pp, pc, c, e, T):
         """predict_tail(jac, du, n, s, t, (pp, pc, c, e), T), in C."""
