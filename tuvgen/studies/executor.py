@@ -24,7 +24,7 @@ import numpy as np
 from tuvgen import defaults
 from tuvgen.errors import SchedulerError, TuvgenError
 from tuvgen.loop.result import Status
-from tuvgen.studies.spec import loop_key, run_key, spec_design, spec_params
+from tuvgen.studies.spec import loop_key, loop_keys, run_keys, spec_design, spec_params
 from tuvgen.studies.store import POLL, Store, default_store
 
 BATCH = 16  # one id_max level: the 16 sign patterns
@@ -136,8 +136,8 @@ def simulate_specs(specs: list[dict], workers: int | None = None, stop_on_failur
 
 def _batches(specs: list[dict], size: int = BATCH):
     groups: dict = {}
-    for s in specs:
-        groups.setdefault(loop_key(s), []).append(s)
+    for k, s in zip(loop_keys(specs), specs):  # a level's copies keyed once (spec.per_w0)
+        groups.setdefault(k, []).append(s)
     for g in groups.values():
         for i in range(0, len(g), size):
             yield g[i:i + size]
@@ -206,7 +206,7 @@ class Executor:
         """Results for specs (in order), computing only what the store lacks. Processes sharing the store
         share the work: a batch is claimed (Store.claim) just before it starts, a run another live process
         has claimed is waited for (and taken over if that process dies)."""
-        keys = [run_key(s) for s in specs]
+        keys = run_keys(specs)  # a level's shared part keyed once, each run's w0 spliced in (spec.per_w0)
         have = self.store.get_many(set(keys))
         todo, key_of, spec_of = [], {}, {}
         for k, s in zip(keys, specs):

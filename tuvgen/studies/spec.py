@@ -333,3 +333,57 @@ def code_signature() -> str:
 
 def run_key(spec: dict) -> str:
     return hashlib.sha256((_canonical(spec) + "|" + code_signature()).encode()).hexdigest()[:32]
+
+
+# An id_max level's 16 specs are one spec and its copies with their w0 (the same value objects but w0_deg):
+# their canonical text, and the store's text of them, are made once with a stand-in for w0 and the w0 of each
+# spliced in (~40 us of the GIL a run before, for the same text). The stand-in holds NUL characters, which no
+# spec's value holds; a text in which it is not found exactly once is made whole instead.
+_W0 = "\x00w0_deg\x00"
+_W0_TEXT = json.dumps(_W0)
+
+
+def _group(spec) -> tuple | None:
+    """The identity of everything in spec but w0_deg (the objects themselves: valid while the specs are held)."""
+    return tuple((k, id(v)) for k, v in spec.items() if k != "w0_deg") if "w0_deg" in spec else None
+
+
+def per_w0(specs, encode, w0_text=None) -> list:
+    """[encode(s) for s in specs], the same values made once per group of specs that differ in w0_deg only
+    (_group). encode: a spec's text (keys sorted); w0_text: the text encode makes of a w0 inside it (None: the
+    text does not depend on w0, e.g. loop_key)."""
+    out, made = [], {}
+    for s in specs:
+        g = _group(s)
+        if g is None:
+            out.append(encode(s))
+            continue
+        if g not in made:
+            if w0_text is None:
+                made[g] = encode(s)
+            else:
+                text = encode({**s, "w0_deg": _W0})
+                made[g] = text if text.count(_W0_TEXT) == 1 else None
+        t = made[g]
+        if t is None:
+            out.append(encode(s))
+        else:
+            out.append(t if w0_text is None else t.replace(_W0_TEXT, w0_text(s["w0_deg"]), 1))
+    return out
+
+
+def run_keys(specs) -> list[str]:
+    """[run_key(s) for s in specs], each level's shared part keyed once (per_w0)."""
+    sig = "|" + code_signature()
+    texts = per_w0(specs, _canonical, lambda w: json.dumps(w, separators=(",", ":")))
+    return [hashlib.sha256((t + sig).encode()).hexdigest()[:32] for t in texts]
+
+
+def loop_keys(specs) -> list[str]:
+    """[loop_key(s) for s in specs], once per group of specs that differ in w0 only (per_w0)."""
+    return per_w0(specs, loop_key)
+
+
+def stored_texts(specs) -> list[str]:
+    """The store's text of each spec (compact, keys sorted: json.dumps(compact(s), sort_keys=True)), per_w0."""
+    return per_w0(specs, lambda s: json.dumps(compact(s), sort_keys=True), json.dumps)

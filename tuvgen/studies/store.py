@@ -27,7 +27,7 @@ import warnings
 from pathlib import Path
 
 from tuvgen.errors import StoreError
-from tuvgen.studies.spec import code_signature, compact
+from tuvgen.studies.spec import code_signature, stored_texts
 
 STORE_FORMAT = "tuvgen-results-3"  # 2: specs hold parameter values, results the status taxonomy; 3: checksums, claims
 OLD_FORMATS = ("tuvgen-results-2",)  # opened and upgraded in place (their rows are checksummed as they are)
@@ -213,10 +213,12 @@ class Store:
     def put_many(self, items) -> None:
         """items: [(key, spec, result)]; one transaction (all or nothing), which also ends this store's claims
         of those keys and refreshes its other claims (they are alive)."""
-        rows = []
-        for k, s, r in items:
-            sj, rj = json.dumps(compact(s), sort_keys=True), json.dumps(r)
-            rows.append((k, sj, rj, code_signature(), time.time(), checksum(k, sj, rj)))
+        items = list(items)
+        rows, sig, now = [], code_signature(), time.time()
+        # a level's specs made text once with each run's w0 spliced in: json.dumps(compact(s), sort_keys=True) each
+        for (k, _, r), sj in zip(items, stored_texts([s for _, s, _ in items])):
+            rj = json.dumps(r)
+            rows.append((k, sj, rj, sig, now, checksum(k, sj, rj)))
         with self.lock:
             try:
                 with self._tx():

@@ -1,0 +1,50 @@
+"""A level's keys and stored texts made once per level (tuvgen.studies.spec.per_w0) are, byte for byte, the ones made
+spec by spec (run_key, loop_key, the store's json.dumps(compact(s), sort_keys=True)): the store stays keyed by
+content and an existing store's results are found again."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from tuvgen.sea import Current, SeaState
+from tuvgen.studies.idmax import patterns
+from tuvgen.studies.spec import (at_sea, compact, loop_key, loop_keys, run_key, run_keys, run_spec, stored_texts)
+from tuvgen.studies.store import Store
+
+
+def _level(case, controller, id1, id2, **kw):
+    ws = patterns(id1, id2)  # as id_max's level_ok makes them: one spec and its copies with their w0
+    s0 = run_spec(case, 1, controller, ws[0], **kw)
+    return [s0] + [{**s0, "w0_deg": [float(v) for v in w]} for w in ws[1:]]
+
+
+def _specs():
+    t = np.arange(0.0, 400.0, 0.5)
+    rec = SeaState(record=(tuple(t), tuple(0.4 * np.cos(t / 2)), "ship.csv"))
+    swell = SeaState(Current(0.3), (1.0, 8.0), None, 0, None, "test")
+    specs = _level("C1", "lq-hgo", 0.1, 0.1) + _level("C2", "lq-state", 3.1, 3.3)
+    specs += _level("C2", "lqi-kalman", 1.0, 1.2, finish="simulate", sea=rec.spec_sea())  # a record: by digest
+    specs += _level("C5", "lq-state", 0.3, 0.4, **at_sea(swell))
+    # Monte-Carlo-like runs: each its own seed (its own sea dict), nothing shared
+    specs += [{**specs[-1], "sea": {**specs[-1]["sea"], "seed": k}, "w0_deg": [0.1 * k, 0, 0, 0]} for k in range(3)]
+    odd = {**specs[0], "initial": "\x00w0_deg\x00"}  # the stand-in's own text in a value: made whole, still equal
+    return specs + [odd, {**odd, "w0_deg": [1.0, 2.0, 3.0, 4.0]}, run_spec("C3", 1, "lq-state", (1, -1, 2, -2))]
+
+
+def test_a_levels_keys_and_texts_are_the_ones_made_spec_by_spec():
+    specs = _specs()
+    assert run_keys(specs) == [run_key(s) for s in specs]
+    assert loop_keys(specs) == [loop_key(s) for s in specs]
+    assert stored_texts(specs) == [json.dumps(compact(s), sort_keys=True) for s in specs]
+    assert len(set(run_keys(specs[:16]))) == 16 and len(set(loop_keys(specs[:16]))) == 1
+
+
+def test_the_store_keeps_each_specs_own_text(tmp_path):
+    specs = _specs()[:20]
+    store = Store(tmp_path / "s.sqlite")
+    store.put_many([(k, s, {"i": i}) for i, (k, s) in enumerate(zip(run_keys(specs), specs))])
+    rows = dict(store.db.execute("SELECT key, spec FROM results"))
+    assert [rows[run_key(s)] for s in specs] == [json.dumps(compact(s), sort_keys=True) for s in specs]
+    got = store.get_many([run_key(s) for s in specs])
+    assert [got[run_key(s)]["i"] for s in specs] == list(range(20))
