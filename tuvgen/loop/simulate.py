@@ -19,7 +19,7 @@ from tuvgen.loop.record import (
 from tuvgen.loop.result import SimResult
 from tuvgen.loop.setup import LoopSetup, initial_state
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT
-from tuvgen.model.state import attitude_index, state_size
+from tuvgen.model.state import attitude_index, deviation_index, state_size
 
 ON_SLACK = {
     "stop": "end the run at the first slack cable link (status 'invalid physics')",
@@ -125,9 +125,10 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
             signals[key] = environment_signal(T, h, g, waves=waves)
         return signals[key]
     run_segs = [(t, c, r) for t, c, r, _ in segs]  # one list for the batch: the engine derives its events once
-    jobs = [{"acc0": _acc0(sim, ls, w, x_plant), "pp": wi[0], "pc": pc, "e": ls.e, "segments": run_segs,
+    acc0 = _acc0s(sim, ls, W0, x_plant)
+    jobs = [{"acc0": acc0[i], "pp": wi[0], "pc": pc, "e": ls.e, "segments": run_segs,
              "finish": fin, "signal": signal(h, g, wi[1])}
-            for w, h, g, wi in ((w, h, g, water(h)) for w, h, g in zip(W0, heaves, gustss))]
+            for i, h, g, wi in ((i, h, g, water(h)) for i, (h, g) in enumerate(zip(heaves, gustss)))]
     seg_data, template, described = segment_data(segs), inputs_template(ls, T, schedule, finish, x_plant, on_slack), {}
     crits = {}  # the criterion in words, made once per batch (it depends on the run only through at_sea)
 
@@ -263,6 +264,24 @@ def _acc0(sim, ls, w0, x_plant):
     s0 = initial_state(ls, w0, x_plant)
     return sim.acc.pack(s=s0, t=0.0, peak_attitude=abs(s0[attitude_index(ls.n)]), min_vx=np.inf,
                         min_tension=np.inf, max_tension=-np.inf, max_tow_tension=-np.inf)
+
+
+def _acc0s(sim, ls, W0, x_plant) -> np.ndarray:
+    """[_acc0(sim, ls, w, x_plant) for w in W0] as one (B, accumulator size) array, the same numbers: the first
+    run's made by _acc0 (initial_state's checks, the controller's own states, the same for every run), the others
+    its copies with their own plant state (initial_state's sum, start + w0 on the deviated states, row by row)."""
+    if W0.ndim != 2 or W0.shape[1] != 4 or not np.isfinite(W0).all():
+        return np.array([_acc0(sim, ls, w, x_plant) for w in W0]).reshape(len(W0), sim.acc.size)  # its errors
+    A = np.repeat(_acc0(sim, ls, W0[0], x_plant)[None, :], len(W0), axis=0)
+    if len(W0) > 1:
+        start = ls.x_start if ls.x_start is not None else ls.plant_eq
+        x = np.array(start if x_plant is None else x_plant, float)
+        s, nx = sim.acc.slice("s"), x.size
+        X = np.repeat(x[None, :], len(W0), axis=0)
+        X[:, deviation_index(ls.n)] += W0
+        A[:, s.start:s.start + nx] = X
+        A[:, sim.acc.slice("peak_attitude")] = np.abs(X[:, [attitude_index(ls.n)]])
+    return A
 
 
 def _finish(sim, segs):

@@ -1,12 +1,17 @@
-"""A level's keys and stored texts made once per level (tuvgen.studies.spec.per_w0) are, byte for byte, the ones made
-spec by spec (run_key, loop_key, the store's json.dumps(compact(s), sort_keys=True)): the store stays keyed by
-content and an existing store's results are found again."""
+"""What a level's 16 runs share, made once per level, is what each run made for itself: the keys and stored texts
+(tuvgen.studies.spec.per_w0), byte for byte the ones made spec by spec (run_key, loop_key, the store's
+json.dumps(compact(s), sort_keys=True)), so the store stays keyed by content and an existing store's results are
+found again; the runs' starting accumulators (tuvgen.loop.simulate._acc0s), bit for bit _acc0's."""
 from __future__ import annotations
 
 import json
 
-import numpy as np
+import importlib
 
+import numpy as np
+import pytest
+
+from tuvgen.errors import ParameterError
 from tuvgen.sea import Current, SeaState
 from tuvgen.studies.idmax import patterns
 from tuvgen.studies.spec import (at_sea, compact, loop_key, loop_keys, run_key, run_keys, run_spec, stored_texts)
@@ -48,3 +53,21 @@ def test_the_store_keeps_each_specs_own_text(tmp_path):
     assert [rows[run_key(s)] for s in specs] == [json.dumps(compact(s), sort_keys=True) for s in specs]
     got = store.get_many([run_key(s) for s in specs])
     assert [got[run_key(s)]["i"] for s in specs] == list(range(20))
+
+
+@pytest.mark.parametrize("controller", ["lq-hgo", "lqi-kalman"])  # an observer's states; an integrator's
+def test_a_batchs_starting_accumulators_are_each_runs_own(controller):
+    from tuvgen.studies.executor import _setup_for, _simulator
+    sim_mod = importlib.import_module("tuvgen.loop.simulate")
+    spec = run_spec("C2", 1, controller)
+    ls, _ = _setup_for(spec)
+    sim = _simulator(1, controller)
+    W0 = np.radians(patterns(2.3, 3.7))
+    for x_plant in (None, ls.plant_eq + 0.01):
+        got = sim_mod._acc0s(sim, ls, W0, x_plant)
+        want = np.array([sim_mod._acc0(sim, ls, w, x_plant) for w in W0])
+        assert got.shape == want.shape and np.array_equal(got, want)
+    bad = W0.copy()
+    bad[5, 2] = np.nan
+    with pytest.raises(ParameterError, match="w0 must be finite"):
+        sim_mod._acc0s(sim, ls, bad, None)
