@@ -29,6 +29,7 @@ def timed(cmd):
 
 
 TABLE_SECTION = "## Table 5.1 against a plain CVODES id_max study (issues 21, 24)"
+KEPT_SECTION = "### Analysis (by hand; kept by --table-only)"  # from it to the end, a --table-only run keeps the text
 
 
 def table_vs_cvodes(repeat: int) -> list[str]:
@@ -103,6 +104,8 @@ def main(argv=None):
         lines = table_vs_cvodes(a.repeat)
         old = Path(a.out).read_text() if Path(a.out).exists() else ""
         text = old.split("\n" + TABLE_SECTION)[0].rstrip("\n") + "\n" + "\n".join(lines) + "\n"
+        if KEPT_SECTION in old:  # the analysis written by hand below the measured lines stays
+            text += "\n" + KEPT_SECTION + old.split(KEPT_SECTION, 1)[1]
         print("\n".join(lines))
         Path(a.out).write_text(text)
         return

@@ -119,6 +119,7 @@ class Simulator:
             raise ParameterError(f"t_start = {t_start} s must be a multiple of the chunk {self.chunk_seconds} s")
         self.k_start = int(round(k_start)) if method == "rk4" and h_start != h else 0
         self.backend = "c" if compiled else "vm"
+        self._acc_ix = None  # (s's slice, t's index, [(extreme, index)]) in the accumulator layout (_run_adaptive)
         self._last_events = None  # (segments, e, T, events) of the last adaptive run (_run_adaptive)
         self.native = None
         if method != "rk4":
@@ -348,11 +349,14 @@ class Simulator:
         law = self.controller.law
         reset_range = (ns - law.size, ns) if law.integral else (0, 0)
         acc0 = np.asarray(acc0, float)
-        s, t = acc0[A.slice("s")].copy(), float(acc0[A.slice("t").start])
-        # the running extremes start from acc0's (the accumulator layout's names for them)
-        ext = {k: float(acc0[A.slice(a).start]) for k, a in (
-            ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"), ("max_ten", "max_tension"),
-            ("max_tow", "max_tow_tension"))}
+        if self._acc_ix is None:  # where acc0 holds s, t and the running extremes (the layout's names), once
+            self._acc_ix = (A.slice("s"), A.slice("t").start, [(k, A.slice(a).start) for k, a in (
+                ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"),
+                ("max_ten", "max_tension"), ("max_tow", "max_tow_tension"))])
+        i_s, i_t, i_ext = self._acc_ix
+        s, t = acc0[i_s].copy(), float(acc0[i_t])
+        # the running extremes start from acc0's
+        ext = {k: float(acc0[i]) for k, i in i_ext}
         ext["t_peak"] = t
         quiet = None
         if finish is not None:
@@ -370,8 +374,7 @@ class Simulator:
         while True:  # one call to T (progress is watched, not cut into pieces); again only after a failed tail
             t_to = T
             # a segment that starts exactly where this call starts (a restart after a tail): its reset is due now
-            at = np.where((np.abs(seg_t - t) <= 1e-9 * max(1.0, t)) & seg_r)[0]
-            if t > 0 and at.size:
+            if t > 0 and np.any((np.abs(seg_t - t) <= 1e-9 * max(1.0, t)) & seg_r):
                 s[reset_range[0]:reset_range[1]] = 0.0
             traj, row, st = self.native.integrate(
                 s, t, t_to, pp, pc, e, Events(seg_t, seg_c, seg_r, reset_range), integration=integration,
