@@ -4,9 +4,8 @@ json.dumps(compact(s), sort_keys=True)), so the store stays keyed by content and
 found again; the runs' starting accumulators (tuvgen.loop.simulate._acc0s), bit for bit _acc0's."""
 from __future__ import annotations
 
-import json
-
 import importlib
+import json
 
 import numpy as np
 import pytest
@@ -14,7 +13,7 @@ import pytest
 from tuvgen.errors import ParameterError
 from tuvgen.sea import Current, SeaState
 from tuvgen.studies.idmax import patterns
-from tuvgen.studies.spec import (at_sea, compact, loop_key, loop_keys, run_key, run_keys, run_spec, stored_texts)
+from tuvgen.studies.spec import at_sea, compact, loop_key, loop_keys, run_key, run_keys, run_spec, stored_texts
 from tuvgen.studies.store import Store
 
 

@@ -95,7 +95,7 @@ def test_killed_study_resumes_without_recomputing(tmp_path):
     store = tmp_path / "k.sqlite"
     cmd = [sys.executable, "-m", "tuvgen.idmax", "--controller", "lq-state", "--step", "0.2", "--store", str(store),
            "--format", "json", "--no-progress"]
-    done_before = kill_once_stored(cmd[2:], store)
+    done_before = kill_once_stored(cmd[2:], store, poll=0.05)  # the study takes ~0.3 s once started
     assert 0 < done_before
     with Executor(store, progress=False) as ex:
         resumed = id_max(ex, "C2", 1, "lq-state", step=0.2)
