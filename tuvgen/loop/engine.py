@@ -22,7 +22,7 @@ import gc
 import math
 import os
 import threading
-from concurrent.futures import ThreadPoolExecutor
+import time
 
 import casadi as ca
 import numpy as np
@@ -36,7 +36,8 @@ from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import build
 # the RK4 pieces' home was here: their names are this module's too (__all__)
 from tuvgen.loop.rk4 import MAX_RK4_STEPS, check_rk4_step, default_steps, engine_text, rk4_step, steps_text
-from tuvgen.loop.tail import predict_tail
+from tuvgen.loop.tail import NativeTail, predict_tail
+from tuvgen.loop.threads import run_threaded
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, accumulator, aux_layout, sample_layout
 from tuvgen.model.ccache import upgraded
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
@@ -107,6 +108,9 @@ class Simulator:
         self.n, self.h, self.h_start, self.sample = n, h, h_start, sample
         self.samples_per_chunk = samples_per_chunk
         self.rhs = build(n, self.controller, self.cable)
+        self._n_e = self.rhs.size1_in(5)  # e's size (a CasADi query costs ~0.1 ms: once, not per run)
+        self._upgrade_due = 0.0  # when _upgrade_native looks for the optimised build next (time.monotonic)
+        self._integrations: dict = {}  # (method, rtol, atol, stop_on_failure, stop_on_slack) -> Integration
         self.ns = state_size(n) + self.controller.extra_states
         self.acc = accumulator(self.ns)
         self.samples = sample_layout(n)
@@ -115,6 +119,7 @@ class Simulator:
             raise ParameterError(f"t_start = {t_start} s must be a multiple of the chunk {self.chunk_seconds} s")
         self.k_start = int(round(k_start)) if method == "rk4" and h_start != h else 0
         self.backend = "c" if compiled else "vm"
+        self._acc_ix = None  # (s's slice, t's index, [(extreme, index)]) in the accumulator layout (_run_adaptive)
         self._last_events = None  # (segments, e, T, events) of the last adaptive run (_run_adaptive)
         self.native = None
         if method != "rk4":
@@ -137,10 +142,14 @@ class Simulator:
             self._jac = lambda *a: (lambda r: (r[0], r[2]))(jac(*a, de0))  # (J, df/dt, sdot) -> (J, sdot)
             self._out = out
             self._du = self._compiled(du, du.name())
+            # the tail in one C call beside the engine's, built on the first tail (a compiler is there: the engine's
+            # library was built with it); a loop of more states than tail.c's arrays hold (32: n of 13 and more) numpy's
+            self._tail = NativeTail(jac, self._du, n, (self._jac, self._du)) if NativeTail.fits(jac, self._du) else None
         else:
             loop_fns = (ca.Function(f"loop_jac_{tag}", sx, [ca.densify(ca.jacobian(sdot, sx[0])), sdot]), du,
                         ca.Function(f"loop_out_{tag}", sx, [u_app, y_, aux_]))
             self._jac, self._du, self._out = loop_fns
+            self._tail = None  # RK4's loop functions may be the VM's (no compiler): the numpy tail
             if compiled:
                 try:
                     self._jac, self._du, self._out = self._compiled(loop_fns[0], loop_fns[0].name(), loop_fns[1:])
@@ -151,10 +160,14 @@ class Simulator:
 
     @property
     def steps(self) -> str:
-        """The integration in words, for criteria and reports."""
-        if self.method != "rk4":
-            return engine_text(self.method, self.rtol, self.atol)
-        return steps_text(self.h_start, self.k_start * self.chunk_seconds, self.h)
+        """The integration in words, for criteria and reports (made once for the options it reads: every run's
+        record carries it)."""
+        key = (self.method, self.rtol, self.atol, self.h_start, self.k_start, self.h, self.sample,
+               self.samples_per_chunk)
+        if getattr(self, "_steps", (None,))[0] != key:
+            self._steps = (key, engine_text(self.method, self.rtol, self.atol) if self.method != "rk4" else
+                           steps_text(self.h_start, self.k_start * self.chunk_seconds, self.h))
+        return self._steps[1]
 
     @property
     def t_tol(self) -> float:
@@ -222,7 +235,7 @@ class Simulator:
         or the moving environment (the tow point's heave, a gust of the current) as (t0, dt, nodes (K, 3 m),
         first e slot) (tuvgen.loop.adaptive.environment_signal), written into e's z0, z0dot, z0ddot and / or
         gust, gust_dot, gust_ddot along the run (adaptive methods only)."""
-        n_e = self.rhs.size1_in(5)
+        n_e = self._n_e
         if len(e) < n_e:  # a water loop's series channels after ENVIRONMENT: zero (the water at rest) unless signalled
             e = np.concatenate([np.asarray(e, float), np.zeros(n_e - len(e))])
         if self.method != "rk4":
@@ -308,7 +321,12 @@ class Simulator:
 
     def _upgrade_native(self) -> None:
         """Use the optimised build of the loop once its background build is done, when the first build was the
-        quick one (tuvgen.model.ccache.compile_library: the same arithmetic, ~5x faster a call)."""
+        quick one (tuvgen.model.ccache.compile_library: the same arithmetic, ~5x faster a call). Looked for at most
+        every 0.5 s (a look costs ~20 us of the GIL; a study's runs are ~1 ms each)."""
+        now = time.monotonic()
+        if now < self._upgrade_due:
+            return
+        self._upgrade_due = now + 0.5
         if self.native is not None and upgraded(self.native.lib_path) is not None:
             with _UPGRADE:
                 if upgraded(self.native.lib_path) is not None:
@@ -331,26 +349,32 @@ class Simulator:
         law = self.controller.law
         reset_range = (ns - law.size, ns) if law.integral else (0, 0)
         acc0 = np.asarray(acc0, float)
-        s, t = acc0[A.slice("s")].copy(), float(acc0[A.slice("t").start])
-        # the running extremes start from acc0's (the accumulator layout's names for them)
-        ext = {k: float(acc0[A.slice(a).start]) for k, a in (
-            ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"), ("max_ten", "max_tension"),
-            ("max_tow", "max_tow_tension"))}
+        if self._acc_ix is None:  # where acc0 holds s, t and the running extremes (the layout's names), once
+            self._acc_ix = (A.slice("s"), A.slice("t").start, [(k, A.slice(a).start) for k, a in (
+                ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"),
+                ("max_ten", "max_tension"), ("max_tow", "max_tow_tension"))])
+        i_s, i_t, i_ext = self._acc_ix
+        s, t = acc0[i_s].copy(), float(acc0[i_t])
+        # the running extremes start from acc0's
+        ext = {k: float(acc0[i]) for k, i in i_ext}
         ext["t_peak"] = t
         quiet = None
         if finish is not None:
             quiet = [self.samples_per_chunk, float(finish[1]), 0.0, defaults.PREDICT_RADIUS,
                      np.asarray(finish[0], float)]
-        integration = Integration(method=self.method, rtol=self.rtol, atol=self.atol,
-                                  stop_on_failure=bool(stop_on_failure), on_slack="stop" if stop_on_slack else "continue")
+        key = (self.method, self.rtol, self.atol, bool(stop_on_failure), bool(stop_on_slack))
+        integration = self._integrations.get(key)  # a frozen, validated value: one per option set, not per run
+        if integration is None:
+            integration = self._integrations[key] = Integration(
+                method=self.method, rtol=self.rtol, atol=self.atol, stop_on_failure=bool(stop_on_failure),
+                on_slack="stop" if stop_on_slack else "continue")
         trajs, rows, predicted, h0 = [], [], None, 0.0
         info = {"method": self.method, "steps": 0, "rejected": 0, "forced": 0, "f_evals": 0, "jacobians": 0,
                 "status": "reached T", "t_stop": None}
         while True:  # one call to T (progress is watched, not cut into pieces); again only after a failed tail
             t_to = T
             # a segment that starts exactly where this call starts (a restart after a tail): its reset is due now
-            at = np.where((np.abs(seg_t - t) <= 1e-9 * max(1.0, t)) & seg_r)[0]
-            if t > 0 and at.size:
+            if t > 0 and np.any((np.abs(seg_t - t) <= 1e-9 * max(1.0, t)) & seg_r):
                 s[reset_range[0]:reset_range[1]] = 0.0
             traj, row, st = self.native.integrate(
                 s, t, t_to, pp, pc, e, Events(seg_t, seg_c, seg_r, reset_range), integration=integration,
@@ -386,7 +410,9 @@ class Simulator:
 
     def predict_tail(self, s, t, pp, pc, c, e, T):
         """The loop state at T [s] from s at t by the loop's exact linearisation (tuvgen.loop.tail.predict_tail);
-        None when it does not apply (then we simulate on)."""
+        None when it does not apply (then we simulate on). The adaptive engine's is tail.c's (NativeTail)."""
+        if self._tail is not None:
+            return self._tail(s, t, pp, pc, c, e, T)
         return predict_tail(self._jac, self._du, self.n, s, t, (pp, pc, c, e), T)
 
     def run_many(self, jobs, T, stop_on_failure=True, workers: int | None = None, post=None, progress=None,
@@ -413,8 +439,7 @@ class Simulator:
         try:
             if self.backend != "c" or workers == 1 or len(jobs) == 1:
                 return [work(i) for i in range(len(jobs))]
-            with ThreadPoolExecutor(min(workers, len(jobs))) as ex:
-                return list(ex.map(work, range(len(jobs))))
+            return run_threaded(work, len(jobs), workers)  # the kept pool (tuvgen.loop.threads)
         finally:
             if paused:
                 gc.enable()
