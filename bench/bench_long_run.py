@@ -1,6 +1,6 @@
 """Benchmark of the long cable's run time (issue 24, item 2's condition): one 431 s n = 20 cross-flow, distributed
 lqi-hgo run of C2 from (-0.5, 0.5, 0.5, 0.5) deg on the warm, optimised loop library, on this tree and on an
-earlier commit's (--old, checked out with `git worktree add`), interleaved in separate processes (--rounds), each
+earlier commit's (--old, its files by `git archive`), interleaved in separate processes (--rounds), each
 the best of --reps runs; the final states must be bit for bit the same. The first round of each builds its cache
 (--cache-dir/<tag>, kept for the next call; TUVGEN_QUICK_BUILD=0: the optimised library in front).
 
@@ -51,8 +51,10 @@ def main(argv=None):
     ap.add_argument("--cache-dir", default="/tmp/tuvgen-long-run")
     a = ap.parse_args(argv)
     old = Path(a.cache_dir) / f"src-{a.old}"
-    if not old.exists():
-        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "-q", "--detach", str(old), a.old], check=True)
+    if not old.exists():  # the earlier code as files (git archive: no worktree left registered in the repository)
+        old.mkdir(parents=True)
+        tar = subprocess.run(["git", "-C", str(ROOT), "archive", a.old], check=True, capture_output=True).stdout
+        subprocess.run(["tar", "-x", "-C", str(old)], input=tar, check=True)
     trees = {a.old: old, "this tree": ROOT}
     caches = {tag: Path(a.cache_dir) / f"cache-{i}" for i, tag in enumerate(trees)}
     for tag, root in trees.items():  # the builds, not timed

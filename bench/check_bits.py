@@ -74,6 +74,8 @@ def main(argv=None):
     ap.add_argument("--runs", type=int, default=20, help="still-water runs per controller (default 20)")
     ap.add_argument("--T", type=float, default=None, help="horizon of the still-water runs [s] (default: the case's)")
     ap.add_argument("--sea", type=int, default=4, help="sea runs per controller, 431 s each (default 4; 0: none)")
+    ap.add_argument("--strict-sea", action="store_true",
+                    help="a sea run that differs from the reference fails too (a change meant to keep the sea's bits)")
     a = ap.parse_args(argv)
     libs = {"old": old_driver(a.old), "new": adaptive.driver()}
     rng = np.random.default_rng(24)
@@ -102,8 +104,9 @@ def main(argv=None):
             sim = Simulator(1, ctrl, method=defaults.MC_METHOD, rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL)
             got = side_by_side(libs, sim, ls, np.zeros((a.sea, 4)), 431.0, heave=heaves)
             same = got["old"][0] == got["new"][0]
+            bad |= a.strict_sea and not same
             print(f"sea C2 {ctrl} n = 1, study accuracy, {a.sea} runs of 431 s: "
-                  f"{'bit for bit' if same else 'different in the last bits (allowed at sea)'} "
+                  f"{'bit for bit' if same else 'different in the last bits'} "
                   f"(thread CPU old {got['old'][1]:.2f} s, new {got['new'][1]:.2f} s)")
     return 1 if bad else 0
 

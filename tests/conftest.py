@@ -5,9 +5,9 @@ import pytest
 
 # A large C source (1 MB or more: the NMPC's step, the scheduled Kalman loops, n = 20) is built at -O0 for its
 # first run and, by default, at its optimised level in a niced background process for the next runs
-# (tuvgen.model.ccache.compile_library). No test runs long enough to repay that compile (20-40 s of CPU for each
-# of the nine NMPC steps, minutes for n = 20), and it would take the cores from the tests: the suite keeps the
-# quick build only. The numbers are the same at every level (tests/test_quick_build.py, which turns it back on).
+# (tuvgen.model.ccache.compile_library). No test runs long enough to repay that compile (20-40 s of CPU for
+# each of the three NMPC steps, minutes for n = 20), and it would take the cores from the tests: the suite keeps
+# the quick build only. The numbers are the same at every level (tests/test_quick_build.py, which turns it back on).
 os.environ.setdefault("TUVGEN_BUILD_BEHIND", "0")
 
 from tuvgen.studies.published import published

@@ -40,8 +40,10 @@ def test_a_run_on_the_quick_build_is_the_optimised_run(monkeypatch):
         assert quick.lib_path != optimised.lib_path
         b = simulate(sim, ls, w0, 431.0)
         assert sim.native is quick  # no optimised build behind it: the quick one stays
-        # once the optimised build behind a quick one is there, the engine takes it before the next run
+        # once the optimised build behind a quick one is there, the engine takes it before the next run it looks
+        # (it looks at most every 0.5 s, Simulator._upgrade_native: these runs take less; the look is made due)
         monkeypatch.setitem(ccache._upgrades, str(quick.lib_path), optimised.lib_path)
+        sim._upgrade_due = 0.0
         c = simulate(sim, ls, w0, 431.0)
         assert sim.native.lib_path == optimised.lib_path
     finally:
