@@ -116,3 +116,17 @@ def test_a_loop_too_large_for_tail_c_keeps_the_numpy_tail():
                            SimpleNamespace(out_shapes=[(nu, ns), (nu, 1)]))
     assert tail_mod.NativeTail.fits(*fake(tail_mod.NS_MAX, 2))
     assert not tail_mod.NativeTail.fits(*fake(tail_mod.NS_MAX + 1, 2))
+
+
+def test_the_numpy_tail_on_the_virtual_machines_functions(quiet_states):
+    """RK4 without a compiler keeps CasADi's VM functions (DM results): its numpy tail decides and predicts as the
+    compiled functions' numpy tail (the same model on two backends; rounding: 1e-12)."""
+    sim_c, calls = quiet_states[0]
+    vm = Simulator(1, "lq-state", method="rk4", compiled=False)
+    assert vm._tail is None
+    for s, t, pp, pc, c, e, T in calls[:4]:
+        got = vm.predict_tail(s, t, pp, pc, c, e, T)
+        ref = tail_mod.predict_tail(sim_c._jac, sim_c._du, 1, s, t, (pp, pc, c, e), T)
+        assert got is not None and ref is not None
+        np.testing.assert_allclose(got["s_T"], ref["s_T"], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(got["s_eq"], ref["s_eq"], rtol=0, atol=1e-12)

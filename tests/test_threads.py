@@ -34,3 +34,17 @@ def test_a_failing_run_is_raised_and_stops_the_batch():
     with pytest.raises(ValueError, match="run 3 failed"):
         run_threaded(work, 200, 2)
     assert len(started) < 10  # each thread stops at its next run
+
+
+def test_batches_of_every_size_share_one_pool_and_a_run_s_own_batch_runs_inline():
+    """A study's smaller last batches do not each keep a pool of their own (threads would pile up on a
+    many-core machine), and a batch started from inside a run finishes (inline) instead of waiting on the
+    pool's own threads."""
+    before = threading.active_count()
+    for n in range(1, 9):
+        assert run_threaded(lambda i: i, n, 4) == list(range(n))
+    assert threading.active_count() - before <= 4
+
+    def nested(i):
+        return sum(run_threaded(lambda j: i * j, 3, 2))
+    assert run_threaded(nested, 4, 2) == [3 * i for i in range(4)]

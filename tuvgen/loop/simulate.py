@@ -96,6 +96,8 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     T = check_horizon(ls.T_default if T is None else T)
     check_schedule(ls, schedule, T)
     W0 = np.atleast_2d(np.asarray(W0, float))
+    if W0.size == 0:  # no runs asked: no results
+        return []
     segs = segments(sim, ls, schedule)
     pp, pc = ls.plant_params.vector(), ls.design_params.vector()
     heaves = [None] * len(W0) if heave is None else list(heave)

@@ -67,7 +67,7 @@ def predict_tail(jac, du, n: int, s, t, args, T):
     se = np.array(s, float)
     solve = np.linalg.solve
     for _ in range(10):
-        J, f = jac(se, t, *args)  # new arrays (CFunction), J (ns, ns)
+        J, f = (np.asarray(v) for v in jac(se, t, *args))  # J (ns, ns); a CFunction's arrays, the VM's DMs (RK4)
         f = f.ravel()
         # 1e-9: the residual stalls at ~1e-10 (rounding through the saturation and arccos clips);
         # its effect on x(T) is below 1e-9 / |slowest pole| ~ 1e-7, far under the 1e-4 criterion
@@ -93,7 +93,7 @@ def predict_tail(jac, du, n: int, s, t, args, T):
         return None
     # the prediction is linear only if the wings stay off their limit along it: check the applied
     # input u(s) ~ u(s_eq) + Du (s - s_eq) on a time grid of the remaining horizon (90 % of the limit)
-    Du, u_eq = du(se, t, *args)
+    Du, u_eq = (np.asarray(v) for v in du(se, t, *args))
     lim = 0.9 * float(np.asarray(args[2])[_U_LIMIT])
     taus = time_grid(max(T - t, 1e-9))
     a = Vi @ (s - se)  # the modal coordinates, on the whole grid at once
@@ -187,9 +187,17 @@ class NativeTail:
     def __call__(self, s, t, pp, pc, c, e, T):
         """predict_tail(jac, du, n, s, t, (pp, pc, c, e), T), in C."""
         if self._fn is None:
-            la = _lapack()
-            self._m.dgesv, self._m.dgeev, self._m.zgesv = la["dgesv"], la["dgeev"], la["zgesv"]
-            self._fn = _library().tuv_tail
+            try:
+                la = _lapack()
+                self._m.dgesv, self._m.dgeev, self._m.zgesv = la["dgesv"], la["dgeev"], la["zgesv"]
+                self._fn = _library().tuv_tail
+            except (OSError, RuntimeError, KeyError, AttributeError) as exc:  # e.g. a compiler without C99 complex
+                import warnings
+                warnings.warn(f"the linear tail in C is unavailable ({exc}); numpy's is used (the same decisions, "
+                              "slower)", stacklevel=2)
+                self._fn = False
+        if self._fn is False:
+            return predict_tail(*self._fallback, self.n, s, t, (pp, pc, c, e), T)
         ins = [np.ascontiguousarray(v, float) for v in (s, pp, pc, c, e)]
         if [v.size for v in ins] != [self._sizes[i] for i in (0, 2, 3, 4, 5)]:
             raise ValueError(f"tail: input sizes {[v.size for v in ins]}, expected {self._sizes}")

@@ -42,9 +42,14 @@ def run_threaded(work, n: int, workers: int) -> list:
             except BaseException as exc:
                 failed.append(exc)
                 raise
+    if threading.current_thread().name.startswith("tuvgen-runs-"):  # a run's own batch: inline (the pool's
+        return [work(i) for i in range(n)]                             # threads would wait on themselves)
     k = min(workers, n)
-    futs = [pool(k).submit(drain) for _ in range(k)]
+    futs = []
     try:
+        # the pool is keyed by `workers`, not by k: a study's last, smaller batches share it (one pool per size
+        # would keep ~workers^2 / 2 idle threads on a many-core machine)
+        futs += [pool(workers).submit(drain) for _ in range(k)]
         for f in futs:
             f.exception()  # wait for each
     except BaseException as exc:  # e.g. Ctrl-C while waiting: the threads take no further run

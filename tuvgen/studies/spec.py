@@ -375,7 +375,7 @@ def per_w0(specs, encode, w0_text=None) -> list:
 def run_keys(specs) -> list[str]:
     """[run_key(s) for s in specs], each level's shared part keyed once (per_w0)."""
     sig = "|" + code_signature()
-    texts = per_w0(specs, _canonical, lambda w: json.dumps(w, separators=(",", ":")))
+    texts = per_w0(specs, _canonical, lambda w: json.dumps(w, separators=(",", ":"), sort_keys=True))
     return [hashlib.sha256((t + sig).encode()).hexdigest()[:32] for t in texts]
 
 
@@ -386,4 +386,4 @@ def loop_keys(specs) -> list[str]:
 
 def stored_texts(specs) -> list[str]:
     """The store's text of each spec (compact, keys sorted: json.dumps(compact(s), sort_keys=True)), per_w0."""
-    return per_w0(specs, lambda s: json.dumps(compact(s), sort_keys=True), json.dumps)
+    return per_w0(specs, lambda s: json.dumps(compact(s), sort_keys=True), lambda w: json.dumps(w, sort_keys=True))
