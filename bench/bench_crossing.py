@@ -11,9 +11,11 @@ Usage: python bench/bench_crossing.py [--old 74841dd] [--rtol 3e-3,2e-3,1.5e-3] 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import os
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -37,12 +39,28 @@ SEA = SeaState(Current(0.3, 0.0), None, (2.0, 8.0, 3.3), 1)
 T = 300.0
 
 
-def old_driver(rev: str):
-    """The integrator of commit rev, compiled like this tree's (its functions typed as this tree's)."""
-    show = lambda path: subprocess.run(["git", "show", f"{rev}:{path}"], cwd=ROOT, check=True, capture_output=True,
-                                       text=True).stdout
-    src = show("tuvgen/loop/native/adaptive.c").replace('#include "tableau.h"', show("tuvgen/loop/native/tableau.h"))
-    lib, new = open_library(compile_library(cache_source("tuv_adaptive", src), "-O2")), adaptive.driver()
+def old_driver(rev: str | None, cflags: str = ""):
+    """The integrator of commit rev (None: this tree's source), compiled like this tree's at -O2 with cflags added
+    (e.g. "-g" for line-level profiles), its functions typed as this tree's driver's."""
+    if rev is None and not cflags:
+        return adaptive.driver()
+    if rev is None:
+        read = lambda path: (ROOT / path).read_text()
+    else:
+        read = lambda path: subprocess.run(["git", "show", f"{rev}:{path}"], cwd=ROOT, check=True,
+                                           capture_output=True, text=True).stdout
+    src = read("tuvgen/loop/native/adaptive.c").replace('#include "tableau.h"', read("tuvgen/loop/native/tableau.h"))
+    cc = os.environ.get("CC", "cc")
+    if cflags:  # the cache's compile line plus cflags, through a wrapper whose path is the flags' (the cache key)
+        wrapper = Path(tempfile.gettempdir()) / f"tuvgen-cc-{hashlib.sha256((cc + cflags).encode()).hexdigest()[:12]}"
+        wrapper.write_text(f'#!/bin/sh\nexec {cc} "$@" {cflags}\n')
+        wrapper.chmod(0o755)
+        os.environ["CC"] = str(wrapper)
+    try:
+        lib = open_library(compile_library(cache_source(f"tuv_adaptive_{rev or 'tree'}", src), "-O2"))
+    finally:
+        os.environ["CC"] = cc
+    new = adaptive.driver()
     for name in ("tuv_integrate", "tuv_harmonic_nodes", "tuv_call_ns"):
         mine, theirs = getattr(lib, name), getattr(new, name)
         mine.restype, mine.argtypes = theirs.restype, theirs.argtypes

@@ -15,9 +15,7 @@ from __future__ import annotations
 
 import argparse
 import os
-import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -27,43 +25,15 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
+from bench_crossing import old_driver  # noqa: E402
 from bench_sea import SEA, T_RUN  # noqa: E402
 from check_bits import fingerprint  # noqa: E402
 
 from tuvgen import defaults  # noqa: E402
-from tuvgen.loop import adaptive  # noqa: E402
 from tuvgen.loop.engine import Simulator  # noqa: E402
 from tuvgen.loop.setup import setup  # noqa: E402
 from tuvgen.loop.simulate import simulate_batch  # noqa: E402
-from tuvgen.model.ccache import cache_source, compile_library, open_library  # noqa: E402
 from tuvgen.model.params import case  # noqa: E402
-
-
-def integrator(rev: str | None, cflags: str):
-    """The integrator of commit rev (None: this tree's) compiled at -O2 plus cflags, typed as this tree's driver."""
-    if rev is None and not cflags:
-        return adaptive.driver()
-    if rev is None:
-        read = lambda path: (ROOT / path).read_text()
-    else:
-        read = lambda path: subprocess.run(["git", "show", f"{rev}:{path}"], cwd=ROOT, check=True,
-                                           capture_output=True, text=True).stdout
-    src = read("tuvgen/loop/native/adaptive.c").replace('#include "tableau.h"', read("tuvgen/loop/native/tableau.h"))
-    cc = os.environ.get("CC", "cc")
-    with tempfile.NamedTemporaryFile("w", suffix=".sh", delete=False) as f:  # the cache's compile line plus cflags
-        f.write(f'#!/bin/sh\nexec {cc} "$@" {cflags}\n')
-    os.chmod(f.name, 0o755)
-    os.environ["CC"] = f.name
-    try:
-        lib = open_library(compile_library(cache_source(f"tuv_adaptive_{rev or 'tree'}", src), "-O2"))
-    finally:
-        os.environ["CC"] = cc
-        os.unlink(f.name)
-    new = adaptive.driver()
-    for name in ("tuv_integrate", "tuv_harmonic_nodes", "tuv_call_ns"):
-        mine, theirs = getattr(lib, name), getattr(new, name)
-        mine.restype, mine.argtypes = theirs.restype, theirs.argtypes
-    return lib
 
 
 def main(argv=None):
@@ -74,9 +44,9 @@ def main(argv=None):
     ap.add_argument("--old", default=None, help="also the integrator of this commit (default: none)")
     ap.add_argument("--cflags", default="", help="flags added to the integrator's compile line (default none)")
     a = ap.parse_args(argv)
-    libs = {"this tree": integrator(None, a.cflags)}
+    libs = {"this tree": old_driver(None, a.cflags)}
     if a.old:
-        libs[a.old] = integrator(a.old, a.cflags)
+        libs[a.old] = old_driver(a.old, a.cflags)
     nom = case("C2")
     ls = setup(nom, 1, a.controller, plant=nom.perturbed(current=SEA.current))
     sim = Simulator(1, a.controller, method=defaults.MC_METHOD, rtol=defaults.MC_RTOL, atol=defaults.MC_ATOL)

@@ -18,6 +18,7 @@ Either way a batch of runs goes to a thread pool: the compiled call releases the
 """
 from __future__ import annotations
 
+import functools
 import gc
 import math
 import os
@@ -119,7 +120,10 @@ class Simulator:
             raise ParameterError(f"t_start = {t_start} s must be a multiple of the chunk {self.chunk_seconds} s")
         self.k_start = int(round(k_start)) if method == "rk4" and h_start != h else 0
         self.backend = "c" if compiled else "vm"
-        self._acc_ix = None  # (s's slice, t's index, [(extreme, index)]) in the accumulator layout (_run_adaptive)
+        A = self.acc  # where an accumulator holds s, t and the running extremes (_run_adaptive; the layout's names)
+        self._acc_ix = (A.slice("s"), A.slice("t").start, [(k, A.slice(a).start) for k, a in (
+            ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"),
+            ("max_ten", "max_tension"), ("max_tow", "max_tow_tension"))])
         self._last_events = None  # (segments, e, T, events) of the last adaptive run (_run_adaptive)
         self.native = None
         if method != "rk4":
@@ -158,16 +162,13 @@ class Simulator:
             self.chunk = self._chunk(h)
             self.chunk_start = self._chunk(h_start) if self.k_start else self.chunk
 
-    @property
+    @functools.cached_property
     def steps(self) -> str:
-        """The integration in words, for criteria and reports (made once for the options it reads: every run's
-        record carries it)."""
-        key = (self.method, self.rtol, self.atol, self.h_start, self.k_start, self.h, self.sample,
-               self.samples_per_chunk)
-        if getattr(self, "_steps", (None,))[0] != key:
-            self._steps = (key, engine_text(self.method, self.rtol, self.atol) if self.method != "rk4" else
-                           steps_text(self.h_start, self.k_start * self.chunk_seconds, self.h))
-        return self._steps[1]
+        """The integration in words, for criteria and reports (made once: every run's record carries it, and the
+        options it reads are fixed when the Simulator is made)."""
+        if self.method != "rk4":
+            return engine_text(self.method, self.rtol, self.atol)
+        return steps_text(self.h_start, self.k_start * self.chunk_seconds, self.h)
 
     @property
     def t_tol(self) -> float:
@@ -349,10 +350,6 @@ class Simulator:
         law = self.controller.law
         reset_range = (ns - law.size, ns) if law.integral else (0, 0)
         acc0 = np.asarray(acc0, float)
-        if self._acc_ix is None:  # where acc0 holds s, t and the running extremes (the layout's names), once
-            self._acc_ix = (A.slice("s"), A.slice("t").start, [(k, A.slice(a).start) for k, a in (
-                ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"),
-                ("max_ten", "max_tension"), ("max_tow", "max_tow_tension"))])
         i_s, i_t, i_ext = self._acc_ix
         s, t = acc0[i_s].copy(), float(acc0[i_t])
         # the running extremes start from acc0's
