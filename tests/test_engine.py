@@ -271,6 +271,65 @@ def test_ros34pw2_is_a_w_method_of_order_3():
     assert abs(step(np.array([[-1e9]]), np.array([[-1e9]]), np.array([1.0]), 1.0)[0][0]) < 1e-8
 
 
+def _rosenbrock_back(arr, p, s=6):
+    """A transformed tableau of tableau.h (A, C, M, E, gamma) back in the form of Hairer & Wanner IV.7: alpha,
+    Gamma (gamma_ij, its diagonal gamma), b and the embedded b^ (Gamma^-1 = diag(1/gamma) - C, alpha = A Gamma,
+    b = M Gamma, b^ = (M - E) Gamma)."""
+    A, C, M, E, g = (arr[f"{p}_{k}"] for k in ("A", "C", "M", "E", "GAMMA"))
+    g = g[0]
+    Al, Cl = np.zeros((s, s)), np.zeros((s, s))
+    for i in range(s):
+        for j in range(i):
+            Al[i, j], Cl[i, j] = A[i * (i - 1) // 2 + j], C[i * (i - 1) // 2 + j]
+    G = np.linalg.inv(np.eye(s) / g - Cl)
+    return Al @ G, G, M @ G, (M - E) @ G, g
+
+
+@pytest.mark.parametrize("p", ["RO4", "RP4"])
+def test_rosenbrock_tableaus_have_order_4_3(p):
+    """Rodas4 and RODASP from the order conditions themselves (Hairer & Wanner II, Table IV.7.1: with beta_ij =
+    alpha_ij + gamma_ij, the 8 conditions of order 4 on b, the 4 of order 3 on the embedded b^); RODASP's alphas
+    (back from tableau.h's transformed form) against an independent transcription of its untransformed
+    coefficients (Steinebach 1995, alpha_21 .. alpha_54); and, applied exactly as adaptive.c does (transformed
+    stages, the exact J and df/dt) to the non-autonomous y' = -2 t y^2 (y = 1/(1 + t^2)), its local error falls
+    32x when h halves from 10 ms (order 4), its error estimate 16x (order 3), and R(-inf) = 0 (L-stable)."""
+    text = resources.files("tuvgen.loop.native").joinpath("tableau.h").read_text()
+    arr = {m.group(1): np.array([float(v) for v in m.group(2).split(",")])
+           for m in re.finditer(r"static const double (\w+)\[\d+\] = \{([^}]*)\}", text)}
+    alpha, G, b, bh, g = _rosenbrock_back(arr, p)
+    beta = alpha + G - np.diag(np.diag(G))
+    a, bp = alpha.sum(1), beta.sum(1)
+    order4 = [b.sum() - 1, b @ bp - (0.5 - g), b @ a ** 2 - 1 / 3, b @ beta @ bp - (1 / 6 - g + g * g),
+              b @ a ** 3 - 1 / 4, b @ (a * (alpha @ bp)) - (1 / 8 - g / 3), b @ beta @ a ** 2 - (1 / 12 - g / 3),
+              b @ beta @ beta @ bp - (1 / 24 - g / 2 + 1.5 * g * g - g ** 3)]
+    order3 = [bh.sum() - 1, bh @ bp - (0.5 - g), bh @ a ** 2 - 1 / 3, bh @ beta @ bp - (1 / 6 - g + g * g)]
+    assert np.max(np.abs(order4)) < 1e-13 and np.max(np.abs(order3)) < 1e-13
+    assert np.allclose(a, arr[f"{p}_ALPHA"], atol=1e-14) and np.allclose(G.sum(1), arr[f"{p}_GAMMA"], atol=1e-13)
+    if p == "RP4":
+        published = [[0.75], [8.6120400814152190e-2, 0.1238795991858478],
+                     [0.7749345355073236, 0.1492651549508680, -0.2941996904581916],
+                     [5.308746682646142, 1.330892140037269, -5.374137811655562, -0.2655010110278497]]
+        for i, row in enumerate(published, start=1):
+            assert np.allclose(alpha[i, :i], row, rtol=1e-13, atol=1e-14), i
+    A, C, M, E = (arr[f"{p}_{k}"] for k in ("A", "C", "M", "E"))
+    RAL, RG = arr[f"{p}_ALPHA"], arr[f"{p}_GAMMA"]
+
+    def step(t, y, h, f=lambda t, y: -2 * t * y * y, jac=lambda t, y: -4 * t * y, ft=lambda t, y: -2 * y * y):
+        J, K = jac(t, y), []
+        for s in range(6):
+            ys = y + sum(A[s * (s - 1) // 2 + j] * K[j] for j in range(s))
+            r = f(t + RAL[s] * h, ys) + sum(C[s * (s - 1) // 2 + j] / h * K[j] for j in range(s)) + h * RG[s] * ft(t, y)
+            K.append(r / (1 / (h * g) - J))
+        return y + float(np.dot(M, K)), float(np.dot(E, K))
+
+    exact = lambda t: 1 / (1 + t * t)
+    (y1, e1), (y2, e2) = step(0.5, exact(0.5), 0.01), step(0.5, exact(0.5), 0.005)  # above round-off, asymptotic
+    assert abs(y1 - exact(0.51)) / abs(y2 - exact(0.505)) == pytest.approx(32, rel=0.1)
+    assert abs(e1) / abs(e2) == pytest.approx(16, rel=0.1)
+    lin = lambda z: step(0.0, 1.0, 1.0, f=lambda t, y: z * y, jac=lambda t, y: z, ft=lambda t, y: 0.0)[0]
+    assert abs(lin(-1e8)) < 1e-6
+
+
 def test_ros34pw2_with_a_reused_jacobian_agrees_with_dop853(monkeypatch):
     """The W-method in C, its Jacobian fresh at every step or reused over 5: the HGO loop's peaking (the stiff
     observer) within the Rodas4 bound of DOP853 either way, with fewer Jacobians than steps when reused."""

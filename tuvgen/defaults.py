@@ -67,7 +67,10 @@ HGO_ALPHA1 = 1.4  # alpha1, alpha2: error poles -70 +- 71.414i (each twice) at e
 HGO_ALPHA2 = 1.0
 
 # ---- integration: the adaptive engine (tuvgen/loop/native/adaptive.c), the default
-METHOD = "rodas4"       # rodas4 | dp5 | tsit5 (error-controlled) | rk4 (the fixed-step engine below)
+METHOD = "rodasp"       # rodasp | rodas4 | dp5 | tsit5 (error-controlled) | rk4 (the fixed-step engine below).
+                        #   RODASP, not Rodas4 (issue 24): the same 6 stages, 0.43-0.6x the steps under the high-gain
+                        #   observer (BENCHMARKS_STIFF.md, "RODASP"), still 7-27x more accurate than CVODES at these
+                        #   tolerances
 RTOL = 1e-6             # relative and absolute error tolerances per step (rad, rad/s, states of the loop):
 ATOL = 1e-8             #   every published outcome holds at these (BENCHMARKS_SIM.md, tests/test_engine.py)
 HMIN = 1e-6             # a step this small is accepted whatever its error [s] (the observer model's atan jumps

@@ -153,7 +153,7 @@ def body(a, prog: str = PROG) -> int:
         raise ParameterError(f"--h {a.h:g} s is the step of --method rk4; --method {method} chooses its own steps "
                              f"(set --rtol / --atol)")
     if method == "rk4" and (a.rtol is not None or a.atol is not None):
-        raise ParameterError("--rtol / --atol set the error control of --method rodas4, dp5 or tsit5; --method rk4 "
+        raise ParameterError("--rtol / --atol set the error control of --method rodasp, rodas4, dp5 or tsit5; --method rk4 "
                              "takes a fixed step --h")
     if a.rtol is not None and not 0 < a.rtol < 1:
         raise ParameterError(f"--rtol must be in (0, 1), got {a.rtol:g} (e.g. 1e-6)")
@@ -162,7 +162,7 @@ def body(a, prog: str = PROG) -> int:
     sea = sea_state(a)
     if sea.moving and method == "rk4":
         raise ParameterError("--heave / --sea / --gusts move the environment along the run: that needs an "
-                             "error-controlled --method (rodas4, dp5, tsit5); the RK4 engine takes a constant one")
+                             "error-controlled --method (rodasp, rodas4, dp5, tsit5); the RK4 engine takes a constant one")
     hw = None
     if any(v is not None for v in (a.hardware, a.rate, a.discretisation, a.noise, a.servo, a.delay, a.noise_seed)):
         from tuvgen.cli.export import hardware_from_args

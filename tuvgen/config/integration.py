@@ -10,7 +10,7 @@ from tuvgen.errors import ParameterError
 
 @dataclass(frozen=True)
 class Integration:
-    """T [s] the horizon (None: the design's, LoopSetup.T_default); method: rodas4 | dp5 | tsit5 | rk4 (None:
+    """T [s] the horizon (None: the design's, LoopSetup.T_default); method: rodasp | rodas4 | dp5 | tsit5 | rk4 (None:
     the engine's default); rtol, atol the error control of the adaptive methods (None: the engine's); h [s]
     the RK4 step (None: its default); on_slack: "stop" | "continue" (tuvgen.loop.simulate.ON_SLACK);
     stop_on_failure: end the run at the attitude limit; finish: "simulate" (to T) | "predict" (studies: the
@@ -35,7 +35,7 @@ class Integration:
         if self.method is not None:
             choice(w, "method", self.method, [*METHODS, "rk4"])
         if self.method == "rk4" and (self.rtol is not None or self.atol is not None):
-            raise ParameterError(f"{w}: rtol / atol set the error control of rodas4, dp5 or tsit5; rk4 takes a fixed h")
+            raise ParameterError(f"{w}: rtol / atol set the error control of rodasp, rodas4, dp5 or tsit5; rk4 takes a fixed h")
         if self.h is not None and self.method not in (None, "rk4"):
             raise ParameterError(f"{w}: h is the step of method rk4; {self.method} chooses its own steps")
         if self.rtol is not None:

@@ -24,7 +24,7 @@ import numpy as np
 from tuvgen.loop.vectors import SIGNAL_SLOTS
 from tuvgen.model.ccache import cache_source, compile_functions, compile_library, open_library
 
-METHODS = {"dp5": 0, "tsit5": 1, "rodas4": 2, "ros34pw2": 3}
+METHODS = {"dp5": 0, "tsit5": 1, "rodas4": 2, "ros34pw2": 3, "rodasp": 4}
 STATUS = {0: "reached T", 1: "attitude limit", 2: "non-finite state", 3: "step size underflow",
           4: "row buffer full", 5: "too many steps", 6: "slack cable link", 7: "quiet"}
 

@@ -1,6 +1,7 @@
 """The integration engines of the closed loop: error-controlled (default) or fixed-step RK4, both compiled C.
 
-Default: Rodas4 (tuvgen/loop/native/adaptive.c, tuvgen.loop.adaptive), an L-stable Rosenbrock method with the
+Default: RODASP (Steinebach's coefficients for Rodas4's scheme; tuvgen/loop/native/adaptive.c, tuvgen.loop.adaptive;
+Rodas4 itself is method "rodas4", the default before issue 24), an L-stable Rosenbrock method with the
 loop's exact generated Jacobian, error control (rtol, atol), events at the real discontinuities (gain
 switches, ramp ends) and 20 ms samples by dense output; a whole run is one C call. Why: the loop is mildly
 stiff (observer poles -70 +- 71i rad/s, plant poles to -45/s), so explicit methods are limited by stability,
@@ -51,7 +52,7 @@ class Simulator:
     """Compiled closed loop for (plant order n, controller). Build once, run many.
 
     n plant order; controller a registered name (tuvgen.loop.controllers); cable the plant's cable model.
-    method: "rodas4" (default), "dp5", "tsit5", "ros34pw2" (a Rosenbrock-W method that may reuse its Jacobian,
+    method: "rodasp" (default), "rodas4", "dp5", "tsit5", "ros34pw2" (a Rosenbrock-W method that may reuse its Jacobian,
     adaptive.JAC_EVERY; for comparison, BENCHMARKS_STIFF.md) (error-controlled, tuvgen.loop.adaptive; rtol, atol the
     per-step tolerances, defaults.RTOL / ATOL) or "rk4" (fixed step, implied by h: h [s], default 5 ms; h_start,
     t_start a finer step for the first t_start seconds, default 1 ms for 1 s with the high-gain observer,
@@ -244,7 +245,7 @@ class Simulator:
                                       signal)
         if signal is not None:
             raise ParameterError("a heaving tow point (heave) or a gusting current (gusts) need an error-controlled "
-                                 "method (rodas4, dp5, tsit5): the RK4 engine's compiled chunks take a constant "
+                                 "method (rodasp, rodas4, dp5, tsit5): the RK4 engine's compiled chunks take a constant "
                                  "environment", field=("heave", "gusts", "method"))
         chunk_segments = []
         for t_k, c, reset in segments:

@@ -53,7 +53,7 @@ def engine_text(method: str | None = None, rtol: float | None = None, atol: floa
     method = defaults.METHOD if method is None else method
     if method == "rk4":
         return steps_text(*default_steps(_controllers.get(controller or "lq-state")))
-    name = {"rodas4": "Rodas4", "ros34pw2": "ROS34PW2", "dp5": "DP5", "tsit5": "Tsit5"}[method]
+    name = {"rodas4": "Rodas4", "rodasp": "RODASP", "ros34pw2": "ROS34PW2", "dp5": "DP5", "tsit5": "Tsit5"}[method]
     return (f"{name} error-controlled, rtol {defaults.RTOL if rtol is None else rtol:g}, "
             f"atol {defaults.ATOL if atol is None else atol:g}")
 

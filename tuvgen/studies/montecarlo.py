@@ -196,7 +196,7 @@ def plan(plant="C2", controllers=("lqi-hgo", "lqi-kalman"), *, sea, runs=100, se
     if not ctrls or len(set(ctrls)) != len(ctrls):
         raise ParameterError(f"controller needs distinct controllers, got {', '.join(ctrls) or 'none'}", field="controller")
     if sea.moving and method == "rk4":
-        raise ParameterError("a heaving tow point needs an error-controlled method (rodas4, dp5, tsit5), not rk4",
+        raise ParameterError("a heaving tow point needs an error-controlled method (rodasp, rodas4, dp5, tsit5), not rk4",
                              field="method")
     ends = [None] if current_range is None else sorted(set(current_range))
     specs, meta = {}, {}

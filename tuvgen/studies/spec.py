@@ -111,7 +111,7 @@ def spec_dict(cfg) -> dict:
             cable = combine(cable, water="moving")
     if method is not None or rtol is not None or atol is not None:
         if sea is not None and env.moving and method == "rk4":
-            raise ParameterError("a heaving tow point needs an error-controlled method (rodas4, dp5, tsit5), not rk4")
+            raise ParameterError("a heaving tow point needs an error-controlled method (rodasp, rodas4, dp5, tsit5), not rk4")
         extra.update({k: v for k, v in (("method", method), ("rtol", None if rtol is None else float(rtol)),
                                          ("atol", None if atol is None else float(atol))) if v is not None})
     return {"params": nominal.to_spec(), "plant": plant.to_spec(), "n": int(n), "controller": controller,

@@ -4,9 +4,12 @@
  * function pointers, so no Python runs while a run is integrated and the calling thread has released the GIL.
  *
  * Methods (tableau.h): 2 = Rodas4 (L-stable Rosenbrock 4(3), the exact generated Jacobian and df/dt, Gustafsson's
- * predictive step-size control as in Hairer's rodas, cubic Hermite dense output) - the default, chosen by
- * measurement (BENCHMARKS_SIM.md): the observer poles (-70 +- 71i rad/s) make the loop stiff enough that the
- * explicit pairs are limited by stability, not accuracy. 0 = Dormand-Prince 5(4), 1 = Tsitouras 5(4), both FSAL
+ * predictive step-size control as in Hairer's rodas, cubic Hermite dense output), chosen by measurement
+ * (BENCHMARKS_SIM.md): the observer poles (-70 +- 71i rad/s) make the loop stiff enough that the explicit pairs
+ * are limited by stability, not accuracy. 4 = RODASP (Steinebach 1995: the same scheme, stages and error
+ * estimate with other coefficients, rodas.f's METH = 3), the default of still-water runs since issue 24: under
+ * the high-gain observer Rodas4's steps stay short long after the peaking (its error estimate), RODASP's do not
+ * (0.43-0.6x the steps, BENCHMARKS_STIFF.md). 0 = Dormand-Prince 5(4), 1 = Tsitouras 5(4), both FSAL
  * with Hairer's PI control and 4th-order dense output, kept for comparison. 3 = ROS34PW2 (Rang & Angermann 2005:
  * an L-stable, stiffly accurate Rosenbrock-W method of order 3(2)): a W-method keeps its order with any matrix in
  * place of the Jacobian, so the Jacobian (and df/dt) may be evaluated only every jac_every accepted steps (and after
@@ -432,11 +435,14 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     const double *TA, *TC, *TE, *TP;
     if (o->method == 1) { TA = TS5_A; TC = TS5_C; TE = TS5_E; TP = TS5_P; }
     else { TA = DP5_A; TC = DP5_C; TE = DP5_E; TP = DP5_P; }
-    const int rodas = o->method == 2, rosw = o->method == 3, implicit = rodas || rosw;
+    const int rodasp = o->method == 4, rodas = o->method == 2 || rodasp, rosw = o->method == 3;
+    const int implicit = rodas || rosw;
     /* the Rosenbrock tableau in the transformed form (tableau.h) */
     const int nst = rodas ? 6 : 4;
-    const double *RA = rodas ? RO4_A : RW3_A, *RC = rodas ? RO4_C : RW3_C, *RM = rodas ? RO4_M : RW3_M;
-    const double *RE = rodas ? RO4_E : RW3_E, *RAL = rodas ? RO4_ALPHA : RW3_ALPHA, *RG = rodas ? RO4_GAMMA : RW3_GAMMA;
+    const double *RA = rodasp ? RP4_A : rodas ? RO4_A : RW3_A, *RC = rodasp ? RP4_C : rodas ? RO4_C : RW3_C;
+    const double *RM = rodasp ? RP4_M : rodas ? RO4_M : RW3_M, *RE = rodasp ? RP4_E : rodas ? RO4_E : RW3_E;
+    const double *RAL = rodasp ? RP4_ALPHA : rodas ? RO4_ALPHA : RW3_ALPHA;
+    const double *RG = rodasp ? RP4_GAMMA : rodas ? RO4_GAMMA : RW3_GAMMA;
     const double expo_r = rodas ? 0.25 : 1.0 / 3.0; /* 1 / (embedded order + 1) */
     const int jac_every = o->jac_every > 0 ? o->jac_every : 1;
     int jac_age = 0; /* accepted steps since J was evaluated (ROS34PW2) */

@@ -8,6 +8,11 @@
  * RO4   Rodas4 (Hairer & Wanner, Solving ODEs II, 2nd ed., 1996, section VI.4: the coefficients of their rodas.f
  *       with METH = 1), in the form K_s = (1/(h gamma) - J)^-1 (f(y + sum_j A_sj K_j) + sum_j C_sj/h K_j + h GAMMA_s f_t):
  *       A, C strictly lower triangular row-wise (index s(s-1)/2 + j), M the solution weights, E the error weights.
+ * RP4   RODASP (G. Steinebach, Order-reduction of ROW-methods for DAEs and method of lines applications, Preprint
+ *       1741, TH Darmstadt, 1995: 4th order also on linear parabolic problems), the same six stages and layout as
+ *       RO4: E. Hairer's rodas.f, subroutine ROCOE, METH = 3 (transformed form, 16 digits as printed; c2 = 3 gamma);
+ *       tests/test_engine.py transforms it back and checks the order-4(3) conditions and the alphas of an
+ *       independent untransformed transcription.
  * RW3   ROS34PW2 (J. Rang, L. Angermann, BIT Numer. Math. 45 (2005) 761-787: a Rosenbrock-W method of order 3 with
  *       an embedded 2nd-order solution, L-stable, stiffly accurate; gamma = 0.435866521508459), same form and
  *       layout as RO4, transformed (A Gamma^-1, -Gamma^-1, b Gamma^-1, (b - b^) Gamma^-1) from the paper's
@@ -27,6 +32,12 @@ static const double RO4_M[6] = {1.221224509226641, 6.019134481288629, 12.5370833
 static const double RO4_E[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
 static const double RO4_ALPHA[6] = {0.0, 0.386, 0.21, 0.63, 1.0, 1.0};
 static const double RO4_GAMMA[6] = {0.25, -0.1043, 0.1035, -0.03620000000000023, 0.0, 0.0};
+static const double RP4_A[15] = {3.0, 1.831036793486759, 0.4955183967433795, 2.304376582692669, -0.05249275245743001, -1.176798761832782, -7.170454962423024, -4.741636671481785, -16.31002631330971, -1.062004044111401, -7.170454962423024, -4.741636671481785, -16.31002631330971, -1.062004044111401, 1.0};
+static const double RP4_C[15] = {-12.0, -8.791795173947035, -2.207865586973518, 10.81793056857153, 6.780270611428266, 19.5348594464241, 34.19095006749676, 15.49671153725963, 54.7476087596413, 14.16005392148534, 34.62605830930532, 15.30084976114473, 56.99955578662667, 18.40807009793095, -5.714285714285717};
+static const double RP4_M[6] = {-7.170454962423024, -4.741636671481785, -16.31002631330971, -1.062004044111401, 1.0, 1.0};
+static const double RP4_E[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
+static const double RP4_ALPHA[6] = {0.0, 0.75, 0.21, 0.63, 1.0, 1.0};
+static const double RP4_GAMMA[6] = {0.25, -0.5, -0.023504, -0.0362, 0.0, 0.0};
 static const double RW3_A[6] = {2.0, 1.4192173174557647, -0.25923221167296971, 4.1847604823191607, -0.28519201735549591, 2.2942803602790417};
 static const double RW3_C[6] = {-4.5885607205580835, -4.1847604823191607, 0.28519201735549591, -6.3681792001283578, -6.7956209444668362, 2.8700986043310561};
 static const double RW3_M[4] = {4.1847604823191601, -0.28519201735549587, 2.2942803602790414, 1.0};
