@@ -7,8 +7,8 @@ Rodas4 run, rtol 1e-7, atol 1e-9: the wing-rate RMS apart, as in tests/test_mont
 interleaved repetitions in one process (the minimum of each), as ratios to Rodas4 at the study's accuracy.
 
 Usage: python bench/bench_stiff.py [--reps 3] [--out BENCHMARKS_STIFF.md]
-       python bench/bench_stiff.py --seas 1:6,2:8,4:10 [--configs rodas4:2e-3,ros34pw2:5e-4]   (controller A in
-       several seas: each configuration's calls a run and its errors, printed; on a shared machine the calls, not the
+       python bench/bench_stiff.py --seas 1:6,2:8,4:10 [--configs rodas4:2e-3,ros34pw2:5e-4] [--controllers
+       lqi-hgo,lqi-kalman]   (controller A, or those given, in several seas: each configuration's calls a run and its errors, printed; on a shared machine the calls, not the
        wall time, are the comparison: a run's cost is its f and Jacobian calls at their measured cost)
 """
 from __future__ import annotations
@@ -54,12 +54,18 @@ def errors(got, ref):
     return rate, other
 
 
-def seas(spec: str, configs: str) -> None:
-    """Controller A, 4 runs of T in each sea Hs:Tp (JONSWAP, gamma 3.3, the 0.3 m/s current) for each method:rtol
-    (atol = rtol / 100): steps, f and Jacobian calls a run and the errors against a tight Rodas4 run, printed."""
-    nom, ctrl = case("C2"), "lqi-hgo"
-    print("| sea | method | rtol | steps / run | rhs / run | Jacobians / run | rate error | other error |")
-    print("|---|---|---|---|---|---|---|---|")
+def seas(spec: str, configs: str, controllers: str = "lqi-hgo") -> None:
+    """Each controller (A lqi-hgo, B lqi-kalman), 4 runs of T in each sea Hs:Tp (JONSWAP, gamma 3.3, the 0.3 m/s
+    current) for each method:rtol (atol = rtol / 100): steps, f and Jacobian calls a run and the errors against a
+    tight Rodas4 run, printed."""
+    print("| controller | sea | method | rtol | steps / run | rhs / run | Jacobians / run | rate error | other error |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for ctrl in controllers.split(","):
+        _seas(spec, configs, ctrl)
+
+
+def _seas(spec: str, configs: str, ctrl: str) -> None:
+    nom = case("C2")
     for sea in spec.split(","):
         hs, tp = (float(v) for v in sea.split(":"))
         state = SeaState(Current(0.3, 0.0), None, (hs, tp, 3.3), 1)
@@ -72,7 +78,7 @@ def seas(spec: str, configs: str) -> None:
                                  T, heave=heaves)
             st = lambda k: np.mean([r.integration[k] for r in res])
             rate, other = errors(res, ref)
-            print(f"| Hs {hs:g} m, Tp {tp:g} s | {method} | {float(rtol):g} | {st('steps'):.0f} | "
+            print(f"| {ctrl} | Hs {hs:g} m, Tp {tp:g} s | {method} | {float(rtol):g} | {st('steps'):.0f} | "
                   f"{st('f_evals'):.0f} | {st('jacobians'):.0f} | {rate:.1e} | {other:.1e} |")
 
 
@@ -82,9 +88,10 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "BENCHMARKS_STIFF.md"), help="the Markdown table to write")
     ap.add_argument("--seas", help="Hs:Tp[,Hs:Tp...] [m, s]: controller A's calls and errors in these seas (printed)")
     ap.add_argument("--configs", default="rodas4:2e-3,ros34pw2:5e-4,ros34pw2:3e-4", help="method:rtol, with --seas")
+    ap.add_argument("--controllers", default="lqi-hgo", help="with --seas: lqi-hgo (A), lqi-kalman (B) or both")
     a = ap.parse_args(argv)
     if a.seas:
-        return seas(a.seas, a.configs)
+        return seas(a.seas, a.configs, a.controllers)
     nom = case("C2")
     heaves = [SEA.heave(k) for k in (1, 2, 3, 4)]
     W0 = np.zeros((len(heaves), 4))

@@ -159,9 +159,10 @@ def test_a_killed_study_resumes_without_recomputing(tmp_path):
 
 
 def test_study_accuracy_against_a_tight_run():
-    """The study's default engine (defaults.MC_*: Rodas4, rtol 2e-3, atol 2e-5) against rtol 1e-7, atol 1e-9:
-    every metric of a 300 s run at sea within 1 % (measured on 8 runs of n = 1: controller A's wing rate RMS
-    within 8e-4, every other metric within 2e-5; B within 1.2e-4), at ~12x fewer steps for controller A."""
+    """The study's default engine (defaults.MC_*: RODASP, rtol 1e-3, atol 1e-5) against Rodas4 at rtol 1e-7, atol
+    1e-9: every metric of a 300 s run at sea within 1 % (measured on 4 runs of n = 1, Hs 1-4 m: controller A's
+    wing rate RMS within 7.2e-4, every other metric within 6.6e-5; B within 3.9e-4; BENCHMARKS_STIFF.md), at
+    ~28x fewer steps for controller A."""
     from tuvgen import defaults
     from tuvgen.loop.engine import Simulator
     from tuvgen.loop.setup import setup

@@ -97,10 +97,12 @@ V0_PROFILES = {"none": None, "a": (4.0, 2.0, 20.0, 30.0), "b": (4.0, 6.0, 20.0, 
 # within 2e-5; controller B within 1.2e-4 (tests/test_montecarlo.py; README, 'Monte-Carlo at sea'). Since the
 # steps cross the heave's nodes instead of landing on each (native/adaptive.c), 2e-3 takes A's steps of 3e-3
 # with landing (12.3k against 12.1k) at 0.6x its rate error (3e-3 without landing: 3.0e-3, the test's limit),
-# and B 0.71x of its steps
-MC_METHOD = "rodas4"
-MC_RTOL = 2e-3
-MC_ATOL = 2e-5
+# and B 0.71x of its steps. RODASP (issue 24; Rodas4's scheme with Steinebach's coefficients) at 1e-3 / 1e-5
+# takes 0.40-0.42x A's Rodas4 steps at 2e-3 with A's rate error no larger (3.1e-4 - 7.2e-4 against 6.7e-4 -
+# 8.1e-4, Hs 1-4 m), 0.79-0.87x B's, every other metric within 3.9e-4 (BENCHMARKS_STIFF.md, "At sea")
+MC_METHOD = "rodasp"
+MC_RTOL = 1e-3
+MC_ATOL = 1e-5
 
 
 def weights_text(weights: dict) -> str:
