@@ -121,7 +121,7 @@ def loop_convergence(params, controller, rates=(50, 100, 200, 400), w0=(0.0, 0.0
 
     heave, gusts: a tow-point motion (tuvgen.sea.Heave) and gusts of the current (tuvgen.sea.Gusts) in both
     loops; the continuous reference is then the adaptive
-    engine's (Rodas4, rtol 1e-10, atol 1e-12: RK4 takes no heave), an independent implementation of the heave
+    engine's (its default Rosenbrock method, rtol 1e-10, atol 1e-12: RK4 takes no heave), an independent implementation of the heave
     (its own node grid and interpolation in C)."""
     from tuvgen.hardware.sampled import run_sampled, simulator_for
     from tuvgen.loop.setup import setup, with_reference

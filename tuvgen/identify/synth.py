@@ -1,4 +1,4 @@
-"""Synthetic records: a closed-loop tow simulated by tuvgen's own engine (Rodas4, the compiled loop), as a
+"""Synthetic records: a closed-loop tow simulated by tuvgen's own engine (its default Rosenbrock method, the compiled loop), as a
 sea trial would record it. The fit replays the recorded wing angles through its own RK4 windows, so a record
 made here checks the fit against an independent integrator of the same (or of a richer) model."""
 from __future__ import annotations

@@ -65,8 +65,8 @@ def tuvgen_heave_response(params: Params, n: int = 20, cable: str = STUDY_CABLE,
     The vehicle is open-loop unstable in pitch (with the wings held it noses down past -45 deg within 6 s), so
     it flies under the registered LQ state feedback (heave_setup: trimmed at the plant's equilibrium inputs, so
     that it starts at rest). The run is the ordinary closed-loop run (tuvgen.loop.simulate.simulate on a
-    tuvgen.loop.engine.Simulator: the compiled loop under Rodas4, relative and absolute tolerance tol), its
-    samples every dt [s]; the tow tension is the generated ``tension`` function's at the samples.
+    tuvgen.loop.engine.Simulator: the compiled loop under the default Rosenbrock method, relative and absolute
+    tolerance tol), its samples every dt [s]; the tow tension is the generated ``tension`` function's at the samples.
 
     Returns a dict of numpy arrays (SI; X0 Z0, z down, origin at the tow point's mean position):
     t (M,) [s] every dt; tow (M, 2), the tow point (0, z0); hinge (M, 2), hinge_velocity (M, 2), the cable's
