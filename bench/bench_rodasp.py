@@ -5,8 +5,8 @@ from w0 = a (1, 1, -1, 1) deg, a half of the case's first id_max component (BENC
 first 60 s (a study's run ends by its linear tail within 1-40 s).
 
 Each method's steps, its thread CPU time a run (the least of `reps`, compiled loop, one thread) and its error: the
-largest |x - x_ref| over the plant's states on the 20 ms grid [rad, rad/s] against a tight DOP853 (SciPy, rtol
-1e-12, atol 1e-14, the loop's compiled right-hand side). CVODES: casadi.integrator('cvodes') over the same SX
+largest |x - x_ref| over the plant's states on the 20 ms grid [rad, rad/s] against the engine's DP5 (SciPy's RK45
+pair) at rtol 1e-12, atol 1e-14. CVODES: casadi.integrator('cvodes') over the same SX
 loop, as bench/cvodes_idmax.py, at the engine's rtol 1e-6, atol 1e-8 (its CPU includes CasADi's SX virtual
 machine: it is the reference's accuracy, not a like-for-like time).
 
@@ -37,16 +37,13 @@ AMPLITUDE_DEG = {"C1": 4.5, "C2": 1.5, "C3": 0.25, "C4": 0.05, "C5": 3.3, "C6": 
 METHODS = ("rodas4", "rodasp")
 
 
-def reference(sim: Simulator, ls, w0, t_eval):
-    """DOP853 (SciPy) at rtol 1e-12, atol 1e-14 on the loop's compiled f: the plant's states on t_eval."""
-    from scipy.integrate import solve_ivp
-    f = sim.native.compiled("f")
-    pp, pc = ls.plant_params.vector(), ls.design_params.vector()
-    e = np.array(ls.e, float)
-    s0 = initial_state(ls, w0)[sim.acc.slice("s")]
-    sol = solve_ivp(lambda t, s: np.asarray(f(s, t, pp, pc, ls.c, e)[0]).ravel(), (0.0, t_eval[-1]), s0,
-                    method="DOP853", rtol=1e-12, atol=1e-14, t_eval=t_eval)
-    return sol.y.T
+def reference(ls, ctrl, w0, t_eval):
+    """The engine's DP5 (SciPy's RK45 coefficients, an explicit pair: no Rosenbrock stage in common with the methods
+    compared) at rtol 1e-12, atol 1e-14 [rad, rad/s]: the plant's states on t_eval. (SciPy's DOP853 at that
+    tolerance calls the compiled f from Python for minutes on the stiffer cases.)"""
+    res = simulate(Simulator(1, ctrl, method="dp5", rtol=1e-12, atol=1e-14), ls, w0, t_eval[-1], on_slack="continue")
+    assert np.allclose(res.t, t_eval)
+    return res.x
 
 
 def cvodes(sim: Simulator, ls, w0, t_eval, rtol, atol):
@@ -80,7 +77,7 @@ def measure(reps: int) -> list[dict]:
                 sim = Simulator(1, ctrl, method=m)
                 res = simulate(sim, ls, w0, T, on_slack="continue")
                 if ref is None:
-                    ref = reference(sim, ls, w0, res.t)
+                    ref = reference(ls, ctrl, w0, res.t)
                     nx = res.x.shape[1]
                     Xc, cpu_c, steps_c = cvodes(sim, ls, w0, res.t, defaults.RTOL, defaults.ATOL)
                     row["cvodes"] = {"steps": steps_c, "cpu_ms": 1e3 * cpu_c,
@@ -104,7 +101,7 @@ def markdown(rows: list[dict], reps: int, load) -> list[str]:
            f"Produced by `python bench/bench_rodasp.py --reps {reps}` (load average {load[0]:.1f} -> {load[1]:.1f} on "
            f"{os.cpu_count()} cores). One run of each case and controller from w0 = a (1, 1, -1, 1) deg for {T:g} s "
            "(n = 1, the study's tolerances rtol 1e-6, atol 1e-8); error: max |x - x_ref| over the plant's states on "
-           "the 20 ms grid [rad, rad/s] against DOP853 at rtol 1e-12; CPU: one thread, the least of the repetitions "
+           "the 20 ms grid [rad, rad/s] against DP5 at rtol 1e-12, atol 1e-14; CPU: one thread, the least of the repetitions "
            "(whole simulate calls); CVODES: casadi.integrator('cvodes') on the SX loop at the same tolerances "
            "(its CPU includes CasADi's virtual machine).", "",
            "| case | controller | a [deg] | Rodas4 steps | RODASP steps | steps ratio | Rodas4 CPU [ms] | RODASP CPU [ms] "
