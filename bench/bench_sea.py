@@ -185,7 +185,7 @@ def main(argv=None):
     lines = ["# Monte-Carlo at sea: benchmark", "",
              f"`python bench/bench_sea.py` ({platform.processor() or platform.machine()}, 2 cores). C2, n = 1, "
              f"{a.runs} runs per study, each integrated to T = {a.T:g} s in a JONSWAP sea (Hs 2 m, Tp 8 s, "
-             f"gamma 3.3; run k realised from seed 1 + k) with a 0.3 m/s current, Rodas4 at the study accuracy "
+             f"gamma 3.3; run k realised from seed 1 + k) with a 0.3 m/s current, {defaults.MC_METHOD} at the study accuracy "
              f"(rtol {defaults.MC_RTOL:g}, atol {defaults.MC_ATOL:g}), fresh results store each. CVODES: "
              f"casadi.integrator('cvodes') from Python on the same SX loop, {a.runs} still-water runs from w0 = (3, 3, 3, "
              f"3) (deg, deg/s) to the same T at the same tolerances (the issue's reference, a plain loop; it has no "
