@@ -15,6 +15,9 @@ closed loop is (tuvgen.studies.cable.tuvgen_heave_response: setup, Simulator, si
 MoorDyn's cable, both ends coupled, follows the same tow point and the same displacement of the lower end from
 its own steady position (moordyn_heave_response). Targets (issue 14): the tow tension's mean and peak-to-peak
 over the last two cycles within 5 %, the phase of its fundamental within 10 deg.
+
+MoorDyn's results are kept in the compiled-code cache by the content of their input (tests/peer_cache.py): a warm
+run compares against MoorDyn's result for the same input without time-stepping it again.
 """
 from __future__ import annotations
 
@@ -25,6 +28,7 @@ import time
 import numpy as np
 import pytest
 
+from tests import peer_cache
 from tuvgen.model.params import case
 from tuvgen.studies import cable as study
 
@@ -40,7 +44,7 @@ def peer():
     t0 = time.perf_counter()
     e = study.solve_order(C2, N, CABLE)
     t_tuvgen = time.perf_counter() - t0
-    md = study.moordyn_steady_state(C2, e["F_vehicle"], e["nodes"][-1])
+    md = peer_cache.moordyn_steady_state(C2, e["F_vehicle"], e["nodes"][-1])
     return e, md, study.compare(e, md, C2), {"tuvgen": t_tuvgen, "moordyn": md["wall_s"],
                                              "total": time.perf_counter() - t0}
 
@@ -84,7 +88,7 @@ def heave(peer):
     _, md, _, _ = peer
     t0 = time.perf_counter()
     ours = study.tuvgen_heave_response(C2, N, CABLE, amplitude=1.0, period=8.0)
-    theirs = study.moordyn_heave_response(C2, md, ours)
+    theirs = peer_cache.moordyn_heave_response(C2, md, ours)
     return ours, theirs, study.compare_heave(ours, theirs), {
         "tuvgen": ours["wall_s"], "moordyn": theirs["wall_s"], "total": time.perf_counter() - t0}
 
@@ -147,7 +151,7 @@ def test_the_fundamental_is_the_sinusoid_of_the_tension(heave):
 
 
 
-def test_shape_and_tensions_in_a_sheared_current_match_moordyn():
+def test_shape_and_tensions_in_a_sheared_current_match_moordyn(peer):
     """A sheared current c(z) = 1.0 - 0.008 z [m/s] (issue 15: every relative velocity of the derivation sees
     it) against MoorDyn's current profile file with the same c(z): the issue-14 thresholds hold (measured: chords
     within 0.06 deg, tow tension within 0.1 %), and the still-water cable misses them against the same MoorDyn run
@@ -155,11 +159,11 @@ def test_shape_and_tensions_in_a_sheared_current_match_moordyn():
     from tuvgen.sea import Current
     p = C2.perturbed(current=Current(1.0, -0.008))
     e = study.solve_order(p, N, CABLE)
-    md = study.moordyn_steady_state(p, e["F_vehicle"], e["nodes"][-1])
+    md = peer_cache.moordyn_steady_state(p, e["F_vehicle"], e["nodes"][-1])
     # MoorDyn's water flows past at -(v0 - c(z)): 3.0 m/s at the surface, 3.8 m/s at 100 m
     assert md["converged"] and "\n-100.0 -3.8 0 0\n0.0 -3.0 0 0" in study._current_profile(p, 100.0)
     c = study.compare(e, md, p)
     assert np.all(np.abs(c["chord_angle_diff_deg"]) <= 1.0) and abs(c["end_depth_diff"]) <= 0.5, c
     assert abs(c["tow_tension_rel_diff"]) <= 0.05, c
-    still = study.compare(study.solve_order(C2, N, CABLE), md, p)
+    still = study.compare(peer[0], md, p)  # the still-water cable: the peer fixture's solve_order(C2, N, CABLE)
     assert np.max(np.abs(still["chord_angle_diff_deg"])) > 2.0 and abs(still["tow_tension_rel_diff"]) > 0.3
