@@ -23,6 +23,7 @@ import numpy as np
 
 from tuvgen.loop.vectors import SIGNAL_SLOTS
 from tuvgen.model.ccache import cache_source, compile_functions, compile_library, open_library
+from tuvgen.model.recipes import compile_recipe, module_text
 
 METHODS = {"dp5": 0, "tsit5": 1, "rodas4": 2, "ros34pw2": 3}
 STATUS = {0: "reached T", 1: "attitude limit", 2: "non-finite state", 3: "step size underflow",
@@ -194,24 +195,30 @@ class NativeLoop:
 
     rhs: the loop (closedloop.build); ns loop state size, iatt attitude index, nx plant state size;
     sample: vectors.sample_layout(n); fns: the loop's (f, out, jac) when already made (loop_functions: the
-    common-subexpression pass takes seconds at n = 20), e.g. by the quick build this one replaces."""
+    common-subexpression pass takes seconds at n = 20); without them the library is found by its recipe
+    (tuvgen.model.recipes: rhs serialised, this module's source) when compiled before, else they are made."""
 
     def __init__(self, rhs: ca.Function, ns: int, iatt: int, nx: int, sample, opt: str = "-O2", fns=None):
-        fns = loop_functions(rhs) if fns is None else fns
-        self.lib_path = compile_functions(f"ad_{rhs.name()}", fns, opt)
+        tag = rhs.name()
+        self.names = (f"ad_f_{tag}", f"ad_out_{tag}", f"ad_jac_{tag}")  # loop_functions' names
+        if fns is None:  # found by its recipe when compiled before (tuvgen.model.recipes): loop_functions not run
+            parts = (rhs.serialize(), module_text(__name__, "tuvgen.loop.vectors"))
+            self.lib_path, fns = compile_recipe(f"ad_{tag}", parts, lambda: loop_functions(rhs), opt)
+        else:
+            self.lib_path = compile_functions(f"ad_{tag}", fns, opt)
+        self.fns = fns  # (f, out, jac), or None when the library was found by its recipe
         self.lib = open_library(self.lib_path)
-        self.functions = dict(zip(("f", "out", "jac"), fns))
         sizes = np.zeros(4, dtype=np.int64)
-        for fn in fns:
-            work = getattr(self.lib, f"{fn.name()}_work")
+        for name in self.names:
+            work = getattr(self.lib, f"{name}_work")
             work.restype = ctypes.c_int
             sz = [_cint() for _ in range(4)]
             work(*[ctypes.byref(s) for s in sz])
             sizes = np.maximum(sizes, [s.value for s in sz])
-        ptr = lambda fn: ctypes.cast(getattr(self.lib, fn.name()), ctypes.c_void_p).value
+        ptr = lambda name: ctypes.cast(getattr(self.lib, name), ctypes.c_void_p).value
         self.ns, self.nout = ns, sample.size
         ten = sample.slice("tension")
-        self.model = _Model(ptr(fns[0]), ptr(fns[1]), ptr(fns[2]), *map(int, sizes), ns, iatt, nx, sample.size,
+        self.model = _Model(*map(ptr, self.names), *map(int, sizes), ns, iatt, nx, sample.size,
                             sample.slice("min_vx").start, ten.start, ten.stop - ten.start, SIGNAL_SLOTS.start,
                             rhs.size1_in(5) - SIGNAL_SLOTS.start)
         self.drv = driver()
@@ -219,7 +226,8 @@ class NativeLoop:
     def compiled(self, which: str = "f"):
         """The compiled 'f', 'out' or 'jac' as a Python-callable CFunction (references, tests)."""
         from tuvgen.loop.cfunc import CFunction
-        return CFunction(self.lib_path, self.functions[which].name(), self.functions[which])
+        i = ("f", "out", "jac").index(which)
+        return CFunction(self.lib_path, self.names[i], None if self.fns is None else self.fns[i])
 
     def call_ns(self, which: str, s, t, pp, pc, c, e, reps: int = 100000) -> float:
         """Cost of one call of 'f', 'out' or 'jac' [ns] at one point (benchmarks: the floor estimate)."""

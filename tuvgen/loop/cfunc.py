@@ -22,11 +22,26 @@ _int = ctypes.c_longlong  # casadi_int is long long in CasADi >= 3.5 generated c
 _dp = ctypes.POINTER(ctypes.c_double)
 
 
+def _signature(dll, name: str):
+    """[(rows, cols, dense)] of the inputs and of the outputs of the generated function `name` in dll, read from
+    its sparsity patterns (CasADi's compressed form: nrow, ncol, then 1 for a dense pattern, else colind...)."""
+    out = []
+    for side in ("in", "out"):
+        count = getattr(dll, f"{name}_n_{side}")
+        count.restype = _int
+        pattern = getattr(dll, f"{name}_sparsity_{side}")
+        pattern.restype, pattern.argtypes = ctypes.POINTER(_int), [_int]
+        out.append([(int(sp[0]), int(sp[1]), int(sp[2]) == 1) for sp in (pattern(i) for i in range(count()))])
+    return out
+
+
 class CFunction:
     """A compiled CasADi function `name` in shared library `lib`, shapes taken from `fn` (the
-    casadi.Function it was generated from). Thread-safe: each thread gets its own work arrays."""
+    casadi.Function it was generated from) or, without it, from the library's own sparsity patterns (a library
+    found by its recipe, tuvgen.model.recipes, without building fn). Thread-safe: each thread gets its own work
+    arrays."""
 
-    def __init__(self, lib: str, name: str, fn: ca.Function):
+    def __init__(self, lib: str, name: str, fn: ca.Function | None = None):
         from tuvgen.model.ccache import open_library
         self._dll = open_library(lib)  # the verified file of the compiled-code cache
         self.name = name
@@ -43,14 +58,17 @@ class CFunction:
         if work(*[ctypes.byref(s) for s in sz]) != 0:
             raise RuntimeError(f"{name}_work failed")
         self._sz = [max(1, int(s.value)) for s in sz]
-        for i in range(fn.n_in()):
-            if not fn.sparsity_in(i).is_dense():
-                raise ValueError(f"{name}: input {fn.name_in(i)} is sparse; CFunction needs dense inputs")
-        for i in range(fn.n_out()):
-            if not fn.sparsity_out(i).is_dense():
-                raise ValueError(f"{name}: output {fn.name_out(i)} is sparse")
-        self.in_sizes = [fn.nnz_in(i) for i in range(fn.n_in())]
-        self.out_shapes = [(fn.size1_out(i), fn.size2_out(i)) for i in range(fn.n_out())]
+        if fn is None:
+            ins, outs = _signature(self._dll, name)
+        else:
+            ins, outs = ([(f(i).size1(), f(i).size2(), f(i).is_dense()) for i in range(k)]
+                         for f, k in ((fn.sparsity_in, fn.n_in()), (fn.sparsity_out, fn.n_out())))
+        for side, sigs in (("input", ins), ("output", outs)):
+            for i, (_, _, dense) in enumerate(sigs):
+                if not dense:
+                    raise ValueError(f"{name}: {side} {i} is sparse; CFunction needs dense inputs and outputs")
+        self.in_sizes = [r * c for r, c, _ in ins]
+        self.out_shapes = [(r, c) for r, c, _ in outs]
         self._local = threading.local()
 
     def _buffers(self):

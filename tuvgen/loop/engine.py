@@ -42,6 +42,7 @@ from tuvgen.loop.threads import run_threaded
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, accumulator, aux_layout, sample_layout
 from tuvgen.model.ccache import upgraded
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
+from tuvgen.model.recipes import compile_recipe, module_text
 from tuvgen.model.state import attitude_index, state_size
 
 _UPGRADE = threading.Lock()  # one thread swaps in the optimised loop library (Simulator._upgrade_native)
@@ -181,37 +182,39 @@ class Simulator:
         return self.sample * self.samples_per_chunk
 
     def _chunk(self, h):
-        """One compiled chunk: samples_per_chunk samples of sample/h RK4 steps each, with the sample
-        layout (vectors.sample_layout(n)) at each."""
+        """One compiled chunk: samples_per_chunk samples of sample/h RK4 steps each, with the sample layout at each;
+        found by its recipe when compiled before (tuvgen.model.recipes: not built again; mapaccum of 1000 ~1 s)."""
+        name = f"sim_{self.rhs.name()}_h{int(round(h * 1e6))}us"
+        if self.backend == "c":
+            parts = (self.rhs.serialize(), repr((self.n, self.ns, h, self.sample, self.samples_per_chunk)),
+                     module_text("tuvgen.loop.rk4", "tuvgen.loop.vectors", __name__))
+            try:
+                opt = "-O2" if self.n <= 3 else "-O1"
+                return CFunction(compile_recipe(name, parts, lambda: [self._chunk_function(h, name)], opt)[0], name)
+            except (OSError, RuntimeError) as exc:
+                import warnings
+                warnings.warn(f"{exc}; simulating in the CasADi virtual machine (much slower)", stacklevel=2)
+                self.backend = "vm"
+        fn = self._chunk_function(h, name)
+        return lambda *a: [np.array(o) for o in fn(*a)]
+
+    def _chunk_function(self, h, name) -> ca.Function:
         M = int(round(self.sample / h))
         step = rk4_step(self.rhs, self.ns, h, aux_layout(self.n))
         syms = [ca.MX.sym(nm, step.size1_in(i)) for i, nm in enumerate(["acc", "pp", "pc", "c", "e"])]
         acc, pp, pc, c, e = syms
         last = step.mapaccum("inner", M)(*syms)[:, -1]
-        # the applied input, outputs and estimate at each stored sample, so that no Python (and no
-        # CasADi VM) evaluation is needed afterwards
+        # the applied input, outputs and estimate at each stored sample: no Python (nor VM) evaluation afterwards
         _, u_s, y_s, aux_s = self.rhs(last[:self.ns], last[self.ns], pp, pc, c, e)
         macro = ca.Function("macro", syms, [last, ca.vertcat(u_s, y_s, aux_s)])
-        chunk = macro.mapaccum("chunk", self.samples_per_chunk)
-        name = f"sim_{self.rhs.name()}_h{int(round(h * 1e6))}us"
-        traj, samp = chunk(*syms)
-        fn = ca.Function(name, syms, [traj, samp], ["acc", "pp", "pc", "c", "e"], ["traj", "samples"])
-        if self.backend == "c":
-            try:
-                return self._compiled(fn, name)
-            except (OSError, RuntimeError) as exc:
-                import warnings
-                warnings.warn(f"{exc}; simulating in the CasADi virtual machine (much slower)", stacklevel=2)
-                self.backend = "vm"
-        return lambda *a: [np.array(o) for o in fn(*a)]
+        traj, samp = macro.mapaccum("chunk", self.samples_per_chunk)(*syms)
+        return ca.Function(name, syms, [traj, samp], ["acc", "pp", "pc", "c", "e"], ["traj", "samples"])
 
     def _compiled(self, fn, name, extra=()):
         """Generate C for fn (and the functions in extra), compile once into the cache (keyed by the
         source hash), return CFunctions: one, or a tuple when extra is given."""
         lib = compile_functions(name, (fn, *extra), "-O2" if self.n <= 3 else "-O1")
-        if not extra:
-            return CFunction(lib, name, fn)
-        return tuple(CFunction(lib, f.name(), f) for f in (fn, *extra))
+        return tuple(CFunction(lib, f.name(), f) for f in (fn, *extra)) if extra else CFunction(lib, name, fn)
 
     def outputs(self, s, t, pp, pc, c, e) -> np.ndarray:
         """The sample layout (vectors.sample_layout(n)) at one loop state: u, y, attitude, min v_x, x_hat, tensions."""
@@ -333,7 +336,7 @@ class Simulator:
                 if upgraded(self.native.lib_path) is not None:
                     self.native = NativeLoop(self.rhs, self.ns, attitude_index(self.n), state_size(self.n),
                                              self.samples, "-O2" if self.n <= 3 else "-O1",
-                                             fns=tuple(self.native.functions.values()))
+                                             fns=self.native.fns)
 
     def _run_adaptive(self, acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack, signal):
         """run_one for the error-controlled methods: one C call per run (progress watches it from Python without

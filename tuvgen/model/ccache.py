@@ -443,8 +443,5 @@ def open_library(lib) -> ctypes.CDLL:
 def compile_functions(name: str, fns, opt: str) -> Path:
     """Generate C for the CasADi functions fns in one file, compile it once into the cache (keyed by the
     source's content) and return the shared library's path (load it through load_path / open_library)."""
-    import casadi as ca
-    cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
-    for f in fns:
-        cg.add(f)
-    return compile_library(cache_source(name, cg.dump()), opt)
+    from tuvgen.model.recipes import function_source
+    return compile_library(function_source(name, fns), opt)
