@@ -56,6 +56,7 @@ def _peer_identity() -> str:
     """MoorDyn's version and the sha256 of its compiled libraries, the peer module's source, numpy's version."""
     import cmoordyn
     import moordyn
+
     from tuvgen.studies.cable import moordyn_peer
     h = hashlib.sha256()
     libs = [Path(cmoordyn.__file__)] + sorted((Path(moordyn.__file__).parents[1] / "moordyn.libs").glob("*"))

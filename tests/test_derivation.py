@@ -2,6 +2,7 @@
 in tests/closed_forms.py), and regeneration of the committed code."""
 from __future__ import annotations
 
+import functools
 import random
 
 import numpy as np
@@ -11,12 +12,19 @@ import sympy as sp
 from derive.emit import param_names, render
 from derive.lagrange import derive
 from tests.closed_forms import closed_forms
+from tests.mp_lambdify import mp_lambdify
 from tuvgen.model import generated_dir
 from tuvgen.model.params import case
 
 NAMES = param_names()
 # a sea state of the random tests: current [m/s], shear [1/s], heave [m], its rate [m/s] and acceleration [m/s^2]
 SEA_RANGES = {"c0": (-0.8, 0.8), "c1": (-0.01, 0.01), "z0": (-2.0, 2.0), "z0dot": (-1.0, 1.0), "z0ddot": (-1.0, 1.0)}
+
+
+@functools.cache
+def _derived(n):
+    """derive(n, NAMES), once per order in this module (both tests of n = 1, 2 read the same model)."""
+    return derive(n, NAMES)
 
 
 def _reduces_to_zero(e, q) -> bool:
@@ -34,7 +42,7 @@ def _reduces_to_zero(e, q) -> bool:
 @pytest.mark.parametrize("n", [1, 2])
 def test_lagrange_equals_closed_forms_identically(n):
     """E, F (with the v0 and dv0/dt terms, the current and the heave), tau_bg and y: exact symbolic identity."""
-    m = derive(n, NAMES)
+    m = _derived(n)
     cf = closed_forms(m, NAMES)
     for key in ("E", "F", "tau_bg", "y"):
         derived = getattr(m, key)
@@ -54,14 +62,14 @@ def _random_state(m, rng):
 def test_lagrange_equals_closed_forms_numerically(n):
     """All four terms incl. the hydrodynamics, at random states, v0dot != 0, in a random sheared current with a
     heaving tow point: 1e-12 relative."""
-    m = derive(n, NAMES)
+    m = _derived(n)
     cf = closed_forms(m, NAMES)
     args = m.q + m.qd + m.u + m.p
     rng = random.Random(n)
     pv = case("C2").vector()
     for key in ("E", "F", "tau_bg", "tau_h"):
-        f_der = sp.lambdify(args, getattr(m, key), "mpmath")
-        f_cf = sp.lambdify(args, cf[key], "mpmath")
+        f_der = mp_lambdify(args, getattr(m, key))
+        f_cf = mp_lambdify(args, cf[key])
         for _ in range(5):
             st = _random_state(m, rng)
             pvals = list(pv)

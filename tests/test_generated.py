@@ -6,11 +6,11 @@ import json
 import mpmath as mp
 import numpy as np
 import pytest
-import sympy as sp
 from scipy.integrate import solve_ivp
 
 from derive.emit import param_names
 from derive.lagrange import derive
+from tests.mp_lambdify import mp_lambdify
 from tuvgen.errors import ModelError
 from tuvgen.model import Model, load_model, params
 
@@ -98,8 +98,8 @@ def _mp_ode(n):
     names = param_names()
     md = derive(n, names)
     args = md.q + md.qd + md.u + md.p
-    fE = sp.lambdify(args, md.E, "mpmath")
-    frhs = sp.lambdify(args, md.tau_bg - md.F + md.tau_h, "mpmath")
+    fE = mp_lambdify(args, md.E)
+    frhs = mp_lambdify(args, md.tau_bg - md.F + md.tau_h)
 
     def f(x, u, p):
         with mp.workdps(30):
@@ -135,6 +135,25 @@ def _hydro_off(p):
     return p
 
 
+def _buffered(f, *fixed):
+    """x -> f(x, *fixed)[0] (a new array) through a CasADi buffer: the same compiled function, called without
+    converting numpy arguments to DM (Model.ode's ~60 us a call, ~1 us so; DOP853 at rtol 1e-11 calls it ~40 000
+    times a run). The arrays bound to the buffer live as long as the returned function."""
+    buf, trigger = f.buffer()
+    x, out = np.zeros(f.nnz_in(0)), np.zeros(f.nnz_out(0))
+    args = [x, *(np.array(a, float) for a in fixed)]
+    for i, a in enumerate(args):
+        buf.set_arg(i, memoryview(a))
+    buf.set_res(0, memoryview(out))
+
+    def call(xx):
+        x[:] = xx
+        trigger()
+        return out.copy()
+    call.bound = (buf, args, out)
+    return call
+
+
 @pytest.mark.parametrize("n", [1, 2, 3])
 def test_energy_conserved_without_hydrodynamics(n):
     m = load_model(n)
@@ -142,7 +161,9 @@ def test_energy_conserved_without_hydrodynamics(n):
     rng = np.random.default_rng(3)
     x0, _ = rand_state(n, rng)
     u = np.zeros(2)
-    sol = solve_ivp(lambda t, x: m.ode(x, u, p), (0, 20), x0, method="DOP853", rtol=1e-11, atol=1e-12,
+    ode = _buffered(m.f["ode"], u, p)
+    assert np.array_equal(ode(x0), m.ode(x0, u, p))  # Model.ode's function, bit for bit
+    sol = solve_ivp(lambda t, x: ode(x), (0, 20), x0, method="DOP853", rtol=1e-11, atol=1e-12,
                     dense_output=False, t_eval=np.linspace(0, 20, 41))
     assert sol.success
     Et = np.array([sum(float(v) for v in m.f["energy"](x, p)) for x in sol.y.T])
