@@ -10,7 +10,13 @@ import pytest
 # the quick build only. The numbers are the same at every level (tests/test_quick_build.py, which turns it back on).
 os.environ.setdefault("TUVGEN_BUILD_BEHIND", "0")
 
+import tuvgen.studies.executor as _executor
 from tuvgen.studies.published import published
+
+# An unreachable scheduler address is an error after CONNECT_TIMEOUT (10 s: dask retries a refused connection
+# until then). Three tests ask for one (test_studies twice, bad_inputs.toml's scheduler-unreachable): 1 s here is
+# the same code path and error, without ~30 s of a worker idle.
+_executor.CONNECT_TIMEOUT = "1s"
 
 # The cases marked `slow` (deselect them with -m "not slow" for a quick check; make test runs every one): those
 # over 45 s in a full run of issue 24 (python -m pytest -q -n 2 --durations=80, empty cache, a loaded 2-core

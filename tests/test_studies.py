@@ -157,7 +157,8 @@ def test_c2_lqi_n1_id_max_and_ramp_tracking(tmp_path, calibration):
     assert abs(rows["lqi-kalman"]["descending_dd_max"] - rp["descending_2m_steps"]["controller_B"]) <= 2
 
 
-def test_study_cli_json_and_errors(tmp_path):
+def test_study_cli_json_and_errors(tmp_path, capsys):
+    from tests.test_bad_input import call_tool
     store = str(tmp_path / "c.sqlite")
     r = subprocess.run([sys.executable, "-m", "tuvgen.robustness", "--n", "1", "--format", "json", "--store", store,
                         "--no-progress"], capture_output=True, text=True)
@@ -166,10 +167,14 @@ def test_study_cli_json_and_errors(tmp_path):
     assert len(d["rows"]) == 24 and all(row["controller"] in "AB" for row in d["rows"])
     for mod, args, msg in (("tuvgen.idmax", ["--controller", "pid"], "known: lq-state"),
                            ("tuvgen.idmax", ["--case", "C9"], "unknown case"),
-                           ("tuvgen.track", ["--perturbation", "heavy"], "unknown perturbation"),
-                           ("tuvgen.idmax", ["--scheduler", "tcp://127.0.0.1:9"], "cannot reach")):
+                           ("tuvgen.track", ["--perturbation", "heavy"], "unknown perturbation")):
         r = subprocess.run([sys.executable, "-m", mod, *args, "--store", store], capture_output=True, text=True)
         assert r.returncode == 2 and msg in r.stderr and "Traceback" not in r.stderr, r.stderr
+    # in this process (tests/conftest.py's 1 s CONNECT_TIMEOUT; a process of its own would wait the tool's 10 s):
+    # the process boundary's exit code and clean stderr are the cases above
+    rc, _ = call_tool("idmax", ["--scheduler", "tcp://127.0.0.1:9", "--store", store], 30.0)
+    err = capsys.readouterr().err
+    assert rc == 2 and "cannot reach" in err and "Traceback" not in err, err
 
 
 def test_bisection_finds_what_the_linear_search_finds():

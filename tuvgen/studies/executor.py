@@ -28,6 +28,7 @@ from tuvgen.studies.spec import loop_key, loop_keys, run_keys, spec_design, spec
 from tuvgen.studies.store import POLL, Store, default_store
 
 BATCH = 16  # one id_max level: the 16 sign patterns
+CONNECT_TIMEOUT = "10s"  # how long a scheduler address is tried before SchedulerError (the suite: 1 s, conftest.py)
 
 _SIMS: dict = {}
 _SETUPS: dict = {}
@@ -175,7 +176,7 @@ class Executor:
                 raise SchedulerError(f"scheduler must be 'local' or an address like tcp://HOST:PORT, got {scheduler!r}",
                                      field="scheduler")
             try:
-                self.client = Client(scheduler, timeout="10s")
+                self.client = Client(scheduler, timeout=CONNECT_TIMEOUT)
             except (OSError, TimeoutError, ValueError) as exc:
                 raise SchedulerError(f"scheduler {scheduler!r}: cannot reach the Dask scheduler there "
                                      f"({type(exc).__name__}); check the address, or use scheduler local for a cluster "
