@@ -19,6 +19,7 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
 import tuvgen
+from tests.buffered import buffered
 from tuvgen.control import schedule as S
 from tuvgen.control.linearising import chain_gain, chain_matrix, zero_dynamics
 from tuvgen.loop.closedloop import build
@@ -37,8 +38,8 @@ def test_feedback_linearisation_gives_the_designed_linear_response():
     s0 = initial_state(ls, w0)
     T = 20.0
     t_eval = np.linspace(0, T, 201)
-    rhs = lambda t, s: np.array(f(s, t, pp, pc, ls.c, ls.e)[0]).ravel()
-    sol = solve_ivp(rhs, (0, T), s0, method="DOP853", rtol=1e-11, atol=1e-12, t_eval=t_eval)
+    sdot = buffered(f, None, None, pp, pc, ls.c, ls.e)  # f(s, t, ...)[0], its numbers (tests/buffered.py)
+    sol = solve_ivp(lambda t, s: sdot(s, t), (0, T), s0, method="DOP853", rtol=1e-11, atol=1e-12, t_eval=t_eval)
     assert sol.success
     m = tuvgen.load_model(1)
     z = np.array([np.array(m.f["T"](x, pp)).ravel() for x in sol.y[:4].T])

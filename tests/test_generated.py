@@ -10,6 +10,7 @@ from scipy.integrate import solve_ivp
 
 from derive.emit import param_names
 from derive.lagrange import derive
+from tests.buffered import buffered
 from tests.mp_lambdify import mp_lambdify
 from tuvgen.errors import ModelError
 from tuvgen.model import Model, load_model, params
@@ -135,25 +136,6 @@ def _hydro_off(p):
     return p
 
 
-def _buffered(f, *fixed):
-    """x -> f(x, *fixed)[0] (a new array) through a CasADi buffer: the same compiled function, called without
-    converting numpy arguments to DM (Model.ode's ~60 us a call, ~1 us so; DOP853 at rtol 1e-11 calls it ~40 000
-    times a run). The arrays bound to the buffer live as long as the returned function."""
-    buf, trigger = f.buffer()
-    x, out = np.zeros(f.nnz_in(0)), np.zeros(f.nnz_out(0))
-    args = [x, *(np.array(a, float) for a in fixed)]
-    for i, a in enumerate(args):
-        buf.set_arg(i, memoryview(a))
-    buf.set_res(0, memoryview(out))
-
-    def call(xx):
-        x[:] = xx
-        trigger()
-        return out.copy()
-    call.bound = (buf, args, out)
-    return call
-
-
 @pytest.mark.parametrize("n", [1, 2, 3])
 def test_energy_conserved_without_hydrodynamics(n):
     m = load_model(n)
@@ -161,8 +143,8 @@ def test_energy_conserved_without_hydrodynamics(n):
     rng = np.random.default_rng(3)
     x0, _ = rand_state(n, rng)
     u = np.zeros(2)
-    ode = _buffered(m.f["ode"], u, p)
-    assert np.array_equal(ode(x0), m.ode(x0, u, p))  # Model.ode's function, bit for bit
+    ode = buffered(m.f["ode"], None, u, p)  # Model.ode's function called without DM conversions (tests/buffered.py)
+    assert np.array_equal(ode(x0), m.ode(x0, u, p))
     sol = solve_ivp(lambda t, x: ode(x), (0, 20), x0, method="DOP853", rtol=1e-11, atol=1e-12,
                     dense_output=False, t_eval=np.linspace(0, 20, 41))
     assert sol.success

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from tests.buffered import buffered
 from tuvgen.loop import Simulator, setup, simulate, simulate_batch
 from tuvgen.model import params
 
@@ -31,8 +32,8 @@ def _reference(sim, ls, w0, T):
     from tuvgen.loop import initial_state
     s0 = initial_state(ls, w0)
     pp, pc = ls.plant_params.vector(), ls.design_params.vector()
-    f = lambda t, s: np.array(sim.rhs(s, t, pp, pc, ls.c, ls.e)[0]).ravel()
-    return solve_ivp(f, (0, T), s0, method="DOP853", rtol=1e-10, atol=1e-12, dense_output=True)
+    rhs = buffered(sim.rhs, None, None, pp, pc, ls.c, ls.e)  # sim.rhs(s, t, ...)[0], its numbers (tests/buffered.py)
+    return solve_ivp(lambda t, s: rhs(s, t), (0, T), s0, method="DOP853", rtol=1e-10, atol=1e-12, dense_output=True)
 
 
 @pytest.mark.parametrize("which", ["lq_state", "lq_hgo"])
