@@ -88,7 +88,7 @@ def test_a_gusty_run_agrees_with_dop853_on_the_exact_signal(kalman, with_heave):
         e = ls.e.copy()
         e[ig:ig + 3] = g.derivatives(t)
         if hv is not None:
-            e[iz:iz + 3] = hv.z0(t), hv.z0dot(t), hv.z0ddot(t)
+            e[iz:iz + 3] = hv.derivatives(t)  # z0, z0dot, z0ddot
         return f(s, t, pp, pc, ls.c, e)[0].ravel()
     ref = solve_ivp(rhs, (0, T), initial_state(ls, np.zeros(4)), method="DOP853", rtol=1e-10, atol=1e-12,
                     t_eval=res.t)

@@ -59,7 +59,8 @@ def test_surge_drives_the_towing_speed_as_v0_given_directly():
 
     def rhs(t, s):
         # v0(t) and dv0/dt given directly: a cubic ramp centred on t (1 s long) with that value and slope at t
-        v, dv = v0 + hv.surge.z0dot(t), hv.surge.z0ddot(t)
+        _, dx, ddx = hv.surge.derivatives(t)  # (x_s, dx_s/dt, d2x_s/dt2)
+        v, dv = v0 + dx, ddx
         jump = dv / 1.5  # the ramp's slope at its middle is 1.5 (v0b - v0a) / (t2 - t1)
         e = ls.e.copy()
         e[sv:sv + 4] = v - 0.5 * jump, v + 0.5 * jump, t - 0.5, t + 0.5

@@ -134,8 +134,8 @@ class Gusts(HarmonicSignal):
         return self.z0(t)
 
     def derivatives(self, t):
-        """(g [m/s], dg/dt [m/s^2], d2g/dt2 [m/s^3]) at t [s]."""
-        return self.z0(t), self.z0dot(t), self.z0ddot(t)
+        """(g [m/s], dg/dt [m/s^2], d2g/dt2 [m/s^3]) at t [s] (RampedSignal.derivatives)."""
+        return super().derivatives(t)
 
     def max_abs(self, T: float) -> float:
         """An upper bound of |g(t)| [m/s] over 0 <= t <= T [s]: the largest |g| on a grid of h <= 1/100 of the

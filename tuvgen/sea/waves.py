@@ -99,6 +99,11 @@ class RampedSignal:
     def z0ddot(self, t):
         return ramped(self.ramp(t), [self._raw(t, d) for d in range(3)])[2]
 
+    def derivatives(self, t):
+        """(z0, z0dot, z0ddot) at t [s]: the three methods' values (the same products and sums), the raw signal
+        and the ramp evaluated once (a reference integrator asks for all three at every evaluation)."""
+        return ramped(self.ramp(t), [self._raw(t, d) for d in range(3)])
+
 
 class HarmonicSignal(RampedSignal):
     """A sum of harmonics sum_i a_i cos(w_i t + phi_i) (arrays a, w, phi of the subclass) grown from rest by
