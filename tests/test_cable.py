@@ -392,8 +392,10 @@ def test_tool_help_gives_units_and_defaults(tmp_path):
     (["--plot", "/no/such/dir/x.png"], ["--plot", "/no/such/dir"]),
     (["--case", "C9"], ["'C9'"]),
 ])
-def test_tool_bad_input(argv, expect, tmp_path):
-    r = tool(argv, tmp_path)
+def test_tool_bad_input(argv, expect, tmp_path, monkeypatch):
+    from tests.inprocess import run_tool  # in this process (the refusal's process: test_tool_refuses_a_nonpositive...)
+    monkeypatch.setenv("TUVGEN_STORE", str(tmp_path / "results.sqlite"))
+    r = run_tool("cable", argv)
     lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     assert r.returncode == 2, r.stderr
     assert len(lines) == 1 and "error" in lines[0] and "Traceback" not in r.stderr, r.stderr

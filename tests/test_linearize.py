@@ -207,7 +207,10 @@ def test_bad_input_errors():
     (["--R", "1,-1"], "positive diagonal entries"),
 ])
 def test_cli_errors_are_one_line(args, msg):
-    r = subprocess.run([sys.executable, "-m", "tuvgen.linearize", *args], capture_output=True, text=True)
+    from tests.inprocess import run_tool
+    # --case C9 as a process (exit code, no traceback at the boundary), the others in this process
+    r = (subprocess.run([sys.executable, "-m", "tuvgen.linearize", *args], capture_output=True, text=True)
+         if args == ["--case", "C9"] else run_tool("linearize", args))
     assert r.returncode == 2
     assert msg in r.stderr and "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
 

@@ -140,9 +140,12 @@ def test_cli_json_and_errors(tmp_path):
     for k in ("success", "reason", "peak_attitude_deg", "final_error", "T"):
         assert k in d
     assert (tmp_path / "a.png").stat().st_size > 10000
+    from tests.inprocess import run_tool
     for args, msg in ((["--controller", "pid"], "known: lq-state"), (["--w0", "1,2"], "needs 4"),
                       (["--T", "-1"], "> 0"), (["--n", "7"], "make derive N=7")):
-        r = subprocess.run([sys.executable, "-m", "tuvgen.simulate", *args], capture_output=True, text=True)
+        # the first as a process (exit code, no traceback at the boundary), the others in this process
+        r = (subprocess.run([sys.executable, "-m", "tuvgen.simulate", *args], capture_output=True, text=True)
+             if args[0] == "--controller" else run_tool("simulate", args))
         assert r.returncode == 2 and msg in r.stderr and "Traceback" not in r.stderr, r.stderr
 
 
