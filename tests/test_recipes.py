@@ -70,3 +70,27 @@ def test_a_cached_rk4_chunk_is_not_built_again(monkeypatch):
     ls = tuvgen.setup(case("C2"), 1, "lq-state")
     ra, rb = (simulate(s, ls, np.radians([0.5, 0.5, 0.0, 0.0]), 5.0) for s in (a, b))
     assert np.array_equal(ra.x, rb.x) and np.array_equal(ra.u, rb.u) and ra.x.shape[0] == 251
+
+
+def test_a_cached_sampled_loop_is_not_built_again(monkeypatch):
+    """The sampled-data loop's library (chunk, outputs, sensor, plant sample) is found by its recipe: a second
+    SampledSimulator of the same structure builds none of its pieces and runs bit for bit the same."""
+    import tuvgen
+    from tuvgen.hardware.discrete import resolve
+    from tuvgen.hardware.sampled import run_sampled
+    from tuvgen.hardware.sampled_loop import SampledSimulator, plant_substeps
+    from tuvgen.hardware.spec import PLANT_STEP_MAX, Hardware
+    from tuvgen.model.params import case
+    ls = tuvgen.setup(case("C2"), 1, "lqi-kalman")
+    hw = resolve(Hardware(rate=50.0), ls.controller)
+    kw = dict(discretisation=hw.discretisation.text, substeps=plant_substeps(hw.rate, PLANT_STEP_MAX),
+              samples_per_chunk=50)
+    a = SampledSimulator(1, "lqi-kalman", **kw)
+
+    def refuse(*_):
+        raise AssertionError("the sampled loop was built although its recipe was compiled before")
+    monkeypatch.setattr(SampledSimulator, "_build", refuse)
+    b = SampledSimulator(1, "lqi-kalman", **kw)
+    assert b.backend == "c"
+    ra, rb = (run_sampled(s, ls, hw, np.radians([0.5, 0.5, 0.0, 0.0]), 3.0) for s in (a, b))
+    assert np.array_equal(ra.x, rb.x) and np.array_equal(ra.u, rb.u) and ra.x.shape[0] > 100

@@ -30,8 +30,9 @@ from tuvgen.loop.cfunc import CFunction
 from tuvgen.loop.closedloop import plant_params_at
 from tuvgen.loop.controllers.registry import reference
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, Layout, accumulator
-from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, derive_on_first_use, load_model, parse_cable
+from tuvgen.model.loader import DEFAULT_CABLE, derive_on_first_use, load_model, parse_cable
 from tuvgen.model.options import option_tag
+from tuvgen.model.recipes import compile_recipe, package_text
 from tuvgen.model.state import attitude_index, state_size
 
 
@@ -104,8 +105,8 @@ class SampledSimulator:
         self.acc = accumulator(self.ns)
         self.samples = Layout("sampled sample", sample_fields(self.n))
         self.step = controller_step(self.controller, self.discretisation)
-        self._build()
-        self.backend = "vm"
+        self.plant_acc = accumulator(self.nx + self.nsv)
+        self.backend, self._built = "vm", False
         if compiled:
             try:
                 self._compile()
@@ -113,6 +114,8 @@ class SampledSimulator:
             except (OSError, RuntimeError) as exc:
                 import warnings
                 warnings.warn(f"{exc}; simulating in the CasADi virtual machine (much slower)", stacklevel=2)
+        if self.backend == "vm" and not self._built:
+            self._build()
 
     # ---- slices of the loop state
     @property
@@ -134,9 +137,13 @@ class SampledSimulator:
         return (f"n{self.n}_{self.controller.name.replace('-', '_')}_{self.discretisation.text.replace(':', '')}"
                 f"_sv{int(self.servo)}_d{self.delay}_M{self.M}{c}")
 
+    def _plant(self) -> dict:
+        return load_model(self.n, backend="vm", cable=self.cable, generate=derive_on_first_use(self.cable)).f
+
     def _build(self):
         n, nx, nsv = self.n, self.nx, self.nsv
-        plant = load_model(n, backend="vm", cable=self.cable, generate=derive_on_first_use(self.cable)).f
+        plant = self._plant()
+        self._built = True
         npp = plant["ode"].size1_in(2)
         pp = ca.SX.sym("pp", npp)
         e, E = ENVIRONMENT.sym("e")
@@ -205,7 +212,6 @@ class SampledSimulator:
                                                        m_args[5])[:, -1]
         self.plant_sample = ca.Function(f"hw_plant_{self.tag}", m_args, [pacc_M],
                                         ["pacc", "u_cmd", "pp", "e", "hw", "h", "signal", "tk"], ["pacc_next"])
-        self.plant_acc = pl
 
         # -- what is stored at a sample: the sample fields at a loop state
         pc = ca.SX.sym("pc", npp)
@@ -256,9 +262,21 @@ class SampledSimulator:
         self.sensor_call, self.plant_call = self.sensor, self.plant_sample
 
     def _compile(self):
-        fns = [self.chunk_fn, self.outputs_fn, self.sensor, self.plant_sample]
-        lib = compile_functions(self.chunk_fn.name(), fns, "-O2" if self.n <= 3 else "-O1")
-        chunk, out, sensor, plant = (CFunction(lib, f.name(), f) for f in fns)
+        """The chunk, outputs, sensor and plant sample compiled in one library, found by its recipe when compiled
+        before (tuvgen.model.recipes; the pieces are not built then): the controller's step and the plant's
+        functions serialised, the structure, every tuvgen module's source (the pieces come from many)."""
+        names = [f"hw_chunk_{self.tag}_K{self.samples_per_chunk}", f"hw_out_{self.tag}", f"hw_sensor_{self.tag}",
+                 f"hw_plant_{self.tag}"]
+        model = self._plant()
+        parts = (self.step.serialize(), *(model[k].serialize() for k in ("ode", "output", "tension", "flow")),
+                 repr((self.n, self.cable, self.discretisation.text, self.servo, self.delay, self.M,
+                       self.samples_per_chunk)), package_text())
+
+        def make():
+            self._build()
+            return [self.chunk_fn, self.outputs_fn, self.sensor, self.plant_sample]
+        lib, fns = compile_recipe(names[0], parts, make, "-O2" if self.n <= 3 else "-O1")
+        chunk, out, sensor, plant = (CFunction(lib, nm, f) for nm, f in zip(names, fns or [None] * 4))
         self.chunk = chunk
         self._out = out
         self.sensor_call, self.plant_call = sensor, plant

@@ -34,6 +34,17 @@ def module_text(*modules) -> bytes:
     return b"\0".join(out)
 
 
+def package_text() -> bytes:
+    """Every module's source of the tuvgen package (paths and text, read once per process): the recipe part of a
+    builder whose expressions come from many modules (a change anywhere is a miss, never a stale record)."""
+    root = Path(__file__).resolve().parents[1]
+    key = f"package:{root}"
+    if key not in _SOURCES:
+        _SOURCES[key] = b"\0".join(p.relative_to(root).as_posix().encode() + b"\0" + p.read_bytes()
+                                    for p in sorted(root.rglob("*.py")))
+    return _SOURCES[key]
+
+
 def recipe_key(name: str, parts) -> str:
     """sha256 (hex) of name, parts (str or bytes each), this module's source and CasADi's version."""
     import sys
@@ -95,4 +106,4 @@ def compile_recipe(name: str, parts, make, opt: str):
     return lib, fns
 
 
-__all__ = ["compile_recipe", "function_source", "module_text", "recipe_key"]
+__all__ = ["compile_recipe", "function_source", "module_text", "package_text", "recipe_key"]
