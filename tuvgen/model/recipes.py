@@ -35,13 +35,15 @@ def module_text(*modules) -> bytes:
 
 
 def package_text() -> bytes:
-    """Every module's source of the tuvgen package (paths and text, read once per process): the recipe part of a
-    builder whose expressions come from many modules (a change anywhere is a miss, never a stale record)."""
+    """Every source and data file of the tuvgen package (.py, .toml, .json, .c, .h: paths and bytes, read once per
+    process): the recipe part of a builder whose expressions come from many modules (a change anywhere is a
+    miss, never a stale record)."""
     root = Path(__file__).resolve().parents[1]
     key = f"package:{root}"
     if key not in _SOURCES:
-        _SOURCES[key] = b"\0".join(p.relative_to(root).as_posix().encode() + b"\0" + p.read_bytes()
-                                    for p in sorted(root.rglob("*.py")))
+        files = sorted(p for p in root.rglob("*") if p.suffix in (".py", ".toml", ".json", ".c", ".h")
+                       and p.is_file() and "__pycache__" not in p.parts)
+        _SOURCES[key] = b"\0".join(p.relative_to(root).as_posix().encode() + b"\0" + p.read_bytes() for p in files)
     return _SOURCES[key]
 
 
