@@ -23,7 +23,7 @@ import numpy as np
 
 from tuvgen.loop.vectors import SIGNAL_SLOTS
 from tuvgen.model.ccache import cache_source, compile_functions, compile_library, open_library
-from tuvgen.model.recipes import compile_recipe, module_text
+from tuvgen.model.recipes import compile_recipe, package_text
 
 METHODS = {"dp5": 0, "tsit5": 1, "rodas4": 2, "ros34pw2": 3}
 STATUS = {0: "reached T", 1: "attitude limit", 2: "non-finite state", 3: "step size underflow",
@@ -196,13 +196,13 @@ class NativeLoop:
     rhs: the loop (closedloop.build); ns loop state size, iatt attitude index, nx plant state size;
     sample: vectors.sample_layout(n); fns: the loop's (f, out, jac) when already made (loop_functions: the
     common-subexpression pass takes seconds at n = 20); without them the library is found by its recipe
-    (tuvgen.model.recipes: rhs serialised, this module's source) when compiled before, else they are made."""
+    (tuvgen.model.recipes: rhs serialised, the package's sources) when compiled before, else they are made."""
 
     def __init__(self, rhs: ca.Function, ns: int, iatt: int, nx: int, sample, opt: str = "-O2", fns=None):
         tag = rhs.name()
         self.names = (f"ad_f_{tag}", f"ad_out_{tag}", f"ad_jac_{tag}")  # loop_functions' names
         if fns is None:  # found by its recipe when compiled before (tuvgen.model.recipes): loop_functions not run
-            parts = (rhs.serialize(), module_text(__name__, "tuvgen.loop.vectors"))
+            parts = (rhs.serialize(), package_text())
             self.lib_path, fns = compile_recipe(f"ad_{tag}", parts, lambda: loop_functions(rhs), opt)
         else:
             self.lib_path = compile_functions(f"ad_{tag}", fns, opt)

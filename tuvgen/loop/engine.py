@@ -42,7 +42,7 @@ from tuvgen.loop.threads import run_threaded
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, accumulator, aux_layout, sample_layout
 from tuvgen.model.ccache import upgraded
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
-from tuvgen.model.recipes import compile_recipe, module_text
+from tuvgen.model.recipes import compile_recipe, package_text
 from tuvgen.model.state import attitude_index, state_size
 
 _UPGRADE = threading.Lock()  # one thread swaps in the optimised loop library (Simulator._upgrade_native)
@@ -187,7 +187,7 @@ class Simulator:
         name = f"sim_{self.rhs.name()}_h{int(round(h * 1e6))}us"
         if self.backend == "c":
             parts = (self.rhs.serialize(), repr((self.n, self.ns, h, self.sample, self.samples_per_chunk)),
-                     module_text("tuvgen.loop.rk4", "tuvgen.loop.vectors", __name__))
+                     package_text())
             try:
                 opt = "-O2" if self.n <= 3 else "-O1"
                 return CFunction(compile_recipe(name, parts, lambda: [self._chunk_function(h, name)], opt)[0], name)

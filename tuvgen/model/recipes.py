@@ -6,7 +6,7 @@ samples (tuvgen.hardware.measure's references) spends ~1 s in mapaccum, the adap
 n = 20 ~1 s each in the common-subexpression pass. compile_recipe records, beside the source, which source a
 recipe gave: a file {name}-{recipe key}.recipe holding the source's file name. The key is the sha256 of the
 recipe's parts (the text of what the functions are made from: the loop's serialised CasADi function, the
-numbers the builder takes, the source of the modules that build them, this module's and CasADi's version), so
+numbers the builder takes, the package's sources and data (package_text), CasADi's version), so
 it is content-based like the source's; a recipe seen before gives the same source, verified against the hash
 in its name, and the same library (compile_library: keyed, built and checked by the source's content as
 always). Anything else (no record, a source gone or changed, a record naming something else) builds the
@@ -19,19 +19,6 @@ import re
 from pathlib import Path
 
 _SOURCES: dict[str, bytes] = {}
-
-
-def module_text(*modules) -> bytes:
-    """The source text of the given modules (module objects or imported modules' names; their files, read once
-    per process): a recipe part."""
-    import sys
-    out = []
-    for m in modules:
-        path = str(Path((sys.modules[m] if isinstance(m, str) else m).__file__))
-        if path not in _SOURCES:
-            _SOURCES[path] = Path(path).read_bytes()
-        out.append(_SOURCES[path])
-    return b"\0".join(out)
 
 
 def package_text() -> bytes:
@@ -47,13 +34,17 @@ def package_text() -> bytes:
     return _SOURCES[key]
 
 
+def _own_text() -> bytes:
+    if __file__ not in _SOURCES:
+        _SOURCES[__file__] = Path(__file__).read_bytes()
+    return _SOURCES[__file__]
+
+
 def recipe_key(name: str, parts) -> str:
     """sha256 (hex) of name, parts (str or bytes each), this module's source and CasADi's version."""
-    import sys
-
     import casadi as ca
     h = hashlib.sha256(f"{name}|casadi {ca.__version__}|".encode())
-    for p in (*parts, module_text(sys.modules[__name__])):
+    for p in (*parts, _own_text()):
         b = p.encode() if isinstance(p, str) else bytes(p)
         h.update(len(b).to_bytes(8, "little") + b)
     return h.hexdigest()
@@ -108,4 +99,4 @@ def compile_recipe(name: str, parts, make, opt: str):
     return lib, fns
 
 
-__all__ = ["compile_recipe", "function_source", "module_text", "package_text", "recipe_key"]
+__all__ = ["compile_recipe", "function_source", "package_text", "recipe_key"]
