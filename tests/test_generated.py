@@ -6,11 +6,12 @@ import json
 import mpmath as mp
 import numpy as np
 import pytest
-import sympy as sp
 from scipy.integrate import solve_ivp
 
 from derive.emit import param_names
 from derive.lagrange import derive
+from tests.buffered import buffered
+from tests.mp_lambdify import mp_lambdify
 from tuvgen.errors import ModelError
 from tuvgen.model import Model, load_model, params
 
@@ -98,8 +99,8 @@ def _mp_ode(n):
     names = param_names()
     md = derive(n, names)
     args = md.q + md.qd + md.u + md.p
-    fE = sp.lambdify(args, md.E, "mpmath")
-    frhs = sp.lambdify(args, md.tau_bg - md.F + md.tau_h, "mpmath")
+    fE = mp_lambdify(args, md.E)
+    frhs = mp_lambdify(args, md.tau_bg - md.F + md.tau_h)
 
     def f(x, u, p):
         with mp.workdps(30):
@@ -142,7 +143,9 @@ def test_energy_conserved_without_hydrodynamics(n):
     rng = np.random.default_rng(3)
     x0, _ = rand_state(n, rng)
     u = np.zeros(2)
-    sol = solve_ivp(lambda t, x: m.ode(x, u, p), (0, 20), x0, method="DOP853", rtol=1e-11, atol=1e-12,
+    ode = buffered(m.f["ode"], None, u, p)  # Model.ode's function called without DM conversions (tests/buffered.py)
+    assert np.array_equal(ode(x0), m.ode(x0, u, p))
+    sol = solve_ivp(lambda t, x: ode(x), (0, 20), x0, method="DOP853", rtol=1e-11, atol=1e-12,
                     dense_output=False, t_eval=np.linspace(0, 20, 41))
     assert sol.success
     Et = np.array([sum(float(v) for v in m.f["energy"](x, p)) for x in sol.y.T])
