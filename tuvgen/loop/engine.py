@@ -18,6 +18,7 @@ Either way a batch of runs goes to a thread pool: the compiled call releases the
 """
 from __future__ import annotations
 
+import bisect
 import functools
 import gc
 import math
@@ -45,6 +46,7 @@ from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
 from tuvgen.model.state import attitude_index, state_size
 
 _UPGRADE = threading.Lock()  # one thread swaps in the optimised loop library (Simulator._upgrade_native)
+_EVENTS = threading.Lock()  # one thread at a time adds a batch's events (Simulator._events_of)
 
 
 class Simulator:
@@ -124,7 +126,7 @@ class Simulator:
         self._acc_ix = (A.slice("s"), A.slice("t").start, [(k, A.slice(a).start) for k, a in (
             ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"),
             ("max_ten", "max_tension"), ("max_tow", "max_tow_tension"))])
-        self._last_events = None  # (segments, e, T, events) of the last adaptive run (_run_adaptive)
+        self._events: dict = {}  # id(segments) -> (segments, e's bytes, T, its events) of the last batches (_events_of)
         self.native = None
         if method != "rk4":
             try:
@@ -309,16 +311,36 @@ class Simulator:
         (times (k,), controller data (k, nc), reset (k,)). Kinks: the ends of the towing-speed ramp
         (environment e) and of each segment's reference ramp (its c); a restart there keeps the error
         control from stepping blindly across a jump in a derivative."""
-        E = ENVIRONMENT.unpack(np.asarray(e, float))
-        ramp = [float(E["t1"]), float(E["t2"])] if E["t2"] > E["t1"] else []
+        e = np.asarray(e, float)
+        t1, t2 = float(ENVIRONMENT.get(e, "t1")), float(ENVIRONMENT.get(e, "t2"))
+        ramp = [t1, t2] if t2 > t1 else []
         out = [(float(t), np.asarray(c, float), bool(r), 0) for t, c, r in segments]
         for i, (t0, c, _) in enumerate(segments):
             t_next = segments[i + 1][0] if i + 1 < len(segments) else T
-            C = CONTROLLER_DATA.unpack(np.asarray(c, float))
-            kinks = ramp + ([float(C["t_r0"]), float(C["t_r1"])] if C["t_r1"] > C["t_r0"] else [])
+            c = np.asarray(c, float)
+            t_r0, t_r1 = float(CONTROLLER_DATA.get(c, "t_r0")), float(CONTROLLER_DATA.get(c, "t_r1"))
+            kinks = ramp + ([t_r0, t_r1] if t_r1 > t_r0 else [])
             out += [(tk, np.asarray(c, float), False, 1) for tk in kinks if t0 + 1e-9 < tk < min(t_next, T) - 1e-9]
         out.sort(key=lambda v: (v[0], v[3]))
         return (np.array([v[0] for v in out]), np.array([v[1] for v in out]), np.array([v[2] for v in out]))
+
+    def _events_of(self, segments, e, T) -> tuple:
+        """(Events, their start times as a list) of a run: derived once per batch (its runs share one segments
+        list, e and T) and kept for the last few batches, since two searches side by side interleave their
+        batches' runs on one Simulator (one kept batch was derived again at almost every run of Table 5.1)."""
+        e_bytes = np.asarray(e, float).tobytes()  # the same bits: the same events (~4x cheaper than array_equal)
+        got = self._events.get(id(segments))
+        if got is not None and got[0] is segments and got[1] == e_bytes and got[2] == T:
+            return got[3]
+        law = self.controller.law
+        ns = self.ns
+        events = Events(*self.events(segments, e, T), (ns - law.size, ns) if law.integral else (0, 0))
+        out = (events, events.t.tolist())  # (the list for bisect: the segment active at a tail's t)
+        with _EVENTS:  # (the pool's threads add batches side by side)
+            while len(self._events) >= 8:
+                self._events.pop(next(iter(self._events)))  # the oldest first
+            self._events[id(segments)] = (segments, e_bytes, T, out)  # (segments kept alive: its id stays its own)
+        return out
 
     def _upgrade_native(self) -> None:
         """Use the optimised build of the loop once its background build is done, when the first build was the
@@ -341,14 +363,8 @@ class Simulator:
         prediction)."""
         self._upgrade_native()
         A, ns = self.acc, self.ns
-        last = self._last_events  # a batch's runs share their segments and e: their events are derived once
-        if last is not None and last[0] is segments and last[2] == T and np.array_equal(last[1], e):
-            seg_t, seg_c, seg_r = last[3]
-        else:
-            seg_t, seg_c, seg_r = self.events(segments, e, T)
-            self._last_events = (segments, np.array(e, float), T, (seg_t, seg_c, seg_r))
-        law = self.controller.law
-        reset_range = (ns - law.size, ns) if law.integral else (0, 0)
+        events, seg_starts = self._events_of(segments, e, T)
+        seg_t, seg_c, seg_r, reset_range = events
         acc0 = np.asarray(acc0, float)
         i_s, i_t, i_ext = self._acc_ix
         s, t = acc0[i_s].copy(), float(acc0[i_t])
@@ -374,7 +390,7 @@ class Simulator:
             if t > 0 and np.any((np.abs(seg_t - t) <= 1e-9 * max(1.0, t)) & seg_r):
                 s[reset_range[0]:reset_range[1]] = 0.0
             traj, row, st = self.native.integrate(
-                s, t, t_to, pp, pc, e, Events(seg_t, seg_c, seg_r, reset_range), integration=integration,
+                s, t, t_to, pp, pc, e, events, integration=integration,
                 steps=Steps(self.sample, defaults.HMIN, h0=h0, max_steps=defaults.MAX_STEPS - info["steps"],
                             att_limit=defaults.ATTITUDE_LIMIT),
                 call=Call(quiet, ext, not trajs, watch=progress), signal=signal)
@@ -390,7 +406,7 @@ class Simulator:
             if traj.shape[0]:
                 s, t = traj[-1, :ns].copy(), float(traj[-1, ns])
             if st.status == 7:  # quiet: try the linear tail
-                c_now = seg_c[np.searchsorted(seg_t, t, side="right") - 1]
+                c_now = seg_c[bisect.bisect_right(seg_starts, t) - 1]  # np.searchsorted(seg_t, t, "right") - 1
                 predicted = self.predict_tail(s, t, pp, pc, c_now, e, T)
                 if predicted is not None:
                     info["status"] = "predicted"

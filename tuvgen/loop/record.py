@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import ctypes
 import math
+import operator
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -78,6 +79,8 @@ class Segments:
     depth: np.ndarray
     final: object
     u_limit: float
+    # the record pass's arguments but the run's own (_scan): one per pair of layouts, made on the batch's first run
+    _args: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
 
 def segment_data(segs) -> Segments:
@@ -124,8 +127,10 @@ class RunRecord:
     @property
     def t_from(self) -> float:
         """From when the metrics are taken [s]: after the sea's and the gusts' build-up."""
-        return max([0.0] + [float(self.inputs[k].get("build_up_s", 0.0)) for k in ("heave", "gusts")
-                            if self.inputs.get(k)])
+        inp = self.inputs
+        if not inp.get("heave") and not inp.get("gusts"):  # still water (a study's run): from t = 0
+            return 0.0
+        return max([0.0] + [float(inp[k].get("build_up_s", 0.0)) for k in ("heave", "gusts") if inp.get(k)])
 
     def scan(self) -> tuple:
         """(_Out, W (last + 1,)): the one C pass over the record (made once)."""
@@ -166,19 +171,30 @@ def _index(A, L) -> _Index:
     return got[2]
 
 
+def _args(ix: _Index, S: Segments) -> _In:
+    """The record pass's arguments that a batch's runs share: the layouts' positions and the schedule (its arrays'
+    addresses: S holds them, ~1.5 us a lookup)."""
+    got = S._args.get(id(ix))
+    if got is None or got[0] is not ix:
+        a = _In(0, None, 0, 0, None, 0, 0, ix.s.start, ix.s.stop - ix.s.start, ix.t, ix.peak, ix.min_ten, ix.u.start,
+                ix.y.start, ix.x_hat.start, ix.s_min_vx, ix.ten.start, ix.ten.stop - ix.ten.start, S.t.size,
+                S.t.ctypes.data, S.x.ctypes.data, S.P.ctypes.data, S.depth.ctypes.data)
+        got = S._args[id(ix)] = (ix, a)
+    return got[1]
+
+
 def _scan(rec: RunRecord):
     tr = np.asarray(rec.traj, float)
     sm = np.asarray(rec.samples, float)
     N = tr.shape[1]
     if sm.shape[1] < N:
         raise ValueError(f"the record has {N} accumulator columns but {sm.shape[1]} sample columns")
-    ix, S = _index(rec.acc, rec.layout), rec.segments
     W = np.empty(N)
-    a = _In(N, tr.ctypes.data, tr.strides[1] // 8, tr.strides[0] // 8, sm.ctypes.data, sm.strides[1] // 8,
-            sm.strides[0] // 8, ix.s.start, ix.s.stop - ix.s.start, ix.t, ix.peak, ix.min_ten, ix.u.start, ix.y.start,
-            ix.x_hat.start, ix.s_min_vx, ix.ten.start, ix.ten.stop - ix.ten.start, S.t.size, S.t.ctypes.data,
-            S.x.ctypes.data, S.P.ctypes.data, S.depth.ctypes.data, float(rec.T), float(rec.u_limit),
-            float(rec.t_from), float(defaults.ATTITUDE_LIMIT), W.ctypes.data)
+    a = _In.from_buffer_copy(_args(_index(rec.acc, rec.layout), rec.segments))  # the batch's part, then the run's
+    a.N, a.tr, a.sm, a.W = N, tr.ctypes.data, sm.ctypes.data, W.ctypes.data
+    (t0, t1), (s0, s1) = tr.strides, sm.strides
+    a.tr_k, a.tr_j, a.sm_k, a.sm_j = t1 // 8, t0 // 8, s1 // 8, s0 // 8
+    a.T, a.u_limit, a.t_from, a.att_limit = float(rec.T), float(rec.u_limit), rec.t_from, defaults.ATTITUDE_LIMIT
     o = _Out()
     if _lib().tuv_record(ctypes.byref(a), ctypes.byref(o)):
         raise ValueError("the record has no finite sample (not even at t = 0)")
@@ -225,8 +241,7 @@ def classify(rec: RunRecord) -> Verdict:
     final_ls = rec.segments.final
     x_T = tr[ix.s, last][:rec.nx] if rec.predicted is None else rec.predicted["s_T"][:rec.nx]
     diverged = bool(o.diverged)
-    x_end = final_ls.end_equilibrium
-    final_err = float(np.abs(x_T - x_end).max()) if not diverged and np.isfinite(x_T).all() else float("inf")
+    final_err = _final_error(x_T, final_ls.end_equilibrium) if not diverged else math.inf
     t_last = t_at(last)
     reached_T = rec.predicted is not None or t_last >= T - rec.t_tol
     t_over = t_at(o.k_over) if o.k_over >= 0 else None
@@ -235,7 +250,7 @@ def classify(rec: RunRecord) -> Verdict:
     if o.k_slack >= 0:
         t_fail_slack = t_at(o.k_slack)
         if o.k_slack_sample >= 0:  # which link and when: the first stored sample with a link at or below zero
-            u1, u2 = np.degrees(sm[ix.u, o.k_slack_sample])
+            u1, u2 = (math.degrees(v) for v in sm[ix.u, o.k_slack_sample].tolist())  # numpy's degrees: x (180 / pi)
             slack_text = (f"cable segment {o.slack_link} slack (tension {o.slack_sample_tension:.0f} N) at t = "
                           f"{t_at(o.k_slack_sample):.2f} s, wings at ({u1:.1f}, {u2:.1f}) deg")
         else:  # else the step-level running minimum (slack between two samples)
@@ -293,6 +308,17 @@ def classify(rec: RunRecord) -> Verdict:
     if status not in (Status.CONVERGED, Status.HELD) and t_over is not None and status is not Status.ATTITUDE_LIMIT:
         reason += f"; attitude beyond +-{lim_deg:g} deg from t = {t_over:.2f} s"
     return Verdict(status, reason, t_fail, slack_text, t_rev, final_err)
+
+
+def _final_error(x_T, x_end) -> float:
+    """max|x_T - x_end| (rad, rad/s), inf unless x_T is finite: numpy's, on the few floats of a state in Python when
+    both are finite (the same subtraction and abs; a NaN of x_end left to numpy's max, which propagates it)."""
+    a, b = np.asarray(x_T, float).tolist(), np.asarray(x_end, float).tolist()
+    if not all(map(math.isfinite, a)):
+        return math.inf
+    if len(a) != len(b) or not all(map(math.isfinite, b)):
+        return float(np.abs(x_T - x_end).max())
+    return max(map(abs, map(operator.sub, a, b)))
 
 
 def _rates(nx: int) -> slice:

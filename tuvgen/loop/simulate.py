@@ -321,7 +321,9 @@ def run_inputs(template: dict, w0, heave=None, gusts=None, described=None) -> di
     """One run's inputs: the batch's template (inputs_template) with its w0 (4,) [rad, rad/s], heave and gusts
     (described: a dict id -> describe() shared by a batch, so that a shared record is described once)."""
     d = dict(template)
-    d["w0_deg"] = [math.degrees(float(v)) for v in w0]
+    d["w0_deg"] = [math.degrees(v) for v in np.asarray(w0, float).tolist()]
+    if heave is None and gusts is None:  # still water (a study's run)
+        return d
     for k, sig in (("heave", heave), ("gusts", gusts)):
         if sig is not None:
             if described is None:

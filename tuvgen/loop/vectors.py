@@ -63,20 +63,19 @@ class Layout:
 
     def unpack(self, vec) -> dict:
         """name -> piece of vec (numpy array or CasADi SX/MX; matrices row-major, scalars as scalars)."""
-        out = {}
         sym = isinstance(vec, (ca.SX, ca.MX, ca.DM))
-        for k, s in self.fields:
-            seg = vec[self.slice(k)]
-            if len(s) == 2:
-                rows, cols = s
-                seg = ca.reshape(seg, cols, rows).T if sym else np.asarray(seg).reshape(rows, cols)
-            elif len(s) == 0:
-                seg = seg[0]
-            out[k] = seg
-        return out
+        return {k: self._piece(vec, k, s, sym) for k, s in self.fields}
 
     def get(self, vec, name: str):
-        return self.unpack(vec)[name]
+        """unpack(vec)[name], the one piece alone (a run's setup reads single pieces: the wing limit, a ramp's end)."""
+        return self._piece(vec, name, self.offsets[name][1], isinstance(vec, (ca.SX, ca.MX, ca.DM)))
+
+    def _piece(self, vec, k: str, s: tuple, sym: bool):
+        seg = vec[self._slices[k]]
+        if len(s) == 2:
+            rows, cols = s
+            return ca.reshape(seg, cols, rows).T if sym else np.asarray(seg).reshape(rows, cols)
+        return seg[0] if len(s) == 0 else seg
 
     def replace(self, vec, **values) -> np.ndarray:
         """A copy of the numpy vector vec with the named pieces replaced."""

@@ -73,8 +73,9 @@ def _simulator(n, controller, cable=None, method=None, rtol=None, atol=None):
 def _summarise(res, ls) -> dict:
     out = res.to_dict()
     out.pop("inputs", None)  # the spec beside it in the store is the input
-    out["peak_depth_dev"] = float(np.max(np.abs(res.y[:, 0] - res.y[0, 0]))) if res.y.size else float("nan")
-    out["initial_state_dev"] = [float(v) for v in res.x[0] - ls.plant_eq]
+    y = res.y[:, 0]  # (np.maximum.reduce: np.max's arithmetic without its Python wrappers, ~3 us a run)
+    out["peak_depth_dev"] = float(np.maximum.reduce(np.abs(y - y[0]))) if res.y.size else float("nan")
+    out["initial_state_dev"] = (res.x[0] - ls.plant_eq).tolist()
     out["initial"] = ls.initial
     out["design_digest"] = ls.design_digest
     return out
