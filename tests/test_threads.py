@@ -48,3 +48,23 @@ def test_batches_of_every_size_share_one_pool_and_a_run_s_own_batch_runs_inline(
     def nested(i):
         return sum(run_threaded(lambda j: i * j, 3, 2))
     assert run_threaded(nested, 4, 2) == [3 * i for i in range(4)]
+
+
+def test_short_records_are_posted_after_the_batch_in_order_and_long_ones_in_the_worker():
+    """run_then_post: post(i, *run(i)) for every run, in order; a record of more than POST_LATER samples is posted
+    on the worker's thread, the short ones after every run is done, on the caller's, in index order."""
+    import numpy as np
+
+    from tuvgen.loop.threads import POST_LATER, run_then_post
+    sizes = [POST_LATER + 1 if i % 3 == 0 else 10 for i in range(12)]
+    run = lambda i: (np.zeros((2, sizes[i])), i)
+    where = []
+
+    def post(i, rec, j):
+        where.append((i, threading.current_thread().name))
+        return (i, rec.shape[1], j)
+    assert run_then_post(run, post, 12, 2) == [(i, sizes[i], i) for i in range(12)]
+    late = [i for i, name in where if name == threading.current_thread().name]
+    assert late == [i for i in range(12) if sizes[i] <= POST_LATER] == [i for i, _ in where[-len(late):]]
+    assert all(name.startswith("tuvgen-runs-") for i, name in where if sizes[i] > POST_LATER)
+    assert [r[1] for r in run_then_post(run, None, 12, 1)] == list(range(12))  # no post: the runs' own outputs

@@ -39,7 +39,7 @@ from tuvgen.loop.closedloop import build
 # the RK4 pieces' home was here: their names are this module's too (__all__)
 from tuvgen.loop.rk4 import MAX_RK4_STEPS, check_rk4_step, default_steps, engine_text, rk4_step, steps_text
 from tuvgen.loop.tail import NativeTail, predict_tail
-from tuvgen.loop.threads import run_threaded
+from tuvgen.loop.threads import run_then_post
 from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, accumulator, aux_layout, sample_layout
 from tuvgen.model.ccache import upgraded
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
@@ -311,36 +311,29 @@ class Simulator:
         (times (k,), controller data (k, nc), reset (k,)). Kinks: the ends of the towing-speed ramp
         (environment e) and of each segment's reference ramp (its c); a restart there keeps the error
         control from stepping blindly across a jump in a derivative."""
-        e = np.asarray(e, float)
-        t1, t2 = float(ENVIRONMENT.get(e, "t1")), float(ENVIRONMENT.get(e, "t2"))
+        t1, t2 = (float(ENVIRONMENT.get(np.asarray(e, float), k)) for k in ("t1", "t2"))
         ramp = [t1, t2] if t2 > t1 else []
         out = [(float(t), np.asarray(c, float), bool(r), 0) for t, c, r in segments]
         for i, (t0, c, _) in enumerate(segments):
             t_next = segments[i + 1][0] if i + 1 < len(segments) else T
-            c = np.asarray(c, float)
-            t_r0, t_r1 = float(CONTROLLER_DATA.get(c, "t_r0")), float(CONTROLLER_DATA.get(c, "t_r1"))
+            t_r0, t_r1 = (float(CONTROLLER_DATA.get(np.asarray(c, float), k)) for k in ("t_r0", "t_r1"))
             kinks = ramp + ([t_r0, t_r1] if t_r1 > t_r0 else [])
             out += [(tk, np.asarray(c, float), False, 1) for tk in kinks if t0 + 1e-9 < tk < min(t_next, T) - 1e-9]
         out.sort(key=lambda v: (v[0], v[3]))
         return (np.array([v[0] for v in out]), np.array([v[1] for v in out]), np.array([v[2] for v in out]))
 
     def _events_of(self, segments, e, T) -> tuple:
-        """(Events, their start times as a list) of a run: derived once per batch (its runs share one segments
-        list, e and T) and kept for the last few batches, since two searches side by side interleave their
-        batches' runs on one Simulator (one kept batch was derived again at almost every run of Table 5.1)."""
+        """(Events, start times for bisect) of a run: made once a batch, 8 kept (searches interleave batches)."""
         e_bytes = np.asarray(e, float).tobytes()  # the same bits: the same events (~4x cheaper than array_equal)
-        got = self._events.get(id(segments))
-        if got is not None and got[0] is segments and got[1] == e_bytes and got[2] == T:
-            return got[3]
-        law = self.controller.law
-        ns = self.ns
-        events = Events(*self.events(segments, e, T), (ns - law.size, ns) if law.integral else (0, 0))
-        out = (events, events.t.tolist())  # (the list for bisect: the segment active at a tail's t)
-        with _EVENTS:  # (the pool's threads add batches side by side)
-            while len(self._events) >= 8:
-                self._events.pop(next(iter(self._events)))  # the oldest first
-            self._events[id(segments)] = (segments, e_bytes, T, out)  # (segments kept alive: its id stays its own)
-        return out
+        got = self._events.get(id(segments))  # (the entry keeps its segments alive: the id stays its own)
+        if got is None or got[0] is not segments or got[1] != e_bytes or got[2] != T:
+            law, ns = self.controller.law, self.ns
+            ev = Events(*self.events(segments, e, T), (ns - law.size, ns) if law.integral else (0, 0))
+            with _EVENTS:
+                while len(self._events) >= 8:
+                    self._events.pop(next(iter(self._events)))  # the oldest first
+                got = self._events[id(segments)] = (segments, e_bytes, T, (ev, ev.t.tolist()))
+        return got[3]
 
     def _upgrade_native(self) -> None:
         """Use the optimised build of the loop once its background build is done, when the first build was the
@@ -362,7 +355,7 @@ class Simulator:
         cutting it, so a watched run is the unwatched one bit for bit; a second call only after a failed tail
         prediction)."""
         self._upgrade_native()
-        A, ns = self.acc, self.ns
+        ns = self.ns
         events, seg_starts = self._events_of(segments, e, T)
         seg_t, seg_c, seg_r, reset_range = events
         acc0 = np.asarray(acc0, float)
@@ -430,18 +423,15 @@ class Simulator:
 
     def run_many(self, jobs, T, stop_on_failure=True, workers: int | None = None, post=None, progress=None,
                  stop_on_slack=True):
-        """Several runs, jobs = [dict(acc0, pp, pc, segments, e, finish)], on `workers` threads
-        (default: all cores). The compiled call releases the GIL, so the threads run in parallel.
-        post(i, traj, samples, predicted, info), if given, is applied in the worker (the result assembly
-        runs in parallel too)."""
+        """Several runs, jobs = [dict(acc0, pp, pc, segments, e, finish)], on `workers` threads (default: all
+        cores; the compiled call releases the GIL). post(i, traj, samples, predicted, info), if given, makes run
+        i's result, in the worker or after the batch's runs (tuvgen.loop.threads.run_then_post)."""
         workers = workers or os.cpu_count() or 1
-        post = post or (lambda i, traj, samp, pred, info: (traj, samp, pred, info))
 
-        def work(i):
+        def run(i):
             j = jobs[i]
-            return post(i, *self.run_one(j["acc0"], j["pp"], j["pc"], j["segments"], T, j["e"],
-                                         stop_on_failure, j.get("finish"), progress if len(jobs) == 1 else None,
-                                         stop_on_slack, j.get("signal")))
+            return self.run_one(j["acc0"], j["pp"], j["pc"], j["segments"], T, j["e"], stop_on_failure,
+                                j.get("finish"), progress if len(jobs) == 1 else None, stop_on_slack, j.get("signal"))
 
         # a batch makes no reference cycles, but its results (dicts, lists) are enough new objects to set off the
         # cyclic collector's full traversals of the heap mid-batch (~2.5 ms a run measured in a 100-run batch);
@@ -450,9 +440,7 @@ class Simulator:
         if paused:
             gc.disable()
         try:
-            if self.backend != "c" or workers == 1 or len(jobs) == 1:
-                return [work(i) for i in range(len(jobs))]
-            return run_threaded(work, len(jobs), workers)  # the kept pool (tuvgen.loop.threads)
+            return run_then_post(run, post, len(jobs), workers if self.backend == "c" else 1)
         finally:
             if paused:
                 gc.enable()

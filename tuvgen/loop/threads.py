@@ -10,6 +10,13 @@ import itertools
 import os
 import threading
 from concurrent.futures import ThreadPoolExecutor
+from typing import NamedTuple
+
+import numpy as np
+
+# A run's result is made after its batch when its record has at most this many samples (50 s at 20 ms: e.g. a
+# study's run ended by its linear tail); run_then_post says why.
+POST_LATER = 2500
 
 _POOLS: dict = {}  # (process, threads) -> the batches' thread pool
 _POOLS_LOCK = threading.Lock()
@@ -58,3 +65,27 @@ def run_threaded(work, n: int, workers: int) -> list:
     if failed:
         raise failed[0]
     return out
+
+
+def run_then_post(run, post, n: int, workers: int) -> list:
+    """[post(i, *run(i)) for i in range(n)] (post None: the runs' own outputs), the runs on `workers` threads of the
+    kept pool (1: in line). post is applied in the worker to a run whose record (run(i)[0], samples last) has more
+    than POST_LATER samples, and to the others one after another once every run is done, in index order.
+
+    Why (issue 24): right after a run's C call the interpreter's code and data are out of the caches, so making a
+    short run's result there cost 3-4x its Python (measured: a 3 ms C call before each ~9 us of Python made it
+    ~32 us); a batch's short results made one after another keep them in. A long record's result is made in the
+    worker: its C pass lets the GIL go (both cores work), and a 431 s run's ~3.6 MB record is not held for the
+    batch."""
+    if post is None:
+        return [run(i) for i in range(n)] if workers == 1 or n == 1 else run_threaded(run, n, workers)
+
+    def work(i):
+        out = run(i)
+        return _Later(out) if np.shape(out[0])[-1] <= POST_LATER else post(i, *out)
+    got = [work(i) for i in range(n)] if workers == 1 or n == 1 else run_threaded(work, n, workers)
+    return [post(i, *r.out) if type(r) is _Later else r for i, r in enumerate(got)]
+
+
+class _Later(NamedTuple):
+    out: tuple  # a run's outputs, its result to be made after the batch (run_then_post)
