@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -81,7 +82,39 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     tuvgen.sea.Gusts per run (a list of B; None entries: a steady current). series False: each result keeps
     only the last sample of its time series (every summary number the same: status, metrics, to_dict), so that
     a large batch does not hold ~3.6 MB a 431 s run; the series are what a CSV, a plot or a data set needs.
-    rules: simulate's (tol, finish, stop_on_failure, on_slack; RULES); workers: threads (default all cores)."""
+    rules: simulate's (tol, finish, stop_on_failure, on_slack; RULES); workers: threads (default all cores).
+    The same as run_plan(plan(sim, ls, T, schedule=schedule, x_plant=x_plant, **rules), W0, ...)."""
+    return run_plan(plan(sim, ls, T, schedule=schedule, x_plant=x_plant, **rules), W0, workers=workers,
+                    progress=progress, heave=heave, gusts=gusts, series=series)
+
+
+@dataclass(frozen=True, eq=False)
+class Plan:
+    """What every batch of one loop shares, checked and made once (plan), for run_plan: the simulator and setup,
+    the horizon T [s], the rules (tol, finish, stop_on_failure, on_slack), the schedule and the starting state
+    x_plant (None: the setup's), the segments (segments) as the engine and the record pass take them, the
+    linear tail's finish (None: to T), the plant and design vectors, the runs' inputs template, and (filled by the
+    runs) the criterion in words by at_sea and the still water's inputs (water_inputs without a heave)."""
+
+    sim: Simulator
+    ls: LoopSetup
+    T: float
+    rules: tuple
+    schedule: tuple
+    x_plant: object
+    segs: list
+    run_segs: list
+    seg_data: Segments
+    fin: tuple | None
+    pp: np.ndarray
+    pc: np.ndarray
+    template: dict
+    made: dict = field(default_factory=dict, compare=False, repr=False)
+
+
+def plan(sim: Simulator, ls: LoopSetup, T: float | None = None, *, schedule=(), x_plant=None, **rules) -> Plan:
+    """The checked Plan of batches of one loop (simulate_batch's arguments but the runs' own: W0, heave, gusts,
+    and how they are run); a study makes it once per loop and runs each level's batch on it (run_plan)."""
     tol, finish, stop_on_failure, on_slack = _rules(rules)
     if finish not in ("simulate", "predict"):
         raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
@@ -95,11 +128,21 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
                              f"n = {ls.n}, {ls.controller.name}, cable {ls.cable}")
     T = check_horizon(ls.T_default if T is None else T)
     check_schedule(ls, schedule, T)
+    segs = segments(sim, ls, schedule)
+    return Plan(sim, ls, T, (tol, finish, stop_on_failure, on_slack), tuple(schedule), x_plant, segs,
+                [(t, c, r) for t, c, r, _ in segs],  # one list for every batch: the engine derives its events once
+                segment_data(segs), _finish(sim, segs) if finish == "predict" else None, ls.plant_params.vector(),
+                ls.design_params.vector(), inputs_template(ls, T, schedule, finish, x_plant, on_slack))
+
+
+def run_plan(p: Plan, W0, *, workers: int | None = None, progress=None, heave=None, gusts=None,
+             series: bool = True) -> list[SimResult]:
+    """simulate_batch's runs of W0 (B, 4) [rad, rad/s] (heave, gusts: one per run or None) on a Plan."""
+    sim, ls, T, x_plant, pp, pc = p.sim, p.ls, p.T, p.x_plant, p.pp, p.pc
+    tol, finish, stop_on_failure, on_slack = p.rules
     W0 = np.atleast_2d(np.asarray(W0, float))
     if W0.size == 0:  # no runs asked: no results
         return []
-    segs = segments(sim, ls, schedule)
-    pp, pc = ls.plant_params.vector(), ls.design_params.vector()
     heaves = [None] * len(W0) if heave is None else list(heave)
     if len(heaves) != len(W0):
         raise ParameterError(f"heave: one per run, got {len(heaves)} for {len(W0)} runs")
@@ -111,12 +154,15 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
         raise ParameterError("a heaving tow point never lets the loop settle: integrate to T (finish='simulate')")
     if finish == "predict" and any(g is not None for g in gustss):
         raise ParameterError("gusts of the current never let the loop settle: integrate to T (finish='simulate')")
-    fin = _finish(sim, segs) if finish == "predict" else None
     signals = {}  # one node set per distinct (heave, gusts): a batch often shares one (a record, a swell)
 
     waters = {}  # (pp, wave channels, radius check) per distinct heave: a batch often shares one (2.8 MB a 431 s run)
 
     def water(h):
+        if h is None:  # the still water's: the plan's, made once for its batches
+            if "still" not in p.made:
+                p.made["still"] = water_inputs(sim, ls, pp, None, T)
+            return p.made["still"]
         if id(h) not in waters:
             waters[id(h)] = water_inputs(sim, ls, pp, h, T)
         return waters[id(h)]
@@ -126,13 +172,11 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
         if key not in signals:
             signals[key] = environment_signal(T, h, g, waves=waves)
         return signals[key]
-    run_segs = [(t, c, r) for t, c, r, _ in segs]  # one list for the batch: the engine derives its events once
     acc0 = _acc0s(sim, ls, W0, x_plant)
-    jobs = [{"acc0": acc0[i], "pp": wi[0], "pc": pc, "e": ls.e, "segments": run_segs,
-             "finish": fin, "signal": signal(h, g, wi[1])}
+    jobs = [{"acc0": acc0[i], "pp": wi[0], "pc": pc, "e": ls.e, "segments": p.run_segs,
+             "finish": p.fin, "signal": signal(h, g, wi[1])}
             for i, h, g, wi in ((i, h, g, water(h)) for i, (h, g) in enumerate(zip(heaves, gustss)))]
-    seg_data, template, described = segment_data(segs), inputs_template(ls, T, schedule, finish, x_plant, on_slack), {}
-    crits = {}  # the criterion in words, made once per batch (it depends on the run only through at_sea)
+    seg_data, template, described, crits = p.seg_data, p.template, {}, p.made  # crits: the criterion by at_sea
 
     def post(i, traj, samp, pred, info):
         rec = run_record(sim, seg_data, traj, samp, T, tol, pred,

@@ -30,6 +30,7 @@ from tuvgen.studies.store import POLL, Store, default_store
 BATCH = 16  # one id_max level: the 16 sign patterns
 
 _SIMS: dict = {}
+_CABLES: dict = {}
 _SETUPS: dict = {}
 _BUILD_LOCK = threading.RLock()
 
@@ -37,11 +38,16 @@ _BUILD_LOCK = threading.RLock()
 SETUP_CACHE = 256  # LoopSetups kept per process: a study with a random current per run has one per run
 
 
-def _setup_for(spec):
-    """LoopSetup and schedule for a spec (cached per process by the spec's content: one design serves
-    many w0)."""
+def _setup_for(spec, key: str | None = None):
+    """LoopSetup and schedule for a spec (cached per process by the spec's content, key its loop_key if the caller
+    has it: one design serves many w0)."""
+    return _loop_for(spec, key)[:2]
+
+
+def _loop_for(spec, key: str | None = None):
+    """(LoopSetup, schedule, {(simulator, T, rules): its simulate.Plan}) for a spec, by its loop_key (key)."""
     from tuvgen.loop.setup import build_schedule, setup
-    key = loop_key(spec)
+    key = loop_key(spec) if key is None else key
     with _BUILD_LOCK:  # CasADi's symbolic layer is not thread-safe; designs and compiles once
         if key not in _SETUPS:
             while len(_SETUPS) >= SETUP_CACHE:  # the oldest first (dicts keep insertion order)
@@ -54,7 +60,7 @@ def _setup_for(spec):
             ls = setup(nominal, spec["n"], spec["controller"], plant=plant, depth=spec["design_depth"],
                        initial=spec.get("initial", "equilibrium"), cable=spec.get("cable"), **kw)
             events = build_schedule(ls, spec["switches"], spec["references"], **kw)
-            _SETUPS[key] = (ls, events)
+            _SETUPS[key] = (ls, events, {})
         return _SETUPS[key]
 
 
@@ -63,7 +69,10 @@ def _simulator(n, controller, cable=None, method=None, rtol=None, atol=None):
     one per process."""
     from tuvgen.loop.engine import Simulator
     from tuvgen.model.loader import parse_cable
-    key = (n, controller, parse_cable(cable), method, rtol, atol)
+    parsed = _CABLES.get(cable)  # (the canonical cable text, once per text given: a batch's look-up)
+    if parsed is None:
+        parsed = _CABLES[cable] = parse_cable(cable)
+    key = (n, controller, parsed, method, rtol, atol)
     with _BUILD_LOCK:
         if key not in _SIMS:
             _SIMS[key] = Simulator(n, controller, cable=key[2], method=method, rtol=rtol, atol=atol)
@@ -85,22 +94,23 @@ def run_batch(specs: list[dict], workers: int | None = None) -> list[dict]:
     """Execute runs that share one loop (same everything but w0 and the sea's seed: loop_key) in one
     threaded batch, each at sea with the heave realised from its own spec. Never raises for a run that
     fails physically; a run that cannot be set up (e.g. an unreachable depth) is a result with status
-    "setup failed" and the reason."""
+    "setup failed" and the reason. specs may carry their loop_key (a _Batch of _batches)."""
     try:
-        ls, res = simulate_specs(specs, workers)
+        ls, res = simulate_specs(specs, workers, key=getattr(specs, "loop_key", None))
     except TuvgenError as exc:
         return [{"status": Status.SETUP_FAILED.value, "success": False, "reason": f"setup failed: {exc}"}
                 for _ in specs]
     return [_summarise(r, ls) for r in res]
 
 
-def simulate_specs(specs: list[dict], workers: int | None = None, stop_on_failure: bool = True):
-    """(LoopSetup, [SimResult]) of runs that share one loop (loop_key): the one path from a run spec (a study's,
-    or tuvgen.config.RunConfig's) to the engine. Raises TuvgenError for a run that cannot be set up."""
-    from tuvgen.loop.simulate import simulate_batch
+def simulate_specs(specs: list[dict], workers: int | None = None, stop_on_failure: bool = True, key=None):
+    """(LoopSetup, [SimResult]) of runs that share one loop (loop_key; key: it, if the caller has it): the one path
+    from a run spec (a study's, or tuvgen.config.RunConfig's) to the engine. Raises TuvgenError for a run that
+    cannot be set up."""
+    from tuvgen.loop.simulate import plan, run_plan
     from tuvgen.studies.spec import sea_state
     spec0 = specs[0]
-    ls, events = _setup_for(spec0)
+    ls, events, plans = _loop_for(spec0, key)
     W0 = np.radians([s["w0_deg"] for s in specs])
     T = spec0["T"]
     if T is None and events:
@@ -129,19 +139,29 @@ def simulate_specs(specs: list[dict], workers: int | None = None, stop_on_failur
                                   workers=workers)  # 1 on the executor's threads and on Dask: in this process
     sim = _simulator(spec0["n"], spec0["controller"], spec0.get("cable"), spec0.get("method"), spec0.get("rtol"),
                      spec0.get("atol"))
-    res = simulate_batch(sim, ls, W0, T, schedule=events, workers=workers, finish=spec0["finish"],
-                         stop_on_failure=stop_on_failure, on_slack=spec0.get("on_slack", "continue"), heave=heave,
-                         gusts=gusts)
-    return ls, res
+    rules = dict(finish=spec0["finish"], stop_on_failure=stop_on_failure, on_slack=spec0.get("on_slack", "continue"))
+    pk = (id(sim), T, *rules.values())  # one Plan of this loop per simulator, horizon and rules: checked and made once
+    p = plans.get(pk)
+    if p is None or p.sim is not sim:
+        p = plans[pk] = plan(sim, ls, T, schedule=events, **rules)
+    return ls, run_plan(p, W0, workers=workers, heave=heave, gusts=gusts)
+
+
+class _Batch(list):
+    """Specs of one loop, with its loop_key (made once by _batches, read by run_batch)."""
+
+    loop_key: str | None = None
 
 
 def _batches(specs: list[dict], size: int = BATCH):
     groups: dict = {}
     for k, s in zip(loop_keys(specs), specs):  # a level's copies keyed once (spec.per_w0)
         groups.setdefault(k, []).append(s)
-    for g in groups.values():
+    for k, g in groups.items():
         for i in range(0, len(g), size):
-            yield g[i:i + size]
+            b = _Batch(g[i:i + size])
+            b.loop_key = k
+            yield b
 
 
 class Executor:
@@ -248,7 +268,7 @@ class Executor:
                 waiting.extend(theirs)
                 claimed.extend(mine)
                 mine = set(mine)
-                b = [s for s in b if key_of[id(s)] in mine]
+                b[:] = [s for s in b if key_of[id(s)] in mine]  # (in place: b keeps its loop_key)
                 if b:
                     yield b
         try:
