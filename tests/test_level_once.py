@@ -63,9 +63,11 @@ def test_a_batchs_starting_accumulators_are_each_runs_own(controller):
     sim = _simulator(1, controller)
     W0 = np.radians(patterns(2.3, 3.7))
     for x_plant in (None, ls.plant_eq + 0.01):
-        got = sim_mod._acc0s(sim, ls, W0, x_plant)
         want = np.array([sim_mod._acc0(sim, ls, w, x_plant) for w in W0])
-        assert got.shape == want.shape and np.array_equal(got, want)
+        base = sim_mod._acc0(sim, ls, np.zeros(4), x_plant)  # a Plan's (run_plan)
+        for got in (sim_mod._acc0s(sim, ls, W0, x_plant), sim_mod._acc0s(sim, ls, W0, x_plant, base)):
+            assert got.shape == want.shape and np.array_equal(got, want)
+        assert np.array_equal(sim_mod._acc0s(sim, ls, W0[3:4], x_plant, base), want[3:4])
     bad = W0.copy()
     bad[5, 2] = np.nan
     with pytest.raises(ParameterError, match="w0 must be finite"):

@@ -183,6 +183,17 @@ def _args(ix: _Index, S: Segments) -> _In:
     return got[1]
 
 
+def _address(a: np.ndarray) -> int:
+    """a.ctypes.data, by the buffer of a (or of a.T) where it is contiguous and writable: ~4x cheaper a lookup."""
+    try:
+        return ctypes.addressof(_BYTE.from_buffer(a if a.flags.c_contiguous else a.T))
+    except (TypeError, ValueError, BufferError):  # read-only, not contiguous either way, empty
+        return a.ctypes.data
+
+
+_BYTE = ctypes.c_char
+
+
 def _scan(rec: RunRecord):
     tr = np.asarray(rec.traj, float)
     sm = np.asarray(rec.samples, float)
@@ -191,7 +202,7 @@ def _scan(rec: RunRecord):
         raise ValueError(f"the record has {N} accumulator columns but {sm.shape[1]} sample columns")
     W = np.empty(N)
     a = _In.from_buffer_copy(_args(_index(rec.acc, rec.layout), rec.segments))  # the batch's part, then the run's
-    a.N, a.tr, a.sm, a.W = N, tr.ctypes.data, sm.ctypes.data, W.ctypes.data
+    a.N, a.tr, a.sm, a.W = N, _address(tr), _address(sm), _address(W)
     (t0, t1), (s0, s1) = tr.strides, sm.strides
     a.tr_k, a.tr_j, a.sm_k, a.sm_j = t1 // 8, t0 // 8, s1 // 8, s0 // 8
     a.T, a.u_limit, a.t_from, a.att_limit = float(rec.T), float(rec.u_limit), rec.t_from, defaults.ATTITUDE_LIMIT

@@ -172,7 +172,9 @@ def run_plan(p: Plan, W0, *, workers: int | None = None, progress=None, heave=No
         if key not in signals:
             signals[key] = environment_signal(T, h, g, waves=waves)
         return signals[key]
-    acc0 = _acc0s(sim, ls, W0, x_plant)
+    if "acc0" not in p.made:  # the starting accumulator but the plant's deviation: once for the plan's batches
+        p.made["acc0"] = _acc0(sim, ls, np.zeros(4), x_plant)
+    acc0 = _acc0s(sim, ls, W0, x_plant, p.made["acc0"])
     jobs = [{"acc0": acc0[i], "pp": wi[0], "pc": pc, "e": ls.e, "segments": p.run_segs,
              "finish": p.fin, "signal": signal(h, g, wi[1])}
             for i, h, g, wi in ((i, h, g, water(h)) for i, (h, g) in enumerate(zip(heaves, gustss)))]
@@ -312,13 +314,15 @@ def _acc0(sim, ls, w0, x_plant):
                         min_tension=np.inf, max_tension=-np.inf, max_tow_tension=-np.inf)
 
 
-def _acc0s(sim, ls, W0, x_plant) -> np.ndarray:
+def _acc0s(sim, ls, W0, x_plant, base=None) -> np.ndarray:
     """[_acc0(sim, ls, w, x_plant) for w in W0] as one (B, accumulator size) array, the same numbers: the first
     run's made by _acc0 (initial_state's checks, the controller's own states, the same for every run), the others
-    its copies with their own plant state (initial_state's sum, start + w0 on the deviated states, row by row)."""
+    its copies with their own plant state (initial_state's sum, start + w0 on the deviated states, row by row).
+    base: None or _acc0 of a zero w0 (a Plan's: every row of a batch of several is its copy with its own plant
+    state, the first too)."""
     if W0.ndim != 2 or W0.shape[1] != 4 or not np.isfinite(W0).all():
         return np.array([_acc0(sim, ls, w, x_plant) for w in W0]).reshape(len(W0), sim.acc.size)  # its errors
-    A = np.repeat(_acc0(sim, ls, W0[0], x_plant)[None, :], len(W0), axis=0)
+    A = np.repeat((_acc0(sim, ls, W0[0], x_plant) if base is None or len(W0) == 1 else base)[None, :], len(W0), 0)
     if len(W0) > 1:
         start = ls.x_start if ls.x_start is not None else ls.plant_eq
         x = np.array(start if x_plant is None else x_plant, float)
