@@ -67,6 +67,29 @@ def run_threaded(work, n: int, workers: int) -> list:
     return out
 
 
+_TUNED: list = []  # [the process whose allocator keep_freed_memory set]
+
+
+def keep_freed_memory() -> None:
+    """Once per process (Linux, glibc): arrays up to 32 MB from the heap, and up to 256 MB of freed heap kept for
+    the next (mallopt M_MMAP_THRESHOLD, M_TRIM_THRESHOLD). Why (issue 24): each run's record is two arrays of a
+    whole horizon's rows (1.7 + 2.7 MB for 300 s), which glibc maps afresh and unmaps again per run: with two
+    threads each unmap costs TLB shootdowns and each touched page a fault (measured: a batch of 16 such records
+    1.6 ms -> 0.25 ms to make, fill 500 rows and free; Table 5.1's level, engine and the rest, 5-15 % less CPU).
+    The numbers computed are the same; what changes is that freed memory is reused instead of given back."""
+    if _TUNED and _TUNED[0] == os.getpid():
+        return
+    _TUNED[:] = [os.getpid()]
+    try:
+        import ctypes
+        libc = ctypes.CDLL(None)
+        if hasattr(libc, "mallopt") and hasattr(libc, "gnu_get_libc_version"):  # glibc's (another libc: as it is)
+            libc.mallopt(-3, 32 << 20)  # M_MMAP_THRESHOLD
+            libc.mallopt(-1, 256 << 20)  # M_TRIM_THRESHOLD
+    except (OSError, AttributeError):
+        pass
+
+
 def run_then_post(run, post, n: int, workers: int) -> list:
     """[post(i, *run(i)) for i in range(n)] (post None: the runs' own outputs), the runs on `workers` threads of the
     kept pool (1: in line). post is applied in the worker to a run whose record (run(i)[0], samples last) has more
@@ -77,6 +100,7 @@ def run_then_post(run, post, n: int, workers: int) -> list:
     ~32 us); a batch's short results made one after another keep them in. A long record's result is made in the
     worker: its C pass lets the GIL go (both cores work), and a 431 s run's ~3.6 MB record is not held for the
     batch."""
+    keep_freed_memory()
     if post is None:
         return [run(i) for i in range(n)] if workers == 1 or n == 1 else run_threaded(run, n, workers)
 
