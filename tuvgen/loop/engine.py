@@ -113,7 +113,7 @@ class Simulator:
         self.rhs = build(n, self.controller, self.cable)
         self._n_e = self.rhs.size1_in(5)  # e's size (a CasADi query costs ~0.1 ms: once, not per run)
         self._upgrade_due = 0.0  # when _upgrade_native looks for the optimised build next (time.monotonic)
-        self._integrations: dict = {}  # (method, rtol, atol, stop_on_failure, stop_on_slack) -> Integration
+        self._integrations: dict = {}  # (method, rtol, atol, stop_on_failure, stop_on_slack) -> Integration; Steps
         self.ns = state_size(n) + self.controller.extra_states
         self.acc = accumulator(self.ns)
         self.samples = sample_layout(n)
@@ -382,11 +382,12 @@ class Simulator:
             # a segment that starts exactly where this call starts (a restart after a tail): its reset is due now
             if t > 0 and np.any((np.abs(seg_t - t) <= 1e-9 * max(1.0, t)) & seg_r):
                 s[reset_range[0]:reset_range[1]] = 0.0
-            traj, row, st = self.native.integrate(
-                s, t, t_to, pp, pc, e, events, integration=integration,
-                steps=Steps(self.sample, defaults.HMIN, h0=h0, max_steps=defaults.MAX_STEPS - info["steps"],
-                            att_limit=defaults.ATTITUDE_LIMIT),
-                call=Call(quiet, ext, not trajs, watch=progress), signal=signal)
+            sk = (self.sample, defaults.HMIN, h0, defaults.MAX_STEPS - info["steps"], defaults.ATTITUDE_LIMIT)
+            steps = self._integrations.get(sk) or Steps(sk[0], sk[1], h0=h0, max_steps=sk[3], att_limit=sk[4])
+            if not trajs:  # a run's first call: one frozen Steps for every run (~2 us each)
+                self._integrations[sk] = steps
+            traj, row, st = self.native.integrate(s, t, t_to, pp, pc, e, events, integration=integration, steps=steps,
+                                                  call=Call(quiet, ext, not trajs, watch=progress), signal=signal)
             trajs.append(traj)
             rows.append(row)
             info["steps"] += st.nsteps
@@ -395,7 +396,6 @@ class Simulator:
             info["f_evals"] += st.nfev
             info["jacobians"] += st.njev
             info["status"], info["t_stop"] = STATUS[st.status], float(st.t_end)
-            ext, h0 = st.extremes(), st.h_last
             if traj.shape[0]:
                 s, t = traj[-1, :ns].copy(), float(traj[-1, ns])
             if st.status == 7:  # quiet: try the linear tail
@@ -405,9 +405,9 @@ class Simulator:
                     info["status"] = "predicted"
                     break
                 quiet[2] = t + 10 * self.chunk_seconds  # simulate 10 more chunks before the next try
-                continue
-            if st.status != 0 or t >= T - 1e-9 * max(1.0, T):
+            elif st.status != 0 or t >= T - 1e-9 * max(1.0, T):
                 break
+            ext, h0 = st.extremes(), st.h_last  # what the next call continues
         if progress is not None:
             progress(min(t, T))
         traj = trajs[0] if len(trajs) == 1 else np.concatenate(trajs, axis=0)

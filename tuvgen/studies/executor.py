@@ -139,7 +139,8 @@ def simulate_specs(specs: list[dict], workers: int | None = None, stop_on_failur
                                   workers=workers)  # 1 on the executor's threads and on Dask: in this process
     sim = _simulator(spec0["n"], spec0["controller"], spec0.get("cable"), spec0.get("method"), spec0.get("rtol"),
                      spec0.get("atol"))
-    rules = dict(finish=spec0["finish"], stop_on_failure=stop_on_failure, on_slack=spec0.get("on_slack", "continue"))
+    rules = {"finish": spec0["finish"], "stop_on_failure": stop_on_failure,
+             "on_slack": spec0.get("on_slack", "continue")}
     pk = (id(sim), T, *rules.values())  # one Plan of this loop per simulator, horizon and rules: checked and made once
     p = plans.get(pk)
     if p is None or p.sim is not sim:
