@@ -46,6 +46,21 @@ def checksum(key: str, spec: str, result: str) -> str:
     return hashlib.sha256(f"{key}\n{spec}\n{result}".encode()).hexdigest()
 
 
+def _dumps(obj) -> str:
+    """json.dumps(obj), by the C encoder json.dumps makes per call, made once (~15 % of a result's text: its
+    ~35 floats' reprs are the rest); without a circular-reference check (a result is a tree of dicts and lists)."""
+    global _ENCODE
+    if _ENCODE is None:
+        enc, d = json.encoder, json.JSONEncoder()
+        c = None if enc.c_make_encoder is None else enc.c_make_encoder(
+            None, d.default, enc.encode_basestring_ascii, None, d.key_separator, d.item_separator, False, False, True)
+        _ENCODE = json.dumps if c is None else (lambda o: "".join(c(o, 0)))
+    return _ENCODE(obj)
+
+
+_ENCODE = None
+
+
 def _pid_alive(pid: int) -> bool:
     try:
         os.kill(pid, 0)
@@ -217,7 +232,7 @@ class Store:
         rows, sig, now = [], code_signature(), time.time()
         # a level's specs made text once with each run's w0 spliced in: json.dumps(compact(s), sort_keys=True) each
         for (k, _, r), sj in zip(items, stored_texts([s for _, s, _ in items])):
-            rj = json.dumps(r)
+            rj = _dumps(r)
             rows.append((k, sj, rj, sig, now, checksum(k, sj, rj)))
         with self.lock:
             try:
