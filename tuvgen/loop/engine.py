@@ -33,20 +33,20 @@ from tuvgen import defaults
 from tuvgen.errors import ParameterError
 from tuvgen.loop import controllers as _controllers
 from tuvgen.config.integration import Integration
-from tuvgen.loop.adaptive import METHODS, STATUS, Call, Events, NativeLoop, Steps
+from tuvgen.loop.adaptive import METHODS, STATUS, Call, NativeLoop, Steps
 from tuvgen.loop.cfunc import CFunction
+from tuvgen.loop.events import KeptEvents, loop_events
 from tuvgen.loop.closedloop import build
 # the RK4 pieces' home was here: their names are this module's too (__all__)
 from tuvgen.loop.rk4 import MAX_RK4_STEPS, check_rk4_step, default_steps, engine_text, rk4_step, steps_text
 from tuvgen.loop.tail import NativeTail, predict_tail
 from tuvgen.loop.threads import run_then_post
-from tuvgen.loop.vectors import CONTROLLER_DATA, ENVIRONMENT, SIGNAL_SLOTS, accumulator, aux_layout, sample_layout
+from tuvgen.loop.vectors import SIGNAL_SLOTS, accumulator, aux_layout, sample_layout
 from tuvgen.model.ccache import upgraded
 from tuvgen.model.loader import DEFAULT_CABLE, compile_functions, parse_cable
 from tuvgen.model.state import attitude_index, state_size
 
 _UPGRADE = threading.Lock()  # one thread swaps in the optimised loop library (Simulator._upgrade_native)
-_EVENTS = threading.Lock()  # one thread at a time adds a batch's events (Simulator._events_of)
 
 
 class Simulator:
@@ -115,6 +115,8 @@ class Simulator:
         self._upgrade_due = 0.0  # when _upgrade_native looks for the optimised build next (time.monotonic)
         self._integrations: dict = {}  # (method, rtol, atol, stop_on_failure, stop_on_slack) -> Integration; Steps
         self.ns = state_size(n) + self.controller.extra_states
+        law = self.controller.law  # a batch's events, kept (with the states a segment's reset zeroes)
+        self._events = KeptEvents((self.ns - law.size, self.ns) if law.integral else (0, 0))
         self.acc = accumulator(self.ns)
         self.samples = sample_layout(n)
         k_start = t_start / self.chunk_seconds
@@ -126,7 +128,6 @@ class Simulator:
         self._acc_ix = (A.slice("s"), A.slice("t").start, [(k, A.slice(a).start) for k, a in (
             ("peak", "peak_attitude"), ("min_vx", "min_vx"), ("min_ten", "min_tension"),
             ("max_ten", "max_tension"), ("max_tow", "max_tow_tension"))])
-        self._events: dict = {}  # id(segments) -> (segments, e's bytes, T, its events) of the last batches (_events_of)
         self.native = None
         if method != "rk4":
             try:
@@ -220,7 +221,7 @@ class Simulator:
         return np.concatenate([np.array(v).ravel() for v in self._out(s, t, pp, pc, c, e)])
 
     def run_one(self, acc0, pp, pc, segments, T, e, stop_on_failure=True, finish=None, progress=None,
-                stop_on_slack=True, signal=None):
+                stop_on_slack=True, signal=None, start=None):
         """Integrate one run to T [s] from acc0 (layout self.acc).
 
         segments: [(start time [s], controller data c, reset integrator?), ...] sorted, the first at 0. At
@@ -237,13 +238,14 @@ class Simulator:
         flags the run invalid); stop_on_failure also ends it once the attitude limit is passed. signal: None
         or the moving environment (the tow point's heave, a gust of the current) as (t0, dt, nodes (K, 3 m),
         first e slot) (tuvgen.loop.adaptive.environment_signal), written into e's z0, z0dot, z0ddot and / or
-        gust, gust_dot, gust_ddot along the run (adaptive methods only)."""
+        gust, gust_dot, gust_ddot along the run (adaptive methods only). start: None, or the adaptive run's start
+        from acc0 and finish made before (run_many's: Simulator._start)."""
         n_e = self._n_e
         if len(e) < n_e:  # a water loop's series channels after ENVIRONMENT: zero (the water at rest) unless signalled
             e = np.concatenate([np.asarray(e, float), np.zeros(n_e - len(e))])
         if self.method != "rk4":
             return self._run_adaptive(acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack,
-                                      signal)
+                                      signal, start)
         if signal is not None:
             raise ParameterError("a heaving tow point (heave) or a gusting current (gusts) need an error-controlled "
                                  "method (rodas4, dp5, tsit5): the RK4 engine's compiled chunks take a constant "
@@ -308,32 +310,8 @@ class Simulator:
 
     def events(self, segments, e, T):
         """The segments and the kinks of the loop's time dependence, as the adaptive engine's events:
-        (times (k,), controller data (k, nc), reset (k,)). Kinks: the ends of the towing-speed ramp
-        (environment e) and of each segment's reference ramp (its c); a restart there keeps the error
-        control from stepping blindly across a jump in a derivative."""
-        t1, t2 = (float(ENVIRONMENT.get(np.asarray(e, float), k)) for k in ("t1", "t2"))
-        ramp = [t1, t2] if t2 > t1 else []
-        out = [(float(t), np.asarray(c, float), bool(r), 0) for t, c, r in segments]
-        for i, (t0, c, _) in enumerate(segments):
-            t_next = segments[i + 1][0] if i + 1 < len(segments) else T
-            t_r0, t_r1 = (float(CONTROLLER_DATA.get(np.asarray(c, float), k)) for k in ("t_r0", "t_r1"))
-            kinks = ramp + ([t_r0, t_r1] if t_r1 > t_r0 else [])
-            out += [(tk, np.asarray(c, float), False, 1) for tk in kinks if t0 + 1e-9 < tk < min(t_next, T) - 1e-9]
-        out.sort(key=lambda v: (v[0], v[3]))
-        return (np.array([v[0] for v in out]), np.array([v[1] for v in out]), np.array([v[2] for v in out]))
-
-    def _events_of(self, segments, e, T) -> tuple:
-        """(Events, start times for bisect) of a run: made once a batch, 8 kept (searches interleave batches)."""
-        e_bytes = np.asarray(e, float).tobytes()  # the same bits: the same events (~4x cheaper than array_equal)
-        got = self._events.get(id(segments))  # (the entry keeps its segments alive: the id stays its own)
-        if got is None or got[0] is not segments or got[1] != e_bytes or got[2] != T:
-            law, ns = self.controller.law, self.ns
-            ev = Events(*self.events(segments, e, T), (ns - law.size, ns) if law.integral else (0, 0))
-            with _EVENTS:
-                while len(self._events) >= 8:
-                    self._events.pop(next(iter(self._events)))  # the oldest first
-                got = self._events[id(segments)] = (segments, e_bytes, T, (ev, ev.t.tolist()))
-        return got[3]
+        (times (k,), controller data (k, nc), reset (k,)) (tuvgen.loop.events.loop_events)."""
+        return loop_events(segments, e, T)
 
     def _upgrade_native(self) -> None:
         """Use the optimised build of the loop once its background build is done, when the first build was the
@@ -350,24 +328,28 @@ class Simulator:
                                              self.samples, "-O2" if self.n <= 3 else "-O1",
                                              fns=tuple(self.native.functions.values()))
 
-    def _run_adaptive(self, acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack, signal):
-        """run_one for the error-controlled methods: one C call per run (progress watches it from Python without
-        cutting it, so a watched run is the unwatched one bit for bit; a second call only after a failed tail
-        prediction)."""
-        self._upgrade_native()
-        ns = self.ns
-        events, seg_starts = self._events_of(segments, e, T)
-        seg_t, seg_c, seg_r, reset_range = events
+    def _start(self, acc0, finish) -> tuple:
+        """(s, t, running extremes, quiet) with which a run's first adaptive call starts from acc0 (run_many makes
+        a batch's one after another before its runs: after a run's C call they cost ~3x, cold in the caches)."""
         acc0 = np.asarray(acc0, float)
         i_s, i_t, i_ext = self._acc_ix
-        s, t = acc0[i_s].copy(), float(acc0[i_t])
-        # the running extremes start from acc0's
-        ext = {k: float(acc0[i]) for k, i in i_ext}
+        t = float(acc0[i_t])
+        ext = {k: float(acc0[i]) for k, i in i_ext}  # the running extremes start from acc0's
         ext["t_peak"] = t
-        quiet = None
-        if finish is not None:
-            quiet = [self.samples_per_chunk, float(finish[1]), 0.0, defaults.PREDICT_RADIUS,
-                     np.asarray(finish[0], float)]
+        quiet = None if finish is None else [self.samples_per_chunk, float(finish[1]), 0.0, defaults.PREDICT_RADIUS,
+                                             np.asarray(finish[0], float)]
+        return acc0[i_s].copy(), t, ext, quiet
+
+    def _run_adaptive(self, acc0, pp, pc, segments, T, e, stop_on_failure, finish, progress, stop_on_slack, signal,
+                      start=None):
+        """run_one for the error-controlled methods: one C call per run (progress watches it from Python without
+        cutting it, so a watched run is the unwatched one bit for bit; a second call only after a failed tail
+        prediction). start: _start(acc0, finish), if made before."""
+        self._upgrade_native()
+        ns = self.ns
+        events, seg_starts = self._events.get(segments, e, T)
+        seg_t, seg_c, seg_r, reset_range = events
+        s, t, ext, quiet = self._start(acc0, finish) if start is None else start
         key = (self.method, self.rtol, self.atol, bool(stop_on_failure), bool(stop_on_slack))
         integration = self._integrations.get(key)  # a frozen, validated value: one per option set, not per run
         if integration is None:
@@ -427,11 +409,14 @@ class Simulator:
         cores; the compiled call releases the GIL). post(i, traj, samples, predicted, info), if given, makes run
         i's result, in the worker or after the batch's runs (tuvgen.loop.threads.run_then_post)."""
         workers = workers or os.cpu_count() or 1
+        # the runs' starts made one after another here, not each after the previous run's C call (_start)
+        starts = [None] * len(jobs) if self.method == "rk4" else [self._start(j["acc0"], j.get("finish")) for j in jobs]
 
         def run(i):
             j = jobs[i]
             return self.run_one(j["acc0"], j["pp"], j["pc"], j["segments"], T, j["e"], stop_on_failure,
-                                j.get("finish"), progress if len(jobs) == 1 else None, stop_on_slack, j.get("signal"))
+                                j.get("finish"), progress if len(jobs) == 1 else None, stop_on_slack, j.get("signal"),
+                                starts[i])
 
         # a batch makes no reference cycles, but its results (dicts, lists) are enough new objects to set off the
         # cyclic collector's full traversals of the heap mid-batch (~2.5 ms a run measured in a 100-run batch);
