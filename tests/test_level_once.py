@@ -72,3 +72,24 @@ def test_a_batchs_starting_accumulators_are_each_runs_own(controller):
     bad[5, 2] = np.nan
     with pytest.raises(ParameterError, match="w0 must be finite"):
         sim_mod._acc0s(sim, ls, bad, None)
+
+
+def test_the_kept_encoder_writes_json_dumps_bytes_and_kept_events_are_each_batchs_own():
+    """Store._dumps is json.dumps (non-finite floats, nested lists, escapes); a Simulator's kept events
+    (tuvgen.loop.events.KeptEvents) are loop_events' of each batch, also when batches interleave and for a changed e."""
+    from tuvgen.loop.events import KeptEvents, loop_events
+    from tuvgen.studies.store import _dumps
+    from tuvgen.studies.executor import _setup_for
+    r = {"a": 0.1, "b": [float("nan"), float("inf"), -float("inf"), None, True, 'q"\u00e9\n'], "c": {"d": 1e-05,
+         "e": 1.2345678901234567e16, "f": [], "g": {}}, "h": -0.0, "i": 3}
+    assert _dumps(r) == json.dumps(r)
+    ls, events = _setup_for(run_spec("C2", 1, "lq-state"))
+    kept, e2 = KeptEvents((0, 0)), ls.e.copy()
+    e2[1] += 1.0  # another towing profile's end
+    batches = [([(0.0, ls.c, False)], ls.e), ([(0.0, ls.c, False), (40.0, ls.c, True)], ls.e)]
+    batches.append((batches[0][0], e2))
+    for _ in range(3):  # interleaved, as two searches' batches on one Simulator
+        for segs, e in batches:
+            ev, starts = kept.get(segs, e, 300.0)
+            want = loop_events(segs, e, 300.0)
+            assert all(np.array_equal(a, b) for a, b in zip(ev[:3], want)) and starts == list(want[0])

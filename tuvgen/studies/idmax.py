@@ -82,12 +82,15 @@ def id_max(ex, params="C2", n=1, controller="lq-state", *, step=0.1, search="lin
     k_max = int(round(max_level / step))
     lv = lambda k: round(k * step, 10)
 
+    base = []  # [the search's run spec]: made at its first level
+
     def level_ok(id1, id2, valid_too):
         ws = patterns(id1, id2, kind)
-        # the patterns' specs differ in w0 only (run_spec's other fields do not depend on it): one built and
-        # validated, the others its copies with their w0 as run_spec writes it (~0.2 ms of the GIL a run)
-        spec0 = run_spec(params, n, controller, ws[0], **spec_kw)
-        specs = [spec0] + [{**spec0, "w0_deg": [float(v) for v in w]} for w in ws[1:]]
+        # every level's specs differ in w0 only (run_spec's other fields do not depend on it): one built and
+        # validated for the search, the others its copies with their w0 as run_spec writes it (~0.2 ms a run)
+        if not base:
+            base.append(run_spec(params, n, controller, ws[0], **spec_kw))
+        specs = [{**base[0], "w0_deg": [float(v) for v in w]} for w in ws]
         res = ex.run(specs, desc=f"{params.label} n={n} {controller} id=({id1:.1f},{id2:.1f})")
         runs["n"] += len(specs)
         if res and res[0].get("status") == Status.SETUP_FAILED.value:
