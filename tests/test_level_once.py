@@ -93,3 +93,13 @@ def test_the_kept_encoder_writes_json_dumps_bytes_and_kept_events_are_each_batch
             ev, starts = kept.get(segs, e, 300.0)
             want = loop_events(segs, e, 300.0)
             assert all(np.array_equal(a, b) for a, b in zip(ev[:3], want)) and starts == list(want[0])
+
+
+def test_a_w0s_text_is_json_dumps():
+    """spec._w0_text (the w0 spliced into a level's keys and stored texts) is json.dumps' text of it, also for
+    -0.0, subnormals, large floats and what it hands to json (ints, NaN, numpy floats, tuples)."""
+    from tuvgen.studies.spec import _w0_text
+    for w in ([0.1, -0.2, 1e-05, 3.0], [1e16, -0.0, 123456789.123, 5e-324], [1, 2.0, 3.0, 4.0],
+              [float("nan"), 1.0, 2.0, float("inf")], [np.float64(0.3), 1.0, 2.0, 3.0], (1.0, 2.0, 3.0, 4.0)):
+        assert _w0_text(w, ",") == json.dumps(w, separators=(",", ":"), sort_keys=True)
+        assert _w0_text(w, ", ") == json.dumps(w, sort_keys=True)

@@ -344,8 +344,21 @@ _W0_TEXT = json.dumps(_W0)
 
 
 def _group(spec) -> tuple | None:
-    """The identity of everything in spec but w0_deg (the objects themselves: valid while the specs are held)."""
-    return tuple((k, id(v)) for k, v in spec.items() if k != "w0_deg") if "w0_deg" in spec else None
+    """The identity of everything in spec but w0_deg (the objects themselves: valid while the specs are held): its
+    keys in order and its values' ids, w0_deg's as 0 (~5x cheaper than a tuple of (key, id) pairs)."""
+    if "w0_deg" not in spec:
+        return None
+    keys, ids = tuple(spec), list(map(id, spec.values()))
+    ids[keys.index("w0_deg")] = 0
+    return keys, tuple(ids)
+
+
+def _w0_text(w, sep: str) -> str:
+    """json.dumps(w, separators=(sep, ...), sort_keys=True) of a w0 (a list of 4 floats): its floats' reprs joined
+    (JSON's for finite floats), ~10x cheaper than json.dumps with options; anything else by json.dumps."""
+    if type(w) is list and all(type(v) is float and math.isfinite(v) for v in w):
+        return "[" + sep.join(map(float.__repr__, w)) + "]"
+    return json.dumps(w, separators=(sep, ": " if sep == ", " else ":"), sort_keys=True)
 
 
 def per_w0(specs, encode, w0_text=None) -> list:
@@ -375,7 +388,7 @@ def per_w0(specs, encode, w0_text=None) -> list:
 def run_keys(specs) -> list[str]:
     """[run_key(s) for s in specs], each level's shared part keyed once (per_w0)."""
     sig = "|" + code_signature()
-    texts = per_w0(specs, _canonical, lambda w: json.dumps(w, separators=(",", ":"), sort_keys=True))
+    texts = per_w0(specs, _canonical, lambda w: _w0_text(w, ","))
     return [hashlib.sha256((t + sig).encode()).hexdigest()[:32] for t in texts]
 
 
@@ -386,4 +399,4 @@ def loop_keys(specs) -> list[str]:
 
 def stored_texts(specs) -> list[str]:
     """The store's text of each spec (compact, keys sorted: json.dumps(compact(s), sort_keys=True)), per_w0."""
-    return per_w0(specs, lambda s: json.dumps(compact(s), sort_keys=True), lambda w: json.dumps(w, sort_keys=True))
+    return per_w0(specs, lambda s: json.dumps(compact(s), sort_keys=True), lambda w: _w0_text(w, ", "))
