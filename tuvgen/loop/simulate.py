@@ -93,8 +93,9 @@ class Plan:
     """What every batch of one loop shares, checked and made once (plan), for run_plan: the simulator and setup,
     the horizon T [s], the rules (tol, finish, stop_on_failure, on_slack), the schedule and the starting state
     x_plant (None: the setup's), the segments (segments) as the engine and the record pass take them, the
-    linear tail's finish (None: to T), the plant and design vectors, the runs' inputs template, and (filled by the
-    runs) the criterion in words by at_sea and the still water's inputs (water_inputs without a heave)."""
+    linear tail's finish (None: to T), the plant and design vectors, the runs' inputs template, and in made (filled
+    by the runs): the criterion in words by at_sea (True / False), the still water's inputs ("still": water_inputs
+    without a heave) and the starting accumulator of a zero w0 ("acc0")."""
 
     sim: Simulator
     ls: LoopSetup
