@@ -78,12 +78,12 @@ def test_the_kept_encoder_writes_json_dumps_bytes_and_kept_events_are_each_batch
     """Store._dumps is json.dumps (non-finite floats, nested lists, escapes); a Simulator's kept events
     (tuvgen.loop.events.KeptEvents) are loop_events' of each batch, also when batches interleave and for a changed e."""
     from tuvgen.loop.events import KeptEvents, loop_events
-    from tuvgen.studies.store import _dumps
     from tuvgen.studies.executor import _setup_for
+    from tuvgen.studies.store import _dumps
     r = {"a": 0.1, "b": [float("nan"), float("inf"), -float("inf"), None, True, 'q"\u00e9\n'], "c": {"d": 1e-05,
          "e": 1.2345678901234567e16, "f": [], "g": {}}, "h": -0.0, "i": 3}
     assert _dumps(r) == json.dumps(r)
-    ls, events = _setup_for(run_spec("C2", 1, "lq-state"))
+    ls, _ = _setup_for(run_spec("C2", 1, "lq-state"))
     kept, e2 = KeptEvents((0, 0)), ls.e.copy()
     e2[1] += 1.0  # another towing profile's end
     batches = [([(0.0, ls.c, False)], ls.e), ([(0.0, ls.c, False), (40.0, ls.c, True)], ls.e)]
