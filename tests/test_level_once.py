@@ -63,10 +63,43 @@ def test_a_batchs_starting_accumulators_are_each_runs_own(controller):
     sim = _simulator(1, controller)
     W0 = np.radians(patterns(2.3, 3.7))
     for x_plant in (None, ls.plant_eq + 0.01):
-        got = sim_mod._acc0s(sim, ls, W0, x_plant)
         want = np.array([sim_mod._acc0(sim, ls, w, x_plant) for w in W0])
-        assert got.shape == want.shape and np.array_equal(got, want)
+        base = sim_mod._acc0(sim, ls, np.zeros(4), x_plant)  # a Plan's (run_plan)
+        for got in (sim_mod._acc0s(sim, ls, W0, x_plant), sim_mod._acc0s(sim, ls, W0, x_plant, base)):
+            assert got.shape == want.shape and np.array_equal(got, want)
+        assert np.array_equal(sim_mod._acc0s(sim, ls, W0[3:4], x_plant, base), want[3:4])
     bad = W0.copy()
     bad[5, 2] = np.nan
     with pytest.raises(ParameterError, match="w0 must be finite"):
         sim_mod._acc0s(sim, ls, bad, None)
+
+
+def test_the_kept_encoder_writes_json_dumps_bytes_and_kept_events_are_each_batchs_own():
+    """Store._dumps is json.dumps (non-finite floats, nested lists, escapes); a Simulator's kept events
+    (tuvgen.loop.events.KeptEvents) are loop_events' of each batch, also when batches interleave and for a changed e."""
+    from tuvgen.loop.events import KeptEvents, loop_events
+    from tuvgen.studies.executor import _setup_for
+    from tuvgen.studies.store import _dumps
+    r = {"a": 0.1, "b": [float("nan"), float("inf"), -float("inf"), None, True, 'q"\u00e9\n'], "c": {"d": 1e-05,
+         "e": 1.2345678901234567e16, "f": [], "g": {}}, "h": -0.0, "i": 3}
+    assert _dumps(r) == json.dumps(r)
+    ls, _ = _setup_for(run_spec("C2", 1, "lq-state"))
+    kept, e2 = KeptEvents((0, 0)), ls.e.copy()
+    e2[1] += 1.0  # another towing profile's end
+    batches = [([(0.0, ls.c, False)], ls.e), ([(0.0, ls.c, False), (40.0, ls.c, True)], ls.e)]
+    batches.append((batches[0][0], e2))
+    for _ in range(3):  # interleaved, as two searches' batches on one Simulator
+        for segs, e in batches:
+            ev, starts = kept.get(segs, e, 300.0)
+            want = loop_events(segs, e, 300.0)
+            assert all(np.array_equal(a, b) for a, b in zip(ev[:3], want)) and starts == list(want[0])
+
+
+def test_a_w0s_text_is_json_dumps():
+    """spec._w0_text (the w0 spliced into a level's keys and stored texts) is json.dumps' text of it, also for
+    -0.0, subnormals, large floats and what it hands to json (ints, NaN, numpy floats, tuples)."""
+    from tuvgen.studies.spec import _w0_text
+    for w in ([0.1, -0.2, 1e-05, 3.0], [1e16, -0.0, 123456789.123, 5e-324], [1, 2.0, 3.0, 4.0],
+              [float("nan"), 1.0, 2.0, float("inf")], [np.float64(0.3), 1.0, 2.0, 3.0], (1.0, 2.0, 3.0, 4.0)):
+        assert _w0_text(w, ",") == json.dumps(w, separators=(",", ":"), sort_keys=True)
+        assert _w0_text(w, ", ") == json.dumps(w, sort_keys=True)

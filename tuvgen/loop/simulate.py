@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -81,7 +82,40 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
     tuvgen.sea.Gusts per run (a list of B; None entries: a steady current). series False: each result keeps
     only the last sample of its time series (every summary number the same: status, metrics, to_dict), so that
     a large batch does not hold ~3.6 MB a 431 s run; the series are what a CSV, a plot or a data set needs.
-    rules: simulate's (tol, finish, stop_on_failure, on_slack; RULES); workers: threads (default all cores)."""
+    rules: simulate's (tol, finish, stop_on_failure, on_slack; RULES); workers: threads (default all cores).
+    The same as run_plan(plan(sim, ls, T, schedule=schedule, x_plant=x_plant, **rules), W0, ...)."""
+    return run_plan(plan(sim, ls, T, schedule=schedule, x_plant=x_plant, **rules), W0, workers=workers,
+                    progress=progress, heave=heave, gusts=gusts, series=series)
+
+
+@dataclass(frozen=True, eq=False)
+class Plan:
+    """What every batch of one loop shares, checked and made once (plan), for run_plan: the simulator and setup,
+    the horizon T [s], the rules (tol, finish, stop_on_failure, on_slack), the schedule and the starting state
+    x_plant (None: the setup's), the segments (segments) as the engine and the record pass take them, the
+    linear tail's finish (None: to T), the plant and design vectors, the runs' inputs template, and in made (filled
+    by the runs): the criterion in words by at_sea (True / False), the still water's inputs ("still": water_inputs
+    without a heave) and the starting accumulator of a zero w0 ("acc0")."""
+
+    sim: Simulator
+    ls: LoopSetup
+    T: float
+    rules: tuple
+    schedule: tuple
+    x_plant: object
+    segs: list
+    run_segs: list
+    seg_data: Segments
+    fin: tuple | None
+    pp: np.ndarray
+    pc: np.ndarray
+    template: dict
+    made: dict = field(default_factory=dict, compare=False, repr=False)
+
+
+def plan(sim: Simulator, ls: LoopSetup, T: float | None = None, *, schedule=(), x_plant=None, **rules) -> Plan:
+    """The checked Plan of batches of one loop (simulate_batch's arguments but the runs' own: W0, heave, gusts,
+    and how they are run); a study makes it once per loop and runs each level's batch on it (run_plan)."""
     tol, finish, stop_on_failure, on_slack = _rules(rules)
     if finish not in ("simulate", "predict"):
         raise ParameterError(f"finish must be simulate or predict, got {finish!r}")
@@ -95,11 +129,21 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
                              f"n = {ls.n}, {ls.controller.name}, cable {ls.cable}")
     T = check_horizon(ls.T_default if T is None else T)
     check_schedule(ls, schedule, T)
+    segs = segments(sim, ls, schedule)
+    return Plan(sim, ls, T, (tol, finish, stop_on_failure, on_slack), tuple(schedule), x_plant, segs,
+                [(t, c, r) for t, c, r, _ in segs],  # one list for every batch: the engine derives its events once
+                segment_data(segs), _finish(sim, segs) if finish == "predict" else None, ls.plant_params.vector(),
+                ls.design_params.vector(), inputs_template(ls, T, schedule, finish, x_plant, on_slack))
+
+
+def run_plan(p: Plan, W0, *, workers: int | None = None, progress=None, heave=None, gusts=None,
+             series: bool = True) -> list[SimResult]:
+    """simulate_batch's runs of W0 (B, 4) [rad, rad/s] (heave, gusts: one per run or None) on a Plan."""
+    sim, ls, T, x_plant, pp, pc = p.sim, p.ls, p.T, p.x_plant, p.pp, p.pc
+    tol, finish, stop_on_failure, on_slack = p.rules
     W0 = np.atleast_2d(np.asarray(W0, float))
     if W0.size == 0:  # no runs asked: no results
         return []
-    segs = segments(sim, ls, schedule)
-    pp, pc = ls.plant_params.vector(), ls.design_params.vector()
     heaves = [None] * len(W0) if heave is None else list(heave)
     if len(heaves) != len(W0):
         raise ParameterError(f"heave: one per run, got {len(heaves)} for {len(W0)} runs")
@@ -111,12 +155,15 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
         raise ParameterError("a heaving tow point never lets the loop settle: integrate to T (finish='simulate')")
     if finish == "predict" and any(g is not None for g in gustss):
         raise ParameterError("gusts of the current never let the loop settle: integrate to T (finish='simulate')")
-    fin = _finish(sim, segs) if finish == "predict" else None
     signals = {}  # one node set per distinct (heave, gusts): a batch often shares one (a record, a swell)
 
     waters = {}  # (pp, wave channels, radius check) per distinct heave: a batch often shares one (2.8 MB a 431 s run)
 
     def water(h):
+        if h is None:  # the still water's: the plan's, made once for its batches
+            if "still" not in p.made:
+                p.made["still"] = water_inputs(sim, ls, pp, None, T)
+            return p.made["still"]
         if id(h) not in waters:
             waters[id(h)] = water_inputs(sim, ls, pp, h, T)
         return waters[id(h)]
@@ -126,13 +173,13 @@ def simulate_batch(sim: Simulator, ls: LoopSetup, W0, T: float | None = None, *,
         if key not in signals:
             signals[key] = environment_signal(T, h, g, waves=waves)
         return signals[key]
-    run_segs = [(t, c, r) for t, c, r, _ in segs]  # one list for the batch: the engine derives its events once
-    acc0 = _acc0s(sim, ls, W0, x_plant)
-    jobs = [{"acc0": acc0[i], "pp": wi[0], "pc": pc, "e": ls.e, "segments": run_segs,
-             "finish": fin, "signal": signal(h, g, wi[1])}
+    if "acc0" not in p.made:  # the starting accumulator but the plant's deviation: once for the plan's batches
+        p.made["acc0"] = _acc0(sim, ls, np.zeros(4), x_plant)
+    acc0 = _acc0s(sim, ls, W0, x_plant, p.made["acc0"])
+    jobs = [{"acc0": acc0[i], "pp": wi[0], "pc": pc, "e": ls.e, "segments": p.run_segs,
+             "finish": p.fin, "signal": signal(h, g, wi[1])}
             for i, h, g, wi in ((i, h, g, water(h)) for i, (h, g) in enumerate(zip(heaves, gustss)))]
-    seg_data, template, described = segment_data(segs), inputs_template(ls, T, schedule, finish, x_plant, on_slack), {}
-    crits = {}  # the criterion in words, made once per batch (it depends on the run only through at_sea)
+    seg_data, template, described, crits = p.seg_data, p.template, {}, p.made  # crits: the criterion by at_sea
 
     def post(i, traj, samp, pred, info):
         rec = run_record(sim, seg_data, traj, samp, T, tol, pred,
@@ -268,13 +315,15 @@ def _acc0(sim, ls, w0, x_plant):
                         min_tension=np.inf, max_tension=-np.inf, max_tow_tension=-np.inf)
 
 
-def _acc0s(sim, ls, W0, x_plant) -> np.ndarray:
+def _acc0s(sim, ls, W0, x_plant, base=None) -> np.ndarray:
     """[_acc0(sim, ls, w, x_plant) for w in W0] as one (B, accumulator size) array, the same numbers: the first
     run's made by _acc0 (initial_state's checks, the controller's own states, the same for every run), the others
-    its copies with their own plant state (initial_state's sum, start + w0 on the deviated states, row by row)."""
+    its copies with their own plant state (initial_state's sum, start + w0 on the deviated states, row by row).
+    base: None or _acc0 of a zero w0 (a Plan's: every row of a batch of several is its copy with its own plant
+    state, the first too)."""
     if W0.ndim != 2 or W0.shape[1] != 4 or not np.isfinite(W0).all():
         return np.array([_acc0(sim, ls, w, x_plant) for w in W0]).reshape(len(W0), sim.acc.size)  # its errors
-    A = np.repeat(_acc0(sim, ls, W0[0], x_plant)[None, :], len(W0), axis=0)
+    A = np.repeat((_acc0(sim, ls, W0[0], x_plant) if base is None or len(W0) == 1 else base)[None, :], len(W0), 0)
     if len(W0) > 1:
         start = ls.x_start if ls.x_start is not None else ls.plant_eq
         x = np.array(start if x_plant is None else x_plant, float)
@@ -321,7 +370,9 @@ def run_inputs(template: dict, w0, heave=None, gusts=None, described=None) -> di
     """One run's inputs: the batch's template (inputs_template) with its w0 (4,) [rad, rad/s], heave and gusts
     (described: a dict id -> describe() shared by a batch, so that a shared record is described once)."""
     d = dict(template)
-    d["w0_deg"] = [math.degrees(float(v)) for v in w0]
+    d["w0_deg"] = [math.degrees(v) for v in np.asarray(w0, float).tolist()]
+    if heave is None and gusts is None:  # still water (a study's run)
+        return d
     for k, sig in (("heave", heave), ("gusts", gusts)):
         if sig is not None:
             if described is None:
