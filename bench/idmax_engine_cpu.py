@@ -17,6 +17,8 @@ import time
 
 
 def main(argv):
+    from tuvgen.cli.entry import tool_process
+    tool_process()  # as `python -m tuvgen.idmax` starts (single-threaded BLAS, freed memory kept)
     from tuvgen.idmax import main as idmax
     from tuvgen.loop import adaptive, engine
     got = {"engine_cpu_s": 0.0, "engine_calls": 0, "tail_cpu_s": 0.0, "tails": 0}

@@ -20,6 +20,8 @@ import time
 
 
 def main(argv):
+    from tuvgen.cli.entry import tool_process
+    tool_process()  # as `python -m tuvgen.idmax` starts (single-threaded BLAS, freed memory kept)
     from tuvgen.idmax import main as idmax
     from tuvgen.loop import adaptive, engine
     from tuvgen.studies import executor as ex

@@ -5,6 +5,7 @@ from __future__ import annotations
 import threading
 import time
 
+import numpy as np
 import pytest
 
 from tuvgen.loop.threads import pool, run_threaded
@@ -68,3 +69,36 @@ def test_short_records_are_posted_after_the_batch_in_order_and_long_ones_in_the_
     assert late == [i for i in range(12) if sizes[i] <= POST_LATER] == [i for i, _ in where[-len(late):]]
     assert all(name.startswith("tuvgen-runs-") for i, name in where if sizes[i] > POST_LATER)
     assert [r[1] for r in run_then_post(run, None, 12, 1)] == list(range(12))  # no post: the runs' own outputs
+
+
+def test_a_deferred_short_record_lets_its_horizon_buffer_go():
+    """run_then_post defers a short record's result (after the batch); the record, a view of a buffer sized for
+    the whole horizon as integrate returns it, is deferred as a copy of its rows (the same values and layout), so
+    the batch does not hold every run's horizon buffer; a record that fills its buffer is not copied."""
+    from tuvgen.loop.threads import run_then_post
+    bufs = {}
+
+    def run(i):
+        buf = np.arange(40000.0 * (i + 1), 40000.0 * (i + 1) + 15000 * 8).reshape(15000, 8)  # a 300 s horizon's rows
+        bufs[i] = buf
+        k = 500 if i % 2 else 15000
+        return buf[:k].T, buf[:k, :3].T, None, {"i": i}
+    got = run_then_post(run, lambda i, tr, sm, pr, info: (tr, sm, info["i"]), 4, 2)
+    for i, (tr, sm, j) in enumerate(got):
+        k = 500 if i % 2 else 15000
+        assert j == i and np.array_equal(tr, bufs[i][:k].T) and np.array_equal(sm, bufs[i][:k, :3].T)
+        assert tr.strides == bufs[i][:k].T.strides  # a copy keeps the view's (transposed) layout
+        assert (tr.base is None or tr.base.nbytes <= 2 * tr.nbytes) if i % 2 else np.shares_memory(tr, bufs[i])
+
+
+def test_the_allocator_setting_is_the_tools_and_yields_to_the_users(monkeypatch):
+    """keep_freed_memory is process-wide: the batches (run_then_post) never call it, only a tool's entry
+    (tuvgen.cli.entry.tool_process), and an environment that sets glibc's own thresholds keeps them."""
+    import inspect
+
+    from tuvgen.loop import threads
+    assert "keep_freed_memory" not in inspect.getsource(threads.run_then_post)
+    monkeypatch.setattr(threads, "_TUNED", [])
+    monkeypatch.setenv("MALLOC_TRIM_THRESHOLD_", "65536")
+    threads.keep_freed_memory()
+    assert threads._TUNED == []

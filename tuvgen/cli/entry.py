@@ -12,6 +12,17 @@ import sys
 import types
 
 
+def tool_process() -> None:
+    """The settings of a tool's own process, made before numpy is imported: single-threaded BLAS
+    (common.limit_blas_threads) and freed heap memory kept for the next run's record (threads.keep_freed_memory).
+    Process-wide, so a tool's process only: tuvgen imported as a library (a script, a notebook, a Dask worker)
+    leaves the user's allocator and BLAS as they are."""
+    from tuvgen.cli.common import limit_blas_threads
+    limit_blas_threads()
+    from tuvgen.loop.threads import keep_freed_memory
+    keep_freed_memory()
+
+
 def entry_point(module_name: str, api: str | None = None) -> None:
     """For the entry-point module `module_name` (its __name__): run the tool when it is __main__, else
     give it the tool's main and, with api = "package.module:function", make it callable as that."""
@@ -23,8 +34,7 @@ def entry_point(module_name: str, api: str | None = None) -> None:
     if module_name == "__main__":
         from tuvgen._shadow import unshadow
         unshadow()  # beside a clone named tuvgen, its root would hide the package
-        from tuvgen.cli.common import limit_blas_threads
-        limit_blas_threads()  # before numpy is imported
+        tool_process()
         tool = sys.modules["__main__"].__spec__.name.rsplit(".", 1)[-1]
         sys.exit(importlib.import_module(f"tuvgen.cli.{tool}").main())
     mod = sys.modules[module_name]

@@ -76,8 +76,12 @@ def keep_freed_memory() -> None:
     whole horizon's rows (1.7 + 2.7 MB for 300 s), which glibc maps afresh and unmaps again per run: with two
     threads each unmap costs TLB shootdowns and each touched page a fault (measured: a batch of 16 such records
     1.6 ms -> 0.25 ms to make, fill 500 rows and free; Table 5.1's level, engine and the rest, 5-15 % less CPU).
-    The numbers computed are the same; what changes is that freed memory is reused instead of given back."""
-    if _TUNED and _TUNED[0] == os.getpid():
+    The numbers computed are the same; what changes is that freed memory is reused instead of given back.
+    Process-wide: the tools' entry points call it (tuvgen.cli.entry.tool_process), the library never does (a
+    Dask worker's nanny, e.g., sets MALLOC_TRIM_THRESHOLD_ so that freed memory goes back to the OS); a process
+    whose environment sets glibc's own MALLOC_MMAP_THRESHOLD_ or MALLOC_TRIM_THRESHOLD_ keeps its choice."""
+    if (_TUNED and _TUNED[0] == os.getpid()) or any(v in os.environ for v in ("MALLOC_MMAP_THRESHOLD_",
+                                                                             "MALLOC_TRIM_THRESHOLD_")):
         return
     _TUNED[:] = [os.getpid()]
     try:
@@ -99,16 +103,24 @@ def run_then_post(run, post, n: int, workers: int) -> list:
     short run's result there cost 3-4x its Python (measured: a 3 ms C call before each ~9 us of Python made it
     ~32 us); a batch's short results made one after another keep them in. A long record's result is made in the
     worker: its C pass lets the GIL go (both cores work), and a 431 s run's ~3.6 MB record is not held for the
-    batch."""
-    keep_freed_memory()
+    batch: a short record is copied out of its horizon-long buffer (integrate's), which is freed at once."""
     if post is None:
         return [run(i) for i in range(n)] if workers == 1 or n == 1 else run_threaded(run, n, workers)
 
     def work(i):
         out = run(i)
-        return _Later(out) if np.shape(out[0])[-1] <= POST_LATER else post(i, *out)
+        if np.shape(out[0])[-1] > POST_LATER:
+            return post(i, *out)
+        return _Later(tuple(_own(a) for a in out[:2]) + tuple(out[2:]))
     got = [work(i) for i in range(n)] if workers == 1 or n == 1 else run_threaded(work, n, workers)
     return [post(i, *r.out) if type(r) is _Later else r for i, r in enumerate(got)]
+
+
+def _own(a):
+    """a itself, or a copy of it (its layout kept) when it is a view of an array more than twice its size: a short
+    run's record rows in a buffer sized for the whole horizon (~4.4 MB at 300 s), which the copy lets go."""
+    base = getattr(a, "base", None)
+    return np.array(a) if base is not None and getattr(base, "nbytes", 0) > 2 * a.nbytes else a
 
 
 class _Later(NamedTuple):
