@@ -62,9 +62,13 @@ def side_by_side(libs, sim, ls, W0, T, heave=None):
     out = {}
     for name, lib in libs.items():
         sim.native.drv = lib
-        t = time.thread_time()
-        res = simulate_batch(sim, ls, W0, T, heave=heave, workers=1, on_slack="continue")
-        out[name] = (fingerprint(res), time.thread_time() - t, res)
+        adaptive._DRIVER = lib  # the sea's nodes (tuv_harmonic_nodes) from the same library as the integrator
+        try:
+            t = time.thread_time()
+            res = simulate_batch(sim, ls, W0, T, heave=heave, workers=1, on_slack="continue")
+            out[name] = (fingerprint(res), time.thread_time() - t, res)
+        finally:
+            adaptive._DRIVER = libs["new"]
     return out
 
 

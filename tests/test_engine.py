@@ -346,9 +346,9 @@ def test_ros34pw2_with_a_reused_jacobian_agrees_with_dop853(monkeypatch):
 
 @pytest.mark.parametrize("n", [4, 6, 8, 10, 12, 14])
 def test_fixed_size_solve_is_the_any_size_one_bit_for_bit(n):
-    """The integrator's LU solve at a size fixed when compiled (4-12 states: the loop's right-hand side in
-    registers) gives the same bytes as its any-size loops, and both solve (1/(h gamma) I - J) x = b as numpy does,
-    on a matrix with a Jacobian's exact zeros and row pivoting."""
+    """The integrator's LU and solve at a size fixed when compiled (4-12 states: unrolled, the loop's right-hand
+    side in registers) give the same bytes (factors and solution) as its any-size loops, and both solve
+    (1/(h gamma) I - J) x = b as numpy does, on a matrix with a Jacobian's exact zeros and row pivoting."""
     import ctypes
 
     from tuvgen.loop.adaptive import driver
@@ -358,10 +358,11 @@ def test_fixed_size_solve_is_the_any_size_one_bit_for_bit(n):
     G[[0, n - 1]] = G[[n - 1, 0]]  # a row swap the partial pivoting has to undo
     b = rng.normal(size=n)
     dp = ctypes.POINTER(ctypes.c_double)
-    out = {}
+    out, factors = {}, {}
     for fixed in (1, 0):
         a, x = np.asfortranarray(G).copy(order="F"), b.copy()
         assert driver().tuv_lu_solve(n, a.ctypes.data_as(dp), x.ctypes.data_as(dp), fixed) == 0
-        out[fixed] = x
+        out[fixed], factors[fixed] = x, a
     assert out[1].tobytes() == out[0].tobytes()
+    assert factors[1].tobytes() == factors[0].tobytes()
     assert np.allclose(out[1], np.linalg.solve(G, b), rtol=1e-12, atol=1e-12)

@@ -48,6 +48,9 @@
 #include <time.h>
 #include "tableau.h"
 
+/* an element loop whose arrays never overlap (each its own stage, vector or output of the step) */
+#define IVDEP _Pragma("GCC ivdep")
+
 typedef long long cint;
 typedef int (*cfun)(const double **arg, double **res, cint *iw, double *w, int mem);
 
@@ -219,26 +222,41 @@ static double errnorm(int n, const double *e, const double *y0, const double *y1
 /* LU and its solve on the small dense loop Jacobian: the columns are handled through restrict pointers so that the
    compiler vectorises the inner loops (one column never overlaps another); every element sees the same IEEE
    operations in the same order as the plain loops (no reassociation, no FMA at the default -O2), so the results
-   are bit for bit those of the plain loops */
-static int lu(int n, double *a, int *piv) { /* column-major, in place, partial pivoting */
-    for (int k = 0; k < n; k++) {
-        double *restrict ak = a + (size_t)k * n;
-        int p = k;
-        double mx = fabs(ak[k]);
-        for (int i = k + 1; i < n; i++) if (fabs(ak[i]) > mx) { mx = fabs(ak[i]); p = i; }
-        piv[k] = p;
-        if (!(mx > 0)) return 1;
-        if (p != k) for (int j = 0; j < n; j++) { double t = a[k + j * n]; a[k + j * n] = a[p + j * n]; a[p + j * n] = t; }
-        double inv = 1.0 / ak[k];
-        for (int i = k + 1; i < n; i++) ak[i] *= inv;
-        for (int j = k + 1; j < n; j++) {
-            double *restrict aj = a + (size_t)j * n;
-            const double akj = aj[k];
-            if (akj != 0) for (int i = k + 1; i < n; i++) aj[i] -= ak[i] * akj;
-        }
-    }
+   are bit for bit those of the plain loops. The factorisation's body, like the solve's below, is written once and
+   compiled for any n (lu_any) and at the loop sizes 4 to 12 (lu_N, UNROLL): with n unknown the compiler kept
+   every short inner loop a loop with its vectorisation checks (~4 200 instructions an LU at n = 10, more than
+   its ~660 operations called for; measured with callgrind on the study at sea, where the loop's Jacobian is
+   factorised at every step). */
+#define LU_BODY(n, U)                                                                                               \
+    U for (int k = 0; k < (n); k++) {                                                                               \
+        const double *col = a + (size_t)k * (n);                                                                    \
+        int p = k;                                                                                                  \
+        double mx = fabs(col[k]);                                                                                   \
+        U for (int i = k + 1; i < (n); i++) {                                                                       \
+            if (fabs(col[i]) > mx) { mx = fabs(col[i]); p = i; }                                                    \
+        }                                                                                                           \
+        piv[k] = p;                                                                                                 \
+        if (!(mx > 0)) return 1;                                                                                    \
+        if (p != k) {                                                                                               \
+            U for (int j = 0; j < (n); j++) {                                                                       \
+                double t = a[k + j * (n)]; a[k + j * (n)] = a[p + j * (n)]; a[p + j * (n)] = t;                     \
+            }                                                                                                       \
+        }                                                                                                           \
+        double *restrict ak = a + (size_t)k * (n); /* after the swap, which writes this column through a */        \
+        double inv = 1.0 / ak[k];                                                                                   \
+        U for (int i = k + 1; i < (n); i++) ak[i] *= inv;                                                           \
+        U for (int j = k + 1; j < (n); j++) {                                                                       \
+            double *restrict aj = a + (size_t)j * (n);                                                              \
+            const double akj = aj[k];                                                                               \
+            if (akj != 0) {                                                                                         \
+                U for (int i = k + 1; i < (n); i++) aj[i] -= ak[i] * akj;                                           \
+            }                                                                                                       \
+        }                                                                                                           \
+    }                                                                                                               \
     return 0;
-}
+
+/* column-major, in place, partial pivoting; 1: singular */
+static int lu_any(int n, double *a, int *restrict piv) { LU_BODY(n, ) }
 
 /* The solve's body, written once and compiled for any n (lusolve_any) and at the loop sizes of the one- and
    two-segment cable (4 to 12 states) fixed when compiled (lusolve_N, UNROLL): there the compiler unrolls the
@@ -272,12 +290,42 @@ static void lusolve_any(int n, const double *restrict a, const int *restrict piv
     static void lusolve_##N(const double *restrict a, const int *restrict piv, double *restrict b) {               \
         double x[N];                                                                                                \
         SOLVE_BODY(N, x, UNROLL)                                                                                    \
-    }
+    }                                                                                                               \
+    static int lu_##N(double *a, int *restrict piv) { LU_BODY(N, UNROLL) }
 LUSOLVE_FIXED(4)
 LUSOLVE_FIXED(6)
 LUSOLVE_FIXED(8)
 LUSOLVE_FIXED(10)
 LUSOLVE_FIXED(12)
+
+static int lu(int n, double *a, int *restrict piv) {
+    switch (n) {
+    case 4: return lu_4(a, piv);
+    case 6: return lu_6(a, piv);
+    case 8: return lu_8(a, piv);
+    case 10: return lu_10(a, piv);
+    case 12: return lu_12(a, piv);
+    default: return lu_any(n, a, piv);
+    }
+}
+
+/* G = 1/(h gamma) I - J as -J with gi added on the diagonal, and its LU (lu's status) */
+static inline __attribute__((always_inline)) void shifted(int n, const double *restrict J, double gi,
+                                                           double *restrict G) {
+    for (int q = 0; q < n * n; q++) G[q] = -J[q];
+    for (int i = 0; i < n; i++) G[i + i * n] += gi;
+}
+
+static int factor(int n, const double *J, double gi, double *G, int *piv) {
+    switch (n) {
+    case 4: shifted(4, J, gi, G); return lu_4(G, piv);
+    case 6: shifted(6, J, gi, G); return lu_6(G, piv);
+    case 8: shifted(8, J, gi, G); return lu_8(G, piv);
+    case 10: shifted(10, J, gi, G); return lu_10(G, piv);
+    case 12: shifted(12, J, gi, G); return lu_12(G, piv);
+    default: shifted(n, J, gi, G); return lu_any(n, G, piv);
+    }
+}
 
 static void lusolve(int n, const double *restrict a, const int *restrict piv, double *restrict b) {
     switch (n) {
@@ -291,11 +339,11 @@ static void lusolve(int n, const double *restrict a, const int *restrict piv, do
 }
 
 /* the LU and one solve of the n x n column-major a (overwritten by its factors) and b (by the solution), through
-   the fixed-size solve where there is one (fixed != 0) or the any-size one: tests compare the two, bit for bit,
-   and both with numpy. Returns lu's status (1: singular) */
+   the fixed-size LU and solve where there are (fixed != 0) or the any-size ones: tests compare the two, bit for
+   bit, and both with numpy. Returns lu's status (1: singular) */
 int tuv_lu_solve(int n, double *a, double *b, int fixed) {
     int *piv = calloc((size_t)n, sizeof(int));
-    int bad = lu(n, a, piv);
+    int bad = fixed ? lu(n, a, piv) : lu_any(n, a, piv);
     if (!bad) {
         if (fixed) lusolve(n, a, piv, b);
         else lusolve_any(n, a, piv, b);
@@ -327,11 +375,14 @@ static void dense(const Dense *d, double th, double *out, int comp) {
             for (int i = 0; i < 7; i++) s += w[i] * d->k[i][c];
             out[comp >= 0 ? 0 : c] = d->y0[c] + d->h * s;
         }
-    } else {
+    } else { /* h10 * h * f0 is (h10 * h) * f0: the products hoisted are the same */
         double h00 = (1 + 2 * th) * (1 - th) * (1 - th), h10 = th * (1 - th) * (1 - th);
-        double h01 = th * th * (3 - 2 * th), h11 = th * th * (th - 1);
-        for (int c = a; c < b; c++)
-            out[comp >= 0 ? 0 : c] = h00 * d->y0[c] + h10 * d->h * d->f0[c] + h01 * d->y1[c] + h11 * d->h * d->f1[c];
+        double h01 = th * th * (3 - 2 * th), h11 = th * th * (th - 1), h10h = h10 * d->h, h11h = h11 * d->h;
+        const double *restrict y0 = d->y0, *restrict f0 = d->f0, *restrict y1 = d->y1, *restrict f1 = d->f1;
+        if (comp >= 0) out[0] = h00 * y0[comp] + h10h * f0[comp] + h01 * y1[comp] + h11h * f1[comp];
+        else {
+            IVDEP for (int c = 0; c < d->n; c++) out[c] = h00 * y0[c] + h10h * f0[c] + h01 * y1[c] + h11h * f1[c];
+        }
     }
 }
 
@@ -400,6 +451,77 @@ static void ctx_close(Ctx *x) {
     free(x->arg); free(x->res); free(x->iw); free(x->w); free(x->ebuf); free(x->de); free(x->sigv);
 }
 
+/* ---------------------------------------------------------------- one Rosenbrock step's stages
+ * The stages K_1..K_nst of one step from (t, y) with kk[0] = f(t, y) and G's LU (G = 1/(h gamma) I - J), into
+ * kk[1..nst], and the new solution ynew and the error estimate err. Every element sees the operations of the
+ * plain per-element loops in their order (tmp_i = y_i + A_s0 K_0,i + A_s1 K_1,i + ..., K_i = f_i + C_s0/h K_0,i
+ * + ... + (h GAMMA_s) f_t,i; ynew_i = y_i + M_0 K_0,i + ...; err_i = 0 + E_0 K_0,i + ...): the loops run over
+ * the stages outside and the elements inside, through restrict pointers, so that at a size fixed when compiled
+ * (ros_stages_N: always inlined with n constant) the compiler unrolls and vectorises them; at an unknown n
+ * they stayed scalar loops of loops (~3 000 instructions a step at n = 10, measured with callgrind). */
+typedef struct {
+    int nst;
+    const double *A, *C, *ALPHA, *GAMMA, *M, *E;
+} Tableau;
+
+
+static inline __attribute__((always_inline)) void ros_body(int n, Ctx *x, const Tableau *tb, double t, double h,
+                                                            const double *restrict y, double *const *kk,
+                                                            double *restrict tmp, const double *restrict dfdt,
+                                                            const double *G, const int *piv, double *restrict ynew,
+                                                            double *restrict err) {
+    for (int s = 0; s < tb->nst; s++) {
+        double *restrict K = kk[1 + s];
+        if (s == 0) memcpy(K, kk[0], (size_t)n * sizeof(double));
+        else {
+            IVDEP for (int i = 0; i < n; i++) tmp[i] = y[i];
+            for (int q = 0; q < s; q++) {
+                const double c = tb->A[s * (s - 1) / 2 + q], *restrict kq = kk[1 + q];
+                IVDEP for (int i = 0; i < n; i++) tmp[i] += c * kq[i];
+            }
+            eval_f(x, t + tb->ALPHA[s] * h, tmp, K);
+        }
+        for (int q = 0; q < s; q++) {
+            const double hc = tb->C[s * (s - 1) / 2 + q] / h, *restrict kq = kk[1 + q];
+            IVDEP for (int i = 0; i < n; i++) K[i] += hc * kq[i];
+        }
+        if (tb->GAMMA[s] != 0) {
+            const double hg = h * tb->GAMMA[s]; /* h * GAMMA_s * f_t,i is (h * GAMMA_s) * f_t,i: the same product */
+            IVDEP for (int i = 0; i < n; i++) K[i] += hg * dfdt[i];
+        }
+        lusolve(n, G, piv, K);
+    }
+    IVDEP for (int i = 0; i < n; i++) { ynew[i] = y[i]; err[i] = 0; }
+    for (int q = 0; q < tb->nst; q++) {
+        const double cm = tb->M[q], ce = tb->E[q], *restrict kq = kk[1 + q];
+        IVDEP for (int i = 0; i < n; i++) { ynew[i] += cm * kq[i]; err[i] += ce * kq[i]; }
+    }
+}
+
+#define ROS_FIXED(N)                                                                                                \
+    static void ros_stages_##N(Ctx *x, const Tableau *tb, double t, double h, const double *y, double *const *kk, \
+                               double *tmp, const double *dfdt, const double *G, const int *piv, double *ynew,    \
+                               double *err) {                                                                     \
+        ros_body(N, x, tb, t, h, y, kk, tmp, dfdt, G, piv, ynew, err);                                             \
+    }
+ROS_FIXED(4)
+ROS_FIXED(6)
+ROS_FIXED(8)
+ROS_FIXED(10)
+ROS_FIXED(12)
+
+static void ros_stages(int n, Ctx *x, const Tableau *tb, double t, double h, const double *y, double *const *kk,
+                       double *tmp, const double *dfdt, const double *G, const int *piv, double *ynew, double *err) {
+    switch (n) {
+    case 4: ros_stages_4(x, tb, t, h, y, kk, tmp, dfdt, G, piv, ynew, err); break;
+    case 6: ros_stages_6(x, tb, t, h, y, kk, tmp, dfdt, G, piv, ynew, err); break;
+    case 8: ros_stages_8(x, tb, t, h, y, kk, tmp, dfdt, G, piv, ynew, err); break;
+    case 10: ros_stages_10(x, tb, t, h, y, kk, tmp, dfdt, G, piv, ynew, err); break;
+    case 12: ros_stages_12(x, tb, t, h, y, kk, tmp, dfdt, G, piv, ynew, err); break;
+    default: ros_body(n, x, tb, t, h, y, kk, tmp, dfdt, G, piv, ynew, err);
+    }
+}
+
 /* ---------------------------------------------------------------- the integrator
  * s0 (ns) at t0 (a sample time); integrate to T. Segments: nseg start times tseg (sorted; those <= t0 are
  * already active, the last of them is the current one), controller data cseg (nseg x nc); reset[k] != 0 zeroes
@@ -444,6 +566,7 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
     const double *RAL = rodasp ? RP4_ALPHA : rodas ? RO4_ALPHA : RW3_ALPHA;
     const double *RG = rodasp ? RP4_GAMMA : rodas ? RO4_GAMMA : RW3_GAMMA;
     const double expo_r = rodas ? 0.25 : 1.0 / 3.0; /* 1 / (embedded order + 1) */
+    const Tableau tab = {nst, RA, RC, RAL, RG, RM, RE};
     const int jac_every = o->jac_every > 0 ? o->jac_every : 1;
     int jac_age = 0; /* accepted steps since J was evaluated (ROS34PW2) */
     const double dt = o->dt, teps = 1e-12 * fmax(1.0, fabs(T));
@@ -513,35 +636,11 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
         } else {
             if (need_lu || h != h_lu) {
                 double gi = 1.0 / (h * RG[0]);
-                for (long q = 0; q < (long)n * n; q++) G[q] = -J[q];
-                for (int i = 0; i < n; i++) G[i + i * n] += gi;
                 st->nlu++;
-                if (lu(n, G, piv)) { h *= 0.5; last_rejected = 1; st->nreject++; continue; }
+                if (factor(n, J, gi, G, piv)) { h *= 0.5; last_rejected = 1; st->nreject++; continue; }
                 need_lu = 0; h_lu = h;
             }
-            for (int s = 0; s < nst; s++) { /* stages K_1..K_nst in kk[1..nst]; kk[0] = f(t, y) */
-                double *K = kk[1 + s];
-                if (s == 0) memcpy(K, kk[0], (size_t)n * sizeof(double));
-                else {
-                    for (int i = 0; i < n; i++) {
-                        double acc = y[i];
-                        for (int q = 0; q < s; q++) acc += RA[s * (s - 1) / 2 + q] * kk[1 + q][i];
-                        tmp[i] = acc;
-                    }
-                    eval_f(&x, t + RAL[s] * h, tmp, K);
-                }
-                for (int q = 0; q < s; q++) {
-                    double hc = RC[s * (s - 1) / 2 + q] / h;
-                    for (int i = 0; i < n; i++) K[i] += hc * kk[1 + q][i];
-                }
-                if (RG[s] != 0) for (int i = 0; i < n; i++) K[i] += h * RG[s] * dfdt[i];
-                lusolve(n, G, piv, K);
-            }
-            for (int i = 0; i < n; i++) {
-                double acc = y[i], ee = 0;
-                for (int q = 0; q < nst; q++) { acc += RM[q] * kk[1 + q][i]; ee += RE[q] * kk[1 + q][i]; }
-                ynew[i] = acc; err[i] = ee;
-            }
+            ros_stages(n, &x, &tab, t, h, y, kk, tmp, dfdt, G, piv, ynew, err);
             en = errnorm(n, err, y, ynew, o->rtol, o->atol);
         }
         int at_hmin = o->hmin > 0 && h <= o->hmin * 1.000001;
@@ -709,11 +808,35 @@ double tuv_call_ns(const Model *m, int which, const double *s, double t, const d
 /* the nodes of a sum of harmonics z(t) = sum_k a_k cos(w_k t + phi_k) at t0 + j dt, j < K: out (K x 3) =
    (z, dz/dt, d2z/dt2), each harmonic advanced by a rotation from node to node (one complex product per
    harmonic and node instead of a cos and a sin: 200 harmonics on 5000 nodes in ~2 ms; the rotation's
-   rounding error grows like j eps, ~1e-12 after 10^4 nodes) */
+   rounding error grows like j eps, ~1e-12 after 10^4 nodes). Four harmonics go through the nodes together:
+   their rotations are independent chains the processor overlaps (one harmonic at a time waited on its own
+   rotation's latency at every node), and each node's sums still take the harmonics in the order k = 0, 1, ...,
+   so the nodes are bit for bit those of one harmonic at a time. */
 void tuv_harmonic_nodes(int nh, const double *a, const double *w, const double *phi, double t0, double dt, long long K,
                         double *out) {
+    enum { G = 4 };
     memset(out, 0, (size_t)K * 3 * sizeof(double));
-    for (int k = 0; k < nh; k++) {
+    int k = 0;
+    for (; k + G <= nh; k += G) {
+        double c[G], s[G], rc[G], rs[G], ak[G], aw[G], aww[G];
+        for (int g = 0; g < G; g++) {
+            const int q = k + g;
+            c[g] = cos(w[q] * t0 + phi[q]); s[g] = sin(w[q] * t0 + phi[q]);
+            rc[g] = cos(w[q] * dt); rs[g] = sin(w[q] * dt);
+            ak[g] = a[q]; aw[g] = a[q] * w[q]; aww[g] = a[q] * w[q] * w[q];
+        }
+        for (long long j = 0; j < K; j++) {
+            double *o = out + 3 * j, o0 = o[0], o1 = o[1], o2 = o[2];
+            _Pragma("GCC unroll 4") for (int g = 0; g < G; g++) {
+                o0 += ak[g] * c[g]; o1 -= aw[g] * s[g]; o2 -= aww[g] * c[g];
+                double cn = c[g] * rc[g] - s[g] * rs[g];
+                s[g] = s[g] * rc[g] + c[g] * rs[g];
+                c[g] = cn;
+            }
+            o[0] = o0; o[1] = o1; o[2] = o2;
+        }
+    }
+    for (; k < nh; k++) {
         double c = cos(w[k] * t0 + phi[k]), s = sin(w[k] * t0 + phi[k]);
         double rc = cos(w[k] * dt), rs = sin(w[k] * dt), ak = a[k], aw = a[k] * w[k], aww = a[k] * w[k] * w[k];
         for (long long j = 0; j < K; j++) {
