@@ -209,10 +209,14 @@ static int eval_out(Ctx *x, double t, const double *s, double *o) {
 }
 
 /* ---------------------------------------------------------------- linear algebra, norms, dense output */
+/* fmax of two magnitudes (never -0) without libm's call: the larger, or the one that is not NaN (both NaN: a NaN,
+   which errnorm's isfinite turns into 1e300 whichever NaN it is) */
+static inline double max_abs(double a, double b) { return (a > b || b != b) ? a : b; }
+
 static double errnorm(int n, const double *e, const double *y0, const double *y1, double rtol, const double *atol) {
     double s = 0;
     for (int i = 0; i < n; i++) {
-        double q = e[i] / (atol[i] + rtol * fmax(fabs(y0[i]), fabs(y1[i])));
+        double q = e[i] / (atol[i] + rtol * max_abs(fabs(y0[i]), fabs(y1[i])));
         s += q * q;
     }
     s = sqrt(s / n);
