@@ -111,7 +111,9 @@ def floor(ctrl, T):
     res = simulate_batch(sim, ls, np.zeros((len(heaves), 4)), T, heave=heaves, workers=1)
     mean = lambda k: float(np.mean([r.integration[k] for r in res]))
     steps, nf, nj = mean("steps"), mean("f_evals"), mean("jacobians")
-    n_out = steps + T / defaults.SAMPLE  # the output row at every step's end and at every 20 ms sample
+    # the output row at every 20 ms sample; a step end's row (the running extremes) comes with the step end's
+    # Jacobian (its fourth output, inside jac's call_ns), but at an event (a few a run)
+    n_out = T / defaults.SAMPLE
     s_end = np.concatenate([res[0].x[-1], np.zeros(sim.ns - res[0].x.shape[1])])  # any state of the loop's size
     args = (s_end, T, ls.plant_params.vector(), ls.design_params.vector(), ls.c, ls.e)
     # the least of many short bursts: call_ns is wall time, and on a shared machine a burst may lose the core

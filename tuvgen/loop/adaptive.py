@@ -38,7 +38,7 @@ class _Model(ctypes.Structure):
                 ("sz_arg", _cint), ("sz_res", _cint), ("sz_iw", _cint), ("sz_w", _cint),
                 ("ns", ctypes.c_int), ("iatt", ctypes.c_int), ("nx", ctypes.c_int),
                 ("nout", ctypes.c_int), ("i_minvx", ctypes.c_int), ("i_ten", ctypes.c_int), ("nten", ctypes.c_int),
-                ("e_sig", ctypes.c_int), ("n_sig", ctypes.c_int)]
+                ("e_sig", ctypes.c_int), ("n_sig", ctypes.c_int), ("row_in_jac", ctypes.c_int)]
 
 
 class _Opts(ctypes.Structure):
@@ -167,7 +167,11 @@ def harmonic_nodes(a, w, phi, T: float, dt: float):
 
 def loop_functions(rhs: ca.Function) -> tuple[ca.Function, ca.Function, ca.Function]:
     """(f, out, jac) of the loop rhs(s, t, pp, pc, c, e) -> (sdot, u, y, aux): f -> sdot; out -> the sample row
-    vertcat(u, y, aux); jac(s, t, pp, pc, c, e, de) -> (dense d sdot/ds (ns, ns), the total d sdot/dt (ns), sdot):
+    vertcat(u, y, aux); jac(s, t, pp, pc, c, e, de) -> (dense d sdot/ds (ns, ns), the total d sdot/dt (ns), sdot,
+    out's row): the row too because the integrator evaluates the Jacobian at every step's end, where it needs
+    the row for the running extremes, and the row's terms are the Jacobian's own (104 operations more in the C2
+    n = 1 lqi-hgo Jacobian, against 612 in out and a call: measured); the same expressions, so the same bits as
+    out's (the generated code writes only the outputs asked for: a caller that does not ask pays the 104);
     de (9) the rates of e's signal slots vectors.SIGNAL_SLOTS (z0, z0dot, z0ddot, gust, gust_dot, gust_ddot,
     surge, surge_dot, surge_ddot),
     which the integrator fills from its signal (0 for a channel that does not move), so that df/dt = d f/d t
@@ -184,8 +188,8 @@ def loop_functions(rhs: ca.Function) -> tuple[ca.Function, ca.Function, ca.Funct
     sig = slice(SIGNAL_SLOTS.start, rhs.size1_in(5))
     de = ca.SX.sym("de", sig.stop - sig.start)
     dfdt = ca.jacobian(sdot, sx[1]) + ca.jtimes(sdot, sx[5][sig], de)
-    J_dfdt_f = ca.cse([ca.densify(ca.jacobian(sdot, sx[0])), ca.densify(dfdt), sdot])
-    jac = ca.Function(f"ad_jac_{tag}", [*sx, de], J_dfdt_f, [*names, "de"], ["J", "dfdt", "sdot"])
+    J_dfdt_f = ca.cse([ca.densify(ca.jacobian(sdot, sx[0])), ca.densify(dfdt), sdot, ca.vertcat(u, y, aux)])
+    jac = ca.Function(f"ad_jac_{tag}", [*sx, de], J_dfdt_f, [*names, "de"], ["J", "dfdt", "sdot", "row"])
     return f, out, jac
 
 
@@ -213,7 +217,7 @@ class NativeLoop:
         ten = sample.slice("tension")
         self.model = _Model(ptr(fns[0]), ptr(fns[1]), ptr(fns[2]), *map(int, sizes), ns, iatt, nx, sample.size,
                             sample.slice("min_vx").start, ten.start, ten.stop - ten.start, SIGNAL_SLOTS.start,
-                            rhs.size1_in(5) - SIGNAL_SLOTS.start)
+                            rhs.size1_in(5) - SIGNAL_SLOTS.start, int(fns[2].n_out() > 3))
         self.drv = driver()
 
     def compiled(self, which: str = "f"):

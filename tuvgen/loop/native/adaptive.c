@@ -36,8 +36,9 @@
  * tuvgen.loop.vectors.accumulator: s, t, running max |attitude|, min v_x, min and max link tension, max tow
  * tension) and a sample row (vectors.sample_layout: u, y, aux) from the dense output and the generated output
  * function. The running extremes include every step end (and, for the attitude, the dense output within each
- * step refined by golden section). A run that stops early (attitude limit, slack link, non-finite state,
- * integrator failure) gets one more row at the time it stopped.
+ * step refined by golden section); a step end's output row comes with the Jacobian evaluated there for the next
+ * step (its fourth output, the same expressions as out's), but at an event. A run that stops early (attitude
+ * limit, slack link, non-finite state, integrator failure) gets one more row at the time it stopped.
  *
  * CasADi calling convention: int f(const double** arg, double** res, long long* iw, double* w, int mem).
  */
@@ -46,6 +47,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#if defined(__SSE2__)
+#include <emmintrin.h> /* SSE2: x86-64's baseline */
+#endif
 #include "tableau.h"
 
 /* an element loop whose arrays never overlap (each its own stage, vector or output of the step) */
@@ -58,11 +62,14 @@ typedef struct {
     cfun f;   /* (s, t, pp, pc, c, e) -> sdot (ns) */
     cfun out; /* (s, t, pp, pc, c, e) -> sample row (nout) */
     cfun jac; /* (s, t, pp, pc, c, e, de) -> J (ns x ns, column-major), the total df/dt (ns): d f/d t + d f/d e_sig . de,
-                 de = d e_sig/dt (n_sig) the signal slots' rates, sdot (ns) */
+                 de = d e_sig/dt (n_sig) the signal slots' rates, sdot (ns), and (row_in_jac) the sample row (nout)
+                 out gives, when its pointer is not NULL (CasADi's generated code writes only the outputs asked) */
     cint sz_arg, sz_res, sz_iw, sz_w; /* the largest work sizes of the three */
     int ns, iatt, nx;                 /* loop state size, index of the attitude, plant state size */
     int nout, i_minvx, i_ten, nten;   /* sample row size; where min v_x and the link tensions are in it */
     int e_sig, n_sig;                 /* the e slots e_sig .. e_sig + n_sig - 1 a signal may fill (jac's de) */
+    int row_in_jac; /* 1: jac's fourth output is out's row (loop_functions), bit for bit: the same expressions. Last in
+                       the struct, so an integrator that does not know it reads the fields before it as they were */
 } Model;
 
 typedef struct {
@@ -188,7 +195,13 @@ static int eval_f(Ctx *x, double t, const double *s, double *sdot) {
 /* J, the total df/dt (through the signal too: every moving channel's value, first and second derivative
    advance with its first, second and third, de; the generated jac adds d f/d e_sig . de, one directional
    derivative for all channels) and f */
+static int eval_jac_row(Ctx *x, double t, const double *s, double *J, double *dfdt, double *sdot, double *row);
 static int eval_jac(Ctx *x, double t, const double *s, double *J, double *dfdt, double *sdot) {
+    return eval_jac_row(x, t, s, J, dfdt, sdot, NULL);
+}
+
+/* eval_jac, and the sample row at (t, s) too when row is not NULL (the model's jac has it: row_in_jac) */
+static int eval_jac_row(Ctx *x, double t, const double *s, double *J, double *dfdt, double *sdot, double *row) {
     set_args(x, t, s);
     if (x->ebuf) { /* the signal at t is in sigv (set_args), its third derivative once asked for */
         if (!x->sig_third) { signal_at(x->o, t, x->sigv, 1); x->sig_third = 1; }
@@ -197,7 +210,9 @@ static int eval_jac(Ctx *x, double t, const double *s, double *J, double *dfdt, 
         for (int k = 0; k < x->o->sig_m; k++, v += 4, d += 3) { d[0] = v[1]; d[1] = v[2]; d[2] = v[3]; }
     }
     x->res[0] = J; x->res[1] = dfdt; x->res[2] = sdot;
+    if (x->m->row_in_jac) x->res[3] = row;
     x->njev++;
+    if (row) x->nout++;
     return x->m->jac(x->arg, x->res, x->iw, x->w, 0);
 }
 
@@ -226,41 +241,63 @@ static double errnorm(int n, const double *e, const double *y0, const double *y1
 /* LU and its solve on the small dense loop Jacobian: the columns are handled through restrict pointers so that the
    compiler vectorises the inner loops (one column never overlaps another); every element sees the same IEEE
    operations in the same order as the plain loops (no reassociation, no FMA at the default -O2), so the results
-   are bit for bit those of the plain loops. The factorisation's body, like the solve's below, is written once and
-   compiled for any n (lu_any) and at the loop sizes 4 to 12 (lu_N, UNROLL): with n unknown the compiler kept
-   every short inner loop a loop with its vectorisation checks (~4 200 instructions an LU at n = 10, more than
-   its ~660 operations called for; measured with callgrind on the study at sea, where the loop's Jacobian is
-   factorised at every step). */
-#define LU_BODY(n, U)                                                                                               \
-    U for (int k = 0; k < (n); k++) {                                                                               \
-        const double *col = a + (size_t)k * (n);                                                                    \
-        int p = k;                                                                                                  \
-        double mx = fabs(col[k]);                                                                                   \
-        U for (int i = k + 1; i < (n); i++) {                                                                       \
-            if (fabs(col[i]) > mx) { mx = fabs(col[i]); p = i; }                                                    \
-        }                                                                                                           \
-        piv[k] = p;                                                                                                 \
-        if (!(mx > 0)) return 1;                                                                                    \
-        if (p != k) {                                                                                               \
-            U for (int j = 0; j < (n); j++) {                                                                       \
-                double t = a[k + j * (n)]; a[k + j * (n)] = a[p + j * (n)]; a[p + j * (n)] = t;                     \
-            }                                                                                                       \
-        }                                                                                                           \
-        double *restrict ak = a + (size_t)k * (n); /* after the swap, which writes this column through a */        \
-        double inv = 1.0 / ak[k];                                                                                   \
-        U for (int i = k + 1; i < (n); i++) ak[i] *= inv;                                                           \
-        U for (int j = k + 1; j < (n); j++) {                                                                       \
-            double *restrict aj = a + (size_t)j * (n);                                                              \
-            const double akj = aj[k];                                                                               \
-            if (akj != 0) {                                                                                         \
-                U for (int i = k + 1; i < (n); i++) aj[i] -= ak[i] * akj;                                           \
-            }                                                                                                       \
-        }                                                                                                           \
-    }                                                                                                               \
+   are bit for bit those of the plain loops (lu_plain, which tests compare them with). */
+static int lu_plain(int n, double *a, int *restrict piv) { /* column-major, in place, partial pivoting; 1: singular */
+    for (int k = 0; k < n; k++) {
+        const double *col = a + (size_t)k * n;
+        int p = k;
+        double mx = fabs(col[k]);
+        for (int i = k + 1; i < n; i++) if (fabs(col[i]) > mx) { mx = fabs(col[i]); p = i; }
+        piv[k] = p;
+        if (!(mx > 0)) return 1;
+        if (p != k) for (int j = 0; j < n; j++) { double t = a[k + j * n]; a[k + j * n] = a[p + j * n]; a[p + j * n] = t; }
+        double *restrict ak = a + (size_t)k * n; /* after the swap, which writes this column through a */
+        double inv = 1.0 / ak[k];
+        for (int i = k + 1; i < n; i++) ak[i] *= inv;
+        for (int j = k + 1; j < n; j++) {
+            double *restrict aj = a + (size_t)j * n;
+            const double akj = aj[k];
+            if (akj != 0) for (int i = k + 1; i < n; i++) aj[i] -= ak[i] * akj;
+        }
+    }
     return 0;
+}
 
-/* column-major, in place, partial pivoting; 1: singular */
-static int lu_any(int n, double *a, int *restrict piv) { LU_BODY(n, ) }
+/* a[i] -= b[i] * s for i in [lo, n): two elements at a time through SSE2 (each lane the scalar IEEE multiply and
+   subtract; x86-64's baseline), the odd one alone; plain elsewhere */
+static inline void sub_scaled(double *restrict a, const double *restrict b, double s, int lo, int n) {
+    int i = lo;
+#if defined(__SSE2__)
+    const __m128d vs = _mm_set1_pd(s);
+    for (; i + 1 < n; i += 2) _mm_storeu_pd(a + i, _mm_sub_pd(_mm_loadu_pd(a + i), _mm_mul_pd(_mm_loadu_pd(b + i), vs)));
+#endif
+    for (; i < n; i++) a[i] -= b[i] * s; /* the odd one (every one without SSE2) */
+}
+
+/* lu_plain with its update (~85 % of the operations at n = 10) two elements at a time: 0.71x its instructions,
+   code as compact (the factorisation runs once a step, between the loop's Jacobian and f, whose code evicts it
+   from the instruction cache: a completely unrolled one at n = 10, 17 KB, had 0.6x the instructions but 33x the
+   instruction-cache misses; callgrind on the study at sea) */
+static int lu(int n, double *a, int *restrict piv) {
+    for (int k = 0; k < n; k++) {
+        const double *col = a + (size_t)k * n;
+        int p = k;
+        double mx = fabs(col[k]);
+        for (int i = k + 1; i < n; i++) if (fabs(col[i]) > mx) { mx = fabs(col[i]); p = i; }
+        piv[k] = p;
+        if (!(mx > 0)) return 1;
+        if (p != k) for (int j = 0; j < n; j++) { double t = a[k + j * n]; a[k + j * n] = a[p + j * n]; a[p + j * n] = t; }
+        double *restrict ak = a + (size_t)k * n;
+        double inv = 1.0 / ak[k];
+        for (int i = k + 1; i < n; i++) ak[i] *= inv;
+        for (int j = k + 1; j < n; j++) {
+            double *restrict aj = a + (size_t)j * n;
+            const double akj = aj[k];
+            if (akj != 0) sub_scaled(aj, ak, akj, k + 1, n);
+        }
+    }
+    return 0;
+}
 
 /* The solve's body, written once and compiled for any n (lusolve_any) and at the loop sizes of the one- and
    two-segment cable (4 to 12 states) fixed when compiled (lusolve_N, UNROLL): there the compiler unrolls the
@@ -294,24 +331,12 @@ static void lusolve_any(int n, const double *restrict a, const int *restrict piv
     static void lusolve_##N(const double *restrict a, const int *restrict piv, double *restrict b) {               \
         double x[N];                                                                                                \
         SOLVE_BODY(N, x, UNROLL)                                                                                    \
-    }                                                                                                               \
-    static int lu_##N(double *a, int *restrict piv) { LU_BODY(N, UNROLL) }
+    }
 LUSOLVE_FIXED(4)
 LUSOLVE_FIXED(6)
 LUSOLVE_FIXED(8)
 LUSOLVE_FIXED(10)
 LUSOLVE_FIXED(12)
-
-static int lu(int n, double *a, int *restrict piv) {
-    switch (n) {
-    case 4: return lu_4(a, piv);
-    case 6: return lu_6(a, piv);
-    case 8: return lu_8(a, piv);
-    case 10: return lu_10(a, piv);
-    case 12: return lu_12(a, piv);
-    default: return lu_any(n, a, piv);
-    }
-}
 
 /* G = 1/(h gamma) I - J as -J with gi added on the diagonal, and its LU (lu's status) */
 static inline __attribute__((always_inline)) void shifted(int n, const double *restrict J, double gi,
@@ -321,14 +346,15 @@ static inline __attribute__((always_inline)) void shifted(int n, const double *r
 }
 
 static int factor(int n, const double *J, double gi, double *G, int *piv) {
-    switch (n) {
-    case 4: shifted(4, J, gi, G); return lu_4(G, piv);
-    case 6: shifted(6, J, gi, G); return lu_6(G, piv);
-    case 8: shifted(8, J, gi, G); return lu_8(G, piv);
-    case 10: shifted(10, J, gi, G); return lu_10(G, piv);
-    case 12: shifted(12, J, gi, G); return lu_12(G, piv);
-    default: shifted(n, J, gi, G); return lu_any(n, G, piv);
+    switch (n) { /* the copy at a size fixed when compiled: vectorised */
+    case 4: shifted(4, J, gi, G); break;
+    case 6: shifted(6, J, gi, G); break;
+    case 8: shifted(8, J, gi, G); break;
+    case 10: shifted(10, J, gi, G); break;
+    case 12: shifted(12, J, gi, G); break;
+    default: shifted(n, J, gi, G);
     }
+    return lu(n, G, piv);
 }
 
 static void lusolve(int n, const double *restrict a, const int *restrict piv, double *restrict b) {
@@ -343,11 +369,11 @@ static void lusolve(int n, const double *restrict a, const int *restrict piv, do
 }
 
 /* the LU and one solve of the n x n column-major a (overwritten by its factors) and b (by the solution), through
-   the fixed-size LU and solve where there are (fixed != 0) or the any-size ones: tests compare the two, bit for
-   bit, and both with numpy. Returns lu's status (1: singular) */
+   the integrator's LU and fixed-size solve where there is one (fixed != 0) or the plain loops: tests compare the
+   two, bit for bit, and both with numpy. Returns lu's status (1: singular) */
 int tuv_lu_solve(int n, double *a, double *b, int fixed) {
     int *piv = calloc((size_t)n, sizeof(int));
-    int bad = fixed ? lu(n, a, piv) : lu_any(n, a, piv);
+    int bad = fixed ? lu(n, a, piv) : lu_plain(n, a, piv);
     if (!bad) {
         if (fixed) lusolve(n, a, piv, b);
         else lusolve_any(n, a, piv, b);
@@ -664,6 +690,7 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
             continue;
         }
         /* ---- accept */
+        int jac_row = 0; /* obuf2 holds the step end's sample row from the Jacobian's call */
         st->naccept++;
         if (forced) st->nforced++;
         Dense d;
@@ -682,7 +709,12 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
             d.kind = 1;
             int fresh = 1;
             if (rodas || ++jac_age >= jac_every) { /* the next step's J and f, and the Hermite end slope */
-                eval_jac(&x, t + h, ynew, J, dfdt, f1);
+                /* and the step end's sample row for the running extremes, where the step ends at t + h (not on an
+                   event, whose time t + h may miss by an ulp): the out call it saves cost ~6x the row's share of
+                   the Jacobian (the row's terms are the Jacobian's own; measured: 104 operations more in the C2
+                   n = 1 lqi-hgo Jacobian against out's 612) */
+                jac_row = m->row_in_jac && !landing;
+                eval_jac_row(&x, t + h, ynew, J, dfdt, f1, jac_row ? obuf2 : NULL);
                 need_lu = 1; jac_age = 0;
             } else {
                 eval_f(&x, t + h, ynew, f1);
@@ -737,9 +769,10 @@ int tuv_integrate(const Model *m, const Opts *o, const double *s0, double t0, do
             }
             if (is_T) break;
         }
-        /* the step end's outputs for the running extremes (the last sample's, when it is the step end) */
+        /* the step end's outputs for the running extremes (the last sample's, when it is the step end; the
+           Jacobian's, when it gave them at this very state: not after a quiet stop inside the step) */
         if (!end_sampled) {
-            eval_out(&x, t1, ynew, obuf2);
+            if (!(jac_row && !stop)) eval_out(&x, t1, ynew, obuf2);
             take_extremes(m, obuf2, st);
         }
         if (!stop) step_peak(&d, iatt, t, h, fabs(ynew[iatt]), o->peak_refine, &st->peak, &st->t_peak);
