@@ -6,9 +6,11 @@ runs each from initial deviations like the id_max search's (a random sign patter
 b drawn within 0.5-8 deg and deg/s: some fail, so the attitude limit's stop is checked too; a slack link
 continues, as in the studies), to --T (default: the case's horizon) at the engine's default accuracy and at the
 Monte-Carlo study's; and --sea runs of C2 lqi-hgo and lqi-kalman at sea at the study's accuracy (reported, not
-required: a change may move the last bits of sea runs only). Every array and scalar of every result is compared
-as bytes. Prints one line per group and the thread CPU time of each integrator; exit 1 when a still-water group
-differs.
+required: a change may move the last bits of sea runs only; --strict-sea: required), the sea's nodes
+(tuv_harmonic_nodes) from the same library as the integrator under test. Both integrators call this tree's loop
+functions (a change there is checked against the earlier tree's whole code instead). Every array and scalar of
+every result is compared as bytes. Prints one line per group and the thread CPU time of each integrator; exit 1
+when a still-water group differs.
 
 Usage: python bench/check_bits.py [--old main] [--runs 20] [--T SECONDS] [--sea 4]
 """
