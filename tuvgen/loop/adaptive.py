@@ -22,7 +22,7 @@ import casadi as ca
 import numpy as np
 
 from tuvgen.loop.vectors import SIGNAL_SLOTS
-from tuvgen.model.ccache import cache_source, compile_functions, compile_library, open_library
+from tuvgen.model.ccache import cache_source, compile_library, open_library
 
 METHODS = {"dp5": 0, "tsit5": 1, "rodas4": 2, "ros34pw2": 3, "rodasp": 4}
 STATUS = {0: "reached T", 1: "attitude limit", 2: "non-finite state", 3: "step size underflow",
@@ -193,6 +193,27 @@ def loop_functions(rhs: ca.Function) -> tuple[ca.Function, ca.Function, ca.Funct
     return f, out, jac
 
 
+# Flags of the loop library's compile line: CasADi's generated helpers (casadi_sq, casadi_fmin, casadi_fmax) are
+# global functions, which -fPIC calls through the PLT and never inlines (another library could interpose them);
+# -fno-semantic-interposition lets gcc inline them, the same operations (x*x, libm's fmin and fmax): the C2 n = 1
+# lqi-hgo loop's 92 calls of sq through the PLT gone, a sea run of A 0.93x the thread CPU, bit for bit
+# (bench/check_tree.py). A compiler that refuses the flag builds without it.
+LOOP_FLAGS = ("-fno-semantic-interposition",)
+
+
+def compile_loop(name: str, fns, opt: str):
+    """The cached library of the loop functions fns (tuvgen.model.ccache.compile_functions with LOOP_FLAGS, or
+    without them where the compiler refuses them)."""
+    cg = ca.CodeGenerator(f"{name}.c", {"with_header": False})
+    for f in fns:
+        cg.add(f)
+    src = cache_source(name, cg.dump())
+    try:
+        return compile_library(src, opt, link=LOOP_FLAGS)
+    except OSError:
+        return compile_library(src, opt)
+
+
 class NativeLoop:
     """The loop's f, out and jac compiled into one library and described for the C integrator.
 
@@ -202,7 +223,7 @@ class NativeLoop:
 
     def __init__(self, rhs: ca.Function, ns: int, iatt: int, nx: int, sample, opt: str = "-O2", fns=None):
         fns = loop_functions(rhs) if fns is None else fns
-        self.lib_path = compile_functions(f"ad_{rhs.name()}", fns, opt)
+        self.lib_path = compile_loop(f"ad_{rhs.name()}", fns, opt)
         self.lib = open_library(self.lib_path)
         self.functions = dict(zip(("f", "out", "jac"), fns))
         sizes = np.zeros(4, dtype=np.int64)
