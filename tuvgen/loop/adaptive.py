@@ -377,5 +377,5 @@ class Call:
 PROGRESS_POLL = 0.2  # [s] of wall time between progress reports of a watched call
 JAC_EVERY = 1  # ros34pw2: accepted steps between evaluations of the loop's Jacobian (BENCHMARKS_STIFF.md)
 
-__all__ = ["Call", "Events", "NativeLoop", "Stats", "Steps", "METHODS", "STATUS", "driver", "environment_signal",
-           "harmonic_nodes", "loop_functions", "node_spacing", "ramped_nodes"]
+__all__ = ["Call", "Events", "NativeLoop", "Stats", "Steps", "METHODS", "STATUS", "compile_loop", "driver",
+           "environment_signal", "harmonic_nodes", "loop_functions", "node_spacing", "ramped_nodes"]
