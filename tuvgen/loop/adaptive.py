@@ -22,8 +22,8 @@ import casadi as ca
 import numpy as np
 
 from tuvgen.loop.vectors import SIGNAL_SLOTS
-from tuvgen.model.ccache import cache_source, compile_functions, compile_library, open_library
-from tuvgen.model.recipes import compile_recipe, package_text
+from tuvgen.model.ccache import cache_source, compile_library, open_library
+from tuvgen.model.recipes import compile_recipe, function_source, package_text
 
 METHODS = {"dp5": 0, "tsit5": 1, "rodas4": 2, "ros34pw2": 3, "rodasp": 4}
 STATUS = {0: "reached T", 1: "attitude limit", 2: "non-finite state", 3: "step size underflow",
@@ -39,7 +39,7 @@ class _Model(ctypes.Structure):
                 ("sz_arg", _cint), ("sz_res", _cint), ("sz_iw", _cint), ("sz_w", _cint),
                 ("ns", ctypes.c_int), ("iatt", ctypes.c_int), ("nx", ctypes.c_int),
                 ("nout", ctypes.c_int), ("i_minvx", ctypes.c_int), ("i_ten", ctypes.c_int), ("nten", ctypes.c_int),
-                ("e_sig", ctypes.c_int), ("n_sig", ctypes.c_int)]
+                ("e_sig", ctypes.c_int), ("n_sig", ctypes.c_int), ("row_in_jac", ctypes.c_int)]
 
 
 class _Opts(ctypes.Structure):
@@ -168,7 +168,11 @@ def harmonic_nodes(a, w, phi, T: float, dt: float):
 
 def loop_functions(rhs: ca.Function) -> tuple[ca.Function, ca.Function, ca.Function]:
     """(f, out, jac) of the loop rhs(s, t, pp, pc, c, e) -> (sdot, u, y, aux): f -> sdot; out -> the sample row
-    vertcat(u, y, aux); jac(s, t, pp, pc, c, e, de) -> (dense d sdot/ds (ns, ns), the total d sdot/dt (ns), sdot):
+    vertcat(u, y, aux); jac(s, t, pp, pc, c, e, de) -> (dense d sdot/ds (ns, ns), the total d sdot/dt (ns), sdot,
+    out's row): the row too because the integrator evaluates the Jacobian at every step's end, where it needs
+    the row for the running extremes, and the row's terms are the Jacobian's own (104 operations more in the C2
+    n = 1 lqi-hgo Jacobian, against 612 in out and a call: measured); the same expressions, so the same bits as
+    out's (the generated code writes only the outputs asked for: a caller that does not ask pays the 104);
     de (9) the rates of e's signal slots vectors.SIGNAL_SLOTS (z0, z0dot, z0ddot, gust, gust_dot, gust_ddot,
     surge, surge_dot, surge_ddot),
     which the integrator fills from its signal (0 for a channel that does not move), so that df/dt = d f/d t
@@ -185,9 +189,31 @@ def loop_functions(rhs: ca.Function) -> tuple[ca.Function, ca.Function, ca.Funct
     sig = slice(SIGNAL_SLOTS.start, rhs.size1_in(5))
     de = ca.SX.sym("de", sig.stop - sig.start)
     dfdt = ca.jacobian(sdot, sx[1]) + ca.jtimes(sdot, sx[5][sig], de)
-    J_dfdt_f = ca.cse([ca.densify(ca.jacobian(sdot, sx[0])), ca.densify(dfdt), sdot])
-    jac = ca.Function(f"ad_jac_{tag}", [*sx, de], J_dfdt_f, [*names, "de"], ["J", "dfdt", "sdot"])
+    J_dfdt_f = ca.cse([ca.densify(ca.jacobian(sdot, sx[0])), ca.densify(dfdt), sdot, ca.vertcat(u, y, aux)])
+    jac = ca.Function(f"ad_jac_{tag}", [*sx, de], J_dfdt_f, [*names, "de"], ["J", "dfdt", "sdot", "row"])
     return f, out, jac
+
+
+# Flags of the loop library's compile line: CasADi's generated helpers (casadi_sq, casadi_fmin, casadi_fmax) are
+# global functions, which -fPIC calls through the PLT and never inlines (another library could interpose them);
+# -fno-semantic-interposition lets gcc inline them, the same operations (x*x, libm's fmin and fmax): the C2 n = 1
+# lqi-hgo loop's 92 calls of sq through the PLT gone, a sea run of A 0.93x the thread CPU, bit for bit
+# (bench/check_tree.py). A compiler that refuses the flag builds without it.
+LOOP_FLAGS = ("-fno-semantic-interposition",)
+
+
+def build_loop(src, opt: str):
+    """The cached library of the loop's C source src (tuvgen.model.ccache.compile_library with LOOP_FLAGS, or
+    without them where the compiler refuses them)."""
+    try:
+        return compile_library(src, opt, link=LOOP_FLAGS)
+    except OSError:
+        return compile_library(src, opt)
+
+
+def compile_loop(name: str, fns, opt: str):
+    """The cached library of the loop functions fns (one C source, tuvgen.model.recipes.function_source; build_loop)."""
+    return build_loop(function_source(name, fns), opt)
 
 
 class NativeLoop:
@@ -203,9 +229,10 @@ class NativeLoop:
         self.names = (f"ad_f_{tag}", f"ad_out_{tag}", f"ad_jac_{tag}")  # loop_functions' names
         if fns is None:  # found by its recipe when compiled before (tuvgen.model.recipes): loop_functions not run
             parts = (rhs.serialize(), package_text())
-            self.lib_path, fns = compile_recipe(f"ad_{tag}", parts, lambda: loop_functions(rhs), opt)
+            self.lib_path, fns = compile_recipe(f"ad_{tag}", parts, lambda: loop_functions(rhs), opt,
+                                                build=lambda src: build_loop(src, opt))
         else:
-            self.lib_path = compile_functions(f"ad_{tag}", fns, opt)
+            self.lib_path = compile_loop(f"ad_{tag}", fns, opt)
         self.fns = fns  # (f, out, jac), or None when the library was found by its recipe
         self.lib = open_library(self.lib_path)
         sizes = np.zeros(4, dtype=np.int64)
@@ -216,11 +243,13 @@ class NativeLoop:
             work(*[ctypes.byref(s) for s in sz])
             sizes = np.maximum(sizes, [s.value for s in sz])
         ptr = lambda name: ctypes.cast(getattr(self.lib, name), ctypes.c_void_p).value
+        jac_outs = getattr(self.lib, f"{self.names[2]}_n_out")  # the library's own (fns is None on a recipe's hit)
+        jac_outs.restype = _cint
         self.ns, self.nout = ns, sample.size
         ten = sample.slice("tension")
         self.model = _Model(*map(ptr, self.names), *map(int, sizes), ns, iatt, nx, sample.size,
                             sample.slice("min_vx").start, ten.start, ten.stop - ten.start, SIGNAL_SLOTS.start,
-                            rhs.size1_in(5) - SIGNAL_SLOTS.start)
+                            rhs.size1_in(5) - SIGNAL_SLOTS.start, int(jac_outs() > 3))
         self.drv = driver()
 
     def compiled(self, which: str = "f"):
@@ -360,5 +389,5 @@ class Call:
 PROGRESS_POLL = 0.2  # [s] of wall time between progress reports of a watched call
 JAC_EVERY = 1  # ros34pw2: accepted steps between evaluations of the loop's Jacobian (BENCHMARKS_STIFF.md)
 
-__all__ = ["Call", "Events", "NativeLoop", "Stats", "Steps", "METHODS", "STATUS", "driver", "environment_signal",
-           "harmonic_nodes", "loop_functions", "node_spacing", "ramped_nodes"]
+__all__ = ["Call", "Events", "NativeLoop", "Stats", "Steps", "METHODS", "STATUS", "compile_loop", "driver",
+           "environment_signal", "harmonic_nodes", "loop_functions", "node_spacing", "ramped_nodes"]

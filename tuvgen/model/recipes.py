@@ -83,18 +83,20 @@ def function_source(name: str, fns) -> Path:
     return cache_source(name, cg.dump())
 
 
-def compile_recipe(name: str, parts, make, opt: str):
+def compile_recipe(name: str, parts, make, opt: str, build=None):
     """(library path, functions or None): the library compile_functions(name, make(), opt) gives, without
     calling make when this recipe (parts: what make builds from, recipe_key) was compiled before (then None).
+    build: source path -> library (default compile_library(src, opt); e.g. the loop's, with its flags).
     OSError / RuntimeError as compile_functions (no compiler, a failed build)."""
     from tuvgen.model.ccache import atomic_write, cache_dir, compile_library
+    build = build or (lambda src: compile_library(src, opt))
     record = cache_dir() / f"{name}-{recipe_key(name, parts)[:20]}.recipe"
     src = _recorded_source(name, record)
     if src is not None:
-        return compile_library(src, opt), None
+        return build(src), None
     fns = make()
     src = function_source(name, fns)
-    lib = compile_library(src, opt)
+    lib = build(src)
     atomic_write(record, src.name.encode())  # after a good build: a record always names a source that compiled
     return lib, fns
 
