@@ -15,6 +15,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from git_tree import export_tree
+
 ROOT = Path(__file__).resolve().parent.parent
 
 RUN = """
@@ -50,11 +52,7 @@ def main(argv=None):
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--cache-dir", default="/tmp/tuvgen-long-run")
     a = ap.parse_args(argv)
-    old = Path(a.cache_dir) / f"src-{a.old}"
-    if not old.exists():  # the earlier code as files (git archive: no worktree left registered in the repository)
-        old.mkdir(parents=True)
-        tar = subprocess.run(["git", "-C", str(ROOT), "archive", a.old], check=True, capture_output=True).stdout
-        subprocess.run(["tar", "-x", "-C", str(old)], input=tar, check=True)
+    old = export_tree(a.old, Path(a.cache_dir))
     trees = {a.old: old, "this tree": ROOT}
     caches = {tag: Path(a.cache_dir) / f"cache-{i}" for i, tag in enumerate(trees)}
     for tag, root in trees.items():  # the builds, not timed

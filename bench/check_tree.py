@@ -18,6 +18,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from git_tree import export_tree
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -68,11 +70,7 @@ def main(argv=None):
     ap.add_argument("--sea", type=int, default=8, help="sea runs per controller, 431 s each (default 8; 0: none)")
     ap.add_argument("--src-dir", default="/tmp/tuvgen-check-tree", help="where the earlier tree's files go")
     a = ap.parse_args(argv)
-    old = Path(a.src_dir) / f"src-{a.old}"
-    if not old.exists():  # the earlier code as files (git archive: no worktree left registered in the repository)
-        old.mkdir(parents=True)
-        tar = subprocess.run(["git", "-C", str(ROOT), "archive", a.old], check=True, capture_output=True).stdout
-        subprocess.run(["tar", "-x", "-C", str(old)], input=tar, check=True)
+    old = export_tree(a.old, Path(a.src_dir))
     ref, mine = run_tree(old, a.runs, a.sea), run_tree(ROOT, a.runs, a.sea)
     print(f"`python bench/check_tree.py --old {a.old} --runs {a.runs} --sea {a.sea}`")
     bad = len(ref) != len(mine)

@@ -92,12 +92,18 @@ def test_a_deferred_short_record_lets_its_horizon_buffer_go():
 
 
 def test_the_allocator_setting_is_the_tools_and_yields_to_the_users(monkeypatch):
-    """keep_freed_memory is process-wide: the batches (run_then_post) never call it, only a tool's entry
-    (tuvgen.cli.entry.tool_process), and an environment that sets glibc's own thresholds keeps them."""
-    import inspect
-
+    """keep_freed_memory is process-wide: a batch (run_then_post) never makes it, a tool's entry
+    (tuvgen.cli.entry.tool_process) does, and an environment that sets glibc's own thresholds keeps them."""
+    from tuvgen.cli import common, entry
     from tuvgen.loop import threads
-    assert "keep_freed_memory" not in inspect.getsource(threads.run_then_post)
+    calls = []
+    monkeypatch.setattr(threads, "keep_freed_memory", lambda: calls.append(1))
+    monkeypatch.setattr(common, "limit_blas_threads", lambda: None)  # this process's environment stays as it is
+    assert threads.run_then_post(lambda i: (np.zeros((2, 3)), None), lambda i, a, b: i, 4, 2) == [0, 1, 2, 3]
+    assert calls == []
+    entry.tool_process()
+    assert calls == [1]
+    monkeypatch.undo()
     monkeypatch.setattr(threads, "_TUNED", [])
     monkeypatch.setenv("MALLOC_TRIM_THRESHOLD_", "65536")
     threads.keep_freed_memory()

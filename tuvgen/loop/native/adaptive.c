@@ -242,18 +242,27 @@ static double errnorm(int n, const double *e, const double *y0, const double *y1
    compiler vectorises the inner loops (one column never overlaps another); every element sees the same IEEE
    operations in the same order as the plain loops (no reassociation, no FMA at the default -O2), so the results
    are bit for bit those of the plain loops (lu_plain, which tests compare them with). */
+/* column k of the LU (column-major, in place): the pivot (partial pivoting) into piv[k], the rows swapped, the
+   multipliers below the diagonal scaled; the column, or NULL when it is singular. lu_plain and lu differ only in
+   the update that follows. */
+static inline double *lu_column(int n, double *a, int *restrict piv, int k) {
+    const double *col = a + (size_t)k * n;
+    int p = k;
+    double mx = fabs(col[k]);
+    for (int i = k + 1; i < n; i++) if (fabs(col[i]) > mx) { mx = fabs(col[i]); p = i; }
+    piv[k] = p;
+    if (!(mx > 0)) return NULL;
+    if (p != k) for (int j = 0; j < n; j++) { double t = a[k + j * n]; a[k + j * n] = a[p + j * n]; a[p + j * n] = t; }
+    double *restrict ak = a + (size_t)k * n; /* after the swap, which writes this column through a */
+    double inv = 1.0 / ak[k];
+    for (int i = k + 1; i < n; i++) ak[i] *= inv;
+    return ak;
+}
+
 static int lu_plain(int n, double *a, int *restrict piv) { /* column-major, in place, partial pivoting; 1: singular */
     for (int k = 0; k < n; k++) {
-        const double *col = a + (size_t)k * n;
-        int p = k;
-        double mx = fabs(col[k]);
-        for (int i = k + 1; i < n; i++) if (fabs(col[i]) > mx) { mx = fabs(col[i]); p = i; }
-        piv[k] = p;
-        if (!(mx > 0)) return 1;
-        if (p != k) for (int j = 0; j < n; j++) { double t = a[k + j * n]; a[k + j * n] = a[p + j * n]; a[p + j * n] = t; }
-        double *restrict ak = a + (size_t)k * n; /* after the swap, which writes this column through a */
-        double inv = 1.0 / ak[k];
-        for (int i = k + 1; i < n; i++) ak[i] *= inv;
+        double *restrict ak = lu_column(n, a, piv, k);
+        if (!ak) return 1;
         for (int j = k + 1; j < n; j++) {
             double *restrict aj = a + (size_t)j * n;
             const double akj = aj[k];
@@ -280,16 +289,8 @@ static inline void sub_scaled(double *restrict a, const double *restrict b, doub
    instruction-cache misses; callgrind on the study at sea) */
 static int lu(int n, double *a, int *restrict piv) {
     for (int k = 0; k < n; k++) {
-        const double *col = a + (size_t)k * n;
-        int p = k;
-        double mx = fabs(col[k]);
-        for (int i = k + 1; i < n; i++) if (fabs(col[i]) > mx) { mx = fabs(col[i]); p = i; }
-        piv[k] = p;
-        if (!(mx > 0)) return 1;
-        if (p != k) for (int j = 0; j < n; j++) { double t = a[k + j * n]; a[k + j * n] = a[p + j * n]; a[p + j * n] = t; }
-        double *restrict ak = a + (size_t)k * n;
-        double inv = 1.0 / ak[k];
-        for (int i = k + 1; i < n; i++) ak[i] *= inv;
+        double *restrict ak = lu_column(n, a, piv, k);
+        if (!ak) return 1;
         for (int j = k + 1; j < n; j++) {
             double *restrict aj = a + (size_t)j * n;
             const double akj = aj[k];
